@@ -179,5 +179,7 @@ pub trait Model: Clone + Send + 'static {
     fn serialize_state(&self, out: &mut Vec<f64>);
 
     /// Inverse of [`Model::serialize_state`]; reject data of the wrong length.
-    fn deserialize_state(&mut self, data: &[f64]) -> Result<(), ModelError>;
+    /// `values` are the variable values restored with the state (already in
+    /// place), so a model can rebuild what it derives from its parameters.
+    fn deserialize_state(&mut self, data: &[f64], values: &Values) -> Result<(), ModelError>;
 }

@@ -1,0 +1,582 @@
+//! One FMU instance: the model, its values, the simulation clock, the state of
+//! the state machine, and the logger. Methods here do the work of each FMI
+//! function after `api` has checked the pointer and the call order; they
+//! return `Outcome` and log their own error messages.
+
+use std::any::TypeId;
+use std::path::PathBuf;
+
+use crate::logging::Logger;
+use crate::model::{
+    Causality, Initial, Model, ModelError, ModelInfo, Values, VarType, Variability, Variable,
+};
+use crate::state::{Func, State};
+use crate::types::fmi2Status;
+use crate::validate::effective_initial;
+
+/// First word of every instance, to reject pointers that are not one.
+pub(crate) const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2INST");
+
+/// Why a call failed; the status is logged where the failure is detected.
+/// (fmi2Fatal has no variant: it only comes from a caught panic, which the
+/// guard in `api` handles itself.)
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Fail {
+    Discard,
+    Error,
+}
+
+/// `Ok(fmi2OK | fmi2Warning)` or how the call failed.
+pub(crate) type Outcome = Result<fmi2Status, Fail>;
+
+/// Tolerance for comparing a master's communication point with the FMU's time.
+/// Masters that accumulate `t += h` drift from the exact `n h` by about
+/// `n` ulps; after 10^6 steps that is ~2e-10 relative, so 1e-9 relative (1e-9 s
+/// absolute near zero) accepts them while still catching a skipped or repeated
+/// step (those are off by a whole h, >= 1e-6 s for any sensible step). A few
+/// ulps on top would be redundant: 4 ulp(t) ~ 9e-16 |t| is below 1e-9 |t|.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// Everything fmi2GetFMUstate saves and fmi2Reset re-creates.
+#[derive(Clone)]
+pub(crate) struct Run<M> {
+    pub state: State,
+    pub model: M,
+    pub values: Values,
+    /// A setter changed values since outputs were last computed.
+    pub dirty: bool,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub last_successful_time: f64,
+    /// The step size of the first step, enforced when the model cannot
+    /// handle a variable communication step size.
+    pub fixed_step: Option<f64>,
+}
+
+impl<M: Model> Run<M> {
+    pub(crate) fn fresh(start_values: &Values) -> Run<M> {
+        Run {
+            state: State::Instantiated,
+            model: M::new(),
+            values: start_values.clone(),
+            // Outputs without start values are only known once calculated.
+            dirty: true,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            fixed_step: None,
+        }
+    }
+}
+
+/// Copies values without allocating when the vectors already have the length
+/// (`derive(Clone)`'s `clone_from` would build new vectors; `Vec::clone_from`
+/// reuses the buffers).
+pub(crate) fn copy_values(dst: &mut Values, src: &Values) {
+    dst.real.clone_from(&src.real);
+    dst.integer.clone_from(&src.integer);
+    dst.boolean.clone_from(&src.boolean);
+}
+
+/// Start values of the table (0 / false where the standard gives none: those
+/// are calculated before anyone can read them).
+pub fn start_values(info: &ModelInfo) -> Values {
+    let mut v = Values::default();
+    for var in &info.variables {
+        match var.var_type {
+            VarType::Real { start, .. } => v.real.push(start.unwrap_or(0.0)),
+            VarType::Integer { start, .. } => v.integer.push(start.unwrap_or(0)),
+            VarType::Boolean { start } => v.boolean.push(start.unwrap_or(false)),
+        }
+    }
+    v
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl Kind {
+    fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+            Kind::String => "String",
+        }
+    }
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// In which states fmi2Set* may change this variable (FMI 2.0.4 section 4.2.4,
+/// footnotes of the Co-Simulation table), and the rule in words for messages.
+fn settable_in(var: &Variable, state: State) -> Result<(), &'static str> {
+    use State::*;
+    if var.variability == Variability::Constant {
+        return Err("constants can never be set");
+    }
+    match var.causality {
+        Causality::Input => Ok(()), // the state table already limits Set* to instantiated/initializationMode/stepComplete
+        Causality::Independent => Err("the independent variable (time) can never be set"),
+        Causality::Parameter if var.variability == Variability::Tunable => Ok(()),
+        Causality::Parameter => match state {
+            Instantiated | InitializationMode => Ok(()),
+            _ => Err("fixed parameters can only be set before fmi2ExitInitializationMode"),
+        },
+        Causality::CalculatedParameter | Causality::Output | Causality::Local => {
+            match effective_initial(var) {
+                Some(Initial::Exact) if matches!(state, Instantiated | InitializationMode) => {
+                    Ok(())
+                }
+                Some(Initial::Exact) => Err(
+                    "variables with initial=exact can only be set before fmi2ExitInitializationMode",
+                ),
+                Some(Initial::Approx) if state == Instantiated => Ok(()),
+                Some(Initial::Approx) => {
+                    Err("variables with initial=approx (a guess) can only be set in instantiated")
+                }
+                _ => Err(
+                    "outputs and calculated parameters with initial=calculated are computed by the FMU and cannot be set",
+                ),
+            }
+        }
+    }
+}
+
+/// The FMU instance behind an `fmi2Component`. `repr(C)` so that the magic and
+/// the model's type id sit at fixed offsets and can be checked before the rest
+/// of a pointer is trusted.
+#[repr(C)]
+pub struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) type_id: TypeId,
+    pub(crate) run: Run<M>,
+    backup_model: M,
+    backup_values: Values,
+    pub(crate) start_values: Values,
+    pub(crate) log: Logger,
+    pub(crate) info: &'static ModelInfo,
+    pub(crate) guid: String,
+    /// fmuResourceLocation as a path (`None` when the master gave none or a
+    /// non-file URI).
+    pub(crate) resource_location: Option<PathBuf>,
+    /// Table index of each variable, by value reference, per base type.
+    real_vars: Vec<usize>,
+    integer_vars: Vec<usize>,
+    boolean_vars: Vec<usize>,
+}
+
+impl<M: Model> Instance<M> {
+    /// `info` must have passed [`crate::validate::validate`] (value references
+    /// contiguous per type), which fmi2Instantiate checks first.
+    pub(crate) fn new(
+        log: Logger,
+        guid: String,
+        resource_location: Option<PathBuf>,
+    ) -> Instance<M> {
+        let info = M::info();
+        let start = start_values(info);
+        let mut real_vars = Vec::new();
+        let mut integer_vars = Vec::new();
+        let mut boolean_vars = Vec::new();
+        for (i, var) in info.variables.iter().enumerate() {
+            match var.var_type {
+                VarType::Real { .. } => real_vars.push(i),
+                VarType::Integer { .. } => integer_vars.push(i),
+                VarType::Boolean { .. } => boolean_vars.push(i),
+            }
+        }
+        let run = Run::<M>::fresh(&start);
+        Instance {
+            magic: INSTANCE_MAGIC,
+            type_id: TypeId::of::<M>(),
+            backup_model: run.model.clone(),
+            backup_values: start.clone(),
+            run,
+            start_values: start,
+            log,
+            info,
+            guid,
+            resource_location,
+            real_vars,
+            integer_vars,
+            boolean_vars,
+        }
+    }
+
+    /// The model's resource folder, from fmuResourceLocation.
+    pub fn resource_location(&self) -> Option<&std::path::Path> {
+        self.resource_location.as_deref()
+    }
+
+    pub(crate) fn fail(
+        &mut self,
+        func: Func,
+        fail: Fail,
+        message: std::fmt::Arguments<'_>,
+    ) -> Fail {
+        let status = match fail {
+            Fail::Discard => fmi2Status::fmi2Discard,
+            Fail::Error => fmi2Status::fmi2Error,
+        };
+        self.log.emit(
+            status,
+            status.category(),
+            format_args!("{}: {}", func.name(), message),
+        );
+        fail
+    }
+
+    pub(crate) fn error(&mut self, func: Func, message: std::fmt::Arguments<'_>) -> Fail {
+        self.fail(func, Fail::Error, message)
+    }
+
+    /// Maps a model failure outside doStep: there is no step to discard, so a
+    /// Discard is an error too.
+    fn model_error(&mut self, func: Func, what: &str, e: ModelError) -> Fail {
+        let msg = match &e {
+            ModelError::Discard(m) | ModelError::Error(m) => m.as_str(),
+        };
+        self.error(func, format_args!("{what} failed: {msg}"))
+    }
+
+    fn variable(&mut self, func: Func, kind: Kind, vr: u32) -> Result<&'static Variable, Fail> {
+        let table = match kind {
+            Kind::Real => &self.real_vars,
+            Kind::Integer => &self.integer_vars,
+            Kind::Boolean => &self.boolean_vars,
+            Kind::String => &[][..],
+        };
+        match table.get(vr as usize) {
+            Some(&i) => Ok(&self.info.variables[i]),
+            None if table.is_empty() => Err(self.error(
+                func,
+                format_args!(
+                    "unknown value reference {vr}: this model has no {} variables",
+                    kind.name()
+                ),
+            )),
+            None => {
+                let n = table.len();
+                Err(self.error(
+                    func,
+                    format_args!(
+                        "unknown value reference {vr}: {} value references are 0..={}",
+                        kind.name(),
+                        n - 1
+                    ),
+                ))
+            }
+        }
+    }
+
+    fn check_settable(&mut self, func: Func, var: &'static Variable) -> Result<(), Fail> {
+        let state = self.run.state;
+        settable_in(var, state).map_err(|rule| {
+            self.error(
+                func,
+                format_args!(
+                    "cannot set `{}` (vr {}, {} {}) in state {}: {rule}",
+                    var.name,
+                    var.value_reference,
+                    variability_name(var.variability),
+                    causality_name(var.causality),
+                    state
+                ),
+            )
+        })
+    }
+
+    /// Recomputes outputs if a setter made them stale (initialization mode and
+    /// stepping only: in the other readable states no setter can have run, and
+    /// in `error` the values are returned as they are, for debugging).
+    fn refresh(&mut self, func: Func) -> Result<(), Fail> {
+        if self.run.dirty
+            && matches!(
+                self.run.state,
+                State::InitializationMode | State::StepComplete
+            )
+        {
+            let run = &mut self.run;
+            match run.model.calculate_values(&mut run.values, &mut self.log) {
+                Ok(()) => run.dirty = false,
+                Err(e) => return Err(self.model_error(func, "calculating the outputs", e)),
+            }
+        }
+        Ok(())
+    }
+
+    pub(crate) fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Outcome {
+        self.refresh(Func::GetReal)?;
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            let var = self.variable(Func::GetReal, Kind::Real, *r)?;
+            *o = self.run.values.real[var.value_reference as usize];
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub(crate) fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
+        self.refresh(Func::GetInteger)?;
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            let var = self.variable(Func::GetInteger, Kind::Integer, *r)?;
+            *o = self.run.values.integer[var.value_reference as usize];
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub(crate) fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
+        self.refresh(Func::GetBoolean)?;
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            let var = self.variable(Func::GetBoolean, Kind::Boolean, *r)?;
+            *o = i32::from(self.run.values.boolean[var.value_reference as usize]);
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// This layer has no String variables: any value reference is unknown.
+    pub(crate) fn string_vr(&mut self, func: Func, vr: &[u32]) -> Outcome {
+        if let Some(&r) = vr.first() {
+            self.variable(func, Kind::String, r)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// All checks first, then all writes: a rejected call changes nothing.
+    pub(crate) fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Outcome {
+        const F: Func = Func::SetReal;
+        for (&r, &v) in vr.iter().zip(value) {
+            let var = self.variable(F, Kind::Real, r)?;
+            self.check_settable(F, var)?;
+            let VarType::Real { min, max, .. } = var.var_type else {
+                unreachable!("Real table holds Real variables")
+            };
+            if v.is_nan() || min.is_some_and(|lo| v < lo) || max.is_some_and(|hi| v > hi) {
+                return Err(self.error(
+                    F,
+                    format_args!(
+                        "value {v:?} for `{}` (vr {r}) is outside its range [{}, {}]; nothing was set",
+                        var.name,
+                        min.unwrap_or(f64::NEG_INFINITY),
+                        max.unwrap_or(f64::INFINITY)
+                    ),
+                ));
+            }
+        }
+        for (&r, &v) in vr.iter().zip(value) {
+            self.run.values.real[r as usize] = v;
+        }
+        self.run.dirty |= !vr.is_empty();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub(crate) fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Outcome {
+        const F: Func = Func::SetInteger;
+        for (&r, &v) in vr.iter().zip(value) {
+            let var = self.variable(F, Kind::Integer, r)?;
+            self.check_settable(F, var)?;
+            let VarType::Integer { min, max, .. } = var.var_type else {
+                unreachable!("Integer table holds Integer variables")
+            };
+            if min.is_some_and(|lo| v < lo) || max.is_some_and(|hi| v > hi) {
+                return Err(self.error(
+                    F,
+                    format_args!(
+                        "value {v} for `{}` (vr {r}) is outside its range [{}, {}]; nothing was set",
+                        var.name,
+                        min.unwrap_or(i32::MIN),
+                        max.unwrap_or(i32::MAX)
+                    ),
+                ));
+            }
+        }
+        for (&r, &v) in vr.iter().zip(value) {
+            self.run.values.integer[r as usize] = v;
+        }
+        self.run.dirty |= !vr.is_empty();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Any non-zero fmi2Boolean is true, as in C.
+    pub(crate) fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Outcome {
+        const F: Func = Func::SetBoolean;
+        for &r in vr {
+            let var = self.variable(F, Kind::Boolean, r)?;
+            self.check_settable(F, var)?;
+        }
+        for (&r, &v) in vr.iter().zip(value) {
+            self.run.values.boolean[r as usize] = v != 0;
+        }
+        self.run.dirty |= !vr.is_empty();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub(crate) fn setup_experiment(
+        &mut self,
+        start: f64,
+        stop_defined: bool,
+        stop: f64,
+    ) -> Outcome {
+        const F: Func = Func::SetupExperiment;
+        if !start.is_finite() {
+            return Err(self.error(F, format_args!("startTime must be finite, got {start}")));
+        }
+        if stop_defined && !(stop.is_finite() && stop >= start) {
+            return Err(self.error(
+                F,
+                format_args!("stopTime must be finite and >= startTime {start}, got {stop}"),
+            ));
+        }
+        let run = &mut self.run;
+        run.start_time = start;
+        run.time = start;
+        run.last_successful_time = start;
+        run.stop_time = stop_defined.then_some(stop);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub(crate) fn enter_initialization_mode(&mut self) -> Outcome {
+        self.run.state = State::InitializationMode;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub(crate) fn exit_initialization_mode(&mut self) -> Outcome {
+        let run = &mut self.run;
+        match run
+            .model
+            .exit_initialization(&mut run.values, &mut self.log)
+        {
+            Ok(()) => {
+                run.dirty = false;
+                run.state = State::StepComplete;
+                run.last_successful_time = run.time;
+                Ok(fmi2Status::fmi2OK)
+            }
+            Err(e) => Err(self.model_error(Func::ExitInitializationMode, "initialisation", e)),
+        }
+    }
+
+    pub(crate) fn terminate(&mut self) -> Outcome {
+        self.run.state = State::Terminated;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Back to the state right after fmi2Instantiate: a fresh model, the start
+    /// values, time 0, no experiment. Logging settings are kept (they belong to
+    /// the master's session, not to the simulation run).
+    pub(crate) fn reset(&mut self) -> Outcome {
+        self.run = Run::fresh(&self.start_values);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2DoStep: checks, backup, model step, then commit or roll back.
+    /// Allocation-free on the success path: the backup reuses its buffers.
+    pub(crate) fn do_step(&mut self, tc: f64, h: f64) -> Outcome {
+        const F: Func = Func::DoStep;
+        let t = self.run.time;
+        let tol = time_tolerance(t);
+        if !tc.is_finite() || (tc - t).abs() > tol {
+            return Err(self.error(
+                F,
+                format_args!(
+                    "currentCommunicationPoint must equal the FMU's time {t:?} (within {tol:e}); got {tc:?}: a step was skipped or repeated"
+                ),
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(self.error(
+                F,
+                format_args!("communicationStepSize must be finite and > 0, got {h:?}"),
+            ));
+        }
+        if let Some(stop) = self.run.stop_time
+            && tc + h > stop + time_tolerance(stop)
+        {
+            return Err(self.error(
+                F,
+                format_args!(
+                    "the step from {tc:?} by {h:?} ends at {:?}, past stopTime {stop:?}",
+                    tc + h
+                ),
+            ));
+        }
+        if !self
+            .info
+            .capabilities
+            .can_handle_variable_communication_step_size
+        {
+            match self.run.fixed_step {
+                Some(h0) if (h - h0).abs() > 1e-9 * h0 => {
+                    return Err(self.error(
+                        F,
+                        format_args!(
+                            "canHandleVariableCommunicationStepSize is false: expected the step size of the first step {h0:?}, got {h:?}"
+                        ),
+                    ));
+                }
+                Some(_) => {}
+                None => self.run.fixed_step = Some(h),
+            }
+        }
+
+        self.backup_model.clone_from(&self.run.model);
+        copy_values(&mut self.backup_values, &self.run.values);
+        let run = &mut self.run;
+        match run.model.do_step(&mut run.values, tc, h, &mut self.log) {
+            Ok(()) => {
+                run.time = tc + h;
+                run.last_successful_time = run.time;
+                run.dirty = false;
+                Ok(fmi2Status::fmi2OK)
+            }
+            Err(e) => {
+                // Roll back: the model may have advanced part of the way.
+                std::mem::swap(&mut run.model, &mut self.backup_model);
+                std::mem::swap(&mut run.values, &mut self.backup_values);
+                match e {
+                    ModelError::Discard(msg) => {
+                        run.state = State::StepFailed;
+                        Err(self.fail(
+                            F,
+                            Fail::Discard,
+                            format_args!(
+                                "step from {tc:?} by {h:?} discarded, state rolled back to t = {t:?}: {msg}"
+                            ),
+                        ))
+                    }
+                    ModelError::Error(msg) => Err(self.error(
+                        F,
+                        format_args!("step from {tc:?} by {h:?} failed, values rolled back to t = {t:?}: {msg}"),
+                    )),
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,519 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{6423b7b1-9124-85e1-84d3-7aef5d579f72}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="aiauv_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m2">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logPlant" description="Plant model messages (parameters, numerical faults)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning (always delivered)"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard (always delivered)"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always delivered)"/>
+    <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal (always delivered)"/>
+    <Category name="logFmiCalls" description="Every FMI function call with its scalar arguments"/>
+    <Category name="logAll" description="All messages of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="tau_thr[1]" valueReference="0" description="Commanded force of thruster 1: link 3, +z (down); saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[2]" valueReference="1" description="Commanded force of thruster 2: link 3, +y (starboard); saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[3]" valueReference="2" description="Commanded force of thruster 3: link 5, +x (forward), port; saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[4]" valueReference="3" description="Commanded force of thruster 4: link 5, +x (forward), starboard; saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[5]" valueReference="4" description="Commanded force of thruster 5: link 5, +z (down); saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[6]" valueReference="5" description="Commanded force of thruster 6: link 7, +y (starboard); saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[7]" valueReference="6" description="Commanded force of thruster 7: link 7, +z (down); saturated at thrust_max" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[1]" valueReference="7" description="Torque of the motor of joint 1" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[2]" valueReference="8" description="Torque of the motor of joint 2" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[3]" valueReference="9" description="Torque of the motor of joint 3" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[4]" valueReference="10" description="Torque of the motor of joint 4" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[5]" valueReference="11" description="Torque of the motor of joint 5" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[6]" valueReference="12" description="Torque of the motor of joint 6" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[7]" valueReference="13" description="Torque of the motor of joint 7" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q[8]" valueReference="14" description="Torque of the motor of joint 8" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="current_ned[1]" valueReference="15" description="Ocean current velocity, north component (NED), constant and irrotational" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="current_ned[2]" valueReference="16" description="Ocean current velocity, east component (NED), constant and irrotational" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="current_ned[3]" valueReference="17" description="Ocean current velocity, down component (NED), constant and irrotational" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[1]" valueReference="18" description="x, base position north (NED)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[2]" valueReference="19" description="y, base position east (NED)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[3]" valueReference="20" description="z, base position down (NED)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[4]" valueReference="21" description="phi, base roll (R = Rz(psi) Ry(theta) Rx(phi))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[5]" valueReference="22" description="theta, base pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[6]" valueReference="23" description="psi, base yaw, continuous (no +-pi jumps)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[7]" valueReference="24" description="q1, joint 1 (z axis of link 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[8]" valueReference="25" description="q2, joint 2 (y axis of link 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[9]" valueReference="26" description="q3, joint 3 (z axis of link 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[10]" valueReference="27" description="q4, joint 4 (y axis of link 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[11]" valueReference="28" description="q5, joint 5 (z axis of link 5)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[12]" valueReference="29" description="q6, joint 6 (y axis of link 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[13]" valueReference="30" description="q7, joint 7 (z axis of link 7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[14]" valueReference="31" description="q8, joint 8 (y axis of link 8)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[1]" valueReference="32" description="u, base surge velocity (body frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[2]" valueReference="33" description="v, base sway velocity (body frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[3]" valueReference="34" description="w, base heave velocity (body frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[4]" valueReference="35" description="p, base roll rate (body frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[5]" valueReference="36" description="q, base pitch rate (body frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[6]" valueReference="37" description="r, base yaw rate (body frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[7]" valueReference="38" description="dq1, joint 1 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[8]" valueReference="39" description="dq2, joint 2 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[9]" valueReference="40" description="dq3, joint 3 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[10]" valueReference="41" description="dq4, joint 4 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[11]" valueReference="42" description="dq5, joint 5 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[12]" valueReference="43" description="dq6, joint 6 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[13]" valueReference="44" description="dq7, joint 7 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta[14]" valueReference="45" description="dq8, joint 8 rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_position[1]" valueReference="46" description="End-effector (head tip) position, north (NED)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_position[2]" valueReference="47" description="End-effector (head tip) position, east (NED)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_position[3]" valueReference="48" description="End-effector (head tip) position, down (NED)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_euler[1]" valueReference="49" description="End-effector orientation, roll phi" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_euler[2]" valueReference="50" description="End-effector orientation, pitch theta" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_euler[3]" valueReference="51" description="End-effector orientation, yaw psi (continuous)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[1]" valueReference="52" description="Force thruster 1: link 3, +z (down) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[2]" valueReference="53" description="Force thruster 2: link 3, +y (starboard) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[3]" valueReference="54" description="Force thruster 3: link 5, +x (forward), port applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[4]" valueReference="55" description="Force thruster 4: link 5, +x (forward), starboard applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[5]" valueReference="56" description="Force thruster 5: link 5, +z (down) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[6]" valueReference="57" description="Force thruster 6: link 7, +y (starboard) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_applied[7]" valueReference="58" description="Force thruster 7: link 7, +z (down) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy" valueReference="59" description="Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[1]" valueReference="60" description="Initial value of x, base position north (NED)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[2]" valueReference="61" description="Initial value of y, base position east (NED)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[3]" valueReference="62" description="Initial value of z, base position down (NED)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[4]" valueReference="63" description="Initial value of phi, base roll (R = Rz(psi) Ry(theta) Rx(phi))" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[5]" valueReference="64" description="Initial value of theta, base pitch" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[6]" valueReference="65" description="Initial value of psi, base yaw, continuous (no +-pi jumps)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[7]" valueReference="66" description="Initial value of q1, joint 1 (z axis of link 1)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[8]" valueReference="67" description="Initial value of q2, joint 2 (y axis of link 2)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[9]" valueReference="68" description="Initial value of q3, joint 3 (z axis of link 3)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[10]" valueReference="69" description="Initial value of q4, joint 4 (y axis of link 4)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[11]" valueReference="70" description="Initial value of q5, joint 5 (z axis of link 5)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[12]" valueReference="71" description="Initial value of q6, joint 6 (y axis of link 6)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[13]" valueReference="72" description="Initial value of q7, joint 7 (z axis of link 7)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi0[14]" valueReference="73" description="Initial value of q8, joint 8 (y axis of link 8)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[1]" valueReference="74" description="Initial value of u, base surge velocity (body frame)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[2]" valueReference="75" description="Initial value of v, base sway velocity (body frame)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[3]" valueReference="76" description="Initial value of w, base heave velocity (body frame)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[4]" valueReference="77" description="Initial value of p, base roll rate (body frame)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[5]" valueReference="78" description="Initial value of q, base pitch rate (body frame)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[6]" valueReference="79" description="Initial value of r, base yaw rate (body frame)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[7]" valueReference="80" description="Initial value of dq1, joint 1 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[8]" valueReference="81" description="Initial value of dq2, joint 2 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[9]" valueReference="82" description="Initial value of dq3, joint 3 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[10]" valueReference="83" description="Initial value of dq4, joint 4 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[11]" valueReference="84" description="Initial value of dq5, joint 5 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[12]" valueReference="85" description="Initial value of dq6, joint 6 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[13]" valueReference="86" description="Initial value of dq7, joint 7 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta0[14]" valueReference="87" description="Initial value of dq8, joint 8 rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[1]" valueReference="88" description="Length of link 1 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.62"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[2]" valueReference="89" description="Length of link 2 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[3]" valueReference="90" description="Length of link 3 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.584"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[4]" valueReference="91" description="Length of link 4 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[5]" valueReference="92" description="Length of link 5 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.726"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[6]" valueReference="93" description="Length of link 6 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[7]" valueReference="94" description="Length of link 7 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.584"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[8]" valueReference="95" description="Length of link 8 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[9]" valueReference="96" description="Length of link 9 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.37"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[1]" valueReference="97" description="Displaced volume of link 1 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0143"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[2]" valueReference="98" description="Displaced volume of link 2 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[3]" valueReference="99" description="Displaced volume of link 3 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0127"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[4]" valueReference="100" description="Displaced volume of link 4 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[5]" valueReference="101" description="Displaced volume of link 5 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0098"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[6]" valueReference="102" description="Displaced volume of link 6 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[7]" valueReference="103" description="Displaced volume of link 7 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0127"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[8]" valueReference="104" description="Displaced volume of link 8 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[9]" valueReference="105" description="Displaced volume of link 9 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0078"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="106" description="Water density" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" start="1025.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="107" description="Acceleration of gravity (+z in NED)" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="radius" valueReference="108" description="Radius of every module (cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.085"/>
+    </ScalarVariable>
+    <ScalarVariable name="buoyancy_ratio" valueReference="109" description="Buoyancy over weight of every module: 1 = neutrally buoyant, 0 = no buoyancy" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg_below_cb" valueReference="110" description="Distance of each link&apos;s centre of gravity below its centre of buoyancy (link z axis)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="added_mass_axial" valueReference="111" description="Axial added-mass coefficient alpha: A11 = alpha*rho*pi*r^2*L" causality="parameter" variability="fixed">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="added_mass_ca" valueReference="112" description="Transverse added-mass coefficient Ca of the cylinder (sway, heave, pitch, yaw)" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_cross_cd" valueReference="113" description="Quadratic cross-flow drag coefficient Cd (force per metre 1/2 rho 2r Cd |v_perp| v_perp)" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_cross_linear" valueReference="114" description="Linear cross-flow damping per metre of link" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="skin_friction_cf" valueReference="115" description="Axial skin-friction coefficient on the wetted surface of every link" causality="parameter" variability="fixed">
+      <Real start="0.004"/>
+    </ScalarVariable>
+    <ScalarVariable name="axial_form_cd" valueReference="116" description="Axial form-drag coefficient of the two end links" causality="parameter" variability="fixed">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_damping_quadratic" valueReference="117" description="Quadratic roll damping per metre of link" causality="parameter" variability="fixed">
+      <Real unit="N.m.s2" start="0.008"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_damping_linear" valueReference="118" description="Linear roll damping per metre of link" causality="parameter" variability="fixed">
+      <Real unit="N.m.s" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_max" valueReference="119" description="Saturation of every thruster force" causality="parameter" variability="fixed">
+      <Real unit="N" start="50.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_time_constant" valueReference="120" description="First-order thruster lag time constant (0 = ideal thrusters)" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dt_internal" valueReference="121" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="quadrature_points" valueReference="0" description="Gauss-Legendre points per link for the cross-flow drag integral" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
