@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The project's test command (README): sets up what it needs, then runs every
+# tier of tests: Rust unit and integration tests, generated-file drift checks,
+# the packaged FMUs in fmpy and against Pinocchio.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+missing=()
+for tool in cargo python3 cc nm; do
+  command -v "$tool" >/dev/null || missing+=("$tool")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "tests/run.sh: missing ${missing[*]}." >&2
+  echo "  Rust: https://rustup.rs ; on Debian/Ubuntu: apt-get install gcc binutils python3-venv" >&2
+  exit 2
+fi
+
+echo "== Python environment (tests/setup_venv.sh)"
+bash tests/setup_venv.sh
+
+echo "== generated files are up to date (cargo xtask check)"
+cargo xtask check
+
+echo "== Rust tests (release)"
+cargo test --workspace --release
+
+echo "== package the FMUs (cargo xtask package-fmu)"
+cargo xtask package-fmu
+
+echo "== Python tests: packaged FMUs in fmpy, Pinocchio oracle"
+AIAUV_FMU_FRESH=1 .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
