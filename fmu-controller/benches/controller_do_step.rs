@@ -1,0 +1,90 @@
+//! One controller doStep through the `Model` interface (M(q) and its Cholesky
+//! factor, the observer, the IK reference with J_ee, the STA, the control law,
+//! T(q) and the allocation, the outputs). Target: <= 5 us.
+
+use std::fmt;
+
+use aiauv_controller::ControllerModel;
+use aiauv_controller::model::vr;
+use criterion::{Criterion, criterion_group, criterion_main};
+use fmi2_export::{Log, Model, Severity, Values, VarType};
+
+struct Silent;
+impl Log for Silent {
+    fn log(&mut self, _: Severity, _: &'static str, _: fmt::Arguments<'_>) {}
+}
+
+fn start_values() -> Values {
+    let info = ControllerModel::info();
+    let mut v = Values::default();
+    for var in &info.variables {
+        let i = var.value_reference as usize;
+        match &var.var_type {
+            VarType::Real { start, .. } => {
+                v.real.resize(v.real.len().max(i + 1), 0.0);
+                v.real[i] = start.unwrap_or(0.0);
+            }
+            VarType::Integer { start, .. } => {
+                v.integer.resize(v.integer.len().max(i + 1), 0);
+                v.integer[i] = start.unwrap_or(0);
+            }
+            VarType::Boolean { start } => {
+                v.boolean.resize(v.boolean.len().max(i + 1), false);
+                v.boolean[i] = start.unwrap_or(false);
+            }
+        }
+    }
+    v
+}
+
+fn bench(c: &mut Criterion) {
+    let mut v = start_values();
+    let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
+    v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
+    let mut m = ControllerModel::new();
+    m.exit_initialization(&mut v, &mut Silent).unwrap();
+    let mut t = 0.0;
+    for _ in 0..100 {
+        m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
+        t += 1e-3;
+    }
+    c.bench_function("controller_do_step", |b| {
+        b.iter(|| {
+            m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
+            t += 1e-3;
+        })
+    });
+}
+
+/// The dynamics-library calls one doStep makes, for the README's breakdown.
+fn parts(c: &mut Criterion) {
+    use aiauv_dynamics::{Params, Robot};
+    let robot = Robot::new(&Params::default()).unwrap();
+    let q =
+        aiauv_dynamics::Joints::from_column_slice(&[0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0]);
+    let mut g = c.benchmark_group("parts");
+    g.bench_function("mass_matrix", |b| {
+        b.iter(|| robot.mass_matrix(std::hint::black_box(&q)))
+    });
+    let m = robot.mass_matrix(&q);
+    g.bench_function("cholesky14", |b| {
+        b.iter(|| std::hint::black_box(m).cholesky())
+    });
+    g.bench_function("thruster_matrix", |b| {
+        b.iter(|| robot.thruster_matrix(std::hint::black_box(&q)))
+    });
+    g.bench_function("end_effector_jacobian", |b| {
+        b.iter(|| robot.end_effector_jacobian(std::hint::black_box(&q)))
+    });
+    let cfg = aiauv_dynamics::Config {
+        q,
+        ..aiauv_dynamics::Config::straight()
+    };
+    g.bench_function("end_effector_pose", |b| {
+        b.iter(|| robot.end_effector_pose(std::hint::black_box(&cfg)))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench, parts);
+criterion_main!(benches);

@@ -1,0 +1,56 @@
+//! # aiauv_controller: trajectory-tracking controller of the Eelume-class AIAUV
+//!
+//! The control chain of Borlaug, Pettersen & Gravdahl, *Trajectory tracking for
+//! an articulated intervention AUV using a super-twisting algorithm in 6 DOF*,
+//! as an FMI 2.0 Co-Simulation FMU (modelIdentifier `aiauv_controller`):
+//!
+//! 1. [`reference`]: closed-loop inverse kinematics from the end-effector
+//!    set-point to zeta_d (eq 6) by damped least squares on the 6x14 Jacobian,
+//!    base weighted, joint limits +-65 deg kept by weighting and a null-space
+//!    term, filtered so x1_d_dot and x2_d_dot are continuous, integrated into
+//!    xi_d from the first measured state (Section 4.2: zero initial base error).
+//! 2. [`observer`]: the third-order sliding-mode observer of eqs (10)-(11)
+//!    with the corrected input term J(eta2) M(q)^-1 tau (erratum 3).
+//! 3. [`sta`]: the adaptive super-twisting algorithm of eqs (16)-(19), beta
+//!    with alpha (erratum 4).
+//! 4. [`control_law`]: eq (21) in the corrected order tau = M(q) J(eta2)^-1 (..)
+//!    (erratum 3), so that sigma_hat_dot = u_sta (22).
+//! 5. [`allocation`]: tau onto 7 thrusters (+-50 N) and 8 joint motors through
+//!    the (6+8)x7 T(q) (erratum 2), the joint motors cancelling the thrusters'
+//!    joint torques.
+//!
+//! [`controller`] runs the chain for one communication step; [`model`] maps it
+//! onto FMI variables. The physics (M(q), T(q), kinematics) is the shared
+//! [`aiauv_dynamics`] library with the controller's own copy of the model
+//! parameters, so a user can give the controller a wrong model. Every pointer
+//! and call-order check lives in [`fmi2_export`]; this crate has no `unsafe`.
+//!
+//! Deviations from the paper and why (details in the README): the observer
+//! and the STA are discretised by implicit Euler by default (forward Euler,
+//! the paper's continuous-time equations sampled at 1 ms, chatters enough to
+//! saturate the thrusters and diverge; it works at about 1e-4 s and is kept as
+//! `discretization = 0`); an anti-windup on the STA integrator when the
+//! thrusters saturate; and `output_delay_steps` so that the observer is fed
+//! the force the plant really applies under a Jacobi master.
+
+pub mod allocation;
+pub mod control_law;
+pub mod controller;
+pub mod linalg;
+pub mod model;
+pub mod observer;
+pub mod reference;
+pub mod sta;
+#[cfg(test)]
+mod testkit;
+pub mod transforms;
+pub mod types;
+
+pub use model::{ControllerModel, DOCUMENTATION_HTML};
+
+/// The model the shared FMI entry points below export.
+pub type FmuModel = model::ControllerModel;
+
+// The FMI 2.0 C entry points shared by both FMUs (a plain source file of the
+// export layer, so cbindgen reads exactly the code the library is built from).
+include!("../../fmi2-export/src/exports.rs");

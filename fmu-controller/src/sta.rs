@@ -1,0 +1,225 @@
+//! Adaptive super-twisting algorithm, eqs (16)-(19) of the paper (Shtessel et
+//! al., 2010, with the adaptation law the paper implements).
+//!
+//! ```text
+//! u_sta = -alpha |sigma|^(1/2) sgn(sigma) + v                       (16)
+//! v_dot = -beta sgn(sigma)
+//! alpha_dot = omega1 sqrt(gamma1 / 2)  if |sigma| > alpha_m, else 0  (19)
+//! beta = 2 epsilon alpha + lambda + 4 epsilon^2                      (18)
+//! ```
+//!
+//! **Erratum 4**: the paper's (19) writes `alpha_x` in beta; it is alpha of (18).
+//!
+//! The paper does not give the initial alpha: it is a parameter here
+//! (`alpha0`). As in the paper, alpha never decreases.
+//!
+//! Discretisation: explicit Euler at the communication step. `u_sta` of a step
+//! uses the states (alpha, v) at the start of the step, which are then advanced
+//! with the same sigma, so the algorithm is causal and allocation-free.
+
+use crate::observer::sgn;
+use nalgebra::SVector;
+
+/// Gains of eqs (16)-(19), one per channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StaGains<const N: usize> {
+    pub epsilon: SVector<f64, N>,
+    pub lambda: SVector<f64, N>,
+    pub gamma1: SVector<f64, N>,
+    pub omega1: SVector<f64, N>,
+    pub alpha_m: SVector<f64, N>,
+}
+
+/// Adaptive super-twisting state: the adaptive gain alpha and the integral
+/// term v of eq (16).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AdaptiveSuperTwisting<const N: usize> {
+    pub alpha: SVector<f64, N>,
+    pub v: SVector<f64, N>,
+}
+
+impl<const N: usize> AdaptiveSuperTwisting<N> {
+    pub fn new(alpha0: &SVector<f64, N>) -> Self {
+        Self {
+            alpha: *alpha0,
+            v: SVector::zeros(),
+        }
+    }
+
+    /// beta of eq (18) for the current alpha.
+    pub fn beta(&self, gains: &StaGains<N>) -> SVector<f64, N> {
+        let mut beta = SVector::zeros();
+        for i in 0..N {
+            let eps = gains.epsilon[i];
+            beta[i] = 2.0 * eps * self.alpha[i] + gains.lambda[i] + 4.0 * eps * eps;
+        }
+        beta
+    }
+
+    /// u_sta of eq (16) for `sigma`, then advance alpha (19) and v (16) over `dt`.
+    pub fn step(
+        &mut self,
+        sigma: &SVector<f64, N>,
+        gains: &StaGains<N>,
+        dt: f64,
+    ) -> SVector<f64, N> {
+        let beta = self.beta(gains);
+        let mut u = SVector::zeros();
+        for i in 0..N {
+            let s = sgn(sigma[i]);
+            u[i] = -self.alpha[i] * sigma[i].abs().sqrt() * s + self.v[i];
+            self.v[i] -= beta[i] * s * dt;
+            if sigma[i].abs() > gains.alpha_m[i] {
+                self.alpha[i] += gains.omega1[i] * (0.5 * gains.gamma1[i]).sqrt() * dt;
+            }
+        }
+        u
+    }
+}
+
+impl<const N: usize> AdaptiveSuperTwisting<N> {
+    /// u_sta by the implicit discretization of the super-twisting algorithm
+    /// (Brogliato, Polyakov, Efimov, 2020): u is the value that brings the
+    /// predicted sigma(t + dt) = sigma + dt u onto the implicit STA, with
+    /// sgn(0) the set [-1, 1]. Same continuous-time limit as (16); no
+    /// numerical chattering (the explicit form chatters with an amplitude
+    /// O(alpha dt) in u). alpha is adapted by (19) with the sigma given.
+    ///
+    /// Per channel, r = sigma + dt v: if |r| <= dt^2 beta the prediction is
+    /// sigma' = 0 and s = r / (dt^2 beta); otherwise c = |sigma'|^(1/2)
+    /// solves c^2 + dt alpha c = |r| - dt^2 beta. Then v' = v - dt beta s and
+    /// u = v' - alpha c s.
+    pub fn step_implicit(
+        &mut self,
+        sigma: &SVector<f64, N>,
+        gains: &StaGains<N>,
+        dt: f64,
+    ) -> SVector<f64, N> {
+        let beta = self.beta(gains);
+        let mut u = SVector::zeros();
+        for i in 0..N {
+            let a = self.alpha[i];
+            let r = sigma[i] + dt * self.v[i];
+            let thr = dt * dt * beta[i];
+            let (c, s) = if r.abs() <= thr {
+                (0.0, if thr > 0.0 { r / thr } else { 0.0 })
+            } else {
+                let rhs = r.abs() - thr;
+                let h_a = dt * a;
+                // Positive root of c^2 + h_a c - rhs, in the cancellation-free form.
+                (2.0 * rhs / (h_a + (h_a * h_a + 4.0 * rhs).sqrt()), sgn(r))
+            };
+            self.v[i] -= dt * beta[i] * s;
+            u[i] = self.v[i] - a * c * s;
+            if sigma[i].abs() > gains.alpha_m[i] {
+                self.alpha[i] += gains.omega1[i] * (0.5 * gains.gamma1[i]).sqrt() * dt;
+            }
+        }
+        u
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type V2 = SVector<f64, 2>;
+
+    /// The paper's gains: channel 0 a base DOF (lambda = 0.1), channel 1 a
+    /// joint (lambda = 5).
+    fn paper_gains() -> StaGains<2> {
+        StaGains {
+            epsilon: V2::repeat(1e-4),
+            lambda: V2::new(0.1, 5.0),
+            gamma1: V2::repeat(1.0),
+            omega1: V2::repeat(8.0),
+            alpha_m: V2::repeat(0.005),
+        }
+    }
+
+    /// Bounded disturbance with bounded derivative (|d| <= 0.5, |d_dot| <= 1.4),
+    /// unknown to the controller.
+    fn disturbance(t: f64) -> V2 {
+        V2::new(
+            0.3 * (2.0 * t).sin() + 0.2 * (5.0 * t).cos() + 0.1,
+            -0.4 * (1.3 * t).cos() + 0.1 * (3.0 * t).sin(),
+        )
+    }
+
+    #[test]
+    fn beta_uses_alpha() {
+        let g = paper_gains();
+        let sta = AdaptiveSuperTwisting::new(&V2::new(2.0, 3.0));
+        let b = sta.beta(&g);
+        assert!((b[0] - (2.0 * 1e-4 * 2.0 + 0.1 + 4e-8)).abs() < 1e-15);
+        assert!((b[1] - (2.0 * 1e-4 * 3.0 + 5.0 + 4e-8)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn perturbed_integrator_reaches_sliding_and_alpha_stops_growing() {
+        // sigma_dot = u_sta + d(t): the closed loop (22) plus an unmodelled
+        // disturbance, integrated at 1e-4 s (finer than the 1e-3 s default
+        // communication step, to test the algorithm rather than its sampling).
+        let gains = paper_gains();
+        let dt = 1e-4;
+        let mut sta = AdaptiveSuperTwisting::new(&V2::repeat(0.5));
+        let mut sigma = V2::new(0.8, -0.6);
+        let n = 300_000; // 30 s
+        let mut reached = [None; 2];
+        let mut alpha_at_half = V2::zeros();
+        let mut max_after = V2::zeros();
+        for k in 0..n {
+            let t = k as f64 * dt;
+            let u = sta.step(&sigma, &gains, dt);
+            sigma += (u + disturbance(t)) * dt;
+            for i in 0..2 {
+                if reached[i].is_none() && sigma[i].abs() <= gains.alpha_m[i] {
+                    reached[i] = Some(t);
+                }
+                if k >= n / 2 {
+                    max_after[i] = max_after[i].max(sigma[i].abs());
+                }
+            }
+            if k == n / 2 {
+                alpha_at_half = sta.alpha;
+            }
+        }
+        for i in 0..2 {
+            let tr = reached[i].expect("sigma never reached the boundary layer");
+            assert!(
+                tr < 10.0,
+                "channel {i} reached |sigma| <= alpha_m only at {tr} s"
+            );
+            // Stays in the alpha_m boundary layer (the adaptation's own threshold).
+            assert!(
+                max_after[i] <= gains.alpha_m[i],
+                "channel {i}: |sigma| = {}",
+                max_after[i]
+            );
+            // alpha stopped growing: exactly the same value over the last 15 s.
+            assert_eq!(
+                sta.alpha[i], alpha_at_half[i],
+                "channel {i} alpha still growing"
+            );
+            // ... and it did adapt above its start value to reject d(t).
+            assert!(sta.alpha[i] > 0.5);
+        }
+    }
+
+    #[test]
+    fn without_disturbance_sigma_goes_to_zero_and_alpha_is_bounded() {
+        // The unperturbed STA converges in finite time; in discrete time to an
+        // O(alpha^2 dt^2) neighbourhood.
+        let gains = paper_gains();
+        let dt = 1e-3;
+        let mut sta = AdaptiveSuperTwisting::new(&V2::repeat(1.0));
+        let mut sigma = V2::new(0.3, -0.2);
+        for _ in 0..20_000 {
+            let u = sta.step(&sigma, &gains, dt);
+            sigma += u * dt;
+        }
+        // alpha^2 dt^2 = 1e-6 for alpha ~ 1: 1e-4 leaves margin.
+        assert!(sigma.amax() < 1e-4, "sigma = {sigma}");
+        assert!(sta.alpha.amax() < 10.0);
+    }
+}

@@ -1,0 +1,155 @@
+//! The velocity transformation J(eta2) of eq (5), its inverse and its time
+//! derivative, applied to vectors without forming the 14x14 matrix.
+//!
+//! J(eta2) = blockdiag(R(eta2), T(eta2), I_8) with R = Rz(psi) Ry(theta) Rx(phi)
+//! the body-to-NED rotation (**erratum 5**: the paper calls R_B^I the
+//! inertial-to-body rotation, but eta1_dot = R v needs body-to-inertial) and
+//! T(eta2) = J_ko^-1 the Euler-angle rate matrix (Fossen's T_Theta).
+
+use crate::types::Vec14;
+use nalgebra::{Matrix3, Rotation3, Vector3};
+
+/// |cos(theta)| below which the Euler-rate matrix T(eta2) is taken as singular
+/// (theta within 0.06 deg of +-90 deg, Remark 1 of the paper).
+pub const EULER_SINGULARITY_COS: f64 = 1e-3;
+
+/// R(eta2) = Rz(psi) Ry(theta) Rx(phi), body to NED.
+pub fn rotation(eta2: &Vector3<f64>) -> Matrix3<f64> {
+    *Rotation3::from_euler_angles(eta2[0], eta2[1], eta2[2]).matrix()
+}
+
+/// T(eta2): omega (body) -> eta2_dot.
+pub fn euler_rate(eta2: &Vector3<f64>) -> Matrix3<f64> {
+    let (sp, cp) = eta2[0].sin_cos();
+    let (st, ct) = eta2[1].sin_cos();
+    let tt = st / ct;
+    Matrix3::new(1.0, sp * tt, cp * tt, 0.0, cp, -sp, 0.0, sp / ct, cp / ct)
+}
+
+/// T(eta2)^-1 = J_ko: eta2_dot -> omega. Defined everywhere (no division).
+pub fn euler_rate_inverse(eta2: &Vector3<f64>) -> Matrix3<f64> {
+    let (sp, cp) = eta2[0].sin_cos();
+    let (st, ct) = eta2[1].sin_cos();
+    Matrix3::new(1.0, 0.0, -st, 0.0, cp, sp * ct, 0.0, -sp, cp * ct)
+}
+
+/// dT/dt for the Euler rates `eta2_dot`.
+pub fn euler_rate_derivative(eta2: &Vector3<f64>, eta2_dot: &Vector3<f64>) -> Matrix3<f64> {
+    let (sp, cp) = eta2[0].sin_cos();
+    let (st, ct) = eta2[1].sin_cos();
+    let tt = st / ct;
+    let c2 = 1.0 / (ct * ct);
+    let d_phi = Matrix3::new(
+        0.0,
+        cp * tt,
+        -sp * tt,
+        0.0,
+        -sp,
+        -cp,
+        0.0,
+        cp / ct,
+        -sp / ct,
+    );
+    let d_theta = Matrix3::new(
+        0.0,
+        sp * c2,
+        cp * c2,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        sp * st * c2,
+        cp * st * c2,
+    );
+    d_phi * eta2_dot[0] + d_theta * eta2_dot[1]
+}
+
+/// True when T(eta2) is defined to working accuracy.
+pub fn euler_regular(eta2: &Vector3<f64>) -> bool {
+    eta2[1].cos().abs() > EULER_SINGULARITY_COS
+}
+
+/// J(eta2) zeta.
+pub fn apply_j(eta2: &Vector3<f64>, zeta: &Vec14) -> Vec14 {
+    let mut out = *zeta;
+    out.fixed_rows_mut::<3>(0)
+        .copy_from(&(rotation(eta2) * zeta.fixed_rows::<3>(0)));
+    out.fixed_rows_mut::<3>(3)
+        .copy_from(&(euler_rate(eta2) * zeta.fixed_rows::<3>(3)));
+    out
+}
+
+/// J(eta2)^-1 x.
+pub fn apply_j_inverse(eta2: &Vector3<f64>, x: &Vec14) -> Vec14 {
+    let mut out = *x;
+    out.fixed_rows_mut::<3>(0)
+        .copy_from(&(rotation(eta2).transpose() * x.fixed_rows::<3>(0)));
+    out.fixed_rows_mut::<3>(3)
+        .copy_from(&(euler_rate_inverse(eta2) * x.fixed_rows::<3>(3)));
+    out
+}
+
+/// d/dt(J(eta2)) zeta for eta2_dot = T(eta2) omega: R_dot v = R (omega x v),
+/// T_dot omega from [`euler_rate_derivative`]; the joint block is constant.
+pub fn apply_j_dot(eta2: &Vector3<f64>, zeta: &Vec14) -> Vec14 {
+    let v = zeta.fixed_rows::<3>(0).into_owned();
+    let omega = zeta.fixed_rows::<3>(3).into_owned();
+    let eta2_dot = euler_rate(eta2) * omega;
+    let mut out = Vec14::zeros();
+    out.fixed_rows_mut::<3>(0)
+        .copy_from(&(rotation(eta2) * omega.cross(&v)));
+    out.fixed_rows_mut::<3>(3)
+        .copy_from(&(euler_rate_derivative(eta2, &eta2_dot) * omega));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::UnitQuaternion;
+
+    fn eta2() -> Vector3<f64> {
+        Vector3::new(0.3, -0.4, 1.2)
+    }
+
+    #[test]
+    fn inverse_is_inverse() {
+        let x = Vec14::from_fn(|i, _| i as f64 * 0.37 - 2.0);
+        let y = apply_j_inverse(&eta2(), &apply_j(&eta2(), &x));
+        assert!((y - x).amax() < 1e-14);
+        assert!(
+            (euler_rate(&eta2()) * euler_rate_inverse(&eta2()) - Matrix3::identity()).amax()
+                < 1e-14
+        );
+    }
+
+    #[test]
+    fn euler_rate_matches_quaternion_kinematics() {
+        // Independent check of T(eta2): rotate by a small body-frame omega dt
+        // and difference the Euler angles (nalgebra's own extraction).
+        let e = eta2();
+        let omega = Vector3::new(0.2, -0.5, 0.7);
+        let dt = 1e-7;
+        let q = UnitQuaternion::from_euler_angles(e[0], e[1], e[2]);
+        let half = |s: f64| {
+            let q2 = q * UnitQuaternion::from_scaled_axis(omega * s);
+            let (r, p, y) = q2.euler_angles();
+            Vector3::new(r, p, y)
+        };
+        let fd = (half(dt) - half(-dt)) / (2.0 * dt);
+        // Central difference: O(dt^2) truncation, O(eps/dt) = 1e-9 rounding.
+        assert!((fd - euler_rate(&e) * omega).amax() < 1e-7);
+    }
+
+    #[test]
+    fn j_dot_matches_finite_difference() {
+        // Along a trajectory eta2(t) driven by a constant zeta, d/dt (J zeta).
+        let zeta = Vec14::from_fn(|i, _| 0.1 * i as f64 - 0.4);
+        let e = eta2();
+        let omega = zeta.fixed_rows::<3>(3).into_owned();
+        let rate = euler_rate(&e) * omega;
+        let dt = 1e-6;
+        let fd = (apply_j(&(e + rate * dt), &zeta) - apply_j(&(e - rate * dt), &zeta)) / (2.0 * dt);
+        assert!((fd - apply_j_dot(&e, &zeta)).amax() < 1e-7);
+    }
+}
