@@ -1,0 +1,471 @@
+//! PNG figures like the paper's Figures 2-4, drawn with plotters' bitmap
+//! backend: base position and orientation against the reference (Fig. 2),
+//! joint angles against the reference (Fig. 3), thruster forces with the 50 N
+//! limit (Fig. 4), plus the tracking errors on a log scale with t_s marked.
+//!
+//! Text needs a TrueType font: DejaVu Sans from Debian's fonts-dejavu-core
+//! (`/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf`), or the file named by
+//! the environment variable `AIAUV_FONT`.
+//!
+//! Long series are reduced to at most [`MAX_POINTS`] points per line by keeping
+//! the minimum and the maximum of each bucket, so chattering or a spike stays
+//! visible (plain striding would hide it).
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+
+use crate::analysis::{Analysis, THRUST_LIMIT};
+use crate::cosim::RunOutcome;
+
+/// Largest number of points drawn per line.
+pub const MAX_POINTS: usize = 4000;
+
+/// Width of data lines: 1 px. plotters draws wider polylines as polygons with
+/// unbounded miter joins, which at the sharp corners of a chattering signal
+/// (the thruster forces) paint spikes well beyond the data.
+const DATA_LINE_WIDTH: u32 = 1;
+
+const FONT: &str = "sans-serif";
+/// Where Debian's fonts-dejavu-core puts DejaVu Sans.
+pub const DEFAULT_FONT_PATH: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+/// Registers the font once; the error says how to get one.
+fn ensure_font() -> Result<(), String> {
+    static RESULT: OnceLock<Result<(), String>> = OnceLock::new();
+    RESULT
+        .get_or_init(|| {
+            let path = std::env::var_os("AIAUV_FONT").map(PathBuf::from).unwrap_or_else(|| DEFAULT_FONT_PATH.into());
+            let bytes = std::fs::read(&path).map_err(|e| {
+                format!(
+                    "the plots need a TrueType font and {} cannot be read ({e}): install Debian's fonts-dejavu-core \
+                     (apt-get install fonts-dejavu-core) or set AIAUV_FONT to a .ttf file",
+                    path.display()
+                )
+            })?;
+            // plotters keeps fonts for the life of the process.
+            let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+            register_font(FONT, FontStyle::Normal, bytes)
+                .map_err(|_| format!("{} is not a usable TrueType font", path.display()))
+        })
+        .clone()
+}
+
+/// Min/max decimation of (t, y) to at most about `max_points` points.
+pub fn decimate(t: &[f64], y: &[f64], max_points: usize) -> Vec<(f64, f64)> {
+    let n = t.len().min(y.len());
+    if n <= max_points {
+        return (0..n).map(|i| (t[i], y[i])).collect();
+    }
+    let buckets = (max_points / 2).max(1);
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(2 * buckets + 2);
+    // The first and the last sample are always kept, so the curve spans the run.
+    out.push((t[0], y[0]));
+    for b in 0..buckets {
+        let (lo, hi) = (
+            b * n / buckets,
+            ((b + 1) * n / buckets).max(b * n / buckets + 1),
+        );
+        let (mut imin, mut imax) = (lo, lo);
+        for i in lo..hi {
+            if y[i] < y[imin] {
+                imin = i;
+            }
+            if y[i] > y[imax] {
+                imax = i;
+            }
+        }
+        for i in [imin.min(imax), imin.max(imax)] {
+            if out.last().is_none_or(|p| p.0 < t[i]) {
+                out.push((t[i], y[i]));
+            }
+        }
+    }
+    if out.last().map(|p| p.0) != Some(t[n - 1]) {
+        out.push((t[n - 1], y[n - 1]));
+    }
+    out
+}
+
+fn column(o: &RunOutcome, name: &str) -> Option<Vec<f64>> {
+    let j = o.column(name)?;
+    Some((0..o.rows()).map(|r| o.row(r)[j]).collect())
+}
+
+fn y_range(series: &[&[(f64, f64)]]) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for s in series {
+        for &(_, y) in s.iter() {
+            if y.is_finite() {
+                lo = lo.min(y);
+                hi = hi.max(y);
+            }
+        }
+    }
+    if !lo.is_finite() {
+        return (-1.0, 1.0);
+    }
+    let span = hi - lo;
+    // A flat line gets a band around it rather than a zero-height axis.
+    let pad = if span < 1e-9 * (1.0 + lo.abs()) {
+        1e-3 * (1.0 + lo.abs())
+    } else {
+        0.06 * span
+    };
+    (lo - pad, hi + pad)
+}
+
+type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("drawing failed: {e:?}")
+}
+
+/// One panel: measured (solid) against reference (dashed).
+fn panel_pair(
+    area: &Area<'_>,
+    title: &str,
+    unit: &str,
+    measured: &[(f64, f64)],
+    reference: &[(f64, f64)],
+    t_end: f64,
+) -> Result<(), String> {
+    let (lo, hi) = y_range(&[measured, reference]);
+    let t0 = measured.first().map(|p| p.0).unwrap_or(0.0);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, (FONT, 18))
+        .margin(6)
+        .margin_right(28)
+        .x_label_area_size(32)
+        .y_label_area_size(70)
+        .build_cartesian_2d(t0..t_end.max(t0 + 1e-9), lo..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(unit)
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 14))
+        .light_line_style(RGBColor(238, 238, 238))
+        .max_light_lines(2)
+        .draw()
+        .map_err(err)?;
+    let blue = RGBColor(31, 119, 180);
+    let red = RGBColor(214, 39, 40);
+    chart
+        .draw_series(LineSeries::new(
+            measured.iter().copied(),
+            blue.stroke_width(DATA_LINE_WIDTH),
+        ))
+        .map_err(err)?
+        .label("measured")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], blue.stroke_width(2)));
+    chart
+        .draw_series(DashedLineSeries::new(
+            reference.iter().copied(),
+            7,
+            4,
+            red.stroke_width(DATA_LINE_WIDTH),
+        ))
+        .map_err(err)?
+        .label("reference")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], red.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .label_font((FONT, 12))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
+
+fn figure_pairs(
+    o: &RunOutcome,
+    path: &Path,
+    title: &str,
+    dofs: &[(usize, &str, &str)],
+    grid: (usize, usize),
+    size: (u32, u32),
+) -> Result<(), String> {
+    let t = column(o, "time").ok_or("no time column")?;
+    let t_end = *t.last().unwrap_or(&1.0);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, (FONT, 24)).map_err(err)?;
+    let areas = root.split_evenly(grid);
+    for (area, &(i, name, unit)) in areas.iter().zip(dofs) {
+        let xi = column(o, &format!("xi[{i}]")).ok_or_else(|| format!("no xi[{i}]"))?;
+        let xd = column(o, &format!("xi_d[{i}]")).ok_or_else(|| format!("no xi_d[{i}]"))?;
+        let m = decimate(&t, &xi, MAX_POINTS);
+        let r = decimate(&t, &xd, MAX_POINTS);
+        panel_pair(area, name, unit, &m, &r, t_end)?;
+    }
+    root.present().map_err(err)
+}
+
+const PALETTE: [RGBColor; 14] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 128),
+    RGBColor(128, 0, 0),
+    RGBColor(0, 100, 0),
+    RGBColor(0, 0, 0),
+];
+
+fn figure_thrusters(o: &RunOutcome, path: &Path) -> Result<(), String> {
+    let t = column(o, "time").ok_or("no time column")?;
+    let t_end = *t.last().unwrap_or(&1.0);
+    let series: Vec<Vec<(f64, f64)>> = (1..=7)
+        .map(|j| {
+            column(o, &format!("tau_thr[{j}]"))
+                .map(|y| decimate(&t, &y, MAX_POINTS))
+                .ok_or_else(|| format!("no tau_thr[{j}]"))
+        })
+        .collect::<Result<_, _>>()?;
+    let refs: Vec<&[(f64, f64)]> = series.iter().map(Vec::as_slice).collect();
+    let (lo, hi) = y_range(&refs);
+    // Show the limit when the forces come near it, otherwise zoom on the forces.
+    let (lo, hi) = if hi.abs().max(lo.abs()) > 0.5 * THRUST_LIMIT {
+        (lo.min(-1.1 * THRUST_LIMIT), hi.max(1.1 * THRUST_LIMIT))
+    } else {
+        (lo, hi)
+    };
+    let root = BitMapBackend::new(path, (1400, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root
+        .titled(
+            "Thruster forces tau_thr (commanded by the controller, applied by the plant)",
+            (FONT, 24),
+        )
+        .map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .margin(12)
+        .margin_right(32)
+        .x_label_area_size(36)
+        .y_label_area_size(70)
+        .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), lo..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc("force [N]")
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 15))
+        .light_line_style(RGBColor(238, 238, 238))
+        .max_light_lines(2)
+        .draw()
+        .map_err(err)?;
+    for (j, s) in series.iter().enumerate() {
+        let c = PALETTE[j];
+        chart
+            .draw_series(LineSeries::new(
+                s.iter().copied(),
+                c.stroke_width(DATA_LINE_WIDTH),
+            ))
+            .map_err(err)?
+            .label(format!("thruster {}", j + 1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    if hi >= THRUST_LIMIT || lo <= -THRUST_LIMIT {
+        for lim in [THRUST_LIMIT, -THRUST_LIMIT] {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(t[0], lim), (t_end, lim)],
+                    10,
+                    6,
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
+    }
+    chart
+        .configure_series_labels()
+        .label_font((FONT, 13))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)
+}
+
+fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String> {
+    let t = column(o, "time").ok_or("no time column")?;
+    let t_end = *t.last().unwrap_or(&1.0);
+    let floor = 1e-10;
+    let names = [
+        "x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8",
+    ];
+    let root = BitMapBackend::new(path, (1400, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let title = match a.settling.as_ref().and_then(|s| s.t_s) {
+        Some(ts) => format!("Tracking errors |xi - xi_d| (t_s = {ts:.2} s, dashed)"),
+        None => "Tracking errors |xi - xi_d| (did not settle)".to_string(),
+    };
+    let root = root.titled(&title, (FONT, 24)).map_err(err)?;
+    let halves = root.split_evenly((1, 2));
+    for (h, (range, what)) in halves
+        .iter()
+        .zip([(0..6, "base: m, rad"), (6..14, "joints: rad")])
+    {
+        let mut series = Vec::new();
+        let mut hi = floor * 10.0;
+        for i in range.clone() {
+            let xi = column(o, &format!("xi[{}]", i + 1)).ok_or("no xi")?;
+            let xd = column(o, &format!("xi_d[{}]", i + 1)).ok_or("no xi_d")?;
+            let e: Vec<f64> = xi
+                .iter()
+                .zip(&xd)
+                .map(|(a, b)| (a - b).abs().max(floor))
+                .collect();
+            hi = e
+                .iter()
+                .copied()
+                .filter(|x| x.is_finite())
+                .fold(hi, f64::max);
+            series.push((i, decimate(&t, &e, MAX_POINTS)));
+        }
+        let mut chart = ChartBuilder::on(h)
+            .caption(what, (FONT, 18))
+            .margin(10)
+            .margin_right(28)
+            .x_label_area_size(36)
+            .y_label_area_size(80)
+            .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), (floor..hi * 2.0).log_scale())
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("t [s]")
+            .y_desc("|error|")
+            .y_label_formatter(&|y| format!("{y:.0e}"))
+            .label_style((FONT, 13))
+            .axis_desc_style((FONT, 14))
+            .light_line_style(RGBColor(238, 238, 238))
+            .max_light_lines(2)
+            .draw()
+            .map_err(err)?;
+        for (i, s) in &series {
+            let c = PALETTE[*i];
+            chart
+                .draw_series(LineSeries::new(s.iter().copied(), c.stroke_width(1)))
+                .map_err(err)?
+                .label(names[*i])
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                });
+        }
+        if let Some(ts) = a.settling.as_ref().and_then(|s| s.t_s) {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(ts, floor), (ts, hi * 2.0)],
+                    8,
+                    6,
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .label_font((FONT, 12))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(160, 160, 160))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+/// Writes the figures into `dir`; returns the file names written.
+pub fn write_plots(o: &RunOutcome, a: &Analysis, dir: &Path) -> Result<Vec<String>, String> {
+    ensure_font()?;
+    if o.rows() < 2 {
+        return Err("fewer than two samples: nothing to plot".into());
+    }
+    let mut written = Vec::new();
+    let base = [
+        (1, "x", "[m]"),
+        (2, "y", "[m]"),
+        (3, "z", "[m]"),
+        (4, "phi", "[rad]"),
+        (5, "theta", "[rad]"),
+        (6, "psi", "[rad]"),
+    ];
+    let f = "fig2_base.png";
+    figure_pairs(
+        o,
+        &dir.join(f),
+        "Position and orientation of the base (cf. paper Fig. 2)",
+        &base,
+        (3, 2),
+        (1400, 1100),
+    )?;
+    written.push(f.to_string());
+    let joints: Vec<(usize, String)> = (1..=8).map(|i| (6 + i, format!("q{i}"))).collect();
+    let joints: Vec<(usize, &str, &str)> = joints
+        .iter()
+        .map(|(i, n)| (*i, n.as_str(), "[rad]"))
+        .collect();
+    let f = "fig3_joints.png";
+    figure_pairs(
+        o,
+        &dir.join(f),
+        "Joint angles (cf. paper Fig. 3)",
+        &joints,
+        (4, 2),
+        (1400, 1300),
+    )?;
+    written.push(f.to_string());
+    let f = "fig4_thrusters.png";
+    figure_thrusters(o, &dir.join(f))?;
+    written.push(f.to_string());
+    let f = "fig5_errors.png";
+    figure_errors(o, a, &dir.join(f))?;
+    written.push(f.to_string());
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decimate;
+
+    /// Decimation keeps only samples of the series, in time order, and keeps
+    /// the extremes of every bucket (so of the whole series).
+    #[test]
+    fn decimation_keeps_extremes_and_only_real_samples() {
+        let n = 20_001;
+        let t: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
+        // A chattering signal with one spike.
+        let mut y: Vec<f64> = (0..n)
+            .map(|i| if i % 3 == 0 { 1.0 } else { -1.0 } * (1.0 + (i as f64 * 1e-3).sin()))
+            .collect();
+        y[12_345] = 40.0;
+        let d = decimate(&t, &y, 4000);
+        assert!(d.len() <= 4002);
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "time order");
+        for &(ti, yi) in &d {
+            let i = (ti * 1e3).round() as usize;
+            assert_eq!((t[i], y[i]), (ti, yi), "a sample of the series");
+        }
+        let max = d.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        let min = d.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+        assert_eq!(max, 40.0);
+        assert_eq!(min, y.iter().copied().fold(f64::INFINITY, f64::min));
+        assert_eq!(d.first().unwrap().0, 0.0);
+        assert_eq!(d.last().unwrap().0, t[n - 1]);
+        // Short series pass through unchanged.
+        assert_eq!(decimate(&t[..10], &y[..10], 4000).len(), 10);
+    }
+}

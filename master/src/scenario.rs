@@ -1,0 +1,295 @@
+//! The main job: run the tracking scenario and write its CSV, report and plots
+//! to an output folder; and the communication-step study built on it.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::analysis::{Analysis, SettleCriterion, analyse};
+use crate::cosim::{RunOptions, RunOutcome, run};
+use crate::error::MasterError;
+use crate::report::{ReportContext, report_markdown, write_csv};
+use crate::system::{Scenario, describe_scenario};
+
+/// Everything `aiauv-master scenario` does.
+#[derive(Clone, Debug)]
+pub struct ScenarioArgs {
+    pub run: RunOptions,
+    pub out: PathBuf,
+    /// Write every n-th row to the CSV; `None` = every row at steps >= 1 ms,
+    /// and one row per millisecond at finer steps (the analysis uses every row).
+    pub csv_every: Option<usize>,
+    pub plots: bool,
+    pub settle: SettleCriterion,
+    /// The command line, quoted in the report.
+    pub command: String,
+}
+
+impl ScenarioArgs {
+    pub fn new(system: impl Into<PathBuf>, out: impl Into<PathBuf>) -> ScenarioArgs {
+        ScenarioArgs {
+            run: RunOptions::new(system),
+            out: out.into(),
+            csv_every: None,
+            plots: true,
+            settle: SettleCriterion::default(),
+            command: String::new(),
+        }
+    }
+}
+
+pub struct ScenarioResult {
+    pub outcome: RunOutcome,
+    pub analysis: Option<Analysis>,
+    /// Files written, relative to the output folder.
+    pub files: Vec<String>,
+    /// Why the plots are missing, if they are.
+    pub plot_error: Option<String>,
+    pub analysis_error: Option<String>,
+}
+
+impl ScenarioResult {
+    /// The first problem of the run, for the exit status.
+    pub fn problem(&self) -> Option<String> {
+        if let Some(e) = &self.outcome.failure {
+            return Some(e.to_string());
+        }
+        if let Some(e) = &self.analysis_error {
+            return Some(format!("analysis: {e}"));
+        }
+        self.plot_error.as_ref().map(|e| format!("plots: {e}"))
+    }
+}
+
+/// Describes the default scenario when the system carries its start values,
+/// otherwise lists the controller's set-point as bound in the system file.
+fn scenario_text(o: &RunOutcome) -> String {
+    let default = Scenario::default();
+    let sys_default = crate::system::tracking_system(&default);
+    let same = sys_default.components.iter().all(|c| {
+        o.system
+            .component(&c.name)
+            .is_some_and(|oc| oc.parameters == c.parameters)
+    }) && o
+        .start_values
+        .iter()
+        .all(|(k, v)| o.system.component(k).is_some_and(|c| c.parameters == *v));
+    let mut s = String::new();
+    if same {
+        let _ = writeln!(
+            s,
+            "The default scenario (master/README.md explains the choices):\n"
+        );
+        s.push_str(&describe_scenario(&default));
+    } else {
+        let _ = writeln!(
+            s,
+            "Start values from the system file and the command line:\n"
+        );
+        let mut names: Vec<&String> = o.start_values.keys().collect();
+        names.sort();
+        for c in names {
+            let list: Vec<String> = o.start_values[c]
+                .iter()
+                .map(|(n, v)| format!("{n} = {v:?}"))
+                .collect();
+            let _ = writeln!(s, "- {c}: {}", list.join(", "));
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nCommunication step {} s, stop time {} s, Gauss-Seidel ordering: {} (master/src/cosim.rs).\n",
+        o.step,
+        o.stop,
+        o.system
+            .components
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect::<Vec<_>>()
+            .join(" then ")
+    );
+    s
+}
+
+/// Runs the scenario and writes `timeseries.csv`, `report.md` and the
+/// figures into `args.out`. A run that fails part-way still writes what it
+/// reached (the report says where it stopped); `Err` only when nothing ran.
+pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> {
+    // Bad input fails in `run`, before anything is written.
+    let outcome = run(&args.run)?;
+    std::fs::create_dir_all(&args.out).map_err(|error| MasterError::Io {
+        path: args.out.clone(),
+        error,
+    })?;
+    let mut files = Vec::new();
+
+    let every = args.csv_every.unwrap_or_else(|| {
+        if outcome.step < 1e-3 {
+            (1e-3 / outcome.step).round() as usize
+        } else {
+            1
+        }
+    });
+    let csv = "timeseries.csv";
+    let t0 = Instant::now();
+    write_csv(&outcome, &args.out.join(csv), every)?;
+    let csv_seconds = t0.elapsed().as_secs_f64();
+    files.push(format!(
+        "{csv}: time series, {} columns, every {} communication step(s)",
+        outcome.columns.len(),
+        every
+    ));
+
+    let (analysis, analysis_error) = match analyse(&outcome, args.settle) {
+        Ok(a) => (Some(a), None),
+        Err(e) => (None, Some(e)),
+    };
+    let mut plot_error = None;
+    if args.plots
+        && let Some(a) = &analysis
+    {
+        match crate::plot::write_plots(&outcome, a, &args.out) {
+            Ok(names) => files.extend(names),
+            Err(e) => plot_error = Some(e),
+        }
+    }
+    let report = "report.md";
+    files.insert(0, report.to_string());
+    let text = report_markdown(
+        &outcome,
+        analysis.as_ref(),
+        &ReportContext {
+            command: &args.command,
+            scenario: &scenario_text(&outcome),
+            files: &files,
+            csv_seconds: Some(csv_seconds),
+        },
+    );
+    let path = args.out.join(report);
+    std::fs::write(&path, text).map_err(|error| MasterError::Io { path, error })?;
+    Ok(ScenarioResult {
+        outcome,
+        analysis,
+        files,
+        plot_error,
+        analysis_error,
+    })
+}
+
+/// One row of the communication-step study.
+#[derive(Clone, Debug)]
+pub struct StudyRow {
+    pub step: f64,
+    pub t_s: Option<f64>,
+    /// After-settling maximum error per DOF (None if it did not settle).
+    pub after: Vec<Option<f64>>,
+    pub max_thrust: f64,
+    pub loop_seconds: f64,
+    pub real_time_factor: f64,
+    pub failure: Option<String>,
+}
+
+/// Runs the system once per step (no CSV, no plots) and tabulates the
+/// after-settling errors and the wall time; writes `step_study.md` into `out`.
+pub fn step_study(
+    base: &RunOptions,
+    steps: &[f64],
+    settle: SettleCriterion,
+    out: &Path,
+) -> Result<Vec<StudyRow>, MasterError> {
+    std::fs::create_dir_all(out).map_err(|error| MasterError::Io {
+        path: out.to_path_buf(),
+        error,
+    })?;
+    let mut rows = Vec::new();
+    for &h in steps {
+        let mut opts = base.clone();
+        opts.step = Some(h);
+        eprintln!("step study: h = {h} s");
+        let o = run(&opts)?;
+        let a = analyse(&o, settle).ok();
+        rows.push(StudyRow {
+            step: h,
+            t_s: a
+                .as_ref()
+                .and_then(|a| a.settling.as_ref().and_then(|s| s.t_s)),
+            after: a
+                .as_ref()
+                .map(|a| a.errors.iter().map(|e| e.after).collect())
+                .unwrap_or_else(|| vec![None; 14]),
+            max_thrust: a.as_ref().map(|a| a.max_thrust()).unwrap_or(f64::NAN),
+            loop_seconds: o.timing.lp.as_secs_f64(),
+            real_time_factor: o.real_time_factor(),
+            failure: o.failure.as_ref().map(|e| e.to_string()),
+        });
+    }
+    let path = out.join("step_study.md");
+    std::fs::write(&path, step_study_markdown(&rows))
+        .map_err(|error| MasterError::Io { path, error })?;
+    Ok(rows)
+}
+
+pub fn step_study_markdown(rows: &[StudyRow]) -> String {
+    let names = [
+        "x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8",
+    ];
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Maximum absolute tracking error after settling (m, rad) per communication step h, with the settling time, the largest thruster force and the wall time of the stepping loop:\n"
+    );
+    let _ = write!(s, "| h [s] | t_s [s] |");
+    for n in names {
+        let _ = write!(s, " {n} |");
+    }
+    let _ = writeln!(
+        s,
+        " max thrust [N] | loop wall time [s] | real-time factor |"
+    );
+    let _ = write!(s, "|---|---|");
+    for _ in names {
+        let _ = write!(s, "---|");
+    }
+    let _ = writeln!(s, "---|---|---|");
+    let mut notes = Vec::new();
+    for r in rows {
+        let ts = match (&r.failure, r.t_s) {
+            (Some(_), _) => {
+                notes.push(r);
+                "failed (see below)".to_string()
+            }
+            (None, Some(t)) => format!("{t:.2}"),
+            (None, None) => "not settled".into(),
+        };
+        let _ = write!(s, "| {} | {ts} |", r.step);
+        for e in &r.after {
+            let _ = write!(
+                s,
+                " {} |",
+                e.map(|x| format!("{x:.2e}")).unwrap_or_else(|| "-".into())
+            );
+        }
+        let _ = writeln!(
+            s,
+            " {:.1} | {:.2} | {:.0}x |",
+            r.max_thrust, r.loop_seconds, r.real_time_factor
+        );
+    }
+    if !notes.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nFailed runs (wall time and real-time factor up to the failure):\n"
+        );
+        for r in notes {
+            let text: Vec<&str> = r
+                .failure
+                .as_deref()
+                .unwrap_or("")
+                .lines()
+                .map(str::trim)
+                .collect();
+            let _ = writeln!(s, "- h = {} s: {}", r.step, text.join(" "));
+        }
+    }
+    s
+}

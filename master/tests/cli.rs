@@ -1,0 +1,156 @@
+//! The command line: exit codes, messages without panic traces, and the files
+//! a run leaves behind, including a failed one.
+
+mod common;
+
+use std::process::Command;
+
+fn master() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_aiauv-master"))
+}
+
+fn no_panic(stderr: &str) {
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_short_run_writes_csv_report_and_figures() {
+    let out = common::temp_dir("cli-ok");
+    let ssp = common::ssp();
+    let p = master()
+        .args(["scenario", "--quiet", "--stop", "0.2", "--system"])
+        .arg(&ssp)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert!(p.status.success(), "{stderr}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("Run: completed, 200 communication steps"),
+        "{report}"
+    );
+    assert!(report.contains("| q8 [rad] |") && report.contains("Real-time factor of the loop"));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "time");
+    for name in [
+        "xi[1]",
+        "xi_d[14]",
+        "tau_thr[7]",
+        "tau_q[8]",
+        "zeta[14]",
+        "thrust_applied[7]",
+    ] {
+        assert!(header.contains(&name), "{name} missing from the CSV");
+    }
+    assert_eq!(lines.count(), 201);
+    for f in [
+        "fig2_base.png",
+        "fig3_joints.png",
+        "fig4_thrusters.png",
+        "fig5_errors.png",
+    ] {
+        let bytes = std::fs::read(out.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{f} is a PNG");
+        assert!(
+            bytes.len() > 20_000,
+            "{f} has content ({} bytes)",
+            bytes.len()
+        );
+    }
+}
+
+#[test]
+fn bad_input_exits_2_with_a_message() {
+    let ssp = common::ssp();
+    let out = common::temp_dir("cli-bad");
+    let cases: [(&[&str], &str); 5] = [
+        (&["--step", "0.003", "--stop", "1"], "does not divide"),
+        (
+            &["--set", "controller.L[1]"],
+            "expected component.variable=value",
+        ),
+        (
+            &["--set", "plant.no_such_parameter=1", "--stop", "0.01"],
+            "plant.no_such_parameter",
+        ),
+        (&["--stop", "abc"], "not a number"),
+        (&["--frobnicate"], "unexpected argument"),
+    ];
+    for (args, needle) in cases {
+        let p = master()
+            .args(["scenario", "--quiet", "--system"])
+            .arg(&ssp)
+            .arg("--out")
+            .arg(&out)
+            .args(args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&p.stderr);
+        assert_eq!(p.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        no_panic(&stderr);
+    }
+    let p = master()
+        .args(["scenario", "--system", "/nonexistent/x.ssp", "--out"])
+        .arg(out.join("never"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert!(
+        !out.join("never").exists(),
+        "bad input writes no output folder"
+    );
+    assert_eq!(p.status.code(), Some(2));
+    assert!(stderr.contains("cargo xtask package-fmu"), "{stderr}");
+    let p = master().arg("nonsense").output().unwrap();
+    assert_eq!(p.status.code(), Some(2));
+}
+
+#[test]
+fn a_failing_fmu_exits_1_and_keeps_the_partial_results() {
+    let out = common::temp_dir("cli-fail");
+    let p = master()
+        .args([
+            "scenario",
+            "--quiet",
+            "--no-plots",
+            "--stop",
+            "1",
+            "--system",
+        ])
+        .arg(common::ssp())
+        .arg("--out")
+        .arg(&out)
+        .args([
+            "--set",
+            "plant.xi0[5]=1.5",
+            "--set",
+            "plant.zeta0[5]=1.0",
+            "--set",
+            "controller.xi[5]=1.5",
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert_eq!(p.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("fmi2DoStep") && stderr.contains("results up to there"),
+        "{stderr}"
+    );
+    no_panic(&stderr);
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("**Run FAILED** after"), "{report}");
+    let rows = std::fs::read_to_string(out.join("timeseries.csv"))
+        .unwrap()
+        .lines()
+        .count()
+        - 1;
+    assert!(rows > 1 && rows < 1001, "{rows} rows kept");
+}

@@ -1,0 +1,104 @@
+//! Test FMUs packaged from the current sources: the shared libraries cargo
+//! builds for the FMU crates (a crate with crate-type cdylib + rlib is
+//! compiled to both, next to this test binary in target/<profile>/deps), with
+//! the modelDescription.xml the export layer generates. So the master is
+//! always tested against the code in the tree, never a stale target/fmu.
+
+#![allow(dead_code)]
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use aiauv_master::system::{
+    CONTROLLER_ID, PLANT_ID, Scenario, tracking_system, write_system_files_for,
+};
+use fmi2_export::{Model, ModelInfo};
+
+pub fn fmu_infos() -> [(&'static str, &'static ModelInfo); 2] {
+    [
+        (PLANT_ID, aiauv_plant::PlantModel::info()),
+        (CONTROLLER_ID, aiauv_controller::ControllerModel::info()),
+    ]
+}
+
+pub fn shared_library(id: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("test binary path");
+    let deps = exe.parent().expect("deps folder");
+    for dir in [deps, deps.parent().unwrap_or(deps)] {
+        let p = dir.join(format!("lib{id}.so"));
+        if p.is_file() {
+            return p;
+        }
+    }
+    panic!(
+        "cargo did not build lib{id}.so next to {}: the FMU crates must keep crate-type cdylib",
+        exe.display()
+    );
+}
+
+/// Writes `<dir>/<id>.fmu` from a modelDescription text and a shared library.
+pub fn write_fmu(dir: &Path, id: &str, model_description: &str, so: &Path) {
+    use zip::write::SimpleFileOptions;
+    let f = std::fs::File::create(dir.join(format!("{id}.fmu"))).unwrap();
+    let mut zip = zip::ZipWriter::new(f);
+    let o = SimpleFileOptions::default();
+    zip.start_file("modelDescription.xml", o).unwrap();
+    zip.write_all(model_description.as_bytes()).unwrap();
+    zip.start_file(
+        format!("binaries/linux64/{id}.so"),
+        o.unix_permissions(0o755),
+    )
+    .unwrap();
+    zip.write_all(&std::fs::read(so).unwrap()).unwrap();
+    zip.finish().unwrap();
+}
+
+/// A fresh folder under the system temp dir.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("aiauv-master-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Packages both FMUs into `dir`, plus the default system files.
+pub fn package_into(dir: &Path) {
+    for (id, info) in fmu_infos() {
+        let xml = fmi2_export::xml::model_description(info).expect("model description");
+        write_fmu(dir, id, &xml, &shared_library(id));
+    }
+    write_system_files_for(&tracking_system(&Scenario::default()), dir).expect("system files");
+}
+
+/// A folder with both test FMUs and the default system files, made once per test binary.
+pub fn fmu_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = temp_dir("fmus");
+        package_into(&d);
+        d
+    })
+}
+
+/// The default .ssp of the test FMUs.
+pub fn ssp() -> PathBuf {
+    fmu_dir().join(aiauv_master::system::SSP_FILE)
+}
+
+/// A loose-.ssd layout (`<dir>/SystemStructure.ssd`, FMUs in `<dir>/resources/`)
+/// with the given .ssd text.
+pub fn loose_ssd(name: &str, ssd: &str) -> PathBuf {
+    let d = temp_dir(name);
+    std::fs::create_dir_all(d.join("resources")).unwrap();
+    for (id, _) in fmu_infos() {
+        std::fs::copy(
+            fmu_dir().join(format!("{id}.fmu")),
+            d.join("resources").join(format!("{id}.fmu")),
+        )
+        .unwrap();
+    }
+    let p = d.join("SystemStructure.ssd");
+    std::fs::write(&p, ssd).unwrap();
+    p
+}

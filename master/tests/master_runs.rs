@@ -1,0 +1,302 @@
+//! The Rust master on FMUs packaged from the current sources: the exchange it
+//! performs, the plant alone under constant inputs against an analytic
+//! acceleration, and every kind of bad input.
+
+mod common;
+
+use aiauv_master::cosim::{RunOptions, run, steps_for};
+use aiauv_master::error::MasterError;
+use aiauv_master::system::{
+    Component, Connector, ConnectorKind, PLANT, ParamValue, Scenario, SystemDescription,
+    array_names, ssd_xml, tracking_system,
+};
+
+fn opts(stop: f64) -> RunOptions {
+    let mut o = RunOptions::new(common::ssp());
+    o.stop = Some(stop);
+    o
+}
+
+#[test]
+fn closed_loop_exchange_is_gauss_seidel() {
+    let o = run(&opts(0.3)).expect("the run starts");
+    assert!(o.failure.is_none(), "{:?}", o.failure);
+    assert_eq!(o.steps_done, 300);
+    assert_eq!(
+        o.rows(),
+        301,
+        "one row after initialisation and one per step"
+    );
+    let s = Scenario::default();
+    let col = |n: &str| o.column(n).unwrap_or_else(|| panic!("no column {n}"));
+    for r in 0..o.rows() {
+        // t_k = k h exactly as computed, never an accumulated sum.
+        assert_eq!(o.row(r)[0], r as f64 * 0.001);
+    }
+    for i in 0..14 {
+        // Initial state as bound in the .ssd, and the reference starts there
+        // (initial base error zero, as in the paper).
+        assert_eq!(o.row(0)[col(&format!("xi[{}]", i + 1))], s.xi0[i]);
+        assert_eq!(o.row(0)[col(&format!("xi_d[{}]", i + 1))], s.xi0[i]);
+    }
+    // Row k+1 holds the command the controller computed from xi(t_k) and the
+    // force the plant applied over [t_k, t_k+1]: with ideal thrusters (no lag)
+    // the applied force is that command clamped to +-thrust_max, exactly.
+    let mut moved = false;
+    for r in 1..o.rows() {
+        for j in 1..=7 {
+            let cmd = o.row(r)[col(&format!("tau_thr[{j}]"))];
+            let applied = o.row(r)[col(&format!("thrust_applied[{j}]"))];
+            assert_eq!(applied, cmd.clamp(-50.0, 50.0), "row {r}, thruster {j}");
+            moved |= cmd != 0.0;
+        }
+    }
+    assert!(moved, "the controller commanded some thrust");
+    // Timing is split between the FMUs and the master.
+    let t = &o.timing;
+    assert!(t.in_fmus() <= t.lp && t.in_fmus() > std::time::Duration::ZERO);
+    assert_eq!(
+        t.slaves.iter().map(|(_, s)| s.do_step_calls).sum::<u64>(),
+        600
+    );
+    assert_eq!(
+        t.slaves.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>(),
+        ["controller", "plant"]
+    );
+}
+
+/// The plant alone, straight and at rest, with 20 N on each of the two surge
+/// thrusters (3 and 4) given as start values of its inputs. Before drag
+/// matters it accelerates at F / (m + sum of the axial added masses)
+/// (model.md): over 0.1 s the speed reaches ~0.05 m/s, where skin friction and
+/// form drag are below 0.05 N, i.e. < 0.2 % of the 40 N; the symmetric pair
+/// adds no yaw and the small CG offset only a second-order pitch coupling, so
+/// 1 % is a safe bound that still catches a wrong force or a lost input.
+#[test]
+fn plant_alone_accelerates_as_newton_says() {
+    let mut plant = Component {
+        name: PLANT.into(),
+        source: "resources/aiauv_plant.fmu".into(),
+        connectors: Vec::new(),
+        parameters: Vec::new(),
+    };
+    for (name, n) in [("xi", 14), ("zeta", 14), ("thrust_applied", 7)] {
+        for v in array_names(name, n) {
+            plant.connectors.push(Connector {
+                name: v,
+                kind: ConnectorKind::Output,
+            });
+        }
+    }
+    for v in array_names("xi0", 14) {
+        plant.parameters.push((v, ParamValue::Real(0.0)));
+    }
+    plant
+        .parameters
+        .push(("tau_thr[3]".into(), ParamValue::Real(20.0)));
+    plant
+        .parameters
+        .push(("tau_thr[4]".into(), ParamValue::Real(20.0)));
+    let sys = SystemDescription {
+        name: "plant_alone".into(),
+        components: vec![plant],
+        connections: Vec::new(),
+        start_time: 0.0,
+        stop_time: 0.1,
+        step_size: 1e-3,
+    };
+    let path = common::loose_ssd("plant-alone", &ssd_xml(&sys));
+    let o = run(&RunOptions::new(path)).expect("runs");
+    assert!(o.failure.is_none(), "{:?}", o.failure);
+    let p = aiauv_dynamics::Params::default();
+    let robot = aiauv_dynamics::Robot::new(&p).unwrap();
+    let axial_added: f64 = p
+        .link_length
+        .iter()
+        .map(|l| p.added_mass_axial * p.rho * std::f64::consts::PI * p.radius.powi(2) * l)
+        .sum();
+    let a = 40.0 / (robot.total_mass() + axial_added);
+    let last = o.row(o.rows() - 1);
+    let u = last[o.column("zeta[1]").unwrap()];
+    let x = last[o.column("xi[1]").unwrap()];
+    assert!(
+        (u / (a * 0.1) - 1.0).abs() < 0.01,
+        "u(0.1) = {u}, F/(m+A) t = {}",
+        a * 0.1
+    );
+    assert!(
+        (x / (0.5 * a * 0.01) - 1.0).abs() < 0.01,
+        "x(0.1) = {x}, a t^2 / 2 = {}",
+        0.5 * a * 0.01
+    );
+    for r in 0..o.rows() {
+        assert_eq!(o.row(r)[o.column("thrust_applied[3]").unwrap()], 20.0);
+        assert_eq!(o.row(r)[o.column("thrust_applied[1]").unwrap()], 0.0);
+    }
+}
+
+fn message(e: &MasterError) -> String {
+    e.to_string()
+}
+
+#[test]
+fn unknown_variable_in_the_ssd_is_named() {
+    let ssd = ssd_xml(&tracking_system(&Scenario::default()))
+        .replace(
+            "name=\"xi[14]\" kind=\"input\"",
+            "name=\"xi[15]\" kind=\"input\"",
+        )
+        .replace("endConnector=\"xi[14]\"", "endConnector=\"xi[15]\"");
+    let path = common::loose_ssd("unknown-variable", &ssd);
+    let e = run(&RunOptions::new(path)).expect_err("refused");
+    assert!(matches!(e, MasterError::UnknownVariable { .. }), "{e:?}");
+    let m = message(&e);
+    assert!(
+        m.contains("controller.xi[15]")
+            && m.contains("aiauv_controller.fmu")
+            && m.contains("no variable"),
+        "{m}"
+    );
+    assert_eq!(e.exit_code(), 2);
+
+    // A parameter binding to a name the plant lacks.
+    let ssd = ssd_xml(&tracking_system(&Scenario::default()))
+        .replace("name=\"xi0[7]\">", "name=\"xi0[77]\">");
+    let e = run(&RunOptions::new(common::loose_ssd(
+        "unknown-parameter",
+        &ssd,
+    )))
+    .expect_err("refused");
+    assert!(message(&e).contains("plant.xi0[77]"), "{e}");
+
+    // An output used as a start value target: wrong causality.
+    let mut o = opts(0.01);
+    o.overrides
+        .push(("plant".into(), "xi[1]".into(), ParamValue::Real(1.0)));
+    let e = run(&o).expect_err("refused");
+    assert!(message(&e).contains("causality output"), "{e}");
+}
+
+#[test]
+fn step_must_divide_the_stop_time() {
+    let mut o = opts(1.0);
+    o.step = Some(0.003);
+    let e = run(&o).expect_err("refused");
+    let m = message(&e);
+    assert!(m.contains("does not divide") && m.contains("0.003"), "{m}");
+    assert_eq!(e.exit_code(), 2);
+    // Decimal steps that are not exact in binary are accepted.
+    assert_eq!(steps_for(0.0, 20.0, 0.001).unwrap(), 20_000);
+    assert_eq!(steps_for(0.0, 20.0, 0.0001).unwrap(), 200_000);
+    assert_eq!(steps_for(0.0, 0.3, 0.1).unwrap(), 3);
+    assert!(steps_for(0.0, 1.0, 0.0).is_err());
+    assert!(steps_for(0.0, 1.0, f64::NAN).is_err());
+    assert!(steps_for(1.0, 1.0, 0.1).is_err());
+}
+
+#[test]
+fn missing_files_say_how_to_get_them() {
+    let e = run(&RunOptions::new("/nonexistent/aiauv_tracking.ssp")).expect_err("refused");
+    assert!(message(&e).contains("cargo xtask package-fmu"), "{e}");
+    // An .ssd whose FMU is missing.
+    let ssd = ssd_xml(&tracking_system(&Scenario::default()));
+    let path = common::loose_ssd("missing-fmu", &ssd);
+    std::fs::remove_file(path.parent().unwrap().join("resources/aiauv_plant.fmu")).unwrap();
+    let e = run(&RunOptions::new(&path)).expect_err("refused");
+    let m = message(&e);
+    assert!(
+        m.contains("aiauv_plant.fmu") && m.contains("cargo xtask package-fmu"),
+        "{m}"
+    );
+}
+
+#[test]
+fn stale_or_broken_fmus_are_refused_before_any_call() {
+    let dir = common::temp_dir("stale");
+    common::package_into(&dir);
+    // An FMU whose modelDescription carries another GUID than the sources give.
+    let info = aiauv_master::cosim::source_guid("aiauv_plant").unwrap();
+    let xml = fmi2_export::xml::model_description(
+        <aiauv_plant::PlantModel as fmi2_export::Model>::info(),
+    )
+    .unwrap();
+    let old = xml.replace(&info, "{00000000-0000-8000-8000-000000000000}");
+    let plant_so = common::shared_library("aiauv_plant");
+    common::write_fmu(&dir, "aiauv_plant", &old, &plant_so);
+    aiauv_master::system::write_system_files(&dir).unwrap();
+    let e = run(&RunOptions::new(dir.join("aiauv_tracking.ssp"))).expect_err("refused");
+    assert!(matches!(e, MasterError::StaleFmu { .. }), "{e:?}");
+    assert!(
+        message(&e).contains("stale") && message(&e).contains("cargo xtask package-fmu"),
+        "{e}"
+    );
+
+    // A shared library that is not an FMU (libm): every missing entry point is named.
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+    ]
+    .into_iter()
+    .map(std::path::PathBuf::from)
+    .find(|p| p.is_file())
+    .expect("libm exists on Linux");
+    common::write_fmu(&dir, "aiauv_plant", &xml, &libm);
+    aiauv_master::system::write_system_files(&dir).unwrap();
+    let e = run(&RunOptions::new(dir.join("aiauv_tracking.ssp"))).expect_err("refused");
+    let m = message(&e);
+    assert!(
+        m.contains("does not export") && m.contains("fmi2DoStep"),
+        "{m}"
+    );
+
+    // An .ssp whose copy of an FMU differs from the packaged FMU beside it.
+    common::package_into(&dir);
+    let ssp = std::fs::read(dir.join("aiauv_tracking.ssp")).unwrap();
+    common::write_fmu(&dir, "aiauv_plant", &old, &plant_so);
+    std::fs::write(dir.join("aiauv_tracking.ssp"), ssp).unwrap();
+    let e = run(&RunOptions::new(dir.join("aiauv_tracking.ssp"))).expect_err("refused");
+    assert!(
+        message(&e).contains("is stale") && message(&e).contains("aiauv_plant.fmu"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Started pitched up by 1.5 rad at 1 rad/s, the base reaches the Euler
+/// singularity theta = pi/2 of eq. (5) (paper, Remark 1) within a few steps:
+/// an FMU fails mid-run. The master keeps the rows it reached.
+#[test]
+fn fmu_failing_mid_run_keeps_partial_results() {
+    let mut o = opts(1.0);
+    for (c, v, x) in [
+        ("plant", "xi0[5]", 1.5),
+        ("plant", "zeta0[5]", 1.0),
+        ("controller", "xi[5]", 1.5),
+    ] {
+        o.overrides.push((c.into(), v.into(), ParamValue::Real(x)));
+    }
+    let out = run(&o).expect("starts");
+    let Some(MasterError::FmiCall {
+        component,
+        call,
+        time,
+        ..
+    }) = &out.failure
+    else {
+        panic!("expected a failing FMI call, got {:?}", out.failure);
+    };
+    assert!(["plant", "controller"].contains(&component.as_str()));
+    assert_eq!(call, "fmi2DoStep");
+    assert!(
+        out.steps_done > 0 && out.steps_done < out.steps_total,
+        "failed at step {}",
+        out.steps_done
+    );
+    assert_eq!(*time, out.steps_done as f64 * 0.001);
+    assert_eq!(
+        out.rows() as u64,
+        out.steps_done + 1,
+        "every completed step is kept"
+    );
+    assert_eq!(out.failure.as_ref().unwrap().exit_code(), 1);
+}
