@@ -71,9 +71,18 @@ pub fn package_one(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Stri
 
 pub fn run() -> Result<(), String> {
     build_release()?;
+    let dir = target_dir().join("fmu");
     for fmu in FMUS {
-        let (path, guid) = package_one(fmu, &target_dir().join("fmu"))?;
+        let (path, guid) = package_one(fmu, &dir)?;
         println!("wrote {} (GUID {guid})", path.display());
+    }
+    // The system description (SSP with both FMUs inside, OspSystemStructure.xml)
+    // comes from the master's one connection table, so it is written after the
+    // FMUs it embeds.
+    let written = aiauv_master::system::write_system_files(&dir)
+        .map_err(|e| format!("writing the system files: {e}"))?;
+    for path in written {
+        println!("wrote {}", path.display());
     }
     Ok(())
 }
