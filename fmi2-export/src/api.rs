@@ -868,14 +868,18 @@ fn kind_name(s: fmi2StatusKind) -> &'static str {
     }
 }
 
+/// A status kind this FMU cannot report. FMI 2.0 (section 4.2.3): a status
+/// that is not available is answered with fmi2Discard, which leaves the
+/// instance usable (an Error would move it to the error state).
 fn wrong_kind<M: Model>(
     inst: &mut Instance<M>,
     func: Func,
     s: fmi2StatusKind,
     expected: &str,
 ) -> Fail {
-    inst.error(
+    inst.fail(
         func,
+        Fail::Discard,
         format_args!(
             "status kind {s} ({}) is not available here; {expected}",
             kind_name(s)

@@ -162,17 +162,31 @@ pub trait Model: Clone + Send + 'static {
     /// Called at fmi2ExitInitializationMode: read parameters and initial state
     /// from `values` (already holding the start values and whatever the master
     /// set), validate them, and compute the initial outputs.
-    fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), ModelError>;
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError>;
 
     /// Recompute outputs and calculated parameters from the current values.
     /// Called lazily by getters after a setter marked the values dirty, also in
     /// initialization mode (libcosim reads outputs there).
-    fn calculate_values(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), ModelError>;
+    fn calculate_values(
+        &mut self,
+        values: &mut Values,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError>;
 
     /// Advance from `t` to `t + h` with the inputs held. On any error the
     /// export layer restores the model and values as they were before the call.
     /// Must not allocate on the success path.
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &mut dyn Log) -> Result<(), ModelError>;
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError>;
 
     /// Flatten the internal state (everything not in `values`) for
     /// fmi2SerializeFMUstate.

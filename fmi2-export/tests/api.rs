@@ -117,10 +117,15 @@ fn letter(s: St) -> char {
 
 /// Functions that return fmi2Error even where they are allowed (unsupported
 /// features, or status kinds that only exist for asynchronous steps).
-const ALWAYS_ERROR: [&str; 6] = [
+const ALWAYS_ERROR: [&str; 3] = [
     "fmi2GetDirectionalDerivative",
     "fmi2SetRealInputDerivatives",
     "fmi2GetRealOutputDerivatives",
+];
+
+/// Status kinds a synchronous FMU never has: fmi2Discard (FMI 2.0 4.2.3),
+/// which leaves the instance in its state.
+const ALWAYS_DISCARD: [&str; 3] = [
     "fmi2GetStatus",
     "fmi2GetIntegerStatus",
     "fmi2GetStringStatus",
@@ -221,7 +226,13 @@ fn every_function_in_every_state_follows_the_standard_table() {
                 .any(|m| m.text.contains("illegal call sequence"));
             if allowed.contains(letter(s)) {
                 assert!(!illegal, "{name} in {s:?} must be allowed: {msgs:#?}");
-                if ALWAYS_ERROR.contains(&name) {
+                if ALWAYS_DISCARD.contains(&name) {
+                    assert_eq!(status, DISCARD, "{name} in {s:?}");
+                    assert!(
+                        msgs.iter().any(|m| m.status == DISCARD),
+                        "{name} in {s:?} must say why: {msgs:#?}"
+                    );
+                } else if ALWAYS_ERROR.contains(&name) {
                     assert_eq!(status, ERROR, "{name} in {s:?}");
                     assert!(
                         msgs.iter().any(|m| m.status == ERROR),
@@ -927,13 +938,15 @@ fn status_queries() {
     let mut st = fmi2Status::fmi2OK;
     assert_eq!(
         unsafe { fmi2GetStatus(f.c, fmi2DoStepStatus, &mut st) },
-        ERROR
+        DISCARD
     );
-    f.expect_error("fmi2DoStep is synchronous");
+    f.expect_message("fmi2DoStep is synchronous");
+    // A Discard leaves the instance stepping.
+    assert_eq!(f.step(0.25, 0.25), OK);
     let g = Fmu::initialized(0.0);
     let mut r = 0.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(g.c, 99, &mut r) }, ERROR);
-    g.expect_error("status kind 99 (an unknown fmi2StatusKind)");
+    assert_eq!(unsafe { fmi2GetRealStatus(g.c, 99, &mut r) }, DISCARD);
+    g.expect_message("status kind 99 (an unknown fmi2StatusKind)");
     let h = Fmu::initialized(0.0);
     assert_eq!(unsafe { fmi2CancelStep(h.c) }, ERROR);
     h.expect_error("no step to cancel");

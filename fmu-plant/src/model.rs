@@ -50,8 +50,18 @@ type ParamField = fn(&mut Params) -> &mut f64;
 /// The start value of each is the dynamics library's default.
 pub const SCALAR_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
     ("rho", Some("kg/m3"), "Water density", |p| &mut p.rho),
-    ("gravity", Some("m/s2"), "Acceleration of gravity (+z in NED)", |p| &mut p.gravity),
-    ("radius", Some("m"), "Radius of every module (cylinder)", |p| &mut p.radius),
+    (
+        "gravity",
+        Some("m/s2"),
+        "Acceleration of gravity (+z in NED)",
+        |p| &mut p.gravity,
+    ),
+    (
+        "radius",
+        Some("m"),
+        "Radius of every module (cylinder)",
+        |p| &mut p.radius,
+    ),
     (
         "buoyancy_ratio",
         None,
@@ -112,7 +122,12 @@ pub const SCALAR_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
         "Linear roll damping per metre of link",
         |p| &mut p.roll_damping_linear,
     ),
-    ("thrust_max", Some("N"), "Saturation of every thruster force", |p| &mut p.thrust_max),
+    (
+        "thrust_max",
+        Some("N"),
+        "Saturation of every thruster force",
+        |p| &mut p.thrust_max,
+    ),
     (
         "thruster_time_constant",
         Some("s"),
@@ -170,7 +185,17 @@ const THRUSTER_NAMES: [&str; 7] = [
 pub const DOCUMENTATION_HTML: &str = include_str!("../doc/body.html");
 
 fn units() -> Vec<Unit> {
-    let u = |name, kg, m, s, rad| Unit { name, kg, m, s, a: 0, k: 0, mol: 0, cd: 0, rad };
+    let u = |name, kg, m, s, rad| Unit {
+        name,
+        kg,
+        m,
+        s,
+        a: 0,
+        k: 0,
+        mol: 0,
+        cd: 0,
+        rad,
+    };
     vec![
         u("m", 0, 1, 0, 0),
         u("m/s", 0, 1, -1, 0),
@@ -217,19 +242,31 @@ impl TableBuilder {
             causality,
             variability,
             initial,
-            var_type: VarType::Real { start, unit, min: None, max: None },
+            var_type: VarType::Real {
+                start,
+                unit,
+                min: None,
+                max: None,
+            },
         });
         self.next_real += 1;
     }
 
     fn expect_real_at(&self, offset: usize, what: &str) {
-        assert_eq!(self.next_real as usize, offset, "value-reference layout of {what} drifted");
+        assert_eq!(
+            self.next_real as usize, offset,
+            "value-reference layout of {what} drifted"
+        );
     }
 }
 
 fn build_info() -> ModelInfo {
     let defaults = Params::default();
-    let mut b = TableBuilder { vars: Vec::new(), next_real: 0, next_integer: 0 };
+    let mut b = TableBuilder {
+        vars: Vec::new(),
+        next_real: 0,
+        next_integer: 0,
+    };
     use Causality::*;
     use Variability::*;
 
@@ -268,11 +305,25 @@ fn build_info() -> ModelInfo {
     }
     b.expect_real_at(vr::XI, "xi");
     for (i, (unit, desc)) in XI_NAMES.iter().enumerate() {
-        b.real(format!("xi[{}]", i + 1), desc.to_string(), Output, Continuous, None, Some(unit));
+        b.real(
+            format!("xi[{}]", i + 1),
+            desc.to_string(),
+            Output,
+            Continuous,
+            None,
+            Some(unit),
+        );
     }
     b.expect_real_at(vr::ZETA, "zeta");
     for (i, (unit, desc)) in ZETA_NAMES.iter().enumerate() {
-        b.real(format!("zeta[{}]", i + 1), desc.to_string(), Output, Continuous, None, Some(unit));
+        b.real(
+            format!("zeta[{}]", i + 1),
+            desc.to_string(),
+            Output,
+            Continuous,
+            None,
+            Some(unit),
+        );
     }
     b.expect_real_at(vr::EE_POSITION, "ee_position");
     for (k, axis) in ["north", "east", "down"].iter().enumerate() {
@@ -286,7 +337,10 @@ fn build_info() -> ModelInfo {
         );
     }
     b.expect_real_at(vr::EE_EULER, "ee_euler");
-    for (k, angle) in ["roll phi", "pitch theta", "yaw psi (continuous)"].iter().enumerate() {
+    for (k, angle) in ["roll phi", "pitch theta", "yaw psi (continuous)"]
+        .iter()
+        .enumerate()
+    {
         b.real(
             format!("ee_euler[{}]", k + 1),
             format!("End-effector orientation, {angle}"),
@@ -368,7 +422,14 @@ fn build_info() -> ModelInfo {
     for (name, unit, desc, field) in SCALAR_PARAMS {
         let mut p = defaults.clone();
         let start = *field(&mut p);
-        b.real(name.to_string(), desc.to_string(), Parameter, Fixed, Some(start), *unit);
+        b.real(
+            name.to_string(),
+            desc.to_string(),
+            Parameter,
+            Fixed,
+            Some(start),
+            *unit,
+        );
     }
     b.expect_real_at(vr::DT_INTERNAL, "dt_internal");
     b.real(
@@ -380,6 +441,13 @@ fn build_info() -> ModelInfo {
         Some(DT_INTERNAL_DEFAULT),
         Some("s"),
     );
+    if let Some(Variable {
+        var_type: VarType::Real { min, .. },
+        ..
+    }) = b.vars.last_mut()
+    {
+        *min = Some(DT_INTERNAL_MIN);
+    }
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     b.vars.push(Variable {
@@ -409,9 +477,16 @@ fn build_info() -> ModelInfo {
         version: env!("CARGO_PKG_VERSION"),
         copyright: "AIAUV co-simulation team",
         license: "MIT OR Apache-2.0",
-        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 1e-3 },
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 20.0,
+            step_size: 1e-3,
+        },
         units: units(),
-        log_categories: vec![("logPlant", "Plant model messages (parameters, numerical faults)")],
+        log_categories: vec![(
+            "logPlant",
+            "Plant model messages (parameters, numerical faults)",
+        )],
         capabilities: Capabilities {
             can_handle_variable_communication_step_size: true,
             can_get_and_set_fmu_state: true,
@@ -435,8 +510,10 @@ pub struct PlantModel {
 
 fn params_from(values: &Values) -> Params {
     let mut p = Params::default();
-    p.link_length.copy_from_slice(&values.real[vr::LINK_LENGTH..vr::LINK_LENGTH + 9]);
-    p.link_volume.copy_from_slice(&values.real[vr::LINK_VOLUME..vr::LINK_VOLUME + 9]);
+    p.link_length
+        .copy_from_slice(&values.real[vr::LINK_LENGTH..vr::LINK_LENGTH + 9]);
+    p.link_volume
+        .copy_from_slice(&values.real[vr::LINK_VOLUME..vr::LINK_VOLUME + 9]);
     for (k, (_, _, _, field)) in SCALAR_PARAMS.iter().enumerate() {
         *field(&mut p) = values.real[vr::SCALARS + k];
     }
@@ -453,7 +530,10 @@ fn initial_state(values: &Values) -> (PlantState, Vector3<f64>) {
         q: Joints::from_column_slice(&xi0[6..14]),
     };
     let zeta = Vec14::from_column_slice(&values.real[vr::ZETA0..vr::ZETA0 + 14]);
-    let state = PlantState { rigid: State { config, zeta }, thrust: Thrusts::zeros() };
+    let state = PlantState {
+        rigid: State { config, zeta },
+        thrust: Thrusts::zeros(),
+    };
     (state, eta2)
 }
 
@@ -466,21 +546,78 @@ fn inputs_from(values: &Values) -> PlantInputs {
     }
 }
 
-/// Names the first non-finite input, so the master's log says which one.
+/// The FMI name of a Real value reference (for messages only).
+fn real_name(vr: usize) -> &'static str {
+    PlantModel::info()
+        .variables
+        .iter()
+        .find(|v| matches!(v.var_type, VarType::Real { .. }) && v.value_reference as usize == vr)
+        .map_or("?", |v| v.name.as_str())
+}
+
+/// The first Real in `range` (value references) that is not finite, with its
+/// FMI name, so the master's log says which variable it was.
+fn first_non_finite(values: &Values, range: std::ops::Range<usize>) -> Option<(&'static str, f64)> {
+    range
+        .map(|vr| (vr, values.real[vr]))
+        .find(|(_, x)| !x.is_finite())
+        .map(|(vr, x)| (real_name(vr), x))
+}
+
+/// Inputs: the thrust, torque and current inputs.
+const INPUTS: std::ops::Range<usize> = vr::TAU_THR..vr::XI;
+/// Outputs: everything from `xi[1]` to `energy`.
+const OUTPUTS: std::ops::Range<usize> = vr::XI..vr::XI0;
+/// The initial state parameters `xi0`, `zeta0`.
+const INITIAL_STATE: std::ops::Range<usize> = vr::XI0..vr::LINK_LENGTH;
+
+/// At most this many internal steps per communication step: a step that
+/// would need more (h = 1e300, or dt_internal = 1e-300) is refused instead of
+/// hanging the master. 1e6 RK4 steps take a few seconds.
+pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// Smallest accepted `dt_internal` [s].
+pub const DT_INTERNAL_MIN: f64 = 1e-7;
+
 fn check_inputs(values: &Values) -> Result<(), ModelError> {
-    for vr in vr::TAU_THR..vr::XI {
-        let x = values.real[vr];
-        if !x.is_finite() {
-            let info = PlantModel::info();
-            let name = info
-                .variables
-                .iter()
-                .find(|v| matches!(v.var_type, VarType::Real { .. }) && v.value_reference as usize == vr)
-                .map_or("?", |v| v.name.as_str());
-            return Err(ModelError::Error(format!("input {name} is {x}, expected a finite number")));
-        }
+    match first_non_finite(values, INPUTS) {
+        Some((name, x)) => Err(ModelError::Error(format!(
+            "input {name} is {x}, expected a finite number"
+        ))),
+        None => Ok(()),
     }
-    Ok(())
+}
+
+/// The FMI variable that carries the quantity the integrator found non-finite.
+fn fmi_name_of(e: &plant::NonFinite) -> String {
+    let k = e.index;
+    match e.quantity {
+        "eta1" => format!("xi[{}]", k + 1),
+        "orientation" => "the base orientation (xi[4..6])".to_string(),
+        "q" => format!("xi[{}]", k + 7),
+        "zeta" => format!("zeta[{}]", k + 1),
+        "thrust" => format!("thrust_applied[{}]", k + 1),
+        _ => e.to_string(),
+    }
+}
+
+fn check_initial_state(values: &Values) -> Result<(), ModelError> {
+    match first_non_finite(values, INITIAL_STATE) {
+        Some((name, x)) => Err(ModelError::Error(format!(
+            "initial state {name} is {x}, expected a finite number"
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// A model whose outputs are not finite must not report fmi2OK.
+fn check_outputs(values: &Values, when: std::fmt::Arguments<'_>) -> Result<(), ModelError> {
+    match first_non_finite(values, OUTPUTS) {
+        Some((name, x)) => Err(ModelError::Error(format!(
+            "output {name} became {x} {when}; the state is kept as it was before"
+        ))),
+        None => Ok(()),
+    }
 }
 
 impl PlantModel {
@@ -533,23 +670,21 @@ impl Model for PlantModel {
         }
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), ModelError> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
         let robot = Robot::new(&params_from(values))
             .map_err(|e| ModelError::Error(format!("invalid plant parameter: {e}")))?;
         let dt = values.real[vr::DT_INTERNAL];
-        if !(dt.is_finite() && dt > 0.0) {
+        if !(dt.is_finite() && dt >= DT_INTERNAL_MIN) {
             return Err(ModelError::Error(format!(
-                "dt_internal = {dt}, expected a finite step > 0 s"
+                "dt_internal = {dt}, expected a finite step >= {DT_INTERNAL_MIN} s"
             )));
         }
+        check_initial_state(values)?;
         let (state, eta2) = initial_state(values);
-        for (k, x) in state.rigid.zeta.iter().chain(values.real[vr::XI0..vr::XI0 + 14].iter()).enumerate() {
-            if !x.is_finite() {
-                return Err(ModelError::Error(format!(
-                    "initial state element {k} is {x}, expected finite xi0 and zeta0"
-                )));
-            }
-        }
         self.state = state;
         // Ideal thrusters apply the (saturated) command from t = 0; lagged ones start at rest.
         if robot.params().thruster_time_constant == 0.0 {
@@ -567,10 +702,14 @@ impl Model for PlantModel {
         );
         self.robot = Some(robot);
         self.write_outputs_initialized(values);
-        Ok(())
+        check_outputs(values, format_args!("at initialization (t = start time)"))
     }
 
-    fn calculate_values(&mut self, values: &mut Values, _log: &mut dyn Log) -> Result<(), ModelError> {
+    fn calculate_values(
+        &mut self,
+        values: &mut Values,
+        _log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
         match &self.robot {
             Some(_) => {
                 self.write_outputs_initialized(values);
@@ -581,17 +720,32 @@ impl Model for PlantModel {
                 // parameters, as libcosim reads them there.
                 let robot = Robot::new(&params_from(values))
                     .map_err(|e| ModelError::Error(format!("invalid plant parameter: {e}")))?;
+                check_initial_state(values)?;
                 let (state, eta2) = initial_state(values);
                 self.state = state;
                 self.euler = eta2;
                 self.write_outputs(&robot, values);
-                Ok(())
+                check_outputs(values, format_args!("in initialization mode"))
             }
         }
     }
 
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        _log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
         check_inputs(values)?;
+        let substeps = (h / self.dt_internal).ceil();
+        if !substeps.is_finite() || substeps > MAX_SUBSTEPS {
+            return Err(ModelError::Error(format!(
+                "a step of {h} s from t = {t} s needs {substeps:e} internal steps of dt_internal = {} s; \
+                 at most {MAX_SUBSTEPS:e} are taken per communication step",
+                self.dt_internal
+            )));
+        }
         let inputs = inputs_from(values);
         let robot = self.robot.take().ok_or_else(|| {
             ModelError::Error("doStep before the plant was initialised".to_string())
@@ -600,11 +754,15 @@ impl Model for PlantModel {
         let outcome = match result {
             Ok(()) => {
                 self.write_outputs(&robot, values);
-                Ok(())
+                check_outputs(
+                    values,
+                    format_args!("in the step from t = {t} s to t = {} s", t + h),
+                )
             }
             Err(e) => Err(ModelError::Error(format!(
-                "the plant state became non-finite ({e}) in the step from t = {t} s to t = {} s; \
+                "{} became non-finite in the step from t = {t} s to t = {} s; \
                  the state is kept as it was at t = {t} s",
+                fmi_name_of(&e),
                 t + h
             ))),
         };
@@ -630,6 +788,12 @@ impl Model for PlantModel {
             return Err(ModelError::Error(format!(
                 "plant state has {} numbers, expected {LEN}",
                 data.len()
+            )));
+        }
+        if let Some(k) = data.iter().position(|x| !x.is_finite()) {
+            return Err(ModelError::Error(format!(
+                "plant state word {k} is {}, expected a finite number",
+                data[k]
             )));
         }
         let initialized = data[LEN - 1] == 1.0;
@@ -681,9 +845,18 @@ mod tests {
     #[test]
     fn table_layout_matches_value_reference_constants() {
         let info = PlantModel::info();
-        let reals = info.variables.iter().filter(|v| matches!(v.var_type, VarType::Real { .. }));
+        let reals = info
+            .variables
+            .iter()
+            .filter(|v| matches!(v.var_type, VarType::Real { .. }));
         assert_eq!(reals.count(), vr::N_REAL);
-        let by_name = |n: &str| info.variables.iter().find(|v| v.name == n).unwrap().value_reference as usize;
+        let by_name = |n: &str| {
+            info.variables
+                .iter()
+                .find(|v| v.name == n)
+                .unwrap()
+                .value_reference as usize
+        };
         assert_eq!(by_name("tau_thr[1]"), vr::TAU_THR);
         assert_eq!(by_name("xi[1]"), vr::XI);
         assert_eq!(by_name("zeta[14]"), vr::ZETA + 13);

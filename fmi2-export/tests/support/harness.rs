@@ -218,6 +218,15 @@ impl Fmu {
     }
 
     /// Asserts that the last calls logged an error whose text contains `needle`.
+    /// A message containing `needle` was logged, whatever its status.
+    pub fn expect_message(&self, needle: &str) {
+        let msgs = self.recorder.take();
+        assert!(
+            msgs.iter().any(|m| m.text.contains(needle)),
+            "expected a message containing {needle:?}, got {msgs:#?}"
+        );
+    }
+
     pub fn expect_error(&self, needle: &str) {
         let msgs = self.recorder.take();
         assert!(
