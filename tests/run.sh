@@ -6,12 +6,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 missing=()
-for tool in cargo python3 cc nm; do
+for tool in cargo python3 cc nm valgrind; do
   command -v "$tool" >/dev/null || missing+=("$tool")
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "tests/run.sh: missing ${missing[*]}." >&2
-  echo "  Rust: https://rustup.rs ; on Debian/Ubuntu: apt-get install gcc binutils python3-venv" >&2
+  echo "  Rust: https://rustup.rs ; on Debian/Ubuntu: apt-get install gcc binutils python3-venv valgrind libclang-dev fonts-dejavu-core" >&2
   exit 2
 fi
 
@@ -23,6 +23,9 @@ cargo xtask check
 
 echo "== Rust tests (release)"
 cargo test --workspace --release
+
+echo "== memory safety: the conformance suite under valgrind (tests/valgrind.sh)"
+bash tests/valgrind.sh
 
 echo "== package the FMUs (cargo xtask package-fmu)"
 cargo xtask package-fmu

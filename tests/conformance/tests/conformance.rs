@@ -1,0 +1,2 @@
+//! The conformance suite (one test binary, so that valgrind runs it once).
+mod suite;

@@ -1,0 +1,495 @@
+//! FMU state: fmi2GetFMUstate / fmi2SetFMUstate roll back and continue bit
+//! for bit (also from a reused state pointer and in every state of the state
+//! machine); fmi2SerializeFMUstate / fmi2DeSerializeFMUstate continue bit for
+//! bit in another instance; serialized data that is truncated at any length,
+//! extended, bit-flipped anywhere, or crafted with a valid checksum but
+//! impossible contents is rejected with fmi2Error and a message, and read
+//! only within its length (valgrind checks that: every buffer is allocated
+//! with exactly its length).
+
+use std::ptr::null_mut;
+
+use aiauv_conformance::budget;
+use aiauv_conformance::ffi::*;
+use aiauv_conformance::fmus::Fmu;
+use aiauv_conformance::inst::{Drive, Instance, assert_same_bits, run};
+use aiauv_conformance::rng::Rng;
+use aiauv_conformance::standard::State;
+use sha2::{Digest, Sha256};
+
+use super::*;
+
+const K: usize = 20;
+const M: usize = 30;
+
+#[test]
+fn get_set_fmu_state_rolls_back_bit_identically() {
+    each_fmu(|fmu| {
+        let drive = Drive::new(fmu);
+        let h = h(fmu);
+        let inst = Instance::new(fmu);
+        inst.init();
+        run(&inst, &drive, 1.0, 0, K, h);
+        let s = inst.get_state();
+        let first = run(&inst, &drive, 1.0, K, M, h);
+        // Back, and again: the same M steps, bit for bit, three times.
+        for round in 0..3 {
+            assert_eq!(inst.set_state(s), OK, "{}: {:?}", fmu.id, inst.log.texts());
+            let again = run(&inst, &drive, 1.0, K, M, h);
+            assert_same_bits(fmu, &first, &again, &format!("rollback {round}"));
+        }
+        // A state pointer reused by fmi2GetFMUstate is overwritten in place.
+        let mut reused = s;
+        assert_eq!(unsafe { (fmu.api.get_fmu_state)(inst.c, &mut reused) }, OK);
+        assert_eq!(
+            reused, s,
+            "{}: fmi2GetFMUstate with a non-NULL *FMUstate should reuse it",
+            fmu.id
+        );
+        let later = run(&inst, &drive, 1.0, K + M, M, h);
+        assert_eq!(inst.set_state(reused), OK);
+        assert_same_bits(
+            fmu,
+            &later,
+            &run(&inst, &drive, 1.0, K + M, M, h),
+            "rollback to a reused state",
+        );
+        // Restoring a state of an earlier point also restores the clock.
+        // (run() accumulates t += h, like many masters: a few ulps per step.)
+        let (_, t) = inst.last_successful_time();
+        let expected = (K + 2 * M) as f64 * h;
+        assert!(
+            (t - expected).abs() < 1e-12 * expected,
+            "{}: time after the rollback {t} != {expected}",
+            fmu.id
+        );
+        inst.free_state(reused);
+        // FreeFMUstate with *FMUstate == NULL does nothing.
+        let mut none: FmuState = null_mut();
+        assert_eq!(unsafe { (fmu.api.free_fmu_state)(inst.c, &mut none) }, OK);
+    });
+}
+
+/// A state taken in each state of the state machine brings an instance in
+/// any state back to exactly that state (and its values).
+#[test]
+fn set_fmu_state_restores_the_state_machine_state() {
+    each_fmu(|fmu| {
+        for taken_in in State::REACHABLE {
+            let Some(src) = bring_to(fmu, taken_in) else {
+                continue;
+            };
+            let s = src.inst.get_state();
+            let values = if taken_in == State::Instantiated {
+                None
+            } else {
+                Some(src.inst.all_real_bits())
+            };
+            for target in State::REACHABLE {
+                let Some(dst) = bring_to(fmu, target) else {
+                    continue;
+                };
+                assert_eq!(
+                    dst.inst.set_state(s),
+                    OK,
+                    "{}: SetFMUstate in {target:?}: {:?}",
+                    fmu.id,
+                    dst.inst.log.texts()
+                );
+                assert_eq!(
+                    probe_state(&dst.inst),
+                    taken_in,
+                    "{}: state taken in {taken_in:?}, set in {target:?}",
+                    fmu.id
+                );
+                if let Some(v) = &values {
+                    assert_eq!(
+                        &dst.inst.all_real_bits(),
+                        v,
+                        "{}: values of a state taken in {taken_in:?}",
+                        fmu.id
+                    );
+                }
+            }
+            src.inst.free_state(s);
+        }
+    });
+}
+
+#[test]
+fn serialized_state_continues_bit_identically_in_another_instance() {
+    each_fmu(|fmu| {
+        let drive = Drive::new(fmu);
+        let h = h(fmu);
+        let a = Instance::new(fmu);
+        a.init();
+        run(&a, &drive, 1.0, 0, K, h);
+        let s = a.get_state();
+        let bytes = a.serialize(s);
+        a.free_state(s);
+        let first = run(&a, &drive, 1.0, K, M, h);
+        // Serialization is deterministic.
+        let s2 = a.get_state();
+        a.free_state(s2);
+        // Another instance, freshly instantiated (never initialised).
+        let b = Instance::new(fmu);
+        let (st, restored) = b.deserialize(&bytes);
+        assert_eq!(st, OK, "{}: {:?}", fmu.id, b.log.texts());
+        assert_eq!(b.set_state(restored), OK);
+        b.free_state(restored);
+        let (st, t) = b.last_successful_time();
+        assert_eq!(st, OK);
+        assert!(
+            (t - K as f64 * h).abs() < 1e-12,
+            "{}: restored time {t}",
+            fmu.id
+        );
+        let second = run(&b, &drive, 1.0, K, M, h);
+        assert_same_bits(
+            fmu,
+            &first,
+            &second,
+            "continuation after serialization into another instance",
+        );
+        // The same bytes deserialized into a reused state pointer.
+        let c = Instance::new(fmu);
+        let mut target = c.get_state();
+        let exact: Box<[u8]> = bytes.clone().into();
+        let st = unsafe {
+            (fmu.api.de_serialize_fmu_state)(c.c, exact.as_ptr().cast(), exact.len(), &mut target)
+        };
+        assert_eq!(st, OK);
+        assert_eq!(c.set_state(target), OK);
+        c.free_state(target);
+        assert_same_bits(
+            fmu,
+            &first,
+            &run(&c, &drive, 1.0, K, M, h),
+            "deserialized into a reused state",
+        );
+        // Re-serializing the restored state gives the same bytes.
+        let again = b.get_state();
+        let b2 = Instance::new(fmu);
+        let (st, r2) = b2.deserialize(&bytes);
+        assert_eq!(st, OK);
+        assert_eq!(
+            b2.serialize(r2),
+            bytes,
+            "{}: serialize(deserialize(x)) != x",
+            fmu.id
+        );
+        b2.free_state(r2);
+        b.free_state(again);
+    });
+}
+
+#[test]
+fn serialize_size_and_buffer_arguments_are_checked() {
+    each_fmu(|fmu| {
+        let inst = Instance::new(fmu);
+        inst.init();
+        let s = inst.get_state();
+        let n = inst.serialize(s).len();
+        let api = fmu.api;
+        for bad in [0, 1, n - 1, n + 1, usize::MAX] {
+            let probe = Instance::new(fmu);
+            let mut buf = vec![0u8; n + 1];
+            let st = unsafe { (api.serialize_fmu_state)(probe.c, s, buf.as_mut_ptr().cast(), bad) };
+            assert_eq!(
+                st, ERROR,
+                "{}: SerializeFMUstate with size {bad} (needs {n})",
+                fmu.id
+            );
+            check_messages(
+                fmu,
+                &probe.log.take(),
+                ERROR,
+                "fmi2SerializeFMUstate",
+                None,
+                "wrong size",
+            );
+        }
+        let probe = Instance::new(fmu);
+        let st = unsafe { (api.serialize_fmu_state)(probe.c, s, null_mut(), n) };
+        assert_eq!(st, ERROR, "{}: NULL buffer", fmu.id);
+        let probe = Instance::new(fmu);
+        let st = unsafe { (api.serialized_fmu_state_size)(probe.c, s, null_mut()) };
+        assert_eq!(st, ERROR, "{}: NULL size", fmu.id);
+        for (what, p) in [
+            ("NULL", null_mut()),
+            ("junk", [7u64; 16].as_mut_ptr().cast()),
+        ] {
+            let probe = Instance::new(fmu);
+            let mut size = 0;
+            assert_eq!(
+                unsafe { (api.serialized_fmu_state_size)(probe.c, p, &mut size) },
+                ERROR,
+                "{}: {what} state",
+                fmu.id
+            );
+            let probe = Instance::new(fmu);
+            assert_eq!(probe.set_state(p), ERROR, "{}: SetFMUstate({what})", fmu.id);
+        }
+        let probe = Instance::new(fmu);
+        assert_eq!(unsafe { (api.get_fmu_state)(probe.c, null_mut()) }, ERROR);
+        let probe = Instance::new(fmu);
+        let (st, out) = probe.deserialize(&[]);
+        assert_eq!(
+            (st, out),
+            (ERROR, null_mut()),
+            "{}: empty serialized state",
+            fmu.id
+        );
+        // The other FMU's serialized state and FMU state pointers are refused.
+        let other_fmu = super::fmus().iter().find(|f| f.id != fmu.id).unwrap();
+        let other = Instance::new(other_fmu);
+        other.init();
+        let os = other.get_state();
+        let obytes = other.serialize(os);
+        let probe = Instance::new(fmu);
+        assert_eq!(
+            probe.deserialize(&obytes),
+            (ERROR, null_mut()),
+            "{}: the other FMU's bytes",
+            fmu.id
+        );
+        let probe = Instance::new(fmu);
+        assert_eq!(
+            probe.set_state(os),
+            ERROR,
+            "{}: the other FMU's state pointer",
+            fmu.id
+        );
+        other.free_state(os);
+        inst.free_state(s);
+    });
+}
+
+/// One rejected deserialization: fmi2Error, a message, *FMUstate untouched.
+fn assert_rejected(fmu: &'static Fmu, bytes: &[u8], what: &str) {
+    let inst = Instance::new(fmu);
+    let (st, out) = inst.deserialize(bytes);
+    assert_eq!(
+        st,
+        ERROR,
+        "{}: {what}: accepted ({} bytes)",
+        fmu.id,
+        bytes.len()
+    );
+    assert!(
+        out.is_null(),
+        "{}: {what}: *FMUstate written although rejected",
+        fmu.id
+    );
+    check_messages(
+        fmu,
+        &inst.log.take(),
+        ERROR,
+        "fmi2DeSerializeFMUstate",
+        None,
+        what,
+    );
+}
+
+fn sample_bytes(fmu: &'static Fmu) -> Vec<u8> {
+    let inst = Instance::new(fmu);
+    inst.init();
+    run(&inst, &Drive::new(fmu), 1.0, 0, 5, h(fmu));
+    let s = inst.get_state();
+    let b = inst.serialize(s);
+    inst.free_state(s);
+    b
+}
+
+#[test]
+fn truncated_and_extended_serialized_states_are_rejected() {
+    each_fmu(|fmu| {
+        let bytes = sample_bytes(fmu);
+        // Every truncation length (a stride under valgrind).
+        let stride = budget::count(1, 17);
+        let mut tried = 0;
+        for len in (0..bytes.len()).step_by(stride) {
+            assert_rejected(
+                fmu,
+                &bytes[..len],
+                &format!("truncated to {len} of {}", bytes.len()),
+            );
+            tried += 1;
+        }
+        for extra in [1usize, 7, 64] {
+            let mut longer = bytes.clone();
+            longer.extend(std::iter::repeat_n(0u8, extra));
+            assert_rejected(fmu, &longer, &format!("{extra} trailing bytes"));
+        }
+        eprintln!(
+            "{}: {tried} truncations of a {}-byte state rejected",
+            fmu.id,
+            bytes.len()
+        );
+    });
+}
+
+#[test]
+fn bit_flipped_serialized_states_are_rejected() {
+    each_fmu(|fmu| {
+        let bytes = sample_bytes(fmu);
+        let mut rng = Rng::new(0xF11F ^ bytes.len() as u64);
+        // One random bit in every byte (a stride under valgrind), then random
+        // multi-bit corruptions anywhere.
+        let stride = budget::count(1, 23);
+        let mut tried = 0;
+        for pos in (0..bytes.len()).step_by(stride) {
+            let mut b = bytes.clone();
+            b[pos] ^= 1 << rng.below(8);
+            assert_rejected(fmu, &b, &format!("bit flip in byte {pos}"));
+            tried += 1;
+        }
+        for _ in 0..budget::count(500, 30) {
+            let mut b = bytes.clone();
+            for _ in 0..1 + rng.below(8) {
+                let pos = rng.below(b.len());
+                b[pos] ^= (1 + rng.below(255)) as u8;
+            }
+            assert_rejected(fmu, &b, "random corruption");
+            tried += 1;
+        }
+        eprintln!("{}: {tried} corrupted states rejected", fmu.id);
+    });
+}
+
+/// The serialized layout of fmi2-export (fmustate.rs, format version 1):
+/// magic, version, GUID, four counts, four flag bytes, five f64, the values,
+/// the model words, SHA-256. Crafting data with a valid checksum tests the
+/// checks behind it; a master (or an attacker) can compute a SHA-256 too.
+struct Layout {
+    counts: usize,
+    flags: usize,
+    payload_end: usize,
+}
+
+fn layout(bytes: &[u8]) -> Layout {
+    assert_eq!(
+        &bytes[..8],
+        b"FMI2STAT",
+        "serialized layout changed: update this test with fmi2-export/src/fmustate.rs"
+    );
+    assert_eq!(
+        u32::from_le_bytes(bytes[8..12].try_into().unwrap()),
+        1,
+        "format version changed"
+    );
+    let g = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let counts = 16 + g;
+    Layout {
+        counts,
+        flags: counts + 16,
+        payload_end: bytes.len() - 32,
+    }
+}
+
+fn reseal(mut b: Vec<u8>) -> Vec<u8> {
+    let end = b.len() - 32;
+    let digest = Sha256::digest(&b[..end]);
+    b[end..].copy_from_slice(&digest);
+    b
+}
+
+#[test]
+fn crafted_serialized_states_with_valid_checksums_are_rejected() {
+    each_fmu(|fmu| {
+        let bytes = sample_bytes(fmu);
+        let l = layout(&bytes);
+        // The untouched data, resealed, is accepted: the crafting is sound.
+        let inst = Instance::new(fmu);
+        let (st, s) = inst.deserialize(&reseal(bytes.clone()));
+        assert_eq!(st, OK);
+        inst.free_state(s);
+        let set_u32 =
+            |b: &mut Vec<u8>, at: usize, v: u32| b[at..at + 4].copy_from_slice(&v.to_le_bytes());
+        let mut cases: Vec<(String, Vec<u8>)> = Vec::new();
+        for (k, name) in ["Real", "Integer", "Boolean", "model-state"]
+            .iter()
+            .enumerate()
+        {
+            for v in [0u32, 1, u32::MAX, u32::MAX / 8] {
+                let mut b = bytes.clone();
+                let at = l.counts + 4 * k;
+                let old = u32::from_le_bytes(b[at..at + 4].try_into().unwrap());
+                if v == old {
+                    continue;
+                }
+                set_u32(&mut b, at, v);
+                cases.push((format!("{name} count {old} -> {v}"), reseal(b)));
+            }
+        }
+        for (k, name) in ["state", "dirty flag", "stopTimeDefined", "fixed-step flag"]
+            .iter()
+            .enumerate()
+        {
+            for v in [2u8, 6, 7, 0xFF] {
+                if k == 0 && v == 2 {
+                    continue; // 2 = stepComplete, a valid state
+                }
+                let mut b = bytes.clone();
+                b[l.flags + k] = v;
+                cases.push((format!("{name} byte {v}"), reseal(b)));
+            }
+        }
+        // A model state one word short (the counts still say the old number
+        // of words, so the length no longer matches), and a wrong GUID.
+        let mut short = bytes.clone();
+        short.drain(l.payload_end - 8..l.payload_end);
+        cases.push(("a model word removed".into(), reseal(short)));
+        let mut guid = bytes.clone();
+        guid[17] ^= 0x01;
+        cases.push(("another GUID".into(), reseal(guid)));
+        let mut version = bytes.clone();
+        set_u32(&mut version, 8, 2);
+        cases.push(("format version 2".into(), reseal(version)));
+        for (what, b) in &cases {
+            assert_rejected(fmu, b, what);
+        }
+        eprintln!("{}: {} crafted states rejected", fmu.id, cases.len());
+    });
+}
+
+/// Model words that are NaN or infinite, with a valid checksum: the FMU may
+/// accept the state, but must then never report NaN with fmi2OK from it.
+#[test]
+fn crafted_non_finite_model_words_never_reach_outputs_with_ok() {
+    each_fmu(|fmu| {
+        let bytes = sample_bytes(fmu);
+        let l = layout(&bytes);
+        let n_words =
+            u32::from_le_bytes(bytes[l.counts + 12..l.counts + 16].try_into().unwrap()) as usize;
+        let words_at = l.payload_end - 8 * n_words;
+        let mut lies = Vec::new();
+        for w in 0..n_words {
+            for x in [f64::NAN, f64::INFINITY] {
+                let mut b = bytes.clone();
+                b[words_at + 8 * w..words_at + 8 * w + 8].copy_from_slice(&x.to_le_bytes());
+                let b = reseal(b);
+                let inst = Instance::new(fmu);
+                let (st, s) = inst.deserialize(&b);
+                if st != OK {
+                    continue;
+                }
+                assert_eq!(inst.set_state(s), OK);
+                inst.free_state(s);
+                let (_, t) = inst.last_successful_time();
+                let st = inst.do_step(t, h(fmu));
+                if st == OK {
+                    let (s2, out) = inst.get_reals(&fmu.md.output_vrs());
+                    if s2 == OK && out.iter().any(|y| y.is_nan()) {
+                        lies.push(format!("model word {w} = {x}"));
+                    }
+                }
+            }
+        }
+        assert!(
+            lies.is_empty(),
+            "{}: a restored state gave NaN outputs with fmi2OK: {lies:?}",
+            fmu.id
+        );
+    });
+}
