@@ -56,7 +56,8 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-/// The dynamics-library calls one doStep makes, for the README's breakdown.
+/// The dynamics-library calls one doStep makes, for the README's breakdown
+/// (and the M(q) factorisation, nalgebra's and the controller's).
 fn parts(c: &mut Criterion) {
     use aiauv_dynamics::{Params, Robot};
     let robot = Robot::new(&Params::default()).unwrap();
@@ -69,6 +70,10 @@ fn parts(c: &mut Criterion) {
     let m = robot.mass_matrix(&q);
     g.bench_function("cholesky14", |b| {
         b.iter(|| std::hint::black_box(m).cholesky())
+    });
+    // What the controller factors M(q) with (reciprocal pivots, same factor).
+    g.bench_function("cholesky_factor14", |b| {
+        b.iter(|| aiauv_controller::linalg::CholeskyFactor::new(std::hint::black_box(&m)))
     });
     g.bench_function("thruster_matrix", |b| {
         b.iter(|| robot.thruster_matrix(std::hint::black_box(&q)))

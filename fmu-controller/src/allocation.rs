@@ -22,7 +22,7 @@
 //! The realised generalized force is returned too: the observer must be fed
 //! what the plant will actually receive, not the demand.
 
-use crate::linalg::{damping, min_eigenvalue};
+use crate::linalg::{CholeskyFactor, damping, gram, min_eigenvalue};
 use crate::types::{Joints, Mat14x7, N_THRUSTERS, Thrusts, Vec14};
 use nalgebra::{Matrix6, SMatrix, Vector6};
 
@@ -111,8 +111,9 @@ impl Allocator {
         let f_max = settings.thrust_max;
 
         // Step 1: all thrusters free.
-        let gram = t_base * t_base.transpose();
-        let (mut tau_thr, s2_min, mu2) = self.solve(&t_base, &gram, &tau_base, settings, true);
+        let gram_all = gram(&t_base);
+        let (mut tau_thr, s2_min, mu2) =
+            self.solve(&t_base, &gram_all, &tau_base, settings, true, false);
         let unconstrained = tau_thr;
 
         // Step 2: clamp and redistribute. Each pass fixes at least one more
@@ -141,8 +142,12 @@ impl Allocator {
                 }
             }
             let residual = tau_base - t_base * f_fixed;
-            let gram_free = t_free * t_free.transpose();
-            let (f_free, _, _) = self.solve(&t_free, &gram_free, &residual, settings, false);
+            let gram_free = gram(&t_free);
+            // Fewer than six free thrusters cannot span the 6-D base wrench:
+            // their Gram matrix is singular, fully damped without trying.
+            let n_free = fixed.iter().filter(|&&f| !f).count();
+            let (f_free, _, _) =
+                self.solve(&t_free, &gram_free, &residual, settings, false, n_free < 6);
             // Zeroed columns give exactly zero entries in the minimum-norm
             // solution, so the sum keeps the fixed thrusters at their limits.
             tau_thr = f_fixed + f_free;
@@ -194,7 +199,8 @@ impl Allocator {
     }
 
     /// Damped minimum-norm solve of `a x = b` for a 6x7 `a` with Gram matrix
-    /// `gram` = a a^T. Returns (x, s2_min estimate, mu^2).
+    /// `gram` = a a^T, `singular` when a has rank < 6 for certain (then
+    /// s2_min = 0 without factorising). Returns (x, s2_min estimate, mu^2).
     fn solve(
         &mut self,
         a: &Mat6x7,
@@ -202,6 +208,7 @@ impl Allocator {
         b: &Vector6<f64>,
         settings: &AllocationSettings,
         track: bool,
+        singular: bool,
     ) -> (Thrusts, f64, f64) {
         // The eigenvector is tracked only for the full matrix, whose spectrum
         // changes slowly; masked matrices of the redistribution start fresh.
@@ -209,11 +216,17 @@ impl Allocator {
         if !track {
             crate::linalg::reset_direction(&mut u_local);
         }
-        // One factorisation serves the eigenvalue estimate and, away from
-        // singularities (mu = 0, the common case), the solve itself.
-        let plain = gram.cholesky();
+        // One factorisation serves the eigenvalue estimate (its inverse
+        // iteration through the explicit inverse: no chain of dependent
+        // substitutions) and, away from singularities (mu = 0, the common
+        // case), the solve itself.
+        let plain = if singular {
+            None
+        } else {
+            CholeskyFactor::new(gram)
+        };
         let s2_min = match &plain {
-            Some(c) => min_eigenvalue(gram, c, &mut u_local, 3),
+            Some(c) => min_eigenvalue(gram, &c.inverse(), &mut u_local, 3),
             None => 0.0,
         };
         if track {
@@ -230,7 +243,7 @@ impl Allocator {
                 } else {
                     settings.damping_max.max(1e-300)
                 };
-                (gram + Matrix6::identity() * d).cholesky()
+                CholeskyFactor::new(&(gram + Matrix6::identity() * d))
             }
         };
         let x = match chol {

@@ -8,13 +8,16 @@
 //! (10), only M J^-1 makes the observer's sigma_hat obey sigma_hat_dot = u_sta
 //! (22): J M^-1 (M J^-1 w) = w.
 
-use crate::transforms::apply_j_inverse;
+use crate::transforms::{VelocityTransform, apply_j_inverse};
 use crate::types::{Mat14, Vec14};
 use nalgebra::Vector3;
 
 /// The bracket of eq (21): the acceleration-level command w, such that the
 /// observer's x2_hat_dot becomes x3_hat + z2 + w.
-#[allow(clippy::too_many_arguments)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "one argument per term of the bracket of eq (21), in the paper's order"
+)]
 pub fn commanded_acceleration(
     x2_hat: &Vec14,
     x3_hat: &Vec14,
@@ -30,6 +33,11 @@ pub fn commanded_acceleration(
 /// tau = M(q) J(eta2)^-1 w.
 pub fn generalized_force(m: &Mat14, eta2: &Vector3<f64>, w: &Vec14) -> Vec14 {
     m * apply_j_inverse(eta2, w)
+}
+
+/// [`generalized_force`] with J(eta2) already evaluated (same result).
+pub fn generalized_force_with(m: &Mat14, j: &VelocityTransform, w: &Vec14) -> Vec14 {
+    m * j.apply_inverse(w)
 }
 
 #[cfg(test)]

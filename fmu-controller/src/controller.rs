@@ -14,11 +14,12 @@
 //! and Gauss-Seidel masters see the same controller.
 
 use crate::allocation::{Allocation, AllocationSettings, AllocationStatus, Allocator};
-use crate::control_law::{commanded_acceleration, generalized_force};
+use crate::control_law::{commanded_acceleration, generalized_force_with};
+use crate::linalg::CholeskyFactor;
 use crate::observer::{ObserverGains, SlidingModeObserver};
 use crate::reference::{ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi};
 use crate::sta::{AdaptiveSuperTwisting, StaGains};
-use crate::transforms::{apply_j, euler_regular};
+use crate::transforms::VelocityTransform;
 use crate::types::{Joints, N_DOF, Thrusts, Vec14};
 use aiauv_dynamics::{Params, Robot};
 use nalgebra::{Isometry3, Vector6};
@@ -318,7 +319,10 @@ impl Controller {
             setpoint.rotation.coords.as_slice(),
         )?;
         let eta2 = xi.fixed_rows::<3>(3).into_owned();
-        if !euler_regular(&eta2) {
+        // J(eta2) of the measurement, evaluated once for the step's three
+        // products with it.
+        let j = VelocityTransform::new(&eta2);
+        if !j.regular() {
             return Err(StepError::EulerSingularity {
                 what: "measured",
                 theta: eta2[1],
@@ -338,22 +342,30 @@ impl Controller {
         // M(q) at the measured shape, held over the step; its Cholesky factor
         // serves the observer's J M^-1 tau.
         let m = self.robot.mass_matrix(&q);
-        let chol = m.cholesky().ok_or(StepError::MassMatrix)?;
+        let chol = CholeskyFactor::new(&m).ok_or(StepError::MassMatrix)?;
         let applied = if s.output_delay_steps == 0 {
             st.tau_applied
         } else {
             st.tau_applied_previous
         };
-        let known_accel = apply_j(&eta2, &chol.solve(&applied));
+        let known_accel = j.apply(&chol.solve(&applied));
 
-        // Observer (10)-(11) over the step, measurement held.
+        // Observer (10)-(11) over the step, measurement held. The implicit
+        // step solves for the end-of-step error, so it also gives the
+        // injections (11) the control law needs at the end of the step.
         let n = s.observer_substeps;
         let dt = h / n as f64;
+        let mut z_end = None;
         for _ in 0..n {
             match s.discretization {
                 Discretization::Explicit => st.observer.step(xi, &known_accel, &self.gains, dt),
                 Discretization::Implicit => {
-                    st.observer.step_implicit(xi, &known_accel, &self.gains, dt)
+                    z_end = Some(st.observer.step_implicit_injections(
+                        xi,
+                        &known_accel,
+                        &self.gains,
+                        dt,
+                    ))
                 }
             }
         }
@@ -369,7 +381,7 @@ impl Controller {
         let r = st.reference.signals();
 
         // Sliding variable (15), STA (16)-(19), control law (21).
-        let z = st.observer.injections(xi, &self.gains);
+        let z = z_end.unwrap_or_else(|| st.observer.injections(xi, &self.gains));
         let sigma = (st.observer.x1_hat - r.x1_d) + (st.observer.x2_hat - r.x2_d);
         let sta_before = st.sta;
         let u_sta = match s.discretization {
@@ -385,7 +397,7 @@ impl Controller {
             &r.x2_d_dot,
             &u_sta,
         );
-        let tau = generalized_force(&m, &eta2, &w);
+        let tau = generalized_force_with(&m, &j, &w);
         check_finite("tau", tau.as_slice()).map_err(|_| StepError::Internal("tau"))?;
 
         // Allocation.
@@ -408,7 +420,7 @@ impl Controller {
             // up, and alpha does not adapt on a step the actuators could not
             // follow (its growth would be a response to saturation, not to
             // the disturbance it is meant to dominate).
-            let deficit = apply_j(&eta2, &chol.solve(&(tau_realised - tau)));
+            let deficit = j.apply(&chol.solve(&(tau_realised - tau)));
             st.sta.v += deficit;
             st.sta.alpha = sta_before.alpha;
         }

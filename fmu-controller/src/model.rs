@@ -12,7 +12,7 @@ use crate::controller::{
 };
 use crate::observer::SlidingModeObserver;
 use crate::reference::{ReferenceState, ReferenceStatus};
-use crate::sta::AdaptiveSuperTwisting;
+use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::types::{Joints, N_DOF, Thrusts, Vec14};
 use aiauv_dynamics::Params;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
@@ -453,10 +453,10 @@ fn build_info() -> ModelInfo {
                    what: &str,
                    units: &dyn Fn(usize) -> &'static str| {
         b.expect_real_at(offset, name);
-        for i in 0..N_DOF {
+        for (i, (_, coordinate)) in XI_NAMES.iter().enumerate() {
             b.real(
                 format!("{name}[{}]", i + 1),
-                format!("{what}, {}", XI_NAMES[i].1),
+                format!("{what}, {coordinate}"),
                 Output,
                 Discrete,
                 None,
@@ -507,13 +507,10 @@ fn build_info() -> ModelInfo {
         &|i| XI_NAMES[i].0,
     );
     b.expect_real_at(vr::ALPHA, "alpha");
-    for i in 0..N_DOF {
+    for (i, (_, coordinate)) in XI_NAMES.iter().enumerate() {
         b.real(
             format!("alpha[{}]", i + 1),
-            format!(
-                "Adaptive super-twisting gain alpha (eq 17-19), {}",
-                XI_NAMES[i].1
-            ),
+            format!("Adaptive super-twisting gain alpha (eq 17-19), {coordinate}"),
             Output,
             Discrete,
             None,
@@ -737,14 +734,18 @@ fn build_info() -> ModelInfo {
 fn settings_from(values: &Values) -> ControllerSettings {
     let r = &values.real;
     let v14 = |o: usize| Vec14::from_column_slice(&r[o..o + 14]);
-    let mut s = ControllerSettings::default();
-    s.observer_l = v14(vr::L);
-    s.sta.epsilon = v14(vr::EPSILON);
-    s.sta.lambda = v14(vr::LAMBDA);
-    s.sta.gamma1 = v14(vr::GAMMA1);
-    s.sta.omega1 = v14(vr::OMEGA1);
-    s.sta.alpha_m = v14(vr::ALPHA_M);
-    s.alpha0 = v14(vr::ALPHA0);
+    let mut s = ControllerSettings {
+        observer_l: v14(vr::L),
+        sta: StaGains {
+            epsilon: v14(vr::EPSILON),
+            lambda: v14(vr::LAMBDA),
+            gamma1: v14(vr::GAMMA1),
+            omega1: v14(vr::OMEGA1),
+            alpha_m: v14(vr::ALPHA_M),
+        },
+        alpha0: v14(vr::ALPHA0),
+        ..ControllerSettings::default()
+    };
     for (k, (_, _, _, field)) in SETTINGS.iter().enumerate() {
         *field(&mut s) = r[vr::SETTINGS + k];
     }
@@ -770,6 +771,28 @@ fn settings_from(values: &Values) -> ControllerSettings {
     // Out-of-range values map to 2, which validation rejects.
     s.output_delay_steps = values.integer[vr::OUTPUT_DELAY_STEPS].clamp(0, 2) as usize;
     s
+}
+
+/// The measurement and the set-point must be finite before any output is
+/// computed from them: a NaN diagnostic must never be read with fmi2OK.
+/// Names the first offending input, as the master's log should.
+fn check_inputs(values: &Values, when: &str) -> Result<(), ModelError> {
+    let Some(bad) = values.real[vr::XI..vr::TAU_THR]
+        .iter()
+        .position(|x| !x.is_finite())
+    else {
+        return Ok(());
+    };
+    let vr = vr::XI + bad;
+    let name = ControllerModel::info()
+        .variables
+        .iter()
+        .find(|v| matches!(v.var_type, VarType::Real { .. }) && v.value_reference as usize == vr)
+        .map_or("?", |v| v.name.as_str());
+    Err(ModelError::Error(format!(
+        "input {name} is {} {when}, expected a finite number; no output was computed from it",
+        values.real[vr]
+    )))
 }
 
 fn measurement(values: &Values) -> Vec14 {
@@ -813,6 +836,18 @@ impl ControllerModel {
     fn write_outputs(controller: &Controller, values: &mut Values) {
         let xi = measurement(values);
         let sp = setpoint(values);
+        Self::write_outputs_for(controller, values, &xi, &sp);
+    }
+
+    /// [`Self::write_outputs`] with the inputs already read from `values`.
+    fn write_outputs_for(
+        controller: &Controller,
+        values: &mut Values,
+        xi: &Vec14,
+        sp: &Isometry3<f64>,
+    ) {
+        let xi = *xi;
+        let sp = *sp;
         let out = *controller.output();
         let r = &mut values.real;
         r[vr::TAU_THR..vr::TAU_THR + 7].copy_from_slice(out.tau_thr.as_slice());
@@ -849,12 +884,12 @@ impl ControllerModel {
                 .iter()
                 .chain(sp.rotation.coords.iter())
                 .all(|x| x.is_finite());
-        let e = if inputs_finite {
-            controller.ee_error(&xi, &sp)
-        } else {
-            Vector6::repeat(f64::NAN)
-        };
-        r[vr::EE_ERROR..vr::EE_ERROR + 6].copy_from_slice(e.as_slice());
+        // With a non-finite input (refused by every caller before this point)
+        // the last finite end-effector error is kept rather than a NaN.
+        if inputs_finite {
+            let e = controller.ee_error(&xi, &sp);
+            r[vr::EE_ERROR..vr::EE_ERROR + 6].copy_from_slice(e.as_slice());
+        }
     }
 
     fn report(&mut self, out: &ControllerOutput, log: &mut dyn Log) {
@@ -948,6 +983,7 @@ impl Model for ControllerModel {
         values: &mut Values,
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
+        check_inputs(values, "at fmi2ExitInitializationMode")?;
         let c = build_controller(values)?;
         log.log(
             Severity::Info,
@@ -968,6 +1004,7 @@ impl Model for ControllerModel {
         values: &mut Values,
         _log: &mut dyn Log,
     ) -> Result<(), ModelError> {
+        check_inputs(values, "when the outputs were read")?;
         match &self.controller {
             Some(c) => Self::write_outputs(c, values),
             // Initialization mode: zero forces, diagnostics from the current
@@ -1005,7 +1042,7 @@ impl Model for ControllerModel {
             }
         };
         let c = self.controller.as_ref().expect("checked above");
-        Self::write_outputs(c, values);
+        Self::write_outputs_for(c, values, &xi, &sp);
         self.report(&out, log);
         Ok(())
     }

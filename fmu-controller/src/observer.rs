@@ -141,47 +141,157 @@ impl<const N: usize> SlidingModeObserver<N> {
         gains: &ObserverGains<N>,
         dt: f64,
     ) {
+        self.step_implicit_injections(x1, known_accel, gains, dt);
+    }
+
+    /// [`Self::step_implicit`], returning the injections of eq (11) at the
+    /// new error e1' = x1 - x1_hat(t + dt), which the step has just solved
+    /// for: |e1'|^(1/3) = c and sgn(e1') = sgn(r), or 0 when e1' = 0. These
+    /// are the values [`Self::injections`] gives after the step, up to the
+    /// rounding of x1 - x1_hat, without its cube root per channel (the
+    /// controller's end-of-step z1, z2).
+    ///
+    /// The Newton iterations of all channels run in lock-step, each channel
+    /// stopping exactly where [`positive_root_cubic`] would (the same bits):
+    /// the channels' divisions then overlap instead of waiting on each other.
+    pub fn step_implicit_injections(
+        &mut self,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        gains: &ObserverGains<N>,
+        dt: f64,
+    ) -> Injections<N> {
+        let mut r = [0.0; N];
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        let mut a = [0.0; N];
+        let mut b = [0.0; N];
+        let mut rhs = [0.0; N];
+        let mut active = [false; N];
+        for i in 0..N {
+            let u = known_accel[i];
+            r[i] = x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - dt * dt * (self.x3_hat[i] + u);
+            let thr = dt * dt * dt * gains.k3[i];
+            if r[i].abs() <= thr {
+                s[i] = if thr > 0.0 { r[i] / thr } else { 0.0 };
+            } else {
+                s[i] = sgn(r[i]);
+                a[i] = dt * gains.k1[i];
+                b[i] = dt * dt * gains.k2[i];
+                rhs[i] = r[i].abs() - thr;
+                c[i] = cubic_start(a[i], b[i], rhs[i]);
+                active[i] = true;
+            }
+        }
+        for _ in 0..CUBIC_MAX_ITERATIONS {
+            let mut any = false;
+            for i in 0..N {
+                let (next, more) = cubic_newton(c[i], a[i], b[i], rhs[i]);
+                if active[i] {
+                    c[i] = next;
+                    active[i] = more;
+                    any |= more;
+                }
+            }
+            if !any {
+                break;
+            }
+        }
+        let mut z = Injections {
+            z1: SVector::zeros(),
+            z2: SVector::zeros(),
+            z3: SVector::zeros(),
+        };
         for i in 0..N {
             let (k1, k2, k3) = (gains.k1[i], gains.k2[i], gains.k3[i]);
-            let u = known_accel[i];
-            let r = x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - dt * dt * (self.x3_hat[i] + u);
-            let thr = dt * dt * dt * k3;
-            let (c, s) = if r.abs() <= thr {
-                (0.0, if thr > 0.0 { r / thr } else { 0.0 })
-            } else {
-                (
-                    positive_root_cubic(dt * k1, dt * dt * k2, r.abs() - thr),
-                    sgn(r),
-                )
-            };
-            let sr = sgn(r);
-            self.x3_hat[i] += dt * k3 * s;
-            self.x2_hat[i] += dt * (self.x3_hat[i] + k2 * c * sr + u);
+            let c = c[i].max(0.0);
+            let sr = sgn(r[i]);
+            self.x3_hat[i] += dt * k3 * s[i];
+            self.x2_hat[i] += dt * (self.x3_hat[i] + k2 * c * sr + known_accel[i]);
             self.x1_hat[i] = x1[i] - sr * c * c * c;
+            let se = if c > 0.0 { sr } else { 0.0 };
+            z.z1[i] = k1 * c * c * se;
+            z.z2[i] = k2 * c * se;
+            z.z3[i] = k3 * se;
         }
+        z
+    }
+}
+
+/// Newton iterations of [`positive_root_cubic`] at most.
+const CUBIC_MAX_ITERATIONS: usize = 60;
+
+/// Newton's start for [`positive_root_cubic`]: the smallest of three upper
+/// bounds of the root, each term of the cubic alone equal to `rhs`:
+/// rhs / b, sqrt(rhs / a), cbrt(rhs). Which one is smallest follows from
+/// products (rhs / b <= sqrt(rhs / a) iff a rhs <= b^2, rhs / b <= cbrt(rhs)
+/// iff rhs^2 <= b^3, sqrt(rhs / a) <= cbrt(rhs) iff rhs <= a^3), so only that
+/// one is computed: the divisions, not the multiplications, set the time of
+/// the observer's step. (Were a comparison to round the wrong way, the
+/// start would be the second smallest bound: still above the root.)
+fn cubic_start(a: f64, b: f64, rhs: f64) -> f64 {
+    let has_lin = b > 0.0;
+    let has_quad = a > 0.0;
+    let lin_below_quad = !has_quad || a * rhs <= b * b;
+    let lin_below_cube = rhs * rhs <= b * b * b;
+    let quad_below_cube = rhs <= a * a * a;
+    if has_lin && lin_below_quad && lin_below_cube {
+        rhs / b
+    } else if has_quad && quad_below_cube && !(has_lin && lin_below_quad) {
+        (rhs / a).sqrt()
+    } else {
+        cbrt_upper(rhs)
+    }
+}
+
+/// cbrt(x) for x > 0 from above, to about 1e-6 relative: a start that only
+/// has to bound the cubic's root, without the ~150 instructions of the
+/// correctly rounded `cbrt` (14 of them per step were 5 % of a doStep's
+/// instructions).
+///
+/// The exponent divided by three through the bit pattern (to a few per cent),
+/// then two Newton steps y <- (2 y + x / y^2) / 3 on y^3 = x, each of which
+/// lands at or above cbrt(x) (arithmetic-geometric mean inequality, up to
+/// rounding) and about squares the relative error. The cubic's root lies
+/// below cbrt(x); were the start ever below it, Newton on the convex cubic
+/// would still converge (its first step overshoots above the root).
+fn cbrt_upper(x: f64) -> f64 {
+    let y = f64::from_bits(x.to_bits() / 3 + 0x2a9f_7893_782d_a1ce);
+    let y = (2.0 * y + x / (y * y)) / 3.0;
+    (2.0 * y + x / (y * y)) / 3.0
+}
+
+/// One Newton step on c^3 + a c^2 + b c - rhs from `c`: the new iterate and
+/// whether to go on (false once the step is below 1e-15 c, or if the
+/// derivative is not positive, when `c` is kept). Branch-free, so the
+/// lock-step loop of [`SlidingModeObserver::step_implicit_injections`] can
+/// evaluate it for every channel and keep what it needs.
+#[inline]
+fn cubic_newton(c: f64, a: f64, b: f64, rhs: f64) -> (f64, bool) {
+    let p = ((c + a) * c + b) * c - rhs;
+    let dp = (3.0 * c + 2.0 * a) * c + b;
+    let usable = dp > 0.0;
+    let step = p / dp;
+    let next = c - step;
+    let converged = step.abs() <= 1e-15 * next.abs();
+    if usable {
+        (next, !converged)
+    } else {
+        (c, false)
     }
 }
 
 /// The positive root c of c^3 + a c^2 + b c = rhs for a, b >= 0, rhs > 0.
 /// Newton's method on this increasing convex function, started above the
 /// root, decreases monotonically to it (quadratic convergence near it).
+/// One channel at a time: the reference the lock-step loop is tested against.
+#[cfg(test)]
 pub(crate) fn positive_root_cubic(a: f64, b: f64, rhs: f64) -> f64 {
-    let mut c = rhs.cbrt();
-    if b > 0.0 {
-        c = c.min(rhs / b);
-    }
-    if a > 0.0 {
-        c = c.min((rhs / a).sqrt());
-    }
-    for _ in 0..60 {
-        let p = ((c + a) * c + b) * c - rhs;
-        let dp = (3.0 * c + 2.0 * a) * c + b;
-        if !(dp > 0.0) {
-            break;
-        }
-        let step = p / dp;
-        c -= step;
-        if step.abs() <= 1e-15 * c.abs() {
+    let mut c = cubic_start(a, b, rhs);
+    for _ in 0..CUBIC_MAX_ITERATIONS {
+        let (next, more) = cubic_newton(c, a, b, rhs);
+        c = next;
+        if !more {
             break;
         }
     }
@@ -292,6 +402,161 @@ mod tests {
         assert!((obs.x2_hat[0] - 0.5 * c * t * t).abs() < 1e-3);
         // k3 dt = 3.6e-3 bounds the chattering of x3 around F = 0.
         assert!(obs.x3_hat[0].abs() < 1e-2, "x3 = {}", obs.x3_hat[0]);
+    }
+
+    #[test]
+    fn lock_step_implicit_step_is_the_channel_by_channel_one() {
+        // The implicit step as first written, one channel and one Newton
+        // loop at a time: the lock-step version must give the same bits.
+        fn reference<const N: usize>(
+            o: &mut SlidingModeObserver<N>,
+            x1: &SVector<f64, N>,
+            known: &SVector<f64, N>,
+            g: &ObserverGains<N>,
+            dt: f64,
+        ) {
+            for i in 0..N {
+                let (k1, k2, k3) = (g.k1[i], g.k2[i], g.k3[i]);
+                let u = known[i];
+                let r = x1[i] - o.x1_hat[i] - dt * o.x2_hat[i] - dt * dt * (o.x3_hat[i] + u);
+                let thr = dt * dt * dt * k3;
+                let (c, s) = if r.abs() <= thr {
+                    (0.0, if thr > 0.0 { r / thr } else { 0.0 })
+                } else {
+                    (
+                        positive_root_cubic(dt * k1, dt * dt * k2, r.abs() - thr),
+                        sgn(r),
+                    )
+                };
+                let sr = sgn(r);
+                o.x3_hat[i] += dt * k3 * s;
+                o.x2_hat[i] += dt * (o.x3_hat[i] + k2 * c * sr + u);
+                o.x1_hat[i] = x1[i] - sr * c * c * c;
+            }
+        }
+        type V14 = SVector<f64, 14>;
+        let gains = ObserverGains::<14>::from_l(&V14::from_fn(|i, _| 1.0 + i as f64));
+        let mut seed = 11u64;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        };
+        let mut newton_channels = 0;
+        let mut zero_channels = 0;
+        for trial in 0..400 {
+            // Errors from 1e-16 to 1 (both branches, short and long Newton
+            // runs), steps from 1e-5 to 1e-1.
+            let scale = 10f64.powi(-(trial % 17));
+            let dt = 10f64.powi(-1 - (trial % 5));
+            let x1 = V14::from_fn(|_, _| 3.0 * rnd());
+            let mut obs = SlidingModeObserver::new(&(x1 + V14::from_fn(|_, _| scale * rnd())));
+            obs.x2_hat = V14::from_fn(|_, _| scale * rnd());
+            obs.x3_hat = V14::from_fn(|_, _| rnd());
+            let known = V14::from_fn(|_, _| rnd());
+            let mut expected = obs;
+            reference(&mut expected, &x1, &known, &gains, dt);
+            let z = obs.step_implicit_injections(&x1, &known, &gains, dt);
+            assert_eq!(obs, expected, "trial {trial}");
+            // The injections returned are those at the new error.
+            let after = obs.injections(&x1, &gains);
+            for i in 0..14 {
+                if z.z3[i] == 0.0 {
+                    // e1' = 0 exactly (x1_hat = x1 - 0).
+                    zero_channels += 1;
+                    assert_eq!((z.z1[i], z.z2[i]), (0.0, 0.0));
+                    assert_eq!((after.z1[i], after.z2[i], after.z3[i]), (0.0, 0.0, 0.0));
+                    continue;
+                }
+                let c = (z.z2[i] / gains.k2[i]).abs();
+                if after.z3[i] == 0.0 {
+                    // c^3 below the rounding of x1 - sgn c^3 (|x1| <= 3):
+                    // the recomputed error is 0, the solved one is not.
+                    assert!(c * c * c <= 1e-15, "trial {trial} channel {i}: c = {c:e}");
+                    continue;
+                }
+                newton_channels += 1;
+                assert_eq!(z.z3[i], after.z3[i], "trial {trial} channel {i}");
+                // |e1'| recomputed is c^3 + d with |d| <= ulp(3) = 4.4e-16,
+                // so its cube root differs by d / (3 |e1'|) relative.
+                let e = (x1[i] - obs.x1_hat[i]).abs();
+                let tol = (1e-15 / e).min(1.0) + 1e-14;
+                let d2 = ((z.z2[i] - after.z2[i]) / after.z2[i]).abs();
+                let d1 = ((z.z1[i] - after.z1[i]) / after.z1[i]).abs();
+                assert!(
+                    d2 < tol && d1 < 2.0 * tol,
+                    "trial {trial} channel {i}: {d2:e} {d1:e} (e {e:e})"
+                );
+            }
+        }
+        assert!(newton_channels > 1000 && zero_channels > 100);
+    }
+
+    #[test]
+    fn cube_root_start_is_an_upper_bound_and_close() {
+        for k in -300..300 {
+            for m in [1.0, 1.3, 2.0, 2.9, 5.5, 7.99] {
+                let x = m * 10f64.powi(k);
+                let y = cbrt_upper(x);
+                let exact = x.cbrt();
+                // Above to rounding, within 1e-5 (the start of a Newton
+                // iteration that converges quadratically from there).
+                assert!(y >= exact * (1.0 - 1e-15), "x {x:e}: {y:e} < {exact:e}");
+                assert!(y <= exact * (1.0 + 1e-5), "x {x:e}: {y:e} vs {exact:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn cubic_start_is_the_smallest_bound() {
+        for (a, b) in [
+            (0.011, 2.7e-5),
+            (0.1, 1e-2),
+            (1e-4, 1e-8),
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (0.0, 3.0),
+        ] {
+            for k in -40..12 {
+                let rhs = 2.3 * 10f64.powi(k);
+                let mut smallest = rhs.cbrt();
+                if b > 0.0 {
+                    smallest = smallest.min(rhs / b);
+                }
+                if a > 0.0 {
+                    smallest = smallest.min((rhs / a).sqrt());
+                }
+                let c = cubic_start(a, b, rhs);
+                assert!(
+                    (c - smallest).abs() <= 1e-5 * smallest,
+                    "a {a} b {b} rhs {rhs:e}: {c:e} vs {smallest:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn root_of_the_cubic() {
+        // c^3 + a c^2 + b c = rhs, across the regimes of the implicit step
+        // (linear, quadratic or cubic term dominant); checked by the residual.
+        for (a, b) in [
+            (0.011, 2.7e-5),
+            (0.1, 1e-2),
+            (1e-4, 1e-8),
+            (0.0, 0.0),
+            (2.0, 0.0),
+        ] {
+            for k in -20..6 {
+                let rhs = 3.7 * 10f64.powi(k);
+                let c = positive_root_cubic(a, b, rhs);
+                let p = ((c + a) * c + b) * c;
+                assert!(
+                    c > 0.0 && ((p - rhs) / rhs).abs() < 1e-14,
+                    "a {a} b {b} rhs {rhs:e}: c {c:e}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -30,12 +30,12 @@
 //! - K e is limited in norm (linear and angular separately), which bounds the
 //!   reference speeds for large set-point changes without a discontinuity.
 
-use crate::linalg::{damping, min_eigenvalue, reset_direction};
-use crate::transforms::{apply_j, apply_j_dot, euler_regular};
+use crate::linalg::{CholeskyFactor, damping, min_eigenvalue, reset_direction, symmetric_product};
+use crate::transforms::VelocityTransform;
 use crate::types::{Joints, Mat6x14, N_DOF, Vec14};
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_dynamics::{Config, Robot};
-use nalgebra::{Isometry3, Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix6, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
 
 /// What the reference generator needs from a kinematic model; implemented by
 /// the dynamics crate's [`Robot`] and, in tests, by independent models.
@@ -44,6 +44,12 @@ pub trait EndEffectorKinematics {
     fn ee_pose(&self, c: &Config) -> Isometry3<f64>;
     /// J_ee(q): ee twist [v; omega] in the ee frame = J_ee zeta.
     fn ee_jacobian(&self, q: &Joints) -> Mat6x14;
+    /// Both for one configuration (what the CLIK needs every sub-step). The
+    /// default calls the two; a model whose Jacobian already holds the
+    /// forward kinematics overrides it.
+    fn ee_pose_and_jacobian(&self, c: &Config) -> (Isometry3<f64>, Mat6x14) {
+        (self.ee_pose(c), self.ee_jacobian(&c.q))
+    }
 }
 
 impl EndEffectorKinematics for Robot {
@@ -53,6 +59,40 @@ impl EndEffectorKinematics for Robot {
     fn ee_jacobian(&self, q: &Joints) -> Mat6x14 {
         self.end_effector_jacobian(q)
     }
+    /// One pass of forward kinematics instead of two: the pose is read off
+    /// the Jacobian's base block ([`ee_pose_from_jacobian`]), which the
+    /// dynamics library builds from the same link transforms as its
+    /// `end_effector_pose` (agreement to rounding is tested).
+    fn ee_pose_and_jacobian(&self, c: &Config) -> (Isometry3<f64>, Mat6x14) {
+        let j = self.end_effector_jacobian(&c.q);
+        (ee_pose_from_jacobian(c, &j), j)
+    }
+}
+
+/// The end-effector pose in NED from the base pose of `c` and the base block
+/// of J_ee(q).
+///
+/// With the joints frozen the end effector moves rigidly with the base, so the
+/// base columns of J_ee (base twist [v; omega] in base coordinates -> ee twist
+/// in ee coordinates) are the motion transform X = [E, -E [r]x; 0, E] from the
+/// base frame to the ee frame: E = R_be^T (R_be the ee axes in base
+/// coordinates) and r the ee origin in base coordinates. Hence R_be = E^T
+/// (angular block transposed) and [r]x = -R_be B (B the linear-angular
+/// block); r is taken from the antisymmetric part. Then p_ee = eta1 + R_b r
+/// and R_ee = R_b R_be.
+pub fn ee_pose_from_jacobian(c: &Config, j: &Mat6x14) -> Isometry3<f64> {
+    let r_be = j.fixed_view::<3, 3>(3, 3).transpose();
+    let s = -(r_be * j.fixed_view::<3, 3>(0, 3));
+    let r = Vector3::new(
+        0.5 * (s[(2, 1)] - s[(1, 2)]),
+        0.5 * (s[(0, 2)] - s[(2, 0)]),
+        0.5 * (s[(1, 0)] - s[(0, 1)]),
+    );
+    let q_be = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r_be));
+    Isometry3::from_parts(
+        Translation3::from(c.eta1 + c.orientation * r),
+        c.orientation * q_be,
+    )
 }
 
 /// Settings of the reference generator (FMU parameters `ik_*`, `joint_limit*`).
@@ -221,9 +261,9 @@ impl ReferenceState {
 
     /// x1_d, x2_d and their derivatives (exact for the integrated reference).
     pub fn signals(&self) -> ReferenceSignals {
-        let eta2_d = self.xi_d.fixed_rows::<3>(3).into_owned();
-        let x2_d = apply_j(&eta2_d, &self.zeta_d);
-        let x2_d_dot = apply_j_dot(&eta2_d, &self.zeta_d) + apply_j(&eta2_d, &self.zeta_d_dot);
+        let j = VelocityTransform::new(&self.xi_d.fixed_rows::<3>(3).into_owned());
+        let x2_d = j.apply(&self.zeta_d);
+        let x2_d_dot = j.apply_dot(&self.zeta_d) + j.apply(&self.zeta_d_dot);
         ReferenceSignals {
             x1_d: self.xi_d,
             x2_d,
@@ -240,8 +280,7 @@ impl ReferenceState {
         s: &ReferenceSettings,
     ) -> (Vec14, ReferenceStatus) {
         let config = self.config();
-        let ee = kin.ee_pose(&config);
-        let j = kin.ee_jacobian(&config.q);
+        let (ee, j) = kin.ee_pose_and_jacobian(&config);
         let e = pose_error(&ee, setpoint);
 
         // Task-space command K e, each half limited in norm.
@@ -276,12 +315,13 @@ impl ReferenceState {
             let wc = w_inv[c];
             jw.column_mut(c).scale_mut(wc);
         }
-        let a: Matrix6<f64> = jw * j.transpose();
-        // One factorisation serves the eigenvalue estimate and, away from
+        let a: Matrix6<f64> = symmetric_product(&jw, &j);
+        // One factorisation serves the eigenvalue estimate (through the
+        // explicit inverse, see CholeskyFactor::inverse) and, away from
         // singularities (mu = 0), the solves.
-        let plain = a.cholesky();
+        let plain = CholeskyFactor::new(&a);
         let s2_min = match &plain {
-            Some(c) => min_eigenvalue(&a, c, &mut self.u_min, 2),
+            Some(c) => min_eigenvalue(&a, &c.inverse(), &mut self.u_min, 2),
             None => 0.0,
         };
         let mu2 = damping(s2_min, s.singular_threshold, s.damping_max);
@@ -293,7 +333,7 @@ impl ReferenceState {
                 } else {
                     s.damping_max.max(1e-300)
                 };
-                (a + Matrix6::identity() * d).cholesky()
+                CholeskyFactor::new(&(a + Matrix6::identity() * d))
             }
         };
         let Some(chol) = chol else {
@@ -312,7 +352,13 @@ impl ReferenceState {
         // Secondary: z0 = -k_ns W^-1 g, projected on the (W-weighted) null space
         // of the task: z0 - W^-1 J^T A^-1 J z0.
         let z0 = grad.component_mul(&w_inv) * (-s.nullspace_gain);
-        let zeta_ns = z0 - jw.transpose() * chol.solve(&(j * z0));
+        // Zero (every joint below its activation angle, the usual case): so
+        // is its projection, up to the sign of zero.
+        let zeta_ns = if z0.iter().all(|&x| x == 0.0) {
+            Vec14::zeros()
+        } else {
+            z0 - jw.transpose() * chol.solve(&(j * z0))
+        };
         (
             zeta_task + zeta_ns,
             ReferenceStatus {
@@ -337,7 +383,8 @@ impl ReferenceState {
         let mut status = ReferenceStatus::default();
         for _ in 0..n {
             let eta2_d = self.xi_d.fixed_rows::<3>(3).into_owned();
-            if !euler_regular(&eta2_d) {
+            let j = VelocityTransform::new(&eta2_d);
+            if !j.regular() {
                 return Err(format!(
                     "the reference pitch theta_d = {} rad reached the Euler-angle singularity (Remark 1)",
                     eta2_d[1]
@@ -347,7 +394,7 @@ impl ReferenceState {
             status = st;
             let acc = (zeta_ik - self.zeta_d) * (wf * wf) - self.zeta_d_dot * (2.0 * wf);
             // Semi-implicit Euler: stable for wf dt < 2, here wf dt <= 0.05.
-            let xi_rate = apply_j(&eta2_d, &self.zeta_d);
+            let xi_rate = j.apply(&self.zeta_d);
             self.zeta_d_dot += acc * dt;
             self.zeta_d += self.zeta_d_dot * dt;
             self.xi_d += xi_rate * dt;
@@ -586,6 +633,37 @@ mod tests {
         assert!(zeta.iter().all(|x| x.is_finite()));
         // Damped least squares: the velocity stays bounded (|J^T e| / mu^2).
         assert!(zeta.amax() < 10.0, "{}", zeta.amax());
+    }
+
+    #[test]
+    fn pose_read_off_the_jacobian_is_the_forward_kinematics() {
+        // Against the dynamics library's own forward kinematics (what the
+        // Robot override replaces) and the independent chain of the tests.
+        let robot = Robot::new(&aiauv_dynamics::Params::default()).unwrap();
+        let chain = EelumeChain::default();
+        let mut xi = bent_xi();
+        xi[3] = -0.4;
+        xi[4] = 0.6;
+        for k in 0..6 {
+            xi[5] = 0.3 + 0.9 * k as f64;
+            xi[6 + k] = -0.8 + 0.3 * k as f64;
+            let c = config_from_xi(&xi);
+            let reference = robot.end_effector_pose(&c);
+            let (pose, j) = robot.ee_pose_and_jacobian(&c);
+            assert_eq!(j, robot.end_effector_jacobian(&c.q));
+            // Positions O(5 m), rotations O(1): rounding of two different
+            // products of eight joint transforms.
+            let dp = (pose.translation.vector - reference.translation.vector).amax();
+            let dr = pose.rotation.angle_to(&reference.rotation);
+            assert!(dp < 1e-13 && dr < 1e-13, "dp {dp:e}, dr {dr:e}");
+            // The chain's Jacobian is by central differences (h = 1e-6:
+            // rounding eps / h ~ 1e-10 per entry); a sign or transpose slip
+            // in the relation would be O(1).
+            let from_chain = ee_pose_from_jacobian(&c, &chain.ee_jacobian(&c.q));
+            let fk = chain.fk(&c);
+            assert!((from_chain.translation.vector - fk.translation.vector).amax() < 1e-8);
+            assert!(from_chain.rotation.angle_to(&fk.rotation) < 1e-8);
+        }
     }
 
     #[test]

@@ -22,6 +22,10 @@ pub fn rotation(eta2: &Vector3<f64>) -> Matrix3<f64> {
 pub fn euler_rate(eta2: &Vector3<f64>) -> Matrix3<f64> {
     let (sp, cp) = eta2[0].sin_cos();
     let (st, ct) = eta2[1].sin_cos();
+    euler_rate_from(sp, cp, st, ct)
+}
+
+fn euler_rate_from(sp: f64, cp: f64, st: f64, ct: f64) -> Matrix3<f64> {
     let tt = st / ct;
     Matrix3::new(1.0, sp * tt, cp * tt, 0.0, cp, -sp, 0.0, sp / ct, cp / ct)
 }
@@ -30,6 +34,10 @@ pub fn euler_rate(eta2: &Vector3<f64>) -> Matrix3<f64> {
 pub fn euler_rate_inverse(eta2: &Vector3<f64>) -> Matrix3<f64> {
     let (sp, cp) = eta2[0].sin_cos();
     let (st, ct) = eta2[1].sin_cos();
+    euler_rate_inverse_from(sp, cp, st, ct)
+}
+
+fn euler_rate_inverse_from(sp: f64, cp: f64, st: f64, ct: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, -st, 0.0, cp, sp * ct, 0.0, -sp, cp * ct)
 }
 
@@ -37,6 +45,16 @@ pub fn euler_rate_inverse(eta2: &Vector3<f64>) -> Matrix3<f64> {
 pub fn euler_rate_derivative(eta2: &Vector3<f64>, eta2_dot: &Vector3<f64>) -> Matrix3<f64> {
     let (sp, cp) = eta2[0].sin_cos();
     let (st, ct) = eta2[1].sin_cos();
+    euler_rate_derivative_from(sp, cp, st, ct, eta2_dot)
+}
+
+fn euler_rate_derivative_from(
+    sp: f64,
+    cp: f64,
+    st: f64,
+    ct: f64,
+    eta2_dot: &Vector3<f64>,
+) -> Matrix3<f64> {
     let tt = st / ct;
     let c2 = 1.0 / (ct * ct);
     let d_phi = Matrix3::new(
@@ -67,6 +85,99 @@ pub fn euler_rate_derivative(eta2: &Vector3<f64>, eta2_dot: &Vector3<f64>) -> Ma
 /// True when T(eta2) is defined to working accuracy.
 pub fn euler_regular(eta2: &Vector3<f64>) -> bool {
     eta2[1].cos().abs() > EULER_SINGULARITY_COS
+}
+
+/// J(eta2) of eq (5) evaluated once for one eta2: R, T and T^-1 from one
+/// sine and cosine per angle, for the several products a step needs with the
+/// same eta2 (the functions below recompute them on every call).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VelocityTransform {
+    /// R(eta2), body to NED.
+    pub r: Matrix3<f64>,
+    /// T(eta2), omega -> eta2_dot (infinite entries at theta = +-90 deg:
+    /// check [`VelocityTransform::regular`]).
+    pub t: Matrix3<f64>,
+    /// T(eta2)^-1 = J_ko.
+    pub t_inv: Matrix3<f64>,
+    sin_phi: f64,
+    cos_phi: f64,
+    sin_theta: f64,
+    cos_theta: f64,
+}
+
+impl VelocityTransform {
+    /// The same values as [`rotation`], [`euler_rate`] and
+    /// [`euler_rate_inverse`] (same formulas, bit for bit).
+    pub fn new(eta2: &Vector3<f64>) -> Self {
+        let (sp, cp) = eta2[0].sin_cos();
+        let (st, ct) = eta2[1].sin_cos();
+        let (sy, cy) = eta2[2].sin_cos();
+        // Rotation3::from_euler_angles, written out so the sines are shared.
+        let r = Matrix3::new(
+            cy * ct,
+            cy * st * sp - sy * cp,
+            cy * st * cp + sy * sp,
+            sy * ct,
+            sy * st * sp + cy * cp,
+            sy * st * cp - cy * sp,
+            -st,
+            ct * sp,
+            ct * cp,
+        );
+        Self {
+            r,
+            t: euler_rate_from(sp, cp, st, ct),
+            t_inv: euler_rate_inverse_from(sp, cp, st, ct),
+            sin_phi: sp,
+            cos_phi: cp,
+            sin_theta: st,
+            cos_theta: ct,
+        }
+    }
+
+    /// True when T(eta2) is defined to working accuracy (as [`euler_regular`]).
+    pub fn regular(&self) -> bool {
+        self.cos_theta.abs() > EULER_SINGULARITY_COS
+    }
+
+    /// J(eta2) zeta.
+    pub fn apply(&self, zeta: &Vec14) -> Vec14 {
+        let mut out = *zeta;
+        out.fixed_rows_mut::<3>(0)
+            .copy_from(&(self.r * zeta.fixed_rows::<3>(0)));
+        out.fixed_rows_mut::<3>(3)
+            .copy_from(&(self.t * zeta.fixed_rows::<3>(3)));
+        out
+    }
+
+    /// J(eta2)^-1 x.
+    pub fn apply_inverse(&self, x: &Vec14) -> Vec14 {
+        let mut out = *x;
+        out.fixed_rows_mut::<3>(0)
+            .copy_from(&(self.r.transpose() * x.fixed_rows::<3>(0)));
+        out.fixed_rows_mut::<3>(3)
+            .copy_from(&(self.t_inv * x.fixed_rows::<3>(3)));
+        out
+    }
+
+    /// d/dt(J(eta2)) zeta, as [`apply_j_dot`].
+    pub fn apply_dot(&self, zeta: &Vec14) -> Vec14 {
+        let v = zeta.fixed_rows::<3>(0).into_owned();
+        let omega = zeta.fixed_rows::<3>(3).into_owned();
+        let eta2_dot = self.t * omega;
+        let t_dot = euler_rate_derivative_from(
+            self.sin_phi,
+            self.cos_phi,
+            self.sin_theta,
+            self.cos_theta,
+            &eta2_dot,
+        );
+        let mut out = Vec14::zeros();
+        out.fixed_rows_mut::<3>(0)
+            .copy_from(&(self.r * omega.cross(&v)));
+        out.fixed_rows_mut::<3>(3).copy_from(&(t_dot * omega));
+        out
+    }
 }
 
 /// J(eta2) zeta.
@@ -139,6 +250,31 @@ mod tests {
         let fd = (half(dt) - half(-dt)) / (2.0 * dt);
         // Central difference: O(dt^2) truncation, O(eps/dt) = 1e-9 rounding.
         assert!((fd - euler_rate(&e) * omega).amax() < 1e-7);
+    }
+
+    #[test]
+    fn velocity_transform_equals_the_functions_bit_for_bit() {
+        // The controller uses VelocityTransform where it used the functions:
+        // the same formulas must give the same bits, so nothing moves.
+        for e in [
+            eta2(),
+            Vector3::new(-2.9, 1.2, -0.4),
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(1e-9, -1.5, 3.1),
+        ] {
+            let j = VelocityTransform::new(&e);
+            assert_eq!(j.r, rotation(&e));
+            assert_eq!(j.t, euler_rate(&e));
+            assert_eq!(j.t_inv, euler_rate_inverse(&e));
+            assert_eq!(j.regular(), euler_regular(&e));
+            let zeta = Vec14::from_fn(|i, _| 0.3 * i as f64 - 1.7);
+            assert_eq!(j.apply(&zeta), apply_j(&e, &zeta));
+            assert_eq!(j.apply_inverse(&zeta), apply_j_inverse(&e, &zeta));
+            assert_eq!(j.apply_dot(&zeta), apply_j_dot(&e, &zeta));
+        }
+        // Near the singularity the check agrees too.
+        let e = Vector3::new(0.1, std::f64::consts::FRAC_PI_2 - 1e-4, 0.2);
+        assert!(!VelocityTransform::new(&e).regular() && !euler_regular(&e));
     }
 
     #[test]

@@ -32,19 +32,34 @@ fn xi_of(s: &PlantState, euler: &mut Vector3<f64>) -> Vec14 {
     xi
 }
 
-/// Runs `t_end` seconds with communication step `h`. `jacobi`: the plant
-/// receives the controller's previous output (one extra step of delay), as
-/// with a Jacobi master; otherwise Gauss-Seidel (controller first).
+/// The time grid of a run: `t_end` seconds with communication step `h`, the
+/// errors after settling taken over the last `settled` seconds.
+#[derive(Clone, Copy, Debug)]
+pub struct Schedule {
+    pub h: f64,
+    pub t_end: f64,
+    pub settled: f64,
+}
+
+/// 20 s at 1 ms, the last 5 s counted as settled.
+pub const RUN_1MS: Schedule = Schedule {
+    h: 1e-3,
+    t_end: 20.0,
+    settled: 5.0,
+};
+
+/// Runs the `schedule`. `jacobi`: the plant receives the controller's
+/// previous output (one extra step of delay), as with a Jacobi master;
+/// otherwise Gauss-Seidel (controller first).
 pub fn run(
     xi0: &Vec14,
     setpoint: &Isometry3<f64>,
     settings: ControllerSettings,
     plant_params: &Params,
-    h: f64,
-    t_end: f64,
-    settled: f64,
+    schedule: Schedule,
     jacobi: bool,
 ) -> Report {
+    let Schedule { h, t_end, settled } = schedule;
     let robot = Robot::new(plant_params).unwrap();
     let mut ctl = Controller::new(settings).unwrap();
     let mut s = PlantState {
@@ -150,9 +165,7 @@ fn tracking_converges_from_a_bent_start() {
         &sp,
         ControllerSettings::default(),
         &Params::default(),
-        1e-3,
-        20.0,
-        5.0,
+        RUN_1MS,
         false,
     );
     print("bent start, Gauss-Seidel, h = 1 ms", &r);
@@ -185,7 +198,7 @@ fn jacobi_master_ordering_also_converges() {
         output_delay_steps: 1,
         ..ControllerSettings::default()
     };
-    let r = run(&xi0, &sp, s, &Params::default(), 1e-3, 20.0, 5.0, true);
+    let r = run(&xi0, &sp, s, &Params::default(), RUN_1MS, true);
     print("bent start, Jacobi, h = 1 ms", &r);
     assert!(r.max_err_settled.amax() < 1e-4);
     assert!(r.ee_error_final < 1e-3, "ee error {}", r.ee_error_final);
@@ -204,9 +217,7 @@ fn default_scenario_from_the_straight_start() {
         &sp,
         ControllerSettings::default(),
         &Params::default(),
-        1e-3,
-        20.0,
-        5.0,
+        RUN_1MS,
         false,
     );
     print("default scenario (straight start)", &r);
@@ -230,8 +241,8 @@ fn robust_to_a_wrong_model() {
     );
     let mut s = ControllerSettings::default();
     s.params.added_mass_ca = 0.8;
-    s.params.rho = 0.9 * s.params.rho;
-    let r = run(&xi0, &sp, s, &Params::default(), 1e-3, 20.0, 5.0, false);
+    s.params.rho *= 0.9;
+    let r = run(&xi0, &sp, s, &Params::default(), RUN_1MS, false);
     print("wrong model", &r);
     assert!(r.max_err_settled.amax() < 1e-4);
     assert!(r.ee_error_final < 1e-3);
@@ -266,7 +277,8 @@ fn step_study() {
                 ..ControllerSettings::default()
             };
             let r = std::panic::catch_unwind(|| {
-                run(&xi0, &sp, s, &Params::default(), h, 20.0, 5.0, false)
+                let schedule = Schedule { h, ..RUN_1MS };
+                run(&xi0, &sp, s, &Params::default(), schedule, false)
             });
             match r {
                 Ok(r) => print(&format!("h = {h:e} s, {name}"), &r),

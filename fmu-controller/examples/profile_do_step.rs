@@ -1,0 +1,84 @@
+//! A fixed number of controller doSteps in the benchmark's scenario, for an
+//! instruction-count profile that does not depend on the machine's load:
+//!
+//! ```text
+//! cargo build --profile bench -p fmu-controller --example profile_do_step
+//! valgrind --tool=callgrind --toggle-collect='*profile_do_step::measured_steps*' \
+//!     target/release/examples/profile_do_step 2000
+//! callgrind_annotate --inclusive=yes callgrind.out.<pid>
+//! ```
+//!
+//! (The bench profile is the release one with debug info, for line-level
+//! annotation; it builds into `target/release`.) Instructions per doStep =
+//! the collected total / the step count. Without valgrind, the wall-clock
+//! figure it prints over a few 100 000 steps is a quick A/B between builds.
+
+use std::fmt;
+
+use aiauv_controller::ControllerModel;
+use aiauv_controller::model::vr;
+use fmi2_export::{Log, Model, Severity, Values, VarType};
+
+struct Silent;
+impl Log for Silent {
+    fn log(&mut self, _: Severity, _: &'static str, _: fmt::Arguments<'_>) {}
+}
+
+fn start_values() -> Values {
+    let info = ControllerModel::info();
+    let mut v = Values::default();
+    for var in &info.variables {
+        let i = var.value_reference as usize;
+        match &var.var_type {
+            VarType::Real { start, .. } => {
+                v.real.resize(v.real.len().max(i + 1), 0.0);
+                v.real[i] = start.unwrap_or(0.0);
+            }
+            VarType::Integer { start, .. } => {
+                v.integer.resize(v.integer.len().max(i + 1), 0);
+                v.integer[i] = start.unwrap_or(0);
+            }
+            VarType::Boolean { start } => {
+                v.boolean.resize(v.boolean.len().max(i + 1), false);
+                v.boolean[i] = start.unwrap_or(false);
+            }
+        }
+    }
+    v
+}
+
+/// The measured steps (what `--toggle-collect` selects).
+#[inline(never)]
+fn measured_steps(m: &mut ControllerModel, v: &mut Values, t: &mut f64, n: usize) {
+    run_steps(m, v, t, n);
+}
+
+fn run_steps(m: &mut ControllerModel, v: &mut Values, t: &mut f64, n: usize) {
+    for _ in 0..n {
+        m.do_step(v, *t, 1e-3, &mut Silent).unwrap();
+        *t += 1e-3;
+    }
+}
+
+fn main() {
+    let n: usize = std::env::args()
+        .nth(1)
+        .map(|a| a.parse().expect("the step count, a positive integer"))
+        .unwrap_or(2000);
+    let mut v = start_values();
+    let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
+    v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
+    let mut m = ControllerModel::new();
+    m.exit_initialization(&mut v, &mut Silent).unwrap();
+    let mut t = 0.0;
+    // The benchmark's warm-up: past the first step's start of the reference.
+    run_steps(&mut m, &mut v, &mut t, 100);
+    let start = std::time::Instant::now();
+    measured_steps(&mut m, &mut v, &mut t, n);
+    let per_step = start.elapsed().as_secs_f64() / n as f64;
+    println!(
+        "{n} doSteps, {:.3} us per step (wall clock), tau_thr[1] = {:.6e}",
+        per_step * 1e6,
+        v.real[vr::TAU_THR]
+    );
+}
