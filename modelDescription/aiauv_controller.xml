@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{af40bc64-768f-8626-b1b9-b9561ca5cd0b}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{78af1baf-86e2-8548-8d01-e16a5e1321d1}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -887,7 +887,7 @@
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="discretization" valueReference="1" description="Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md&apos;s baseline, needs a step of about 1e-4 s)" causality="parameter" variability="fixed">
+    <ScalarVariable name="discretization" valueReference="1" description="Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md&apos;s baseline, diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="output_delay_steps" valueReference="2" description="Steps between an output and the step over which the plant applies it, so the observer is fed the force actually applied: 0 = Gauss-Seidel master stepping the controller first (default), 1 = Jacobi master" causality="parameter" variability="fixed">

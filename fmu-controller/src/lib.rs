@@ -28,7 +28,8 @@
 //! Deviations from the paper and why (details in the README): the observer
 //! and the STA are discretised by implicit Euler by default (forward Euler,
 //! the paper's continuous-time equations sampled at 1 ms, chatters enough to
-//! saturate the thrusters and diverge; it works at about 1e-4 s and is kept as
+//! saturate the thrusters and diverge, in the closed-loop step study at every
+//! step tried down to 1e-4 s (the paper used 1e-5 s); it is kept as
 //! `discretization = 0`); an anti-windup on the STA integrator when the
 //! thrusters saturate; and `output_delay_steps` so that the observer is fed
 //! the force the plant really applies under a Jacobi master.

@@ -686,7 +686,7 @@ fn build_info() -> ModelInfo {
         "discretization",
         "Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with \
          set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md's baseline, \
-         needs a step of about 1e-4 s)",
+         diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)",
         1,
         0,
         1,
