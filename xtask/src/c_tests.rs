@@ -12,44 +12,8 @@ use crate::fmus::FMUS;
 use crate::generate::HEADER;
 use crate::paths::{cargo, release_library, workspace_root};
 
-/// Every function a complete FMI 2.0 Co-Simulation FMU exports
-/// (docs: shared/design/fmi.md; FMI 2.0.4 sections 2.1 and 4.2).
-const REQUIRED: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+/// Every function a complete FMI 2.0 Co-Simulation FMU exports.
+const REQUIRED: [&str; 34] = fmi2_export::FMI2_CS_FUNCTIONS;
 
 fn run(cmd: &mut Command) -> String {
     let out = cmd

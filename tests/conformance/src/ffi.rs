@@ -136,7 +136,9 @@ pub type GetIntegerStatus = unsafe extern "C" fn(Component, c_int, *mut Integer)
 pub type GetStringStatus = unsafe extern "C" fn(Component, c_int, *mut FmiString) -> Status;
 
 /// The names of every function of a complete FMI 2.0 Co-Simulation FMU, in the
-/// order of [`Api`] (FMI 2.0.4 sections 2.1 and 4.2).
+/// order of [`Api`] (FMI 2.0.4 sections 2.1 and 4.2). Transcribed from the
+/// standard here, not taken from fmi2-export's list: the suite is the
+/// independent oracle of the layer it tests.
 pub const FUNCTION_NAMES: [&str; 34] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
