@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{78af1baf-86e2-8548-8d01-e16a5e1321d1}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{6703ea48-232c-8977-89bd-4cfcfd88928e}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -110,778 +110,826 @@
     <ScalarVariable name="ee_setpoint_euler[3]" valueReference="19" description="End-effector set-point orientation, yaw psi (R = Rz(psi) Ry(theta) Rx(phi), to NED)" causality="input" variability="continuous">
       <Real unit="rad" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[1]" valueReference="20" description="Commanded force of thruster 1: link 3, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[1])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="thrust_measured[1]" valueReference="20" description="Force thruster 1: link 3, +z (down) applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[1]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_measured[2]" valueReference="21" description="Force thruster 2: link 3, +y (starboard) applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[2]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_measured[3]" valueReference="22" description="Force thruster 3: link 5, +x (forward), port applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[3]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_measured[4]" valueReference="23" description="Force thruster 4: link 5, +x (forward), starboard applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[4]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_measured[5]" valueReference="24" description="Force thruster 5: link 5, +z (down) applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[5]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_measured[6]" valueReference="25" description="Force thruster 6: link 7, +y (starboard) applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[6]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_measured[7]" valueReference="26" description="Force thruster 7: link 7, +z (down) applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[7]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[1]" valueReference="27" description="Torque of joint 1 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[1]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[2]" valueReference="28" description="Torque of joint 2 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[2]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[3]" valueReference="29" description="Torque of joint 3 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[3]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[4]" valueReference="30" description="Torque of joint 4 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[4]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[5]" valueReference="31" description="Torque of joint 5 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[5]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[6]" valueReference="32" description="Torque of joint 6 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[6]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[7]" valueReference="33" description="Torque of joint 7 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[7]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_measured[8]" valueReference="34" description="Torque of joint 8 motor applied over the last communication step (connect from the plant&apos;s tau_q_applied[8]; used when observer_force_source = 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_thr[1]" valueReference="35" description="Commanded force of thruster 1: link 3, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[1])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[2]" valueReference="21" description="Commanded force of thruster 2: link 3, +y (starboard), within +-thrust_max (connect to the plant&apos;s tau_thr[2])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_thr[2]" valueReference="36" description="Commanded force of thruster 2: link 3, +y (starboard), within +-thrust_max (connect to the plant&apos;s tau_thr[2])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[3]" valueReference="22" description="Commanded force of thruster 3: link 5, +x (forward), port, within +-thrust_max (connect to the plant&apos;s tau_thr[3])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_thr[3]" valueReference="37" description="Commanded force of thruster 3: link 5, +x (forward), port, within +-thrust_max (connect to the plant&apos;s tau_thr[3])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[4]" valueReference="23" description="Commanded force of thruster 4: link 5, +x (forward), starboard, within +-thrust_max (connect to the plant&apos;s tau_thr[4])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_thr[4]" valueReference="38" description="Commanded force of thruster 4: link 5, +x (forward), starboard, within +-thrust_max (connect to the plant&apos;s tau_thr[4])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[5]" valueReference="24" description="Commanded force of thruster 5: link 5, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[5])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_thr[5]" valueReference="39" description="Commanded force of thruster 5: link 5, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[5])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[6]" valueReference="25" description="Commanded force of thruster 6: link 7, +y (starboard), within +-thrust_max (connect to the plant&apos;s tau_thr[6])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_thr[6]" valueReference="40" description="Commanded force of thruster 6: link 7, +y (starboard), within +-thrust_max (connect to the plant&apos;s tau_thr[6])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_thr[7]" valueReference="26" description="Commanded force of thruster 7: link 7, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[7])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_thr[7]" valueReference="41" description="Commanded force of thruster 7: link 7, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[7])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[1]" valueReference="27" description="Commanded torque of joint 1 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[1])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[1]" valueReference="42" description="Commanded torque of joint 1 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[1])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[2]" valueReference="28" description="Commanded torque of joint 2 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[2])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[2]" valueReference="43" description="Commanded torque of joint 2 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[2])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[3]" valueReference="29" description="Commanded torque of joint 3 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[3])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[3]" valueReference="44" description="Commanded torque of joint 3 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[3])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[4]" valueReference="30" description="Commanded torque of joint 4 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[4])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[4]" valueReference="45" description="Commanded torque of joint 4 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[4])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[5]" valueReference="31" description="Commanded torque of joint 5 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[5])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[5]" valueReference="46" description="Commanded torque of joint 5 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[5])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[6]" valueReference="32" description="Commanded torque of joint 6 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[6])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[6]" valueReference="47" description="Commanded torque of joint 6 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[6])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[7]" valueReference="33" description="Commanded torque of joint 7 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[7])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[7]" valueReference="48" description="Commanded torque of joint 7 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[7])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[8]" valueReference="34" description="Commanded torque of joint 8 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[8])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[8]" valueReference="49" description="Commanded torque of joint 8 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[8])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[1]" valueReference="35" description="Reference configuration x1_d = xi_d (CLIK), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[1]" valueReference="50" description="Reference configuration x1_d = xi_d (CLIK), x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[2]" valueReference="36" description="Reference configuration x1_d = xi_d (CLIK), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[2]" valueReference="51" description="Reference configuration x1_d = xi_d (CLIK), y" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[3]" valueReference="37" description="Reference configuration x1_d = xi_d (CLIK), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[3]" valueReference="52" description="Reference configuration x1_d = xi_d (CLIK), z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[4]" valueReference="38" description="Reference configuration x1_d = xi_d (CLIK), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[4]" valueReference="53" description="Reference configuration x1_d = xi_d (CLIK), phi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[5]" valueReference="39" description="Reference configuration x1_d = xi_d (CLIK), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[5]" valueReference="54" description="Reference configuration x1_d = xi_d (CLIK), theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[6]" valueReference="40" description="Reference configuration x1_d = xi_d (CLIK), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[6]" valueReference="55" description="Reference configuration x1_d = xi_d (CLIK), psi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[7]" valueReference="41" description="Reference configuration x1_d = xi_d (CLIK), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[7]" valueReference="56" description="Reference configuration x1_d = xi_d (CLIK), q1" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[8]" valueReference="42" description="Reference configuration x1_d = xi_d (CLIK), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[8]" valueReference="57" description="Reference configuration x1_d = xi_d (CLIK), q2" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[9]" valueReference="43" description="Reference configuration x1_d = xi_d (CLIK), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[9]" valueReference="58" description="Reference configuration x1_d = xi_d (CLIK), q3" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[10]" valueReference="44" description="Reference configuration x1_d = xi_d (CLIK), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[10]" valueReference="59" description="Reference configuration x1_d = xi_d (CLIK), q4" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[11]" valueReference="45" description="Reference configuration x1_d = xi_d (CLIK), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[11]" valueReference="60" description="Reference configuration x1_d = xi_d (CLIK), q5" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[12]" valueReference="46" description="Reference configuration x1_d = xi_d (CLIK), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[12]" valueReference="61" description="Reference configuration x1_d = xi_d (CLIK), q6" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[13]" valueReference="47" description="Reference configuration x1_d = xi_d (CLIK), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[13]" valueReference="62" description="Reference configuration x1_d = xi_d (CLIK), q7" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_d[14]" valueReference="48" description="Reference configuration x1_d = xi_d (CLIK), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="xi_d[14]" valueReference="63" description="Reference configuration x1_d = xi_d (CLIK), q8" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[1]" valueReference="49" description="Reference body-fixed velocity zeta_d (eq 6), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[1]" valueReference="64" description="Reference body-fixed velocity zeta_d (eq 6), x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[2]" valueReference="50" description="Reference body-fixed velocity zeta_d (eq 6), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[2]" valueReference="65" description="Reference body-fixed velocity zeta_d (eq 6), y" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[3]" valueReference="51" description="Reference body-fixed velocity zeta_d (eq 6), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[3]" valueReference="66" description="Reference body-fixed velocity zeta_d (eq 6), z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[4]" valueReference="52" description="Reference body-fixed velocity zeta_d (eq 6), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[4]" valueReference="67" description="Reference body-fixed velocity zeta_d (eq 6), phi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[5]" valueReference="53" description="Reference body-fixed velocity zeta_d (eq 6), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[5]" valueReference="68" description="Reference body-fixed velocity zeta_d (eq 6), theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[6]" valueReference="54" description="Reference body-fixed velocity zeta_d (eq 6), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[6]" valueReference="69" description="Reference body-fixed velocity zeta_d (eq 6), psi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[7]" valueReference="55" description="Reference body-fixed velocity zeta_d (eq 6), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[7]" valueReference="70" description="Reference body-fixed velocity zeta_d (eq 6), q1" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[8]" valueReference="56" description="Reference body-fixed velocity zeta_d (eq 6), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[8]" valueReference="71" description="Reference body-fixed velocity zeta_d (eq 6), q2" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[9]" valueReference="57" description="Reference body-fixed velocity zeta_d (eq 6), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[9]" valueReference="72" description="Reference body-fixed velocity zeta_d (eq 6), q3" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[10]" valueReference="58" description="Reference body-fixed velocity zeta_d (eq 6), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[10]" valueReference="73" description="Reference body-fixed velocity zeta_d (eq 6), q4" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[11]" valueReference="59" description="Reference body-fixed velocity zeta_d (eq 6), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[11]" valueReference="74" description="Reference body-fixed velocity zeta_d (eq 6), q5" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[12]" valueReference="60" description="Reference body-fixed velocity zeta_d (eq 6), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[12]" valueReference="75" description="Reference body-fixed velocity zeta_d (eq 6), q6" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[13]" valueReference="61" description="Reference body-fixed velocity zeta_d (eq 6), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[13]" valueReference="76" description="Reference body-fixed velocity zeta_d (eq 6), q7" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_d[14]" valueReference="62" description="Reference body-fixed velocity zeta_d (eq 6), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="zeta_d[14]" valueReference="77" description="Reference body-fixed velocity zeta_d (eq 6), q8" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[1]" valueReference="63" description="Observer estimate of x1 = xi (eq 10), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[1]" valueReference="78" description="Observer estimate of x1 = xi (eq 10), x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[2]" valueReference="64" description="Observer estimate of x1 = xi (eq 10), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[2]" valueReference="79" description="Observer estimate of x1 = xi (eq 10), y" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[3]" valueReference="65" description="Observer estimate of x1 = xi (eq 10), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[3]" valueReference="80" description="Observer estimate of x1 = xi (eq 10), z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[4]" valueReference="66" description="Observer estimate of x1 = xi (eq 10), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[4]" valueReference="81" description="Observer estimate of x1 = xi (eq 10), phi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[5]" valueReference="67" description="Observer estimate of x1 = xi (eq 10), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[5]" valueReference="82" description="Observer estimate of x1 = xi (eq 10), theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[6]" valueReference="68" description="Observer estimate of x1 = xi (eq 10), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[6]" valueReference="83" description="Observer estimate of x1 = xi (eq 10), psi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[7]" valueReference="69" description="Observer estimate of x1 = xi (eq 10), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[7]" valueReference="84" description="Observer estimate of x1 = xi (eq 10), q1" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[8]" valueReference="70" description="Observer estimate of x1 = xi (eq 10), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[8]" valueReference="85" description="Observer estimate of x1 = xi (eq 10), q2" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[9]" valueReference="71" description="Observer estimate of x1 = xi (eq 10), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[9]" valueReference="86" description="Observer estimate of x1 = xi (eq 10), q3" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[10]" valueReference="72" description="Observer estimate of x1 = xi (eq 10), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[10]" valueReference="87" description="Observer estimate of x1 = xi (eq 10), q4" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[11]" valueReference="73" description="Observer estimate of x1 = xi (eq 10), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[11]" valueReference="88" description="Observer estimate of x1 = xi (eq 10), q5" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[12]" valueReference="74" description="Observer estimate of x1 = xi (eq 10), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[12]" valueReference="89" description="Observer estimate of x1 = xi (eq 10), q6" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[13]" valueReference="75" description="Observer estimate of x1 = xi (eq 10), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[13]" valueReference="90" description="Observer estimate of x1 = xi (eq 10), q7" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x1_hat[14]" valueReference="76" description="Observer estimate of x1 = xi (eq 10), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x1_hat[14]" valueReference="91" description="Observer estimate of x1 = xi (eq 10), q8" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[1]" valueReference="77" description="Observer estimate of x2 = J(eta2) zeta (eq 10), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[1]" valueReference="92" description="Observer estimate of x2 = J(eta2) zeta (eq 10), x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[2]" valueReference="78" description="Observer estimate of x2 = J(eta2) zeta (eq 10), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[2]" valueReference="93" description="Observer estimate of x2 = J(eta2) zeta (eq 10), y" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[3]" valueReference="79" description="Observer estimate of x2 = J(eta2) zeta (eq 10), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[3]" valueReference="94" description="Observer estimate of x2 = J(eta2) zeta (eq 10), z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[4]" valueReference="80" description="Observer estimate of x2 = J(eta2) zeta (eq 10), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[4]" valueReference="95" description="Observer estimate of x2 = J(eta2) zeta (eq 10), phi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[5]" valueReference="81" description="Observer estimate of x2 = J(eta2) zeta (eq 10), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[5]" valueReference="96" description="Observer estimate of x2 = J(eta2) zeta (eq 10), theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[6]" valueReference="82" description="Observer estimate of x2 = J(eta2) zeta (eq 10), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[6]" valueReference="97" description="Observer estimate of x2 = J(eta2) zeta (eq 10), psi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[7]" valueReference="83" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[7]" valueReference="98" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q1" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[8]" valueReference="84" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[8]" valueReference="99" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q2" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[9]" valueReference="85" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[9]" valueReference="100" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q3" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[10]" valueReference="86" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[10]" valueReference="101" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q4" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[11]" valueReference="87" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[11]" valueReference="102" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q5" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[12]" valueReference="88" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[12]" valueReference="103" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q6" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[13]" valueReference="89" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[13]" valueReference="104" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q7" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x2_hat[14]" valueReference="90" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x2_hat[14]" valueReference="105" description="Observer estimate of x2 = J(eta2) zeta (eq 10), q8" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[1]" valueReference="91" description="Observer estimate of the unknown acceleration F (eq 12), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[1]" valueReference="106" description="Observer estimate of the unknown acceleration F (eq 12), x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[2]" valueReference="92" description="Observer estimate of the unknown acceleration F (eq 12), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[2]" valueReference="107" description="Observer estimate of the unknown acceleration F (eq 12), y" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[3]" valueReference="93" description="Observer estimate of the unknown acceleration F (eq 12), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[3]" valueReference="108" description="Observer estimate of the unknown acceleration F (eq 12), z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[4]" valueReference="94" description="Observer estimate of the unknown acceleration F (eq 12), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[4]" valueReference="109" description="Observer estimate of the unknown acceleration F (eq 12), phi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[5]" valueReference="95" description="Observer estimate of the unknown acceleration F (eq 12), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[5]" valueReference="110" description="Observer estimate of the unknown acceleration F (eq 12), theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[6]" valueReference="96" description="Observer estimate of the unknown acceleration F (eq 12), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[6]" valueReference="111" description="Observer estimate of the unknown acceleration F (eq 12), psi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[7]" valueReference="97" description="Observer estimate of the unknown acceleration F (eq 12), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[7]" valueReference="112" description="Observer estimate of the unknown acceleration F (eq 12), q1" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[8]" valueReference="98" description="Observer estimate of the unknown acceleration F (eq 12), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[8]" valueReference="113" description="Observer estimate of the unknown acceleration F (eq 12), q2" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[9]" valueReference="99" description="Observer estimate of the unknown acceleration F (eq 12), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[9]" valueReference="114" description="Observer estimate of the unknown acceleration F (eq 12), q3" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[10]" valueReference="100" description="Observer estimate of the unknown acceleration F (eq 12), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[10]" valueReference="115" description="Observer estimate of the unknown acceleration F (eq 12), q4" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[11]" valueReference="101" description="Observer estimate of the unknown acceleration F (eq 12), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[11]" valueReference="116" description="Observer estimate of the unknown acceleration F (eq 12), q5" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[12]" valueReference="102" description="Observer estimate of the unknown acceleration F (eq 12), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[12]" valueReference="117" description="Observer estimate of the unknown acceleration F (eq 12), q6" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[13]" valueReference="103" description="Observer estimate of the unknown acceleration F (eq 12), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[13]" valueReference="118" description="Observer estimate of the unknown acceleration F (eq 12), q7" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_hat[14]" valueReference="104" description="Observer estimate of the unknown acceleration F (eq 12), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="x3_hat[14]" valueReference="119" description="Observer estimate of the unknown acceleration F (eq 12), q8" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[1]" valueReference="105" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[1]" valueReference="120" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[2]" valueReference="106" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[2]" valueReference="121" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), y" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[3]" valueReference="107" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[3]" valueReference="122" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[4]" valueReference="108" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[4]" valueReference="123" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), phi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[5]" valueReference="109" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[5]" valueReference="124" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[6]" valueReference="110" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[6]" valueReference="125" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), psi" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[7]" valueReference="111" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[7]" valueReference="126" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q1" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[8]" valueReference="112" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[8]" valueReference="127" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q2" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[9]" valueReference="113" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[9]" valueReference="128" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q3" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[10]" valueReference="114" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[10]" valueReference="129" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q4" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[11]" valueReference="115" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[11]" valueReference="130" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q5" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[12]" valueReference="116" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[12]" valueReference="131" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q6" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[13]" valueReference="117" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[13]" valueReference="132" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q7" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma[14]" valueReference="118" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sigma[14]" valueReference="133" description="Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s), q8" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1]" valueReference="119" description="Adaptive super-twisting gain alpha (eq 17-19), x" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[1]" valueReference="134" description="Adaptive super-twisting gain alpha (eq 17-19), x" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2]" valueReference="120" description="Adaptive super-twisting gain alpha (eq 17-19), y" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[2]" valueReference="135" description="Adaptive super-twisting gain alpha (eq 17-19), y" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3]" valueReference="121" description="Adaptive super-twisting gain alpha (eq 17-19), z" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[3]" valueReference="136" description="Adaptive super-twisting gain alpha (eq 17-19), z" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4]" valueReference="122" description="Adaptive super-twisting gain alpha (eq 17-19), phi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[4]" valueReference="137" description="Adaptive super-twisting gain alpha (eq 17-19), phi" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[5]" valueReference="123" description="Adaptive super-twisting gain alpha (eq 17-19), theta" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[5]" valueReference="138" description="Adaptive super-twisting gain alpha (eq 17-19), theta" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[6]" valueReference="124" description="Adaptive super-twisting gain alpha (eq 17-19), psi" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[6]" valueReference="139" description="Adaptive super-twisting gain alpha (eq 17-19), psi" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[7]" valueReference="125" description="Adaptive super-twisting gain alpha (eq 17-19), q1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[7]" valueReference="140" description="Adaptive super-twisting gain alpha (eq 17-19), q1" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[8]" valueReference="126" description="Adaptive super-twisting gain alpha (eq 17-19), q2" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[8]" valueReference="141" description="Adaptive super-twisting gain alpha (eq 17-19), q2" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[9]" valueReference="127" description="Adaptive super-twisting gain alpha (eq 17-19), q3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[9]" valueReference="142" description="Adaptive super-twisting gain alpha (eq 17-19), q3" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[10]" valueReference="128" description="Adaptive super-twisting gain alpha (eq 17-19), q4" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[10]" valueReference="143" description="Adaptive super-twisting gain alpha (eq 17-19), q4" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[11]" valueReference="129" description="Adaptive super-twisting gain alpha (eq 17-19), q5" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[11]" valueReference="144" description="Adaptive super-twisting gain alpha (eq 17-19), q5" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[12]" valueReference="130" description="Adaptive super-twisting gain alpha (eq 17-19), q6" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[12]" valueReference="145" description="Adaptive super-twisting gain alpha (eq 17-19), q6" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[13]" valueReference="131" description="Adaptive super-twisting gain alpha (eq 17-19), q7" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[13]" valueReference="146" description="Adaptive super-twisting gain alpha (eq 17-19), q7" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[14]" valueReference="132" description="Adaptive super-twisting gain alpha (eq 17-19), q8" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alpha[14]" valueReference="147" description="Adaptive super-twisting gain alpha (eq 17-19), q8" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="ee_error[1]" valueReference="133" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), north (NED)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ee_error[1]" valueReference="148" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), north (NED)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_error[2]" valueReference="134" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), east (NED)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ee_error[2]" valueReference="149" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), east (NED)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_error[3]" valueReference="135" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), down (NED)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ee_error[3]" valueReference="150" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), down (NED)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_error[4]" valueReference="136" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), rotation vector about north (NED)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ee_error[4]" valueReference="151" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), rotation vector about north (NED)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_error[5]" valueReference="137" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), rotation vector about east (NED)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ee_error[5]" valueReference="152" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), rotation vector about east (NED)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_error[6]" valueReference="138" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), rotation vector about down (NED)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ee_error[6]" valueReference="153" description="Set-point minus measured end-effector pose (from xi and the controller&apos;s model), rotation vector about down (NED)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="L[1]" valueReference="139" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[1]" valueReference="154" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[2]" valueReference="140" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[2]" valueReference="155" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[3]" valueReference="141" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[3]" valueReference="156" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[4]" valueReference="142" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[4]" valueReference="157" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[5]" valueReference="143" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[5]" valueReference="158" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[6]" valueReference="144" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[6]" valueReference="159" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[7]" valueReference="145" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[7]" valueReference="160" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[8]" valueReference="146" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[8]" valueReference="161" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[9]" valueReference="147" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[9]" valueReference="162" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[10]" valueReference="148" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[10]" valueReference="163" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[11]" valueReference="149" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[11]" valueReference="164" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[12]" valueReference="150" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[12]" valueReference="165" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[13]" valueReference="151" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[13]" valueReference="166" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="L[14]" valueReference="152" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="L[14]" valueReference="167" description="Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="6.0"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[1]" valueReference="153" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[1]" valueReference="168" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[2]" valueReference="154" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[2]" valueReference="169" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[3]" valueReference="155" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[3]" valueReference="170" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[4]" valueReference="156" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[4]" valueReference="171" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[5]" valueReference="157" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[5]" valueReference="172" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[6]" valueReference="158" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[6]" valueReference="173" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[7]" valueReference="159" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[7]" valueReference="174" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[8]" valueReference="160" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[8]" valueReference="175" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[9]" valueReference="161" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[9]" valueReference="176" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[10]" valueReference="162" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[10]" valueReference="177" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[11]" valueReference="163" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[11]" valueReference="178" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[12]" valueReference="164" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[12]" valueReference="179" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[13]" valueReference="165" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[13]" valueReference="180" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon[14]" valueReference="166" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="epsilon[14]" valueReference="181" description="STA epsilon of beta (eq 18; paper: 1e-4), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[1]" valueReference="167" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[1]" valueReference="182" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[2]" valueReference="168" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[2]" valueReference="183" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[3]" valueReference="169" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[3]" valueReference="184" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[4]" valueReference="170" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[4]" valueReference="185" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[5]" valueReference="171" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[5]" valueReference="186" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[6]" valueReference="172" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[6]" valueReference="187" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[7]" valueReference="173" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[7]" valueReference="188" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[8]" valueReference="174" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[8]" valueReference="189" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[9]" valueReference="175" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[9]" valueReference="190" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[10]" valueReference="176" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[10]" valueReference="191" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[11]" valueReference="177" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[11]" valueReference="192" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[12]" valueReference="178" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[12]" valueReference="193" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[13]" valueReference="179" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[13]" valueReference="194" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda[14]" valueReference="180" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="lambda[14]" valueReference="195" description="STA lambda of beta (eq 18; paper: 0.1 base, 5 joints), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[1]" valueReference="181" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[1]" valueReference="196" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[2]" valueReference="182" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[2]" valueReference="197" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[3]" valueReference="183" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[3]" valueReference="198" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[4]" valueReference="184" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[4]" valueReference="199" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[5]" valueReference="185" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[5]" valueReference="200" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[6]" valueReference="186" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[6]" valueReference="201" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[7]" valueReference="187" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[7]" valueReference="202" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[8]" valueReference="188" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[8]" valueReference="203" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[9]" valueReference="189" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[9]" valueReference="204" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[10]" valueReference="190" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[10]" valueReference="205" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[11]" valueReference="191" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[11]" valueReference="206" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[12]" valueReference="192" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[12]" valueReference="207" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[13]" valueReference="193" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[13]" valueReference="208" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1[14]" valueReference="194" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gamma1[14]" valueReference="209" description="STA gamma1 of the adaptation (eq 19; paper: 1), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[1]" valueReference="195" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[1]" valueReference="210" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[2]" valueReference="196" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[2]" valueReference="211" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[3]" valueReference="197" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[3]" valueReference="212" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[4]" valueReference="198" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[4]" valueReference="213" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[5]" valueReference="199" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[5]" valueReference="214" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[6]" valueReference="200" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[6]" valueReference="215" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[7]" valueReference="201" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[7]" valueReference="216" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[8]" valueReference="202" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[8]" valueReference="217" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[9]" valueReference="203" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[9]" valueReference="218" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[10]" valueReference="204" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[10]" valueReference="219" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[11]" valueReference="205" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[11]" valueReference="220" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[12]" valueReference="206" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[12]" valueReference="221" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[13]" valueReference="207" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[13]" valueReference="222" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1[14]" valueReference="208" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="omega1[14]" valueReference="223" description="STA omega1 of the adaptation (eq 19; paper: 8), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[1]" valueReference="209" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[1]" valueReference="224" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[2]" valueReference="210" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[2]" valueReference="225" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[3]" valueReference="211" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[3]" valueReference="226" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[4]" valueReference="212" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[4]" valueReference="227" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[5]" valueReference="213" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[5]" valueReference="228" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[6]" valueReference="214" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[6]" valueReference="229" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[7]" valueReference="215" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[7]" valueReference="230" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[8]" valueReference="216" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[8]" valueReference="231" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[9]" valueReference="217" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[9]" valueReference="232" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[10]" valueReference="218" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[10]" valueReference="233" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[11]" valueReference="219" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[11]" valueReference="234" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[12]" valueReference="220" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[12]" valueReference="235" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[13]" valueReference="221" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[13]" valueReference="236" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_m[14]" valueReference="222" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha_m[14]" valueReference="237" description="STA boundary alpha_m of the adaptation (eq 19; paper: 0.005), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[1]" valueReference="223" description="Initial adaptive gain alpha (not given in the paper), channel 1 (x)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[1]" valueReference="238" description="Initial adaptive gain alpha (not given in the paper), channel 1 (x)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[2]" valueReference="224" description="Initial adaptive gain alpha (not given in the paper), channel 2 (y)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[2]" valueReference="239" description="Initial adaptive gain alpha (not given in the paper), channel 2 (y)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[3]" valueReference="225" description="Initial adaptive gain alpha (not given in the paper), channel 3 (z)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[3]" valueReference="240" description="Initial adaptive gain alpha (not given in the paper), channel 3 (z)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[4]" valueReference="226" description="Initial adaptive gain alpha (not given in the paper), channel 4 (phi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[4]" valueReference="241" description="Initial adaptive gain alpha (not given in the paper), channel 4 (phi)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[5]" valueReference="227" description="Initial adaptive gain alpha (not given in the paper), channel 5 (theta)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[5]" valueReference="242" description="Initial adaptive gain alpha (not given in the paper), channel 5 (theta)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[6]" valueReference="228" description="Initial adaptive gain alpha (not given in the paper), channel 6 (psi)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[6]" valueReference="243" description="Initial adaptive gain alpha (not given in the paper), channel 6 (psi)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[7]" valueReference="229" description="Initial adaptive gain alpha (not given in the paper), channel 7 (q1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[7]" valueReference="244" description="Initial adaptive gain alpha (not given in the paper), channel 7 (q1)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[8]" valueReference="230" description="Initial adaptive gain alpha (not given in the paper), channel 8 (q2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[8]" valueReference="245" description="Initial adaptive gain alpha (not given in the paper), channel 8 (q2)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[9]" valueReference="231" description="Initial adaptive gain alpha (not given in the paper), channel 9 (q3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[9]" valueReference="246" description="Initial adaptive gain alpha (not given in the paper), channel 9 (q3)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[10]" valueReference="232" description="Initial adaptive gain alpha (not given in the paper), channel 10 (q4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[10]" valueReference="247" description="Initial adaptive gain alpha (not given in the paper), channel 10 (q4)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[11]" valueReference="233" description="Initial adaptive gain alpha (not given in the paper), channel 11 (q5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[11]" valueReference="248" description="Initial adaptive gain alpha (not given in the paper), channel 11 (q5)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[12]" valueReference="234" description="Initial adaptive gain alpha (not given in the paper), channel 12 (q6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[12]" valueReference="249" description="Initial adaptive gain alpha (not given in the paper), channel 12 (q6)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[13]" valueReference="235" description="Initial adaptive gain alpha (not given in the paper), channel 13 (q7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[13]" valueReference="250" description="Initial adaptive gain alpha (not given in the paper), channel 13 (q7)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0[14]" valueReference="236" description="Initial adaptive gain alpha (not given in the paper), channel 14 (q8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="alpha0[14]" valueReference="251" description="Initial adaptive gain alpha (not given in the paper), channel 14 (q8)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_weight_base_linear" valueReference="237" description="IK weight W of the base linear velocity (large: the joints do most of the work). Not given in the paper" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_weight_base_linear" valueReference="252" description="IK weight W of the base linear velocity (large: the joints do most of the work). Not given in the paper" causality="parameter" variability="fixed">
       <Real start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_weight_base_angular" valueReference="238" description="IK weight W of the base angular velocity. Not given in the paper" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_weight_base_angular" valueReference="253" description="IK weight W of the base angular velocity. Not given in the paper" causality="parameter" variability="fixed">
       <Real start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_weight_joint" valueReference="239" description="IK weight W of a joint rate away from its limits (raised towards the limits, Chan-Dubey)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_weight_joint" valueReference="254" description="IK weight W of a joint rate away from its limits (raised towards the limits, Chan-Dubey)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_damping_max" valueReference="240" description="IK damped least squares: damping mu^2 reached at a kinematic singularity (0 away from it)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_damping_max" valueReference="255" description="IK damped least squares: damping mu^2 reached at a kinematic singularity (0 away from it)" causality="parameter" variability="fixed">
       <Real start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_singular_threshold" valueReference="241" description="IK: smallest eigenvalue of J W^-1 J^T below which damping starts" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_singular_threshold" valueReference="256" description="IK: smallest eigenvalue of J W^-1 J^T below which damping starts" causality="parameter" variability="fixed">
       <Real start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_gain_position" valueReference="242" description="CLIK gain on the end-effector position error" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_gain_position" valueReference="257" description="CLIK gain on the end-effector position error" causality="parameter" variability="fixed">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_gain_orientation" valueReference="243" description="CLIK gain on the end-effector orientation error" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_gain_orientation" valueReference="258" description="CLIK gain on the end-effector orientation error" causality="parameter" variability="fixed">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_max_speed" valueReference="244" description="Largest commanded end-effector speed of the CLIK (norm limit of K e)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_max_speed" valueReference="259" description="Largest commanded end-effector speed of the CLIK (norm limit of K e)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_max_rate" valueReference="245" description="Largest commanded end-effector angular rate of the CLIK" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_max_rate" valueReference="260" description="Largest commanded end-effector angular rate of the CLIK" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_filter_time_constant" valueReference="246" description="Time constant of the critically damped filter on zeta_d (keeps x1_d_dot and x2_d_dot continuous)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_filter_time_constant" valueReference="261" description="Time constant of the critically damped filter on zeta_d (keeps x1_d_dot and x2_d_dot continuous)" causality="parameter" variability="fixed">
       <Real unit="s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_limit" valueReference="247" description="Joint limit of the reference (the real robot&apos;s +-65 deg)" causality="parameter" variability="fixed">
+    <ScalarVariable name="joint_limit" valueReference="262" description="Joint limit of the reference (the real robot&apos;s +-65 deg)" causality="parameter" variability="fixed">
       <Real unit="rad" start="1.1344640137963142"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_limit_activation" valueReference="248" description="Fraction of joint_limit where the joint-limit barrier (weighting and null-space term) starts" causality="parameter" variability="fixed">
+    <ScalarVariable name="joint_limit_activation" valueReference="263" description="Fraction of joint_limit where the joint-limit barrier (weighting and null-space term) starts" causality="parameter" variability="fixed">
       <Real start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="ik_nullspace_gain" valueReference="249" description="Gain of the null-space term pushing joints away from their limits" causality="parameter" variability="fixed">
+    <ScalarVariable name="ik_nullspace_gain" valueReference="264" description="Gain of the null-space term pushing joints away from their limits" causality="parameter" variability="fixed">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="alloc_singular_threshold" valueReference="250" description="Allocation: smallest eigenvalue of T_base T_base^T below which damping starts" causality="parameter" variability="fixed">
+    <ScalarVariable name="alloc_singular_threshold" valueReference="265" description="Allocation: smallest eigenvalue of T_base T_base^T below which damping starts" causality="parameter" variability="fixed">
       <Real start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="alloc_damping_max" valueReference="251" description="Allocation damped least squares: damping mu^2 at a singular thruster configuration" causality="parameter" variability="fixed">
+    <ScalarVariable name="alloc_damping_max" valueReference="266" description="Allocation damped least squares: damping mu^2 at a singular thruster configuration" causality="parameter" variability="fixed">
       <Real start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[1]" valueReference="252" description="Controller model: length of link 1 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.62"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[2]" valueReference="253" description="Controller model: length of link 2 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.104"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[3]" valueReference="254" description="Controller model: length of link 3 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.584"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[4]" valueReference="255" description="Controller model: length of link 4 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.104"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[5]" valueReference="256" description="Controller model: length of link 5 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.726"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[6]" valueReference="257" description="Controller model: length of link 6 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.104"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[7]" valueReference="258" description="Controller model: length of link 7 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.584"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[8]" valueReference="259" description="Controller model: length of link 8 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.104"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_length[9]" valueReference="260" description="Controller model: length of link 9 (paper Table 1)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.37"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[1]" valueReference="261" description="Controller model: volume of link 1 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0143"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[2]" valueReference="262" description="Controller model: volume of link 2 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.006"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[3]" valueReference="263" description="Controller model: volume of link 3 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0127"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[4]" valueReference="264" description="Controller model: volume of link 4 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.006"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[5]" valueReference="265" description="Controller model: volume of link 5 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0098"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[6]" valueReference="266" description="Controller model: volume of link 6 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.006"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[7]" valueReference="267" description="Controller model: volume of link 7 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0127"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[8]" valueReference="268" description="Controller model: volume of link 8 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.006"/>
-    </ScalarVariable>
-    <ScalarVariable name="link_volume[9]" valueReference="269" description="Controller model: volume of link 9 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0078"/>
-    </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="270" description="Controller model: water density (masses rho V, added mass in M(q))" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" start="1025.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="271" description="Controller model: gravity. Validated only: the control law treats g(q, eta2) as part of the unknown F of eq (12), estimated by the observer" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
-    </ScalarVariable>
-    <ScalarVariable name="radius" valueReference="272" description="Controller model: module radius (inertia, added mass)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.085"/>
-    </ScalarVariable>
-    <ScalarVariable name="buoyancy_ratio" valueReference="273" description="Controller model: buoyancy over weight. Validated only: g(q, eta2) is part of the observer&apos;s unknown F of eq (12)" causality="parameter" variability="fixed">
-      <Real start="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg_below_cb" valueReference="274" description="Controller model: centre of gravity below the centre of buoyancy (enters M(q))" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.015"/>
-    </ScalarVariable>
-    <ScalarVariable name="added_mass_axial" valueReference="275" description="Controller model: axial added-mass coefficient alpha (enters M(q))" causality="parameter" variability="fixed">
+    <ScalarVariable name="measurement_gate" valueReference="267" description="Largest credible jump [m or rad] of any xi element from the observer&apos;s one-step prediction; a sample beyond it (a master handing 0.0 before its first exchange, a sensor spike) is replaced by the prediction, with a warning. 0 = off" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="added_mass_ca" valueReference="276" description="Controller model: transverse added-mass coefficient Ca (enters M(q))" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[1]" valueReference="268" description="Controller model: length of link 1 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.62"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[2]" valueReference="269" description="Controller model: length of link 2 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[3]" valueReference="270" description="Controller model: length of link 3 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.584"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[4]" valueReference="271" description="Controller model: length of link 4 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[5]" valueReference="272" description="Controller model: length of link 5 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.726"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[6]" valueReference="273" description="Controller model: length of link 6 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[7]" valueReference="274" description="Controller model: length of link 7 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.584"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[8]" valueReference="275" description="Controller model: length of link 8 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.104"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_length[9]" valueReference="276" description="Controller model: length of link 9 (paper Table 1)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.37"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[1]" valueReference="277" description="Controller model: volume of link 1 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0143"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[2]" valueReference="278" description="Controller model: volume of link 2 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[3]" valueReference="279" description="Controller model: volume of link 3 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0127"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[4]" valueReference="280" description="Controller model: volume of link 4 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[5]" valueReference="281" description="Controller model: volume of link 5 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0098"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[6]" valueReference="282" description="Controller model: volume of link 6 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[7]" valueReference="283" description="Controller model: volume of link 7 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0127"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[8]" valueReference="284" description="Controller model: volume of link 8 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006"/>
+    </ScalarVariable>
+    <ScalarVariable name="link_volume[9]" valueReference="285" description="Controller model: volume of link 9 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0078"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="286" description="Controller model: water density (masses rho V, added mass in M(q))" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" start="1025.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="287" description="Controller model: gravity. Enters only the observer&apos;s start (observer_start_from_model): the control law treats g(q, eta2) as part of the unknown F of eq (12), estimated by the observer" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="radius" valueReference="288" description="Controller model: module radius (inertia, added mass)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.085"/>
+    </ScalarVariable>
+    <ScalarVariable name="buoyancy_ratio" valueReference="289" description="Controller model: buoyancy over weight. Enters only the observer&apos;s start (observer_start_from_model): g(q, eta2) is part of the observer&apos;s unknown F of eq (12)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_max" valueReference="277" description="Thrust limit the allocation respects (paper Section 4.3: 50 N)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cg_below_cb" valueReference="290" description="Controller model: centre of gravity below the centre of buoyancy (enters M(q))" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="added_mass_axial" valueReference="291" description="Controller model: axial added-mass coefficient alpha (enters M(q))" causality="parameter" variability="fixed">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="added_mass_ca" valueReference="292" description="Controller model: transverse added-mass coefficient Ca (enters M(q))" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_max" valueReference="293" description="Thrust limit the allocation respects (paper Section 4.3: 50 N)" causality="parameter" variability="fixed">
       <Real unit="N" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
@@ -890,27 +938,21 @@
     <ScalarVariable name="discretization" valueReference="1" description="Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md&apos;s baseline, diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output_delay_steps" valueReference="2" description="Steps between an output and the step over which the plant applies it, so the observer is fed the force actually applied: 0 = Gauss-Seidel master stepping the controller first (default), 1 = Jacobi master" causality="parameter" variability="fixed">
+    <ScalarVariable name="output_delay_steps" valueReference="2" description="Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping the controller first (default), 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect it every step from which output the measured forces echo (needs observer_force_source = 1; the shipped system files use it)" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_force_source" valueReference="3" description="Force the observer&apos;s J M^-1 tau of (10) is computed from: 0 = the controller&apos;s own outputs, delayed by output_delay_steps (default; needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured (connect them from the plant&apos;s thrust_applied and tau_q_applied: right in any master ordering, Jacobi or Gauss-Seidel, and with thruster lag; the shipped system files do this)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="measurement_gate_samples" valueReference="4" description="Consecutive samples the measurement gate may replace; the next one restarts the observer and the reference at the measurement, with a warning" causality="parameter" variability="fixed">
+      <Integer min="0" max="1000" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_start_from_model" valueReference="0" description="Start the observer&apos;s x3_hat at the controller model&apos;s acceleration at rest, -J M^-1 g(xi) (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 it needs ~50 ms to learn the bent shape&apos;s roll acceleration while the thrusters saturate. The paper gives no initial estimate" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
@@ -1015,23 +1057,23 @@
       <Unknown index="137"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
@@ -1136,6 +1178,21 @@
       <Unknown index="137"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

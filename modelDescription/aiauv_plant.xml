@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{ab0ea4a1-a0b9-8a22-948a-2700130db003}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{63a0d971-b1f5-8a69-b627-10bdd72b334f}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -233,193 +233,217 @@
     <ScalarVariable name="thrust_applied[7]" valueReference="58" description="Force thruster 7: link 7, +z (down) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="energy" valueReference="59" description="Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[1]" valueReference="59" description="Torque joint 1 motor applies now (= the input tau_q[1]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[2]" valueReference="60" description="Torque joint 2 motor applies now (= the input tau_q[2]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[3]" valueReference="61" description="Torque joint 3 motor applies now (= the input tau_q[3]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[4]" valueReference="62" description="Torque joint 4 motor applies now (= the input tau_q[4]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[5]" valueReference="63" description="Torque joint 5 motor applies now (= the input tau_q[5]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[6]" valueReference="64" description="Torque joint 6 motor applies now (= the input tau_q[6]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[7]" valueReference="65" description="Torque joint 7 motor applies now (= the input tau_q[7]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_applied[8]" valueReference="66" description="Torque joint 8 motor applies now (= the input tau_q[8]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy" valueReference="67" description="Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[1]" valueReference="60" description="Initial value of x, base position north (NED)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[1]" valueReference="68" description="Initial value of x, base position north (NED)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[2]" valueReference="61" description="Initial value of y, base position east (NED)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[2]" valueReference="69" description="Initial value of y, base position east (NED)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[3]" valueReference="62" description="Initial value of z, base position down (NED)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[3]" valueReference="70" description="Initial value of z, base position down (NED)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[4]" valueReference="63" description="Initial value of phi, base roll (R = Rz(psi) Ry(theta) Rx(phi))" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[4]" valueReference="71" description="Initial value of phi, base roll (R = Rz(psi) Ry(theta) Rx(phi))" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[5]" valueReference="64" description="Initial value of theta, base pitch" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[5]" valueReference="72" description="Initial value of theta, base pitch" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[6]" valueReference="65" description="Initial value of psi, base yaw, continuous (no +-pi jumps)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[6]" valueReference="73" description="Initial value of psi, base yaw, continuous (no +-pi jumps)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[7]" valueReference="66" description="Initial value of q1, joint 1 (z axis of link 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[7]" valueReference="74" description="Initial value of q1, joint 1 (z axis of link 1)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[8]" valueReference="67" description="Initial value of q2, joint 2 (y axis of link 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[8]" valueReference="75" description="Initial value of q2, joint 2 (y axis of link 2)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[9]" valueReference="68" description="Initial value of q3, joint 3 (z axis of link 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[9]" valueReference="76" description="Initial value of q3, joint 3 (z axis of link 3)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[10]" valueReference="69" description="Initial value of q4, joint 4 (y axis of link 4)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[10]" valueReference="77" description="Initial value of q4, joint 4 (y axis of link 4)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[11]" valueReference="70" description="Initial value of q5, joint 5 (z axis of link 5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[11]" valueReference="78" description="Initial value of q5, joint 5 (z axis of link 5)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[12]" valueReference="71" description="Initial value of q6, joint 6 (y axis of link 6)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[12]" valueReference="79" description="Initial value of q6, joint 6 (y axis of link 6)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[13]" valueReference="72" description="Initial value of q7, joint 7 (z axis of link 7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[13]" valueReference="80" description="Initial value of q7, joint 7 (z axis of link 7)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi0[14]" valueReference="73" description="Initial value of q8, joint 8 (y axis of link 8)" causality="parameter" variability="fixed">
+    <ScalarVariable name="xi0[14]" valueReference="81" description="Initial value of q8, joint 8 (y axis of link 8)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[1]" valueReference="74" description="Initial value of u, base surge velocity (body frame)" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[1]" valueReference="82" description="Initial value of u, base surge velocity (body frame)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[2]" valueReference="75" description="Initial value of v, base sway velocity (body frame)" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[2]" valueReference="83" description="Initial value of v, base sway velocity (body frame)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[3]" valueReference="76" description="Initial value of w, base heave velocity (body frame)" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[3]" valueReference="84" description="Initial value of w, base heave velocity (body frame)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[4]" valueReference="77" description="Initial value of p, base roll rate (body frame)" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[4]" valueReference="85" description="Initial value of p, base roll rate (body frame)" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[5]" valueReference="78" description="Initial value of q, base pitch rate (body frame)" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[5]" valueReference="86" description="Initial value of q, base pitch rate (body frame)" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[6]" valueReference="79" description="Initial value of r, base yaw rate (body frame)" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[6]" valueReference="87" description="Initial value of r, base yaw rate (body frame)" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[7]" valueReference="80" description="Initial value of dq1, joint 1 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[7]" valueReference="88" description="Initial value of dq1, joint 1 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[8]" valueReference="81" description="Initial value of dq2, joint 2 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[8]" valueReference="89" description="Initial value of dq2, joint 2 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[9]" valueReference="82" description="Initial value of dq3, joint 3 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[9]" valueReference="90" description="Initial value of dq3, joint 3 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[10]" valueReference="83" description="Initial value of dq4, joint 4 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[10]" valueReference="91" description="Initial value of dq4, joint 4 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[11]" valueReference="84" description="Initial value of dq5, joint 5 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[11]" valueReference="92" description="Initial value of dq5, joint 5 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[12]" valueReference="85" description="Initial value of dq6, joint 6 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[12]" valueReference="93" description="Initial value of dq6, joint 6 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[13]" valueReference="86" description="Initial value of dq7, joint 7 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[13]" valueReference="94" description="Initial value of dq7, joint 7 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta0[14]" valueReference="87" description="Initial value of dq8, joint 8 rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="zeta0[14]" valueReference="95" description="Initial value of dq8, joint 8 rate" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[1]" valueReference="88" description="Length of link 1 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[1]" valueReference="96" description="Length of link 1 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.62"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[2]" valueReference="89" description="Length of link 2 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[2]" valueReference="97" description="Length of link 2 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.104"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[3]" valueReference="90" description="Length of link 3 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[3]" valueReference="98" description="Length of link 3 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.584"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[4]" valueReference="91" description="Length of link 4 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[4]" valueReference="99" description="Length of link 4 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.104"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[5]" valueReference="92" description="Length of link 5 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[5]" valueReference="100" description="Length of link 5 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.726"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[6]" valueReference="93" description="Length of link 6 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[6]" valueReference="101" description="Length of link 6 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.104"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[7]" valueReference="94" description="Length of link 7 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[7]" valueReference="102" description="Length of link 7 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.584"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[8]" valueReference="95" description="Length of link 8 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[8]" valueReference="103" description="Length of link 8 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.104"/>
     </ScalarVariable>
-    <ScalarVariable name="link_length[9]" valueReference="96" description="Length of link 9 (paper Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_length[9]" valueReference="104" description="Length of link 9 (paper Table 1)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.37"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[1]" valueReference="97" description="Displaced volume of link 1 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[1]" valueReference="105" description="Displaced volume of link 1 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0143"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[2]" valueReference="98" description="Displaced volume of link 2 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[2]" valueReference="106" description="Displaced volume of link 2 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[3]" valueReference="99" description="Displaced volume of link 3 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[3]" valueReference="107" description="Displaced volume of link 3 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0127"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[4]" valueReference="100" description="Displaced volume of link 4 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[4]" valueReference="108" description="Displaced volume of link 4 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[5]" valueReference="101" description="Displaced volume of link 5 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[5]" valueReference="109" description="Displaced volume of link 5 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0098"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[6]" valueReference="102" description="Displaced volume of link 6 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[6]" valueReference="110" description="Displaced volume of link 6 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[7]" valueReference="103" description="Displaced volume of link 7 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[7]" valueReference="111" description="Displaced volume of link 7 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0127"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[8]" valueReference="104" description="Displaced volume of link 8 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[8]" valueReference="112" description="Displaced volume of link 8 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006"/>
     </ScalarVariable>
-    <ScalarVariable name="link_volume[9]" valueReference="105" description="Displaced volume of link 9 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
+    <ScalarVariable name="link_volume[9]" valueReference="113" description="Displaced volume of link 9 (paper Table 1 corrected: its volumes are 10x too large)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0078"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="106" description="Water density" causality="parameter" variability="fixed">
+    <ScalarVariable name="rho" valueReference="114" description="Water density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="1025.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="107" description="Acceleration of gravity (+z in NED)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gravity" valueReference="115" description="Acceleration of gravity (+z in NED)" causality="parameter" variability="fixed">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="radius" valueReference="108" description="Radius of every module (cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="radius" valueReference="116" description="Radius of every module (cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.085"/>
     </ScalarVariable>
-    <ScalarVariable name="buoyancy_ratio" valueReference="109" description="Buoyancy over weight of every module: 1 = neutrally buoyant, 0 = no buoyancy" causality="parameter" variability="fixed">
+    <ScalarVariable name="buoyancy_ratio" valueReference="117" description="Buoyancy over weight of every module: 1 = neutrally buoyant, 0 = no buoyancy" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cg_below_cb" valueReference="110" description="Distance of each link&apos;s centre of gravity below its centre of buoyancy (link z axis)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cg_below_cb" valueReference="118" description="Distance of each link&apos;s centre of gravity below its centre of buoyancy (link z axis)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="added_mass_axial" valueReference="111" description="Axial added-mass coefficient alpha: A11 = alpha*rho*pi*r^2*L" causality="parameter" variability="fixed">
+    <ScalarVariable name="added_mass_axial" valueReference="119" description="Axial added-mass coefficient alpha: A11 = alpha*rho*pi*r^2*L" causality="parameter" variability="fixed">
       <Real start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="added_mass_ca" valueReference="112" description="Transverse added-mass coefficient Ca of the cylinder (sway, heave, pitch, yaw)" causality="parameter" variability="fixed">
+    <ScalarVariable name="added_mass_ca" valueReference="120" description="Transverse added-mass coefficient Ca of the cylinder (sway, heave, pitch, yaw)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drag_cross_cd" valueReference="113" description="Quadratic cross-flow drag coefficient Cd (force per metre 1/2 rho 2r Cd |v_perp| v_perp)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drag_cross_cd" valueReference="121" description="Quadratic cross-flow drag coefficient Cd (force per metre 1/2 rho 2r Cd |v_perp| v_perp)" causality="parameter" variability="fixed">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drag_cross_linear" valueReference="114" description="Linear cross-flow damping per metre of link" causality="parameter" variability="fixed">
+    <ScalarVariable name="drag_cross_linear" valueReference="122" description="Linear cross-flow damping per metre of link" causality="parameter" variability="fixed">
       <Real unit="N.s/m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="skin_friction_cf" valueReference="115" description="Axial skin-friction coefficient on the wetted surface of every link" causality="parameter" variability="fixed">
+    <ScalarVariable name="skin_friction_cf" valueReference="123" description="Axial skin-friction coefficient on the wetted surface of every link" causality="parameter" variability="fixed">
       <Real start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="axial_form_cd" valueReference="116" description="Axial form-drag coefficient of the two end links" causality="parameter" variability="fixed">
+    <ScalarVariable name="axial_form_cd" valueReference="124" description="Axial form-drag coefficient of the two end links" causality="parameter" variability="fixed">
       <Real start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_damping_quadratic" valueReference="117" description="Quadratic roll damping per metre of link" causality="parameter" variability="fixed">
+    <ScalarVariable name="roll_damping_quadratic" valueReference="125" description="Quadratic roll damping per metre of link" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" start="0.008"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_damping_linear" valueReference="118" description="Linear roll damping per metre of link" causality="parameter" variability="fixed">
+    <ScalarVariable name="roll_damping_linear" valueReference="126" description="Linear roll damping per metre of link" causality="parameter" variability="fixed">
       <Real unit="N.m.s" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_max" valueReference="119" description="Saturation of every thruster force" causality="parameter" variability="fixed">
+    <ScalarVariable name="thrust_max" valueReference="127" description="Saturation of every thruster force" causality="parameter" variability="fixed">
       <Real unit="N" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thruster_time_constant" valueReference="120" description="First-order thruster lag time constant (0 = ideal thrusters)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thruster_time_constant" valueReference="128" description="First-order thruster lag time constant (0 = ideal thrusters)" causality="parameter" variability="fixed">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="121" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed">
+    <ScalarVariable name="dt_internal" valueReference="129" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-7" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="quadrature_points" valueReference="0" description="Gauss-Legendre points per link for the cross-flow drag integral" causality="parameter" variability="fixed">
@@ -470,6 +494,14 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -514,6 +546,14 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -20,9 +20,11 @@ use crate::observer::{ObserverGains, SlidingModeObserver};
 use crate::reference::{ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi};
 use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::transforms::VelocityTransform;
+use crate::types::Mat14;
 use crate::types::{Joints, N_DOF, Thrusts, Vec14};
-use aiauv_dynamics::{Params, Robot};
-use nalgebra::{Isometry3, Vector6};
+use aiauv_dynamics::{Params, Robot, State};
+use nalgebra::{Isometry3, Vector3, Vector6};
+use std::ops::AddAssign;
 
 /// How the observer and the super-twisting algorithm are discretised over a
 /// communication step.
@@ -34,17 +36,52 @@ pub enum Discretization {
     Implicit,
 }
 
+/// Where the observer's known input J M^-1 tau of (10) comes from: the
+/// force the plant applied over the step just ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForceSource {
+    /// The controller's own output `output_delay_steps` steps back: right
+    /// only when the delay of the master's ordering is known.
+    OwnOutput,
+    /// The plant's applied thruster forces and joint torques, given to
+    /// [`Controller::step_with`] (`thrust_measured`, `tau_q_measured` of the
+    /// FMU): right in any master ordering, and with thruster lag.
+    Measured,
+}
+
 /// Every setting of the controller.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerSettings {
     /// Discretisation of (10) and (16).
     pub discretization: Discretization,
+    /// Source of the applied force the observer is fed.
+    pub force_source: ForceSource,
     /// Communication steps between an output and the step over which the
-    /// plant applies it: 0 for a Gauss-Seidel master that steps the
-    /// controller first (the plant applies the output over the next step),
-    /// 1 for a Jacobi master (the plant applies the output one step later).
-    /// The observer must be fed the force the plant actually applied.
-    pub output_delay_steps: usize,
+    /// plant applies it: `Some(0)` for a Gauss-Seidel master that steps the
+    /// controller first (the plant applies the output over the same step),
+    /// `Some(1)` for a Jacobi master (the plant applies it one step later);
+    /// `None`: detected every step from the measured forces, which echo
+    /// either the last output (0) or the one before (1) (needs
+    /// [`ForceSource::Measured`]). The delay selects the force the observer
+    /// is fed (without measured forces) and the reference sample the output
+    /// aims at: t_k with 0, t_{k+1} with 1, when the output starts to act.
+    pub output_delay_steps: Option<usize>,
+    /// Start x3_hat at the controller model's acceleration at rest,
+    /// -J M^-1 g(xi) (gravity and buoyancy), instead of 0. The paper gives no
+    /// initial estimate; the observer's x3_hat can move only k3 = 6 L per
+    /// second, so from 0 it needs ~50 ms to learn the 1.7 rad/s^2 roll
+    /// acceleration the bent default shape has at rest, and the thrusters
+    /// saturate meanwhile.
+    pub observer_start_from_model: bool,
+    /// Largest credible jump of any element of xi from the observer's
+    /// one-step prediction [m or rad]; 0 switches the gate off. A sample
+    /// beyond it (a master that hands 0.0 before its first exchange, a
+    /// sensor spike) is replaced by the prediction.
+    pub measurement_gate: f64,
+    /// Consecutive samples the gate may replace; the next one restarts the
+    /// observer and the reference at the measurement (the measurement was
+    /// right and the controller's start was not).
+    pub measurement_gate_samples: usize,
     /// Observer gain L of k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (paper: 6).
     pub observer_l: Vec14,
     /// Forward-Euler sub-steps of the observer per communication step.
@@ -79,12 +116,24 @@ pub const ALPHA0_DEFAULT: f64 = 1.0;
 /// Default observer sub-steps per communication step (see README: step study).
 pub const OBSERVER_SUBSTEPS_DEFAULT: usize = 1;
 
+/// Default measurement gate [m or rad]: 0.1 m (or rad) in one step is 100 m/s
+/// at 1 ms and still 1 m/s at 0.1 s steps, beyond what the robot does; the
+/// observer's prediction error is ~1e-5 in the scenario.
+pub const MEASUREMENT_GATE_DEFAULT: f64 = 0.1;
+
+/// Default number of consecutive samples the gate may replace.
+pub const MEASUREMENT_GATE_SAMPLES_DEFAULT: usize = 3;
+
 impl Default for ControllerSettings {
     fn default() -> Self {
         let params = Params::default();
         Self {
             discretization: Discretization::Implicit,
-            output_delay_steps: 0,
+            force_source: ForceSource::OwnOutput,
+            output_delay_steps: Some(0),
+            observer_start_from_model: true,
+            measurement_gate: MEASUREMENT_GATE_DEFAULT,
+            measurement_gate_samples: MEASUREMENT_GATE_SAMPLES_DEFAULT,
             observer_l: Vec14::repeat(6.0),
             observer_substeps: OBSERVER_SUBSTEPS_DEFAULT,
             sta: paper_sta_gains(),
@@ -123,10 +172,32 @@ impl ControllerSettings {
                 }
             }
         }
-        if self.output_delay_steps > 1 {
+        match self.output_delay_steps {
+            Some(0 | 1) => {}
+            Some(d) => {
+                return Err(format!(
+                    "output_delay_steps = {d}, expected -1 (auto), 0 or 1"
+                ));
+            }
+            None if self.force_source != ForceSource::Measured => {
+                return Err(
+                    "output_delay_steps = -1 (detect the delay) needs observer_force_source = 1: the delay is \
+                     detected from the measured forces"
+                        .to_string(),
+                );
+            }
+            None => {}
+        }
+        if !(self.measurement_gate.is_finite() && self.measurement_gate >= 0.0) {
             return Err(format!(
-                "output_delay_steps = {}, expected 0 or 1",
-                self.output_delay_steps
+                "measurement_gate = {}, expected a finite value >= 0 (0 = off)",
+                self.measurement_gate
+            ));
+        }
+        if self.measurement_gate_samples > 1000 {
+            return Err(format!(
+                "measurement_gate_samples = {}, expected an integer in 0..=1000",
+                self.measurement_gate_samples
             ));
         }
         if self.observer_substeps == 0 || self.observer_substeps > 10_000 {
@@ -211,6 +282,41 @@ pub struct ControllerState {
     pub tau_applied: Vec14,
     /// The one before (what a Jacobi master's plant applies).
     pub tau_applied_previous: Vec14,
+    /// Consecutive samples the measurement gate has replaced.
+    pub gated: usize,
+    /// The last two outputs [tau_thr; tau_q] as sent, newest first, to
+    /// recognise which one the measured forces echo.
+    pub sent: [Vec15; 2],
+    /// Output delay in use (configured, or the last one detected).
+    pub delay: usize,
+    /// u_sta of the last output (the one on its way to the plant when the
+    /// delay is 1).
+    pub u_sta_sent: Vec14,
+}
+
+/// [tau_thr; tau_q]: what the controller sends and the plant reports back.
+pub type Vec15 = nalgebra::SVector<f64, 15>;
+
+fn stack(thrust: &Thrusts, tau_q: &Joints) -> Vec15 {
+    let mut v = Vec15::zeros();
+    v.fixed_rows_mut::<7>(0).copy_from(thrust);
+    v.fixed_rows_mut::<8>(7).copy_from(tau_q);
+    v
+}
+
+/// Which output the measured forces echo: 0 (the last one), 1 (the one
+/// before), or `None` when they cannot tell (equal outputs, or neither
+/// matches, e.g. with thruster lag). The plant applies a command within the
+/// thrust limit unchanged, so a match is exact up to the relative 1e-9 left
+/// for a master that converts the doubles.
+pub fn detect_delay(measured: &Vec15, sent: &[Vec15; 2]) -> Option<usize> {
+    let tol = 1e-9 * measured.amax().max(1.0);
+    let echoes = |o: &Vec15| (measured - o).amax() <= tol;
+    match (echoes(&sent[0]), echoes(&sent[1])) {
+        (true, false) => Some(0),
+        (false, true) => Some(1),
+        _ => None,
+    }
 }
 
 /// Outputs and diagnostics of a step.
@@ -223,6 +329,22 @@ pub struct ControllerOutput {
     pub sigma: Vec14,
     pub reference_status: ReferenceStatus,
     pub allocation_status: AllocationStatus,
+    /// What the measurement gate did on this step.
+    pub measurement: MeasurementStatus,
+}
+
+/// What the measurement gate did with a step's sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum MeasurementStatus {
+    /// Used as measured.
+    #[default]
+    Accepted,
+    /// Replaced by the prediction: the sample was `jump` away from it in
+    /// element `index`.
+    Gated { index: usize, jump: f64 },
+    /// Accepted after `measurement_gate_samples` replaced ones: the
+    /// observer and the reference restarted at it.
+    Restarted { index: usize, jump: f64 },
 }
 
 impl ControllerOutput {
@@ -235,8 +357,17 @@ impl ControllerOutput {
             sigma: Vec14::zeros(),
             reference_status: ReferenceStatus::default(),
             allocation_status: AllocationStatus::default(),
+            measurement: MeasurementStatus::Accepted,
         }
     }
+}
+
+/// The forces the plant applied over the step just ended, as it reports
+/// them (input of [`Controller::step_with`] with [`ForceSource::Measured`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeasuredForces {
+    pub thrust: Thrusts,
+    pub tau_q: Joints,
 }
 
 /// The controller: settings, its model, and its state once started.
@@ -300,13 +431,117 @@ impl Controller {
         Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
     }
 
+    /// The state at the first measurement `xi`: the observer at `xi`, at
+    /// rest, and (with `observer_start_from_model`) x3_hat at the
+    /// acceleration the controller's model gives at rest in that shape,
+    /// -J M^-1 g(xi): gravity and buoyancy, the only part of F of eq (12)
+    /// that does not vanish with the velocity.
+    fn initial_state(
+        &self,
+        xi: &Vec14,
+        j: &VelocityTransform,
+        chol: &CholeskyFactor<N_DOF>,
+    ) -> ControllerState {
+        let mut observer = SlidingModeObserver::new(xi);
+        if self.settings.observer_start_from_model {
+            let g = self
+                .robot
+                .bias(&State::at_rest(config_from_xi(xi)), &Vector3::zeros());
+            observer.x3_hat = -j.apply(&chol.solve(&g));
+        }
+        ControllerState {
+            observer,
+            sta: AdaptiveSuperTwisting::new(&self.settings.alpha0),
+            reference: ReferenceState::new(xi),
+            allocator: Allocator::default(),
+            tau_applied: Vec14::zeros(),
+            tau_applied_previous: Vec14::zeros(),
+            gated: 0,
+            sent: [Vec15::zeros(); 2],
+            delay: self.settings.output_delay_steps.unwrap_or(0),
+            u_sta_sent: Vec14::zeros(),
+        }
+    }
+
+    /// Starts (or restarts) the observer and the reference at `xi`, as the
+    /// first [`Self::step`] would: the FMU calls it at
+    /// fmi2ExitInitializationMode with its `xi` inputs, so a master whose
+    /// first doStep hands a placeholder (fmpy's `simulate_ssp` hands 0.0)
+    /// meets the measurement gate instead of starting the reference there.
+    pub fn start_at(&mut self, xi: &Vec14) -> Result<(), StepError> {
+        check_finite("xi", xi.as_slice())?;
+        let (j, _, chol) = self.model_at(xi)?;
+        self.state = Some(self.initial_state(xi, &j, &chol));
+        self.output = ControllerOutput::zero();
+        Ok(())
+    }
+
+    /// J(eta2), M(q) and its Cholesky factor at the configuration `xi`.
+    fn model_at(
+        &self,
+        xi: &Vec14,
+    ) -> Result<(VelocityTransform, Mat14, CholeskyFactor<N_DOF>), StepError> {
+        let eta2 = xi.fixed_rows::<3>(3).into_owned();
+        let j = VelocityTransform::new(&eta2);
+        if !j.regular() {
+            return Err(StepError::EulerSingularity {
+                what: "measured",
+                theta: eta2[1],
+            });
+        }
+        let q: Joints = xi.fixed_rows::<8>(6).into_owned();
+        let m = self.robot.mass_matrix(&q);
+        let chol = CholeskyFactor::new(&m).ok_or(StepError::MassMatrix)?;
+        Ok((j, m, chol))
+    }
+
+    /// The measurement gate: the sample, or the observer's one-step
+    /// prediction x1_hat + h x2_hat in its place, and what was done.
+    fn gate(&self, xi: &Vec14, h: f64) -> (Vec14, MeasurementStatus) {
+        let s = &self.settings;
+        let Some(st) = &self.state else {
+            return (*xi, MeasurementStatus::Accepted);
+        };
+        if s.measurement_gate <= 0.0 {
+            return (*xi, MeasurementStatus::Accepted);
+        }
+        let predicted = st.observer.x1_hat + st.observer.x2_hat * h;
+        let (index, jump) = (xi - predicted)
+            .iter()
+            .map(|d| d.abs())
+            .enumerate()
+            .fold((0, 0.0), |a, (i, d)| if d > a.1 { (i, d) } else { a });
+        if jump <= s.measurement_gate {
+            (*xi, MeasurementStatus::Accepted)
+        } else if st.gated < s.measurement_gate_samples {
+            (predicted, MeasurementStatus::Gated { index, jump })
+        } else {
+            (*xi, MeasurementStatus::Restarted { index, jump })
+        }
+    }
+
     /// One communication step of length `h` with the measurement `xi` and
-    /// the end-effector set-point. The first call starts the observer and
-    /// the reference at `xi`. On error nothing changes.
+    /// the end-effector set-point, the observer fed the controller's own
+    /// outputs ([`ForceSource::OwnOutput`] whatever the setting). The first
+    /// call starts the observer and the reference at `xi` unless
+    /// [`Self::start_at`] did. On error nothing changes.
     pub fn step(
         &mut self,
         xi: &Vec14,
         setpoint: &Isometry3<f64>,
+        h: f64,
+    ) -> Result<&ControllerOutput, StepError> {
+        self.step_with(xi, setpoint, None, h)
+    }
+
+    /// [`Self::step`] with the forces the plant reports it applied over the
+    /// step just ended, used by the observer when the settings say
+    /// [`ForceSource::Measured`].
+    pub fn step_with(
+        &mut self,
+        xi: &Vec14,
+        setpoint: &Isometry3<f64>,
+        measured: Option<&MeasuredForces>,
         h: f64,
     ) -> Result<&ControllerOutput, StepError> {
         check_finite("xi", xi.as_slice())?;
@@ -318,35 +553,45 @@ impl Controller {
             "ee_setpoint_orientation",
             setpoint.rotation.coords.as_slice(),
         )?;
-        let eta2 = xi.fixed_rows::<3>(3).into_owned();
-        // J(eta2) of the measurement, evaluated once for the step's three
-        // products with it.
-        let j = VelocityTransform::new(&eta2);
-        if !j.regular() {
-            return Err(StepError::EulerSingularity {
-                what: "measured",
-                theta: eta2[1],
-            });
+        if let Some(f) = measured {
+            check_finite("thrust_measured", f.thrust.as_slice())?;
+            check_finite("tau_q_measured", f.tau_q.as_slice())?;
         }
-        let mut st = self.state.unwrap_or_else(|| ControllerState {
-            observer: SlidingModeObserver::new(xi),
-            sta: AdaptiveSuperTwisting::new(&self.settings.alpha0),
-            reference: ReferenceState::new(xi),
-            allocator: Allocator::default(),
-            tau_applied: Vec14::zeros(),
-            tau_applied_previous: Vec14::zeros(),
-        });
-        let s = &self.settings;
+        let (sample, measurement) = self.gate(xi, h);
+        let xi = &sample;
+        // J(eta2) of the measurement, evaluated once for the step's three
+        // products with it; M(q) at the measured shape, held over the step;
+        // its Cholesky factor serves the observer's J M^-1 tau.
+        let (j, m, chol) = self.model_at(xi)?;
         let q: Joints = xi.fixed_rows::<8>(6).into_owned();
-
-        // M(q) at the measured shape, held over the step; its Cholesky factor
-        // serves the observer's J M^-1 tau.
-        let m = self.robot.mass_matrix(&q);
-        let chol = CholeskyFactor::new(&m).ok_or(StepError::MassMatrix)?;
-        let applied = if s.output_delay_steps == 0 {
-            st.tau_applied
-        } else {
-            st.tau_applied_previous
+        let mut st = match (self.state, measurement) {
+            (Some(st), MeasurementStatus::Accepted) => ControllerState { gated: 0, ..st },
+            (Some(st), MeasurementStatus::Gated { .. }) => ControllerState {
+                gated: st.gated + 1,
+                ..st
+            },
+            (None, _) | (Some(_), MeasurementStatus::Restarted { .. }) => {
+                self.initial_state(xi, &j, &chol)
+            }
+        };
+        let s = &self.settings;
+        let t = self.robot.thruster_matrix(&q);
+        let measured = measured.filter(|_| s.force_source == ForceSource::Measured);
+        st.delay = match (s.output_delay_steps, measured) {
+            (Some(d), _) => d,
+            (None, Some(f)) => {
+                detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent).unwrap_or(st.delay)
+            }
+            (None, None) => st.delay,
+        };
+        let applied = match measured {
+            Some(f) => {
+                let mut tau = t * f.thrust;
+                tau.fixed_rows_mut::<8>(6).add_assign(&f.tau_q);
+                tau
+            }
+            None if st.delay == 0 => st.tau_applied,
+            None => st.tau_applied_previous,
         };
         let known_accel = j.apply(&chol.solve(&applied));
 
@@ -370,7 +615,15 @@ impl Controller {
             }
         }
 
-        // Reference over the step.
+        // The reference now (t_k), for sigma, and at the time the output
+        // will start to act, for the feed-forward x1_d_dot, x2_d_dot of
+        // (21): t_k with no delay, t_{k+1} with one step of delay. The
+        // reference is advanced to t_{k+1} for the next step either way. (Comparing the
+        // estimate at t_k with the reference at t_{k+1} in a Gauss-Seidel
+        // loop made the plant lead its reference by one step: an error of
+        // h x1_d_dot, 3x the after-settling base errors of the default
+        // scenario.)
+        let r_now = st.reference.signals();
         let reference_status = st
             .reference
             .advance(&self.robot, setpoint, &s.reference, h)
@@ -378,30 +631,48 @@ impl Controller {
                 what: "reference",
                 theta: st.reference.xi_d[4],
             })?;
-        let r = st.reference.signals();
-
-        // Sliding variable (15), STA (16)-(19), control law (21).
+        let r = if st.delay == 0 {
+            r_now
+        } else {
+            st.reference.signals()
+        };
+        // Sliding variable (15), STA (16)-(19), control law (21), on the
+        // observer's estimate at t_k. (Carrying the whole estimate one step
+        // ahead with the output on its way, through the observer's model,
+        // was tried for the delayed case: it settles into a period-2 limit
+        // cycle of the thrust, +-7 N at 1 ms, with 5e-5 rad offsets. The
+        // prediction of sigma alone, below, is what (22) says.)
         let z = z_end.unwrap_or_else(|| st.observer.injections(xi, &self.gains));
-        let sigma = (st.observer.x1_hat - r.x1_d) + (st.observer.x2_hat - r.x2_d);
+        let obs = &st.observer;
+        let mut sigma = (obs.x1_hat - r_now.x1_d) + (obs.x2_hat - r_now.x2_d);
+        if st.delay == 1 {
+            // The output computed now acts from t_{k+1}; until then the
+            // plant follows the previous one, under which the sliding
+            // variable moves as (22), sigma_hat_dot = u_sta (the reference's
+            // motion included). So the STA acts on the predicted
+            // sigma(t_{k+1}) = sigma(t_k) + h u_sta,previous, and the
+            // feed-forward below is the reference's at t_{k+1}.
+            sigma += st.u_sta_sent * h;
+        }
         let sta_before = st.sta;
         let u_sta = match s.discretization {
             Discretization::Explicit => st.sta.step(&sigma, &s.sta, h),
             Discretization::Implicit => st.sta.step_implicit(&sigma, &s.sta, h),
         };
         let w = commanded_acceleration(
-            &st.observer.x2_hat,
-            &st.observer.x3_hat,
+            &obs.x2_hat,
+            &obs.x3_hat,
             &z.z1,
             &z.z2,
             &r.x1_d_dot,
             &r.x2_d_dot,
             &u_sta,
         );
+        st.u_sta_sent = u_sta;
         let tau = generalized_force_with(&m, &j, &w);
         check_finite("tau", tau.as_slice()).map_err(|_| StepError::Internal("tau"))?;
 
         // Allocation.
-        let t = self.robot.thruster_matrix(&q);
         let Allocation {
             tau_thr,
             tau_q,
@@ -412,6 +683,7 @@ impl Controller {
         check_finite("tau_q", tau_q.as_slice()).map_err(|_| StepError::Internal("tau_q"))?;
         st.tau_applied_previous = st.tau_applied;
         st.tau_applied = tau_realised;
+        st.sent = [stack(&tau_thr, &tau_q), st.sent[0]];
         if status.saturated {
             // Anti-windup. What sigma_hat will feel is u_sta plus the
             // acceleration deficit J M^-1 (tau_realised - tau) (the observer is
@@ -433,7 +705,46 @@ impl Controller {
             sigma,
             reference_status,
             allocation_status: status,
+            measurement,
         };
         Ok(&self.output)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_delay_is_read_from_which_output_the_measured_forces_echo() {
+        let a = Vec15::from_fn(|i, _| i as f64 - 3.0);
+        let b = Vec15::from_fn(|i, _| 0.5 * i as f64);
+        assert_eq!(detect_delay(&a, &[a, b]), Some(0));
+        assert_eq!(detect_delay(&b, &[a, b]), Some(1));
+        // Equal outputs (a steady command, or the start at zero): no evidence.
+        assert_eq!(detect_delay(&a, &[a, a]), None);
+        // Neither (thruster lag, a plant limit below the controller's): none.
+        assert_eq!(detect_delay(&(a * 0.9), &[a, b]), None);
+        // Last-bit changes by a master still match (relative 1e-9); a
+        // relative 1e-7 (float32 rounding) does not.
+        let near = a.map(|x| x * (1.0 + 1e-12));
+        assert_eq!(detect_delay(&near, &[a, b]), Some(0));
+        let coarse = a.map(|x| x * (1.0 + 1e-7));
+        assert_eq!(detect_delay(&coarse, &[a, b]), None);
+    }
+
+    #[test]
+    fn auto_delay_needs_measured_forces() {
+        let s = ControllerSettings {
+            output_delay_steps: None,
+            ..ControllerSettings::default()
+        };
+        let e = s.validate().unwrap_err();
+        assert!(e.contains("observer_force_source = 1"), "{e}");
+        let s = ControllerSettings {
+            output_delay_steps: Some(2),
+            ..ControllerSettings::default()
+        };
+        assert!(s.validate().unwrap_err().contains("output_delay_steps = 2"));
     }
 }

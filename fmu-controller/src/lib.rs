@@ -31,8 +31,14 @@
 //! saturate the thrusters and diverge, in the closed-loop step study at every
 //! step tried down to 1e-4 s (the paper used 1e-5 s); it is kept as
 //! `discretization = 0`); an anti-windup on the STA integrator when the
-//! thrusters saturate; and `output_delay_steps` so that the observer is fed
-//! the force the plant really applies under a Jacobi master.
+//! thrusters saturate; the observer's x3_hat started at the model's
+//! acceleration at rest (gravity and buoyancy) instead of 0; the start at
+//! fmi2ExitInitializationMode with a measurement gate (a master's placeholder
+//! 0.0 on the first doStep is replaced by the prediction); the measured
+//! forces of the plant for the observer, and the output delay of the master's
+//! ordering (configured, or detected from the measured forces) with sigma
+//! predicted one step ahead by (22) when the master applies the output a step
+//! later (Jacobi).
 
 pub mod allocation;
 pub mod control_law;

@@ -8,7 +8,8 @@ use crate::allocation::AllocationSettings;
 use crate::allocation::{AllocationStatus, Allocator};
 use crate::controller::{
     ALPHA0_DEFAULT, Controller, ControllerOutput, ControllerSettings, ControllerState,
-    Discretization, OBSERVER_SUBSTEPS_DEFAULT, StepError, paper_sta_gains,
+    Discretization, ForceSource, MEASUREMENT_GATE_SAMPLES_DEFAULT, MeasuredForces,
+    MeasurementStatus, OBSERVER_SUBSTEPS_DEFAULT, StepError, Vec15, paper_sta_gains,
 };
 use crate::observer::SlidingModeObserver;
 use crate::reference::{ReferenceState, ReferenceStatus};
@@ -28,7 +29,9 @@ pub mod vr {
     pub const XI: usize = 0;
     pub const EE_SP_POSITION: usize = XI + 14;
     pub const EE_SP_EULER: usize = EE_SP_POSITION + 3;
-    pub const TAU_THR: usize = EE_SP_EULER + 3;
+    pub const THRUST_MEASURED: usize = EE_SP_EULER + 3;
+    pub const TAU_Q_MEASURED: usize = THRUST_MEASURED + 7;
+    pub const TAU_THR: usize = TAU_Q_MEASURED + 8;
     pub const TAU_Q: usize = TAU_THR + 7;
     pub const XI_D: usize = TAU_Q + 8;
     pub const ZETA_D: usize = XI_D + 14;
@@ -57,7 +60,13 @@ pub mod vr {
     pub const OBSERVER_SUBSTEPS: usize = 0;
     pub const DISCRETIZATION: usize = 1;
     pub const OUTPUT_DELAY_STEPS: usize = 2;
-    pub const N_INTEGER: usize = 3;
+    pub const OBSERVER_FORCE_SOURCE: usize = 3;
+    pub const MEASUREMENT_GATE_SAMPLES: usize = 4;
+    pub const N_INTEGER: usize = 5;
+
+    /// Boolean value references.
+    pub const OBSERVER_START_FROM_MODEL: usize = 0;
+    pub const N_BOOLEAN: usize = 1;
 }
 
 /// Default end-effector set-point of the default scenario (the plant starts
@@ -163,6 +172,14 @@ pub const SETTINGS: &[(&str, Option<&str>, &str, SettingField)] = &[
         "Allocation damped least squares: damping mu^2 at a singular thruster configuration",
         |s| &mut s.allocation.damping_max,
     ),
+    (
+        "measurement_gate",
+        None,
+        "Largest credible jump [m or rad] of any xi element from the observer's one-step prediction; a sample \
+         beyond it (a master handing 0.0 before its first exchange, a sensor spike) is replaced by the \
+         prediction, with a warning. 0 = off",
+        |s| &mut s.measurement_gate,
+    ),
 ];
 
 type ParamField = fn(&mut Params) -> &mut f64;
@@ -178,8 +195,8 @@ pub const MODEL_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
     (
         "gravity",
         Some("m/s2"),
-        "Controller model: gravity. Validated only: the control law treats g(q, eta2) as part of the \
-         unknown F of eq (12), estimated by the observer",
+        "Controller model: gravity. Enters only the observer's start (observer_start_from_model): the \
+         control law treats g(q, eta2) as part of the unknown F of eq (12), estimated by the observer",
         |p| &mut p.gravity,
     ),
     (
@@ -191,8 +208,8 @@ pub const MODEL_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
     (
         "buoyancy_ratio",
         None,
-        "Controller model: buoyancy over weight. Validated only: g(q, eta2) is part of the observer's \
-         unknown F of eq (12)",
+        "Controller model: buoyancy over weight. Enters only the observer's start \
+         (observer_start_from_model): g(q, eta2) is part of the observer's unknown F of eq (12)",
         |p| &mut p.buoyancy_ratio,
     ),
     (
@@ -416,6 +433,37 @@ fn build_info() -> ModelInfo {
             Continuous,
             Some(EE_SETPOINT_EULER_DEFAULT[k]),
             Some("rad"),
+        );
+    }
+    b.expect_real_at(vr::THRUST_MEASURED, "thrust_measured");
+    for (j, n) in THRUSTER_NAMES.iter().enumerate() {
+        b.real(
+            format!("thrust_measured[{}]", j + 1),
+            format!(
+                "Force {n} applied over the last communication step, as the plant reports it (connect from the \
+                 plant's thrust_applied[{}]; used when observer_force_source = 1)",
+                j + 1
+            ),
+            Input,
+            Continuous,
+            Some(0.0),
+            Some("N"),
+        );
+    }
+    b.expect_real_at(vr::TAU_Q_MEASURED, "tau_q_measured");
+    for i in 0..8 {
+        b.real(
+            format!("tau_q_measured[{}]", i + 1),
+            format!(
+                "Torque of joint {} motor applied over the last communication step (connect from the plant's \
+                 tau_q_applied[{}]; used when observer_force_source = 1)",
+                i + 1,
+                i + 1
+            ),
+            Input,
+            Continuous,
+            Some(0.0),
+            Some("N.m"),
         );
     }
     b.expect_real_at(vr::TAU_THR, "tau_thr");
@@ -695,12 +743,50 @@ fn build_info() -> ModelInfo {
         &mut b,
         vr::OUTPUT_DELAY_STEPS,
         "output_delay_steps",
-        "Steps between an output and the step over which the plant applies it, so the observer is fed the \
-         force actually applied: 0 = Gauss-Seidel master stepping the controller first (default), 1 = Jacobi master",
+        "Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping \
+         the controller first (default), 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by \
+         (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect \
+         it every step from which output the measured forces echo (needs observer_force_source = 1; the shipped \
+         system files use it)",
+        0,
+        -1,
+        1,
+    );
+    int(
+        &mut b,
+        vr::OBSERVER_FORCE_SOURCE,
+        "observer_force_source",
+        "Force the observer's J M^-1 tau of (10) is computed from: 0 = the controller's own outputs, delayed by \
+         output_delay_steps (default; needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured \
+         (connect them from the plant's thrust_applied and tau_q_applied: right in any master ordering, Jacobi or \
+         Gauss-Seidel, and with thruster lag; the shipped system files do this)",
         0,
         0,
         1,
     );
+    int(
+        &mut b,
+        vr::MEASUREMENT_GATE_SAMPLES,
+        "measurement_gate_samples",
+        "Consecutive samples the measurement gate may replace; the next one restarts the observer and the reference \
+         at the measurement, with a warning",
+        MEASUREMENT_GATE_SAMPLES_DEFAULT as i32,
+        0,
+        1000,
+    );
+    b.vars.push(Variable {
+        name: "observer_start_from_model".into(),
+        value_reference: vr::OBSERVER_START_FROM_MODEL as u32,
+        description: "Start the observer's x3_hat at the controller model's acceleration at rest, -J M^-1 g(xi) \
+                      (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 \
+                      it needs ~50 ms to learn the bent shape's roll acceleration while the thrusters saturate. \
+                      The paper gives no initial estimate"
+            .into(),
+        causality: Parameter,
+        variability: Fixed,
+        initial: None,
+        var_type: VarType::Boolean { start: Some(true) },
+    });
 
     ModelInfo {
         model_name: "aiauv_controller",
@@ -768,8 +854,20 @@ fn settings_from(values: &Values) -> ControllerSettings {
         0 => Discretization::Explicit,
         _ => Discretization::Implicit,
     };
-    // Out-of-range values map to 2, which validation rejects.
-    s.output_delay_steps = values.integer[vr::OUTPUT_DELAY_STEPS].clamp(0, 2) as usize;
+    // Out-of-range values map to 2, which validation rejects with its value.
+    s.output_delay_steps = match values.integer[vr::OUTPUT_DELAY_STEPS] {
+        -1 => None,
+        d @ 0..=1 => Some(d as usize),
+        _ => Some(2),
+    };
+    s.force_source = match values.integer[vr::OBSERVER_FORCE_SOURCE] {
+        0 => ForceSource::OwnOutput,
+        _ => ForceSource::Measured,
+    };
+    // Out-of-range values map to 1001, which validation rejects.
+    s.measurement_gate_samples =
+        values.integer[vr::MEASUREMENT_GATE_SAMPLES].clamp(0, 1001) as usize;
+    s.observer_start_from_model = values.boolean[vr::OBSERVER_START_FROM_MODEL];
     s
 }
 
@@ -962,8 +1060,20 @@ fn build_controller(values: &Values) -> Result<Controller, ModelError> {
 }
 
 /// Length of the serialized state.
-const STATE_LEN: usize =
-    1 + 3 * 14 + 2 * 14 + (3 * 14 + 6) + 6 + 2 * 14 + (7 + 8 + 14 + 14) + 2 * 2 + 1 + 3;
+const STATE_LEN: usize = 1
+    + 3 * 14
+    + 2 * 14
+    + (3 * 14 + 6)
+    + 6
+    + 2 * 14
+    + 1
+    + 2 * 15
+    + 1
+    + 14
+    + (7 + 8 + 14 + 14)
+    + 2 * 2
+    + 1
+    + 3;
 
 impl Model for ControllerModel {
     fn info() -> &'static ModelInfo {
@@ -984,7 +1094,14 @@ impl Model for ControllerModel {
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         check_inputs(values, "at fmi2ExitInitializationMode")?;
-        let c = build_controller(values)?;
+        let mut c = build_controller(values)?;
+        // Start at the xi the master set in initialisation mode (propagated
+        // from the plant, or the start values the system file binds).
+        c.start_at(&measurement(values)).map_err(|e| {
+            ModelError::Error(format!(
+                "cannot start at the xi inputs at fmi2ExitInitializationMode: {e}"
+            ))
+        })?;
         log.log(
             Severity::Info,
             "logController",
@@ -1026,7 +1143,12 @@ impl Model for ControllerModel {
         let c = self.controller.as_mut().ok_or_else(|| {
             ModelError::Error("doStep before the controller was initialised".to_string())
         })?;
-        let out = match c.step(&xi, &sp, h) {
+        let r = &values.real;
+        let measured = MeasuredForces {
+            thrust: Thrusts::from_column_slice(&r[vr::THRUST_MEASURED..vr::THRUST_MEASURED + 7]),
+            tau_q: Joints::from_column_slice(&r[vr::TAU_Q_MEASURED..vr::TAU_Q_MEASURED + 8]),
+        };
+        let out = match c.step_with(&xi, &sp, Some(&measured), h) {
             Ok(out) => *out,
             Err(e) => {
                 let msg = format!(
@@ -1042,6 +1164,34 @@ impl Model for ControllerModel {
             }
         };
         let c = self.controller.as_ref().expect("checked above");
+        let gate = c.settings.measurement_gate;
+        match out.measurement {
+            MeasurementStatus::Accepted => {}
+            MeasurementStatus::Gated { index, jump } => log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "step at t = {t} s: xi[{}] = {} is {jump:.3e} from the observer's prediction, beyond \
+                     measurement_gate = {gate}: sample replaced by the prediction ({} of at most {} in a row)",
+                    index + 1,
+                    xi[index],
+                    c.state().map_or(0, |st| st.gated),
+                    c.settings.measurement_gate_samples
+                ),
+            ),
+            MeasurementStatus::Restarted { index, jump } => log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "step at t = {t} s: xi[{}] = {} is still {jump:.3e} from the observer's prediction after {} \
+                     replaced samples: observer and reference restarted at the measurement (check that the \
+                     controller's xi start values match the plant)",
+                    index + 1,
+                    xi[index],
+                    c.settings.measurement_gate_samples
+                ),
+            ),
+        }
         Self::write_outputs_for(c, values, &xi, &sp);
         self.report(&out, log);
         Ok(())
@@ -1074,6 +1224,11 @@ impl Model for ControllerModel {
                 out.extend_from_slice(st.allocator.state().as_slice());
                 out.extend_from_slice(st.tau_applied.as_slice());
                 out.extend_from_slice(st.tau_applied_previous.as_slice());
+                out.push(st.gated as f64);
+                out.extend_from_slice(st.sent[0].as_slice());
+                out.extend_from_slice(st.sent[1].as_slice());
+                out.push(st.delay as f64);
+                out.extend_from_slice(st.u_sta_sent.as_slice());
                 let o = c.output();
                 out.extend_from_slice(o.tau_thr.as_slice());
                 out.extend_from_slice(o.tau_q.as_slice());
@@ -1155,6 +1310,25 @@ impl Model for ControllerModel {
                 allocator.set_state(Vector6::from_column_slice(take(6)));
                 let tau_applied = v14(take(14));
                 let tau_applied_previous = v14(take(14));
+                let gated = take(1)[0];
+                if !((0.0..=1000.0).contains(&gated) && gated.fract() == 0.0) {
+                    return Err(ModelError::Error(format!(
+                        "controller state: gated-sample count {gated}, expected an integer in 0..=1000"
+                    )));
+                }
+                let gated = gated as usize;
+                let sent = [
+                    Vec15::from_column_slice(take(15)),
+                    Vec15::from_column_slice(take(15)),
+                ];
+                let delay = take(1)[0];
+                if delay != 0.0 && delay != 1.0 {
+                    return Err(ModelError::Error(format!(
+                        "controller state: output delay {delay}, expected 0 or 1"
+                    )));
+                }
+                let delay = delay as usize;
+                let u_sta_sent = v14(take(14));
                 let tau_thr = Thrusts::from_column_slice(take(7));
                 let tau_q = Joints::from_column_slice(take(8));
                 let tau = v14(take(14));
@@ -1175,6 +1349,7 @@ impl Model for ControllerModel {
                         damping: st[3],
                         saturated,
                     },
+                    measurement: MeasurementStatus::Accepted,
                 };
                 c.set_state(
                     Some(ControllerState {
@@ -1184,6 +1359,10 @@ impl Model for ControllerModel {
                         allocator,
                         tau_applied,
                         tau_applied_previous,
+                        gated,
+                        sent,
+                        delay,
+                        u_sta_sent,
                     }),
                     output,
                 );

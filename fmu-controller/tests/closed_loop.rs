@@ -4,7 +4,7 @@
 //! control law -> allocation makes the real plant track the reference and the
 //! end-effector reach its set-point, with the thrusters inside +-50 N.
 
-use aiauv_controller::controller::{Controller, ControllerSettings};
+use aiauv_controller::controller::{Controller, ControllerSettings, ForceSource, MeasuredForces};
 use aiauv_controller::reference::config_from_xi;
 use aiauv_controller::types::Vec14;
 use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
@@ -21,6 +21,8 @@ pub struct Report {
     pub max_thrust: f64,
     pub max_joint_torque: f64,
     pub max_alpha: f64,
+    /// The controller's output delay at the end (configured or detected).
+    pub delay: usize,
 }
 
 fn xi_of(s: &PlantState, euler: &mut Vector3<f64>) -> Vec14 {
@@ -75,6 +77,7 @@ pub fn run(
         max_thrust: 0.0,
         max_joint_torque: 0.0,
         max_alpha: 0.0,
+        delay: 0,
     };
     let n = (t_end / h).round() as usize;
     let n_settled = ((t_end - settled) / h).round() as usize;
@@ -88,7 +91,16 @@ pub fn run(
             }
         }
         let previous = *ctl.output();
-        let out = *ctl.step(&xi, setpoint, h).expect("controller step");
+        // What the plant applied over the step just ended, as the plant FMU
+        // reports it (thrust_applied, tau_q_applied); used by the controller
+        // only with ForceSource::Measured.
+        let measured = MeasuredForces {
+            thrust: plant::applied_thrust(&robot, &s, &inputs),
+            tau_q: inputs.tau_q,
+        };
+        let out = *ctl
+            .step_with(&xi, setpoint, Some(&measured), h)
+            .expect("controller step");
         let applied = if jacobi { previous } else { out };
         inputs.tau_thr = applied.tau_thr;
         inputs.tau_q = applied.tau_q;
@@ -100,6 +112,7 @@ pub fn run(
     let xi = xi_of(&s, &mut euler);
     let e = ctl.ee_error(&xi, setpoint);
     rep.ee_error_final = e.amax();
+    rep.delay = ctl.state().unwrap().delay;
     rep
 }
 
@@ -109,6 +122,18 @@ pub fn bent_start() -> Vec14 {
     let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
     xi.fixed_rows_mut::<8>(6).copy_from_slice(&q);
     xi
+}
+
+/// The bent start and its set-point 0.4 m and 0.16 rad away, the case of
+/// most tests here.
+pub fn bent_case() -> (Vec14, Isometry3<f64>) {
+    let xi0 = bent_start();
+    let sp = setpoint_from(
+        &xi0,
+        Vector3::new(0.3, 0.2, 0.1),
+        Vector3::new(0.0, 0.05, 0.15),
+    );
+    (xi0, sp)
 }
 
 pub fn setpoint_from(xi0: &Vec14, dp: Vector3<f64>, euler_offset: Vector3<f64>) -> Isometry3<f64> {
@@ -154,12 +179,7 @@ fn default_scenario() -> (Vec14, Isometry3<f64>) {
 
 #[test]
 fn tracking_converges_from_a_bent_start() {
-    let xi0 = bent_start();
-    let sp = setpoint_from(
-        &xi0,
-        Vector3::new(0.3, 0.2, 0.1),
-        Vector3::new(0.0, 0.05, 0.15),
-    );
+    let (xi0, sp) = bent_case();
     let r = run(
         &xi0,
         &sp,
@@ -169,7 +189,7 @@ fn tracking_converges_from_a_bent_start() {
         false,
     );
     print("bent start, Gauss-Seidel, h = 1 ms", &r);
-    // Measured 2e-8 m (base), 3e-9 rad (base angles), 3e-7 rad (joints) over
+    // Measured 4e-8 m (base), 1.4e-8 rad (base angles), 3.7e-7 rad (joints) over
     // the last 5 s; the paper's Table 3 reports 4e-4 m / 2e-3 rad / 3e-7 rad
     // after settling. The bounds leave a factor ~30 for other machines' and
     // model revisions' rounding, and are still at the paper's level.
@@ -180,29 +200,82 @@ fn tracking_converges_from_a_bent_start() {
     // head tip reaches the set-point (0.4 m, 0.16 rad away) to 5e-6.
     assert!(r.ee_error_final < 1e-4, "ee error {}", r.ee_error_final);
     // The paper's claim: the thrusters stay below 50 N (here without ever
-    // saturating, measured 40 N).
+    // saturating, measured 43 N).
     assert!(r.max_thrust < 50.0, "thrust {}", r.max_thrust);
 }
 
+/// Measured forces and the delay detected from them: the shipped system
+/// files' setting.
+fn detecting() -> ControllerSettings {
+    ControllerSettings {
+        force_source: ForceSource::Measured,
+        output_delay_steps: None,
+        ..ControllerSettings::default()
+    }
+}
+
 #[test]
-fn jacobi_master_ordering_also_converges() {
+fn jacobi_master_ordering_converges_as_well_as_gauss_seidel() {
     // One more step of delay in the loop (the plant gets the output computed
-    // from the previous measurement).
-    let xi0 = bent_start();
-    let sp = setpoint_from(
-        &xi0,
-        Vector3::new(0.3, 0.2, 0.1),
-        Vector3::new(0.0, 0.05, 0.15),
-    );
-    let s = ControllerSettings {
-        output_delay_steps: 1,
+    // from the previous measurement). Configured (own outputs, delay 1) and
+    // detected from the measured forces: both predict sigma one step ahead.
+    let (xi0, sp) = bent_case();
+    let configured = ControllerSettings {
+        output_delay_steps: Some(1),
         ..ControllerSettings::default()
     };
-    let r = run(&xi0, &sp, s, &Params::default(), RUN_1MS, true);
-    print("bent start, Jacobi, h = 1 ms", &r);
-    assert!(r.max_err_settled.amax() < 1e-4);
-    assert!(r.ee_error_final < 1e-3, "ee error {}", r.ee_error_final);
-    assert!(r.max_thrust <= 50.0);
+    for (name, s) in [("configured", configured), ("detected", detecting())] {
+        let r = run(&xi0, &sp, s, &Params::default(), RUN_1MS, true);
+        print(&format!("bent start, Jacobi, h = 1 ms, delay {name}"), &r);
+        assert_eq!(r.delay, 1);
+        // The Gauss-Seidel bounds of tracking_converges_from_a_bent_start.
+        assert!(r.max_err_settled.fixed_rows::<3>(0).amax() < 1e-6);
+        assert!(r.max_err_settled.fixed_rows::<3>(3).amax() < 1e-6);
+        assert!(r.max_err_settled.fixed_rows::<8>(6).amax() < 1e-5);
+        assert!(r.ee_error_final < 1e-4, "ee error {}", r.ee_error_final);
+        assert!(r.max_thrust < 50.0, "thrust {}", r.max_thrust);
+    }
+    // Without the prediction and the right force, the loop is what a
+    // Gauss-Seidel-tuned controller meets in a Jacobi master: it diverges
+    // (libcosim did, within 0.2 s, before the delay was handled).
+    let r = std::panic::catch_unwind(|| {
+        run(
+            &xi0,
+            &sp,
+            ControllerSettings::default(),
+            &Params::default(),
+            Schedule {
+                t_end: 2.0,
+                ..RUN_1MS
+            },
+            true,
+        )
+    });
+    match r {
+        Err(_) => {}
+        Ok(r) => assert!(
+            r.max_err.amax() > 1e-2,
+            "unexpectedly tolerated: {:.3e}",
+            r.max_err.amax()
+        ),
+    }
+}
+
+#[test]
+fn gauss_seidel_with_measured_forces_detects_no_delay() {
+    let (xi0, sp) = bent_case();
+    let r = run(&xi0, &sp, detecting(), &Params::default(), RUN_1MS, false);
+    print("bent start, Gauss-Seidel, measured forces", &r);
+    assert_eq!(r.delay, 0);
+    // The measured force differs from the controller's own record only by
+    // T(q) taken at the new sample instead of the old (measured: joints
+    // 2.9e-7 rad against 3.7e-7 with the own record): the bounds of
+    // tracking_converges_from_a_bent_start hold.
+    assert!(r.max_err_settled.fixed_rows::<3>(0).amax() < 1e-6);
+    assert!(r.max_err_settled.fixed_rows::<3>(3).amax() < 1e-6);
+    assert!(r.max_err_settled.fixed_rows::<8>(6).amax() < 1e-5);
+    assert!(r.ee_error_final < 1e-4, "ee error {}", r.ee_error_final);
+    assert!(r.max_thrust < 50.0);
 }
 
 #[test]
@@ -233,12 +306,7 @@ fn default_scenario_from_the_straight_start() {
 fn robust_to_a_wrong_model() {
     // The controller believes in 20 % less transverse added mass and 10 %
     // lighter links than the plant has: F of eq (12) absorbs the difference.
-    let xi0 = bent_start();
-    let sp = setpoint_from(
-        &xi0,
-        Vector3::new(0.3, 0.2, 0.1),
-        Vector3::new(0.0, 0.05, 0.15),
-    );
+    let (xi0, sp) = bent_case();
     let mut s = ControllerSettings::default();
     s.params.added_mass_ca = 0.8;
     s.params.rho *= 0.9;
@@ -255,12 +323,7 @@ fn robust_to_a_wrong_model() {
 #[test]
 #[ignore]
 fn step_study() {
-    let xi0 = bent_start();
-    let sp = setpoint_from(
-        &xi0,
-        Vector3::new(0.3, 0.2, 0.1),
-        Vector3::new(0.0, 0.05, 0.15),
-    );
+    let (xi0, sp) = bent_case();
     for h in [4e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4] {
         for (name, d) in [
             (

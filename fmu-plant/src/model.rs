@@ -25,7 +25,8 @@ pub mod vr {
     pub const EE_POSITION: usize = ZETA + 14;
     pub const EE_EULER: usize = EE_POSITION + 3;
     pub const THRUST_APPLIED: usize = EE_EULER + 3;
-    pub const ENERGY: usize = THRUST_APPLIED + 7;
+    pub const TAU_Q_APPLIED: usize = THRUST_APPLIED + 7;
+    pub const ENERGY: usize = TAU_Q_APPLIED + 8;
     pub const XI0: usize = ENERGY + 1;
     pub const ZETA0: usize = XI0 + 14;
     pub const LINK_LENGTH: usize = ZETA0 + 14;
@@ -361,6 +362,22 @@ fn build_info() -> ModelInfo {
             Some("N"),
         );
     }
+    b.expect_real_at(vr::TAU_Q_APPLIED, "tau_q_applied");
+    for i in 0..8 {
+        b.real(
+            format!("tau_q_applied[{}]", i + 1),
+            format!(
+                "Torque joint {} motor applies now (= the input tau_q[{}]; with thrust_applied, what a \
+                 controller's observer needs whatever the master's ordering)",
+                i + 1,
+                i + 1
+            ),
+            Output,
+            Continuous,
+            None,
+            Some("N.m"),
+        );
+    }
     b.expect_real_at(vr::ENERGY, "energy");
     b.real(
         "energy".into(),
@@ -641,6 +658,7 @@ impl PlantModel {
         r[vr::EE_EULER..vr::EE_EULER + 3].copy_from_slice(ee_euler.as_slice());
         let applied = plant::applied_thrust(robot, &self.state, &inputs);
         r[vr::THRUST_APPLIED..vr::THRUST_APPLIED + 7].copy_from_slice(applied.as_slice());
+        r[vr::TAU_Q_APPLIED..vr::TAU_Q_APPLIED + 8].copy_from_slice(inputs.tau_q.as_slice());
         r[vr::ENERGY] = robot.energy(s);
     }
 }

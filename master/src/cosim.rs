@@ -1,7 +1,7 @@
 //! The fixed-step co-simulation master: load the system file, instantiate the
 //! FMUs, apply the start values, initialise, and step.
 //!
-//! ## Ordering (Gauss-Seidel)
+//! ## Ordering (Gauss-Seidel by default)
 //! Components are stepped in the order the .ssd lists them (the generated one
 //! lists the controller first). Before a component steps from t to t + h, each
 //! of its inputs is set from the current value of the output driving it, so
@@ -18,6 +18,12 @@
 //! Jacobi master (libcosim, fmpy's `simulate_ssp`) hands the plant the
 //! controller's output of the previous step instead, one step later; the two
 //! differ at O(h).
+//!
+//! ## Ordering (Jacobi, `--ordering jacobi`)
+//! As libcosim and fmpy's `simulate_ssp` do: at t, every connected output is
+//! read first, then every input set, then every component steps from t to
+//! t + h. The plant is driven over [t, t + h] by the controller's output of
+//! the step before, computed from xi(t - h).
 //!
 //! ## Recording
 //! One row right after initialisation (t = start) and one after every
@@ -63,6 +69,36 @@ pub struct RunOptions {
     pub check_fresh: bool,
     /// Extra start values, applied after the .ssd's: (component, variable, value).
     pub overrides: Vec<(String, String, ParamValue)>,
+    /// How outputs reach inputs within a step.
+    pub ordering: Ordering,
+}
+
+/// The master's stepping order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Ordering {
+    /// Each component's inputs set from the current outputs right before it
+    /// steps, in the .ssd's order (controller, then plant).
+    #[default]
+    GaussSeidel,
+    /// Every input set from the outputs at t before any component steps.
+    Jacobi,
+}
+
+impl Ordering {
+    pub fn parse(s: &str) -> Option<Ordering> {
+        match s {
+            "gauss-seidel" => Some(Ordering::GaussSeidel),
+            "jacobi" => Some(Ordering::Jacobi),
+            _ => None,
+        }
+    }
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Ordering::GaussSeidel => "gauss-seidel",
+            Ordering::Jacobi => "jacobi",
+        }
+    }
 }
 
 impl RunOptions {
@@ -75,6 +111,7 @@ impl RunOptions {
             fmu_logging: false,
             check_fresh: true,
             overrides: Vec::new(),
+            ordering: Ordering::GaussSeidel,
         }
     }
 }
@@ -118,6 +155,7 @@ pub struct RunOutcome {
     /// Communication steps completed.
     pub steps_done: u64,
     pub steps_total: u64,
+    pub ordering: Ordering,
     pub timing: Timing,
     /// Start values of every component as finally set: component -> (variable, value).
     pub start_values: HashMap<String, Vec<(String, ParamValue)>>,
@@ -558,9 +596,26 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
     for k in 0..n_steps {
         let t = start + k as f64 * h;
         let step = (|| -> Result<(), MasterError> {
-            for i in 0..slaves.len() {
-                apply_transfers_into(i, &mut transfers, &mut slaves, t)?;
-                slaves[i].do_step(t, h)?;
+            match opts.ordering {
+                Ordering::GaussSeidel => {
+                    for i in 0..slaves.len() {
+                        apply_transfers_into(i, &mut transfers, &mut slaves, t)?;
+                        slaves[i].do_step(t, h)?;
+                    }
+                }
+                Ordering::Jacobi => {
+                    // All reads before any write: setting the plant's inputs
+                    // changes outputs of its (thrust_applied, tau_q_applied).
+                    for tr in transfers.iter_mut() {
+                        slaves[tr.from].get_real(&tr.src, &mut tr.buf, t)?;
+                    }
+                    for tr in transfers.iter() {
+                        slaves[tr.to].set_real(&tr.dst, &tr.buf, t)?;
+                    }
+                    for s in slaves.iter_mut() {
+                        s.do_step(t, h)?;
+                    }
+                }
             }
             record(
                 &recording,
@@ -611,6 +666,7 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
         stop,
         steps_done,
         steps_total: n_steps,
+        ordering: opts.ordering,
         timing,
         start_values,
         failure,

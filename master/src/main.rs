@@ -2,8 +2,10 @@
 //!
 //! ```text
 //! aiauv-master scenario   [--step H] [--stop T] [--out DIR] [--system FILE] [--set comp.var=value]...
-//!                         [--csv-every N] [--settle P,A] [--no-plots] [--quiet] [--fmu-logging]
+//!                         [--ordering gauss-seidel|jacobi] [--csv-every N] [--settle P,A]
+//!                         [--no-plots] [--quiet] [--fmu-logging]
 //! aiauv-master step-study [--steps 0.01,0.005,...] [--stop T] [--out DIR] [--system FILE]
+//!                         [--ordering gauss-seidel|jacobi]
 //! aiauv-master system     [--fmu-dir DIR]     write aiauv_tracking.ssp and OspSystemStructure.xml
 //! aiauv-master generate   [--check]           write/check the committed copies in master/system/
 //! ```
@@ -28,6 +30,9 @@ commands:
       --out DIR         output folder (default: out/scenario)
       --system FILE     .ssp or .ssd to run (default: target/fmu/aiauv_tracking.ssp)
       --set C.V=X       extra start value, e.g. --set controller.L[1]=8 (repeatable)
+      --ordering O      gauss-seidel (default: controller, then plant, each fed the
+                        outputs of the moment) or jacobi (as libcosim and fmpy's
+                        simulate_ssp: all inputs from the outputs at t, then all step)
       --csv-every N     write every N-th row to the CSV (default: 1 ms resolution)
       --settle P,A      settled once the end-effector stays within P m and A rad of its
                         set-point (default 0.001,0.001)
@@ -37,7 +42,8 @@ commands:
       --no-fresh-check  run FMUs whose GUID differs from the sources' (not recommended)
   step-study   run the scenario for several communication steps; write step_study.md
       --steps LIST      comma-separated steps [s] (default 0.01,0.005,0.002,0.001,0.0005,0.00025,0.0001)
-      --stop T, --out DIR (default out/step-study), --system FILE, --set C.V=X, --settle P,A
+      --stop T, --out DIR (default out/step-study), --system FILE, --set C.V=X, --settle P,A,
+      --ordering O
   system       write aiauv_tracking.ssp and OspSystemStructure.xml beside the FMUs
       --fmu-dir DIR     folder of the packaged FMUs (default: target/fmu)
   generate     write the committed copies master/system/SystemStructure.ssd and
@@ -263,6 +269,11 @@ fn run_options(a: &mut Args) -> Result<RunOptions, MasterError> {
         .map(|s| parse_set(s))
         .collect::<Result<_, _>>()?;
     o.check_fresh = !a.flag("--no-fresh-check");
+    if let Some(v) = a.value("--ordering")? {
+        o.ordering = aiauv_master::cosim::Ordering::parse(&v).ok_or_else(|| {
+            MasterError::Usage(format!("--ordering {v}: expected gauss-seidel or jacobi"))
+        })?;
+    }
     o.fmu_logging = a.flag("--fmu-logging");
     Ok(o)
 }

@@ -96,17 +96,24 @@ fn scenario_text(o: &RunOutcome) -> String {
             let _ = writeln!(s, "- {c}: {}", list.join(", "));
         }
     }
+    let order = o
+        .system
+        .components
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect::<Vec<_>>()
+        .join(" then ");
+    let ordering = match o.ordering {
+        crate::cosim::Ordering::GaussSeidel => format!("Gauss-Seidel ordering: {order}"),
+        crate::cosim::Ordering::Jacobi => {
+            "Jacobi ordering (every input set from the outputs at t, then every component steps)"
+                .to_string()
+        }
+    };
     let _ = writeln!(
         s,
-        "\nCommunication step {} s, stop time {} s, Gauss-Seidel ordering: {} (master/src/cosim.rs).\n",
-        o.step,
-        o.stop,
-        o.system
-            .components
-            .iter()
-            .map(|c| c.name.as_str())
-            .collect::<Vec<_>>()
-            .join(" then ")
+        "\nCommunication step {} s, stop time {} s, {ordering} (master/src/cosim.rs).\n",
+        o.step, o.stop,
     );
     s
 }

@@ -62,10 +62,16 @@ pub const COMPONENTS: [(&str, &str); 2] = [(CONTROLLER, CONTROLLER_ID), (PLANT, 
 /// THE connection table: (start element, start array, end element, end array,
 /// length). Array `a` of length `n` stands for the FMI structured names
 /// `a[1]` .. `a[n]`, connected element by element.
-pub const CONNECTIONS: [(&str, &str, &str, &str, usize); 3] = [
+pub const CONNECTIONS: [(&str, &str, &str, &str, usize); 5] = [
     // The controller measures the configuration xi = [eta1; eta2; q] (eq. 4);
     // velocities are not measured (the observer of eqs. 10-11 estimates them).
     (PLANT, "xi", CONTROLLER, "xi", 14),
+    // The forces the plant applied over the last step, for the observer's
+    // J M^-1 tau of eq. (10): with them (and observer_force_source = 1) the
+    // observer is right in a Jacobi master, where the plant applies each
+    // command one step later than in a Gauss-Seidel one.
+    (PLANT, "thrust_applied", CONTROLLER, "thrust_measured", 7),
+    (PLANT, "tau_q_applied", CONTROLLER, "tau_q_measured", 8),
     // Thruster forces and joint torques of eq. (2).
     (CONTROLLER, "tau_thr", PLANT, "tau_thr", 7),
     (CONTROLLER, "tau_q", PLANT, "tau_q", 8),
@@ -73,11 +79,10 @@ pub const CONNECTIONS: [(&str, &str, &str, &str, usize); 3] = [
 
 /// Outputs declared as connectors (beyond the connected ones) so that every
 /// master can record them: (element, array, length, with the index range).
-pub const OBSERVED: [(&str, &str, usize); 9] = [
+pub const OBSERVED: [(&str, &str, usize); 8] = [
     (PLANT, "zeta", 14),
     (PLANT, "ee_position", 3),
     (PLANT, "ee_euler", 3),
-    (PLANT, "thrust_applied", 7),
     (CONTROLLER, "xi_d", 14),
     (CONTROLLER, "zeta_d", 14),
     (CONTROLLER, "sigma", 14),
@@ -313,6 +318,14 @@ pub fn tracking_system(scenario: &Scenario) -> SystemDescription {
     for (name, v) in array_names("xi", 14).into_iter().zip(scenario.xi0) {
         c.parameters.push((name, ParamValue::Real(v)));
     }
+    // The observer takes the applied forces from the connections above, and
+    // the controller recognises from them whether the master applies its
+    // output at once (Gauss-Seidel, controller first) or one step later
+    // (Jacobi), so the same file serves both kinds of master.
+    c.parameters
+        .push(("observer_force_source".to_string(), ParamValue::Integer(1)));
+    c.parameters
+        .push(("output_delay_steps".to_string(), ParamValue::Integer(-1)));
 
     SystemDescription {
         name: SYSTEM_NAME.to_string(),

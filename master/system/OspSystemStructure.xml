@@ -68,6 +68,12 @@
         <InitialValue variable="xi[14]">
           <Real value="0.2"/>
         </InitialValue>
+        <InitialValue variable="observer_force_source">
+          <Integer value="1"/>
+        </InitialValue>
+        <InitialValue variable="output_delay_steps">
+          <Integer value="-1"/>
+        </InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="plant" source="aiauv_plant.fmu">
@@ -173,6 +179,66 @@
     <VariableConnection>
       <Variable simulator="plant" name="xi[14]"/>
       <Variable simulator="controller" name="xi[14]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[1]"/>
+      <Variable simulator="controller" name="thrust_measured[1]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[2]"/>
+      <Variable simulator="controller" name="thrust_measured[2]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[3]"/>
+      <Variable simulator="controller" name="thrust_measured[3]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[4]"/>
+      <Variable simulator="controller" name="thrust_measured[4]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[5]"/>
+      <Variable simulator="controller" name="thrust_measured[5]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[6]"/>
+      <Variable simulator="controller" name="thrust_measured[6]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="thrust_applied[7]"/>
+      <Variable simulator="controller" name="thrust_measured[7]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[1]"/>
+      <Variable simulator="controller" name="tau_q_measured[1]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[2]"/>
+      <Variable simulator="controller" name="tau_q_measured[2]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[3]"/>
+      <Variable simulator="controller" name="tau_q_measured[3]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[4]"/>
+      <Variable simulator="controller" name="tau_q_measured[4]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[5]"/>
+      <Variable simulator="controller" name="tau_q_measured[5]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[6]"/>
+      <Variable simulator="controller" name="tau_q_measured[6]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[7]"/>
+      <Variable simulator="controller" name="tau_q_measured[7]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="tau_q_applied[8]"/>
+      <Variable simulator="controller" name="tau_q_measured[8]"/>
     </VariableConnection>
     <VariableConnection>
       <Variable simulator="controller" name="tau_thr[1]"/>

@@ -41,7 +41,11 @@ fn ssd_parses_back_to_the_same_system() {
 fn every_table_connection_is_in_the_ssd() {
     let sys = parse_ssd(&ssd_xml(&tracking_system(&Scenario::default()))).unwrap();
     let expected: usize = CONNECTIONS.iter().map(|c| c.4).sum();
-    assert_eq!(expected, 14 + 7 + 8, "xi, tau_thr, tau_q");
+    assert_eq!(
+        expected,
+        14 + 7 + 8 + 7 + 8,
+        "xi, thrust_measured, tau_q_measured, tau_thr, tau_q"
+    );
     assert_eq!(sys.connections.len(), expected);
     for (from, out, to, inp, n) in CONNECTIONS {
         for i in 1..=n {

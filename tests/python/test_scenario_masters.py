@@ -1,33 +1,63 @@
 """The tracking scenario (issue 4) in three FMI masters, and the paper comparison.
 
 Masters:
-- the Rust master `aiauv-master` (the `fmi` crate; Gauss-Seidel: the controller steps on
-  xi(t), then the plant steps with the command it just computed);
-- fmpy: a hand-written FMU2Slave fixed-step loop with the same ordering, and
-  `fmpy.ssp.simulate_ssp` on the shipped `aiauv_tracking.ssp` (Jacobi);
+- the Rust master `aiauv-master` (the `fmi` crate). Gauss-Seidel by default: the
+  controller steps on xi(t), then the plant steps with the command it just computed;
+  `--ordering jacobi`: every connected output is read, then every input set, then both
+  step, as libcosim does;
+- fmpy: a hand-written FMU2Slave fixed-step loop with the Gauss-Seidel ordering and the
+  .ssd's connections, and `fmpy.ssp.simulate_ssp` on the shipped `aiauv_tracking.ssp`
+  (Jacobi);
 - libcosim (libcosimpy) from the shipped .ssp and from OspSystemStructure.xml (Jacobi).
+All at the default step H = 1 ms.
 
 Tolerances, and why:
 - Rust vs the fmpy loop: exact equality. Both load the same binaries, set the same start
-  values, propagate once in initialisation mode, make the same calls in the same order with
-  the same doubles (t_k = k h computed the same way) and the CSV holds shortest round-trip
-  decimals, so IEEE arithmetic gives bit-identical trajectories; any difference is a
-  plumbing difference of one of the masters.
+  values with the same setters (Real and Integer), propagate once in initialisation mode,
+  make the same calls in the same order with the same doubles (t_k = k h computed the same
+  way) and the CSV holds shortest round-trip decimals, so IEEE arithmetic gives
+  bit-identical trajectories; any difference is a plumbing difference of one of the masters.
+- Rust `--ordering jacobi` vs libcosim: the same ordering and the same start values, so
+  they agree to rounding. The one difference is the doubles handed to fmi2DoStep: libcosim
+  keeps time in integer nanoseconds and passes t_{k+1} - t_k of the converted times (at
+  1 ms its log shows communicationStepSize = 0.0010000000000000009, 0.0009999999999999731,
+  ...), the Rust master t_k = k h and h itself.
+  Bound 1e-12 on every xi element (m, rad) over STOP_SHORT = 2 s (measured 5.6e-15, q1).
+  tau_thr: bound 1e-5 N (measured 2.1e-6 N, thruster 6 at t = 1.38 s, in forces of up to
+  25 N). The observer's injections k1 |e|^(2/3), k2 |e|^(1/3), k3 sgn(e) (e = xi - x1_hat)
+  and the super-twisting |sigma|^(1/2) have an unbounded slope at 0, so a rounding of xi
+  moves the force by ~1e8 times its own size; held over one step, 1e-5 N moves the 83 kg
+  robot by 1e-5/83 * h^2/2 = 6e-14 m, within the rounding bound on xi (which the xi check
+  then confirms).
 - Rust (Gauss-Seidel) vs libcosim (Jacobi): in a Jacobi master the plant gets the
-  controller's command one communication step later. For a stable loop that perturbation
-  is O(h): the trajectories differ by c h with c set by the loop, not by h. The test
-  measures the difference at h = 1 ms and at h/2 and requires the ratio to be that of a
-  first-order effect (between 1.5 and 2.7; measured 2.04), and bounds it by 1 % of the
-  motion of each DOF (measured worst: 0.25 %, phi). Both at H_JACOBI = 0.25 ms and its half:
-  with the one-step delay of a Jacobi master the loop is not stable at 1 ms (see below).
+  controller's command one communication step later. Uncompensated, that perturbation is
+  O(h). The controller (output_delay_steps = -1) recognises the delay from the measured
+  forces and acts on sigma predicted one step ahead by eq (22), which removes the
+  first-order part: the difference must shrink by more than 2.4 per halving of h (order >
+  1.26) for every DOF that shows one (measured from 1 to 0.5 ms: 2.72-4.15, phi 2.80; the
+  same 2.73-4.66 from 0.5 to 0.25 ms), and at 1 ms stay below 2 % of each DOF's motion
+  (measured: phi 1.78 % of its 4.19 mrad, the roll start-up at t = 85 ms where the roll
+  acceleration is largest, 1.7 rad/s^2 on the smallest inertia; every other DOF <= 0.093 %).
 - fmpy.ssp.simulate_ssp: Jacobi too, but it starts every connector at 0.0 and writes all
   declared inputs before each step, so its first controller step sees xi = 0 instead of
-  the plant's xi0, and its result rows carry the values after the step under the step's
-  start time. The test shifts the rows, checks the first step's inputs are what fmpy
-  documents, and compares with libcosim (both Jacobi) after that one-sample glitch.
+  the plant's xi0; the controller's measurement gate replaces that sample by its own
+  prediction and says so in a warning, which the test checks (the results cannot show it:
+  simulate_ssp records the connectors after the step's exchange, when the controller's
+  xi[k] already holds the plant's new output). Its result rows carry the values after the
+  step under the step's start time; the test checks that labelling, shifts the rows and
+  compares with libcosim (both Jacobi) over FMPY_SSP_STOP = 2 s: bound 1e-12 on xi
+  (measured 5.6e-15) and 1e-5 N on tau_thr (measured 2.1e-6 N; why, as above). The
+  remaining difference is again the step: fmpy passes h itself and t accumulated by
+  t += h, libcosim its integer-nanosecond times and their differences.
 
-Paper comparison (the full 20 s default scenario, once): thruster forces within +-50 N all
-along, and after settling every Table-3 row within 10x of the paper's value.
+Paper comparison (the full 20 s default scenario): thruster forces strictly below 50 N all
+along, and after settling every Table-3 row within 10x of the paper's value, for the Rust
+master at 1 ms (the default; measured: max 26.54 N, worst row q6 at 4.39x) and at 0.5 ms
+(22.12 N, q6 at 1.77x), and for libcosim at 1 ms from the .ssp (25.1 N, every row within
+10x). Settling: the Rust report's criterion
+(master/src/analysis.rs: the plant's end-effector pose within 1 mm and 1 mrad of the
+controller's set-point until the end), recomputed here and checked against the report's
+t_s (9.339 s at 1 ms, 9.3375 s at 0.5 ms; libcosim 9.338 s).
 """
 
 from __future__ import annotations
@@ -35,6 +65,7 @@ from __future__ import annotations
 import os
 import re
 import subprocess
+import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
@@ -45,17 +76,16 @@ from fmpy.fmi2 import FMU2Slave
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 H = 1e-3
-# Step of the Jacobi comparisons. A Jacobi master delays the controller's command by one
-# step; the closed loop of the default scenario diverges within 0.3 s with that delay at
-# h = 1 ms and 0.5 ms (libcosim), and stays stable at 0.25 ms (master/README.md). The
-# masters are compared where all of them run the loop stably.
-H_JACOBI = 2.5e-4
 STOP_SHORT = 2.0
 DOFS = ["x", "y", "z", "phi", "theta", "psi"] + [f"q{i}" for i in range(1, 9)]
 # Table 3 of the paper, after settling (m, rad).
 PAPER_AFTER = [4.2240e-4, 3.3649e-4, 0.0023, 0.0043, 0.0023, 2.5682e-7, 1.8732e-7, 1.7646e-7,
                3.0269e-7, 1.3706e-7, 2.3196e-7, 1.1751e-7, 2.1077e-7, 1.4460e-7]  # fmt: skip
 THRUST_LIMIT = 50.0
+# The settling band of the Rust report (master/src/analysis.rs: SETTLE_POSITION,
+# SETTLE_ORIENTATION): 1 mm and 1 mrad.
+SETTLE_POSITION = 1e-3
+SETTLE_ORIENTATION = 1e-3
 
 
 def vec(name: str, n: int) -> list[str]:
@@ -121,15 +151,19 @@ def run_rust(master_bin: Path, ssp: Path, out: Path, *args: str) -> subprocess.C
     return subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
 
 
+GS, JACOBI = "gauss-seidel", "jacobi"
+
+
 @pytest.fixture(scope="module")
-def rust_short(master_bin, ssp, tmp_path_factory) -> dict[str, dict[str, np.ndarray]]:
-    """The Rust master for the cross-master comparisons (2 s each)."""
+def rust_short(master_bin, ssp, tmp_path_factory) -> dict[tuple[str, float], dict[str, np.ndarray]]:
+    """The Rust master for the cross-master comparisons (2 s each), per (ordering, step)."""
     runs = {}
-    for h in [H, H_JACOBI, H_JACOBI / 2]:
-        out = tmp_path_factory.mktemp(f"rust_{h}")
-        proc = run_rust(master_bin, ssp, out, "--stop", str(STOP_SHORT), "--step", str(h), "--no-plots", "--csv-every", "1")
+    for ordering, h in [(GS, H), (GS, H / 2), (JACOBI, H)]:
+        out = tmp_path_factory.mktemp(f"rust_{ordering}_{h}")
+        args = ["--stop", str(STOP_SHORT), "--step", str(h), "--ordering", ordering, "--no-plots", "--csv-every", "1"]
+        proc = run_rust(master_bin, ssp, out, *args)
         assert proc.returncode == 0, proc.stderr
-        runs[h] = read_csv(out / "timeseries.csv")
+        runs[(ordering, h)] = read_csv(out / "timeseries.csv")
     return runs
 
 
@@ -143,22 +177,28 @@ def rust_full(master_bin, ssp, tmp_path_factory) -> tuple[Path, dict[str, np.nda
 
 
 # ---------------------------------------------------------------------------------------
-# The system file's start values, as every master gets them
+# The system file, as every master reads it
 
 
-def ssd_start_values(ssp: Path) -> dict[str, dict[str, float]]:
-    """{component: {variable: value}} from the .ssd's inline parameter sets (read by fmpy)."""
+def ssd_parameters(ssp: Path) -> dict[str, list]:
+    """{component: [fmpy.ssp.ssd.Parameter]} from the .ssd's inline parameter sets; each
+    Parameter carries its name, its .type (Real, Integer, Boolean) and its .value (text)."""
     from fmpy.ssp.ssd import read_ssd
 
     ssd = read_ssd(str(ssp))  # validates against the SSP 1.0 schema
-    values = {}
+    params = {}
     for c in ssd.system.elements:
-        values[c.name] = {}
-        for b in c.parameterBindings:
-            for ps in b.parameterValues:
-                for p in ps.parameters:
-                    values[c.name][p.name] = float(p.value)
-    return values
+        params[c.name] = [p for b in c.parameterBindings for ps in b.parameterValues for p in ps.parameters]
+    return params
+
+
+def ssd_start_values(ssp: Path) -> dict[str, dict[str, tuple[str, float | int | bool]]]:
+    """{component: {variable: (type, value)}}, the value converted as its type says."""
+    convert = {"Real": float, "Integer": int, "Boolean": lambda s: s.strip().lower() in ("true", "1")}
+    return {
+        comp: {p.name: (p.type, convert[p.type](p.value)) for p in params}
+        for comp, params in ssd_parameters(ssp).items()
+    }
 
 
 def ssd_order_and_outputs(ssp: Path) -> tuple[list[str], dict[str, list[str]]]:
@@ -170,6 +210,35 @@ def ssd_order_and_outputs(ssp: Path) -> tuple[list[str], dict[str, list[str]]]:
     return order, outputs
 
 
+def ssd_connections(ssp: Path) -> list[tuple[str, str, str, str]]:
+    """[(startElement, startConnector, endElement, endConnector)] in .ssd order."""
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(str(ssp))
+    return [(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections]
+
+
+def ssd_stop_time(ssp: Path) -> float:
+    """The .ssd's DefaultExperiment stopTime (fmpy's read_ssd does not keep it)."""
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    (exp,) = root.findall("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
+    return float(exp.get("stopTime"))
+
+
+def test_the_ssd_connects_the_measured_forces_and_binds_integers(ssp):
+    conns = ssd_connections(ssp)
+    # 14 xi + 7 thrust + 8 joint torques measured, 7 tau_thr + 8 tau_q commanded.
+    assert len(conns) == 44
+    measured = [(sc, ec) for se, sc, ee, ec in conns if (se, ee) == ("plant", "controller") and sc[:2] != "xi"]
+    assert measured == list(zip(vec("thrust_applied", 7), vec("thrust_measured", 7))) + list(
+        zip(vec("tau_q_applied", 8), vec("tau_q_measured", 8))
+    )
+    values = ssd_start_values(ssp)["controller"]
+    assert values["observer_force_source"] == ("Integer", 1)
+    assert values["output_delay_steps"] == ("Integer", -1)
+
+
 # ---------------------------------------------------------------------------------------
 # fmpy: a hand-written FMU2Slave loop, Gauss-Seidel like the Rust master
 
@@ -178,6 +247,7 @@ class Slave:
     def __init__(self, fmu_path: Path, name: str):
         self.md = read_model_description(str(fmu_path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.type = {v.name: v.type for v in self.md.modelVariables}
         self.unzip = extract(str(fmu_path))
         self.fmu = FMU2Slave(
             guid=self.md.guid,
@@ -190,27 +260,48 @@ class Slave:
     def refs(self, names):
         return [self.vr[n] for n in names]
 
+    def set_start_values(self, values: dict[str, tuple[str, float | int | bool]]):
+        """Each value with the setter of the variable's type, with the Rust master's rules
+        (master/src/cosim.rs): a Real variable takes a Real or an Integer binding, an
+        Integer (or Enumeration) one an Integer, a Boolean one a Boolean. Like the Rust
+        master: all Reals in one call, then the Integers, then the Booleans."""
+        calls = {"Real": ([], []), "Integer": ([], []), "Boolean": ([], [])}
+        for name, (given, v) in values.items():
+            declared = "Integer" if self.type[name] == "Enumeration" else self.type[name]
+            assert given == declared or (given, declared) == ("Integer", "Real"), (
+                f"{name}: the .ssd gives a {given}, the FMU declares a {self.type[name]}"
+            )
+            calls[declared][0].append(self.vr[name])
+            calls[declared][1].append(v)
+        setters = {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger, "Boolean": self.fmu.setBoolean}
+        for ty, (vrs, vals) in calls.items():
+            if vrs:
+                conv = {"Real": float, "Integer": int, "Boolean": bool}[ty]
+                setters[ty](vrs, [conv(v) for v in vals])
+
 
 def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float) -> dict[str, np.ndarray]:
     start_values = ssd_start_values(ssp)
     order, outputs = ssd_order_and_outputs(ssp)
     files = {"plant": "aiauv_plant.fmu", "controller": "aiauv_controller.fmu"}
     slaves = {name: Slave(fmu_dir / files[name], name) for name in order}
-    # The connections of the shipped system: plant.xi -> controller.xi, controller.tau -> plant.
-    into = {
-        "controller": [("plant", vec("xi", 14), vec("xi", 14))],
-        "plant": [("controller", vec("tau_thr", 7) + vec("tau_q", 8), vec("tau_thr", 7) + vec("tau_q", 8))],
-    }
+    # The .ssd's connections, per target and then per source in connection order (as the
+    # Rust master groups its transfers): {target: {source: (outputs, inputs)}}.
+    into: dict[str, dict[str, tuple[list[str], list[str]]]] = {name: {} for name in order}
+    for src, out, dst, inp in ssd_connections(ssp):
+        assert slaves[src].type[out] == slaves[dst].type[inp] == "Real", (src, out, dst, inp)
+        outs, ins = into[dst].setdefault(src, ([], []))
+        outs.append(out)
+        ins.append(inp)
     for name in order:
-        s = slaves[name]
-        names = list(start_values[name])
-        s.fmu.setReal(s.refs(names), [start_values[name][n] for n in names])
+        slaves[name].set_start_values(start_values[name])
     for name in order:
         slaves[name].fmu.setupExperiment(startTime=0.0, stopTime=stop)
         slaves[name].fmu.enterInitializationMode()
 
     def exchange(name):
-        for src, outs, ins in into[name]:
+        # Before `name` steps: its inputs from the current outputs driving them.
+        for src, (outs, ins) in into[name].items():
             values = slaves[src].fmu.getReal(slaves[src].refs(outs))
             slaves[name].fmu.setReal(slaves[name].refs(ins), values)
 
@@ -243,7 +334,7 @@ def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float) -> dict[str, np.n
 
 
 def test_fmpy_loop_reproduces_the_rust_master_exactly(fmu_dir, ssp, rust_short):
-    rust = rust_short[H]
+    rust = rust_short[(GS, H)]
     py = fmpy_loop(fmu_dir, ssp, H, STOP_SHORT)
     assert set(py) == set(rust), "same recorded columns (the .ssd's output connectors)"
     assert len(py["time"]) == len(rust["time"]) == int(round(STOP_SHORT / H)) + 1
@@ -254,8 +345,17 @@ def test_fmpy_loop_reproduces_the_rust_master_exactly(fmu_dir, ssp, rust_short):
 # ---------------------------------------------------------------------------------------
 # libcosim (libcosimpy): Jacobi
 
+LIBCOSIM_RECORDED = {
+    "plant": vec("xi", 14) + vec("thrust_applied", 7),
+    "controller": vec("xi_d", 14) + vec("tau_thr", 7),
+}
 
-def libcosim_run(system_file: Path, h: float, stop: float, *, from_ssp: bool) -> dict[str, np.ndarray]:
+
+def libcosim_run(
+    system_file: Path, h: float, stop: float, *, from_ssp: bool, extra: dict[str, list[str]] | None = None
+) -> dict[str, np.ndarray]:
+    """libcosim's rows after each step (no row at t = 0) of LIBCOSIM_RECORDED and of the
+    `extra` variables per slave ({slave: [variable]})."""
     from libcosimpy.CosimEnums import CosimExecutionState
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
@@ -272,12 +372,12 @@ def libcosim_run(system_file: Path, h: float, stop: float, *, from_ssp: bool) ->
         idx = ex.slave_index_from_instance_name(name)
         assert idx is not None, f"libcosim has no slave {name}"
         vrs = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
-        wanted = vec("xi", 14) + vec("thrust_applied", 7) if name == "plant" else vec("xi_d", 14) + vec("tau_thr", 7)
+        wanted = LIBCOSIM_RECORDED[name] + (extra or {}).get(name, [])
         channels[name] = (idx, wanted, [vrs[w] for w in wanted])
     rows = []
     n = int(round(stop / h))
     for _ in range(n):
-        assert ex.step(), "libcosim step failed"
+        assert ex.step(), f"libcosim step failed at t = {ex.status().current_time * 1e-9} s"
         t = ex.status().current_time * 1e-9
         r = [t]
         for idx, _, refs in channels.values():
@@ -299,88 +399,80 @@ def _motion(run: dict, names: list[str]) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def libcosim_ssp_runs(ssp) -> dict[float, dict[str, np.ndarray]]:
-    return {h: libcosim_run(ssp, h, STOP_SHORT, from_ssp=True) for h in [H_JACOBI, H_JACOBI / 2]}
+    return {h: libcosim_run(ssp, h, STOP_SHORT, from_ssp=True) for h in [H, H / 2]}
 
 
-def test_libcosim_ssp_and_osp_agree(ssp, fmu_dir, libcosim_ssp_runs):
-    """The shipped .ssp and OspSystemStructure.xml describe the same system: identical runs."""
-    a = libcosim_ssp_runs[H_JACOBI]
-    # OspSystemStructure.xml carries its own BaseStepSize (1 ms): run it on a copy with the
-    # comparison step, everything else as shipped.
-    osp = (fmu_dir / "OspSystemStructure.xml").read_text()
-    assert "<BaseStepSize>0.001</BaseStepSize>" in osp
-    copy = fmu_dir / "OspSystemStructure.test-jacobi.xml"
-    copy.write_text(osp.replace("<BaseStepSize>0.001</BaseStepSize>", f"<BaseStepSize>{H_JACOBI!r}</BaseStepSize>"))
-    try:
-        b = libcosim_run(copy, H_JACOBI, STOP_SHORT, from_ssp=False)
-    finally:
-        copy.unlink()
+def test_libcosim_ssp_and_osp_agree(fmu_dir, libcosim_ssp_runs):
+    """The shipped .ssp and OspSystemStructure.xml describe the same system: identical runs
+    (the OSP file carries its own step, the default 1 ms, the step the .ssp run is given)."""
+    a = libcosim_ssp_runs[H]
+    osp = fmu_dir / "OspSystemStructure.xml"
+    assert "<BaseStepSize>0.001</BaseStepSize>" in osp.read_text()
+    b = libcosim_run(osp, H, STOP_SHORT, from_ssp=False)
+    assert list(a) == list(b)
     for c in a:
         assert np.array_equal(a[c], b[c]), c
 
 
-def test_libcosim_matches_rust_to_first_order(rust_short, libcosim_ssp_runs):
+def test_rust_jacobi_matches_libcosim_to_rounding(rust_short, libcosim_ssp_runs):
+    rust, cosim = rust_short[(JACOBI, H)], libcosim_ssp_runs[H]
+    # libcosim row i is the state after step i+1, at t = (i+1) h: Rust row i+1.
+    assert len(cosim["time"]) == len(rust["time"]) - 1 == int(round(STOP_SHORT / H))
+    assert np.allclose(cosim["time"], rust["time"][1:], rtol=0, atol=1e-9)
+    d_xi = _max_diff(rust, cosim, vec("xi", 14), slice(1, None), slice(None))
+    worst = np.argmax(d_xi)
+    assert d_xi[worst] <= 1e-12, f"{DOFS[worst]}: Rust (Jacobi) vs libcosim {d_xi[worst]:.3e}"
+    d_tau = _max_diff(rust, cosim, vec("tau_thr", 7), slice(1, None), slice(None))
+    assert np.all(d_tau <= 1e-5), f"tau_thr: Rust (Jacobi) vs libcosim {d_tau.max():.3e} N"
+
+
+def test_libcosim_and_rust_gauss_seidel_converge_to_each_other(rust_short, libcosim_ssp_runs):
     names = vec("xi", 14)
-    h1, h2 = H_JACOBI, H_JACOBI / 2
+    h1, h2 = H, H / 2
     diffs = {}
     for h in [h1, h2]:
-        rust, cosim = rust_short[h], libcosim_ssp_runs[h]
+        rust, cosim = rust_short[(GS, h)], libcosim_ssp_runs[h]
         # libcosim row i is the state after step i+1, at t = (i+1) h: Rust row i+1.
         assert np.allclose(cosim["time"], rust["time"][1:], rtol=0, atol=1e-9)
         diffs[h] = _max_diff(rust, cosim, names, slice(1, None), slice(None))
-    motion = _motion(rust_short[h1], names)
+    motion = _motion(rust_short[(GS, h1)], names)
     worst = np.argmax(diffs[h1] / motion)
-    assert np.all(diffs[h1] <= 0.01 * motion + 1e-9), (
+    assert np.all(diffs[h1] <= 0.02 * motion + 1e-9), (
         f"{DOFS[worst]}: Gauss-Seidel vs Jacobi differ by {diffs[h1][worst]:.3e} over a motion of "
         f"{motion[worst]:.3e} at h = {h1}"
     )
-    # First order: halving h about halves the difference (for the DOFs that show one).
-    big = diffs[h1] > 1e-3 * motion
-    assert big.any()
-    ratio = diffs[h1][big].sum() / diffs[h2][big].sum()
-    assert 1.5 <= ratio <= 2.7, f"difference ratio {ratio:.2f} between h = {h1} and h = {h2}, expected ~2"
-
-
-def test_jacobi_delay_at_1ms_is_what_the_readme_says(ssp):
-    """Documents the finding the Jacobi step above relies on: under libcosim at 1 ms the
-    loop of the default scenario does not survive the one-step command delay. When the
-    controller tolerates it, this test fails: compare the masters at H then."""
-    from libcosimpy.CosimExecution import CosimExecution
-
-    ex = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(H * 1e9)))
-    steps = 0
-    while steps < int(round(STOP_SHORT / H)) and ex.step():
-        steps += 1
-    assert steps < int(round(STOP_SHORT / H)), "libcosim ran the default scenario at 1 ms: compare the masters at H"
+    # Faster than first order: halving h divides the difference by more than 2.4 (order >
+    # 1.26) for every DOF whose difference is above 1e-5 of its motion (below that, rounding
+    # and the settling of the observer's chatter take over).
+    shown = diffs[h1] > 1e-5 * motion
+    assert shown.sum() >= 10, shown
+    ratio = diffs[h1][shown] / diffs[h2][shown]
+    bad = {DOFS[i]: round(float(r), 2) for i, r in zip(np.flatnonzero(shown), ratio) if r < 2.4}
+    assert not bad, f"difference ratio between h = {h1} and h = {h2} below 2.4: {bad}"
 
 
 # ---------------------------------------------------------------------------------------
 # fmpy.ssp.simulate_ssp: Jacobi with zero-initialised connectors
 
+FMPY_SSP_STOP = 2.0
 
-FMPY_SSP_STOP = 0.5
 
-
-@pytest.mark.xfail(
-    strict=True,
-    reason="fmpy's simulate_ssp hands the controller xi = 0 (its connectors start at 0.0) on the "
-    "first step, and aiauv_controller starts its observer and reference at the first doStep's xi: "
-    "it starts from the straight shape at the origin and the plant diverges within 5 ms. Fix in "
-    "the controller: start at fmi2ExitInitializationMode from its xi start values (the .ssd binds "
-    "them to xi0).",
-)
-def test_fmpy_simulate_ssp_runs_the_shipped_ssp(ssp, libcosim_ssp_runs):
+def test_fmpy_simulate_ssp_runs_the_shipped_ssp(ssp, libcosim_ssp_runs, capsys):
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
     # simulate_ssp applies only the parameter set it is given, with names prefixed by the
-    # component: hand it the .ssd's own component bindings.
+    # component: hand it the .ssd's own component bindings, each with its own type (it
+    # sets a variable with the setter of the FMU's declared type, converting the text).
     ps = ParameterSet(name="scenario")
-    for comp, values in ssd_start_values(ssp).items():
-        for name, v in values.items():
-            ps.parameters.append(Parameter(name=f"{comp}.{name}", type="Real", value=repr(v)))
-    h = H_JACOBI
+    for comp, params in ssd_parameters(ssp).items():
+        for p in params:
+            ps.parameters.append(Parameter(name=f"{comp}.{p.name}", type=p.type, value=p.value))
+    assert {p.type for p in ps.parameters} == {"Real", "Integer"}
+    h = H
+    capsys.readouterr()
     res = simulate_ssp(str(ssp), stop_time=FMPY_SSP_STOP, step_size=h, parameter_set=ps)
+    log = capsys.readouterr().out  # fmpy's default logger prints the FMUs' messages
     n = int(round(FMPY_SSP_STOP / h))
     # It accumulates t += h, so it may take one step more than n.
     assert len(res) in (n, n + 1)
@@ -388,27 +480,67 @@ def test_fmpy_simulate_ssp_runs_the_shipped_ssp(ssp, libcosim_ssp_runs):
     # Row i is labelled with the step's start time i h but holds the values after it,
     # like libcosim's row i (the state after step i + 1).
     assert np.allclose(res["time"], np.arange(n) * h, atol=1e-9)
+    # The first controller step saw xi = 0 (fmpy's connectors start at 0.0): the gate
+    # replaced it by the prediction, at t = 0 and only there.
+    warnings = [line for line in log.splitlines() if line.startswith("[WARNING]")]
+    assert any(re.search(r"step at t = 0 s: xi\[\d+\] = 0 ", w) for w in warnings), log[-2000:]
+    assert all("step at t = 0 s:" in w for w in warnings), warnings
     cosim = libcosim_ssp_runs[h]
-    names = vec("xi", 14)
-    d = np.array([np.max(np.abs(res[f"plant.{c}"] - cosim[c][:n])) for c in names])
-    motion = _motion({c: cosim[c][:n] for c in names}, names)
-    worst = np.argmax(d / motion)
-    # Both are Jacobi; they differ only by fmpy's first controller step on xi = 0.
-    assert np.all(d <= 0.05 * motion + 1e-6), (
-        f"{DOFS[worst]}: fmpy.ssp vs libcosim {d[worst]:.3e}, motion {motion[worst]:.3e}"
-    )
+    d_xi = np.array([np.max(np.abs(res[f"plant.{c}"] - cosim[c][:n])) for c in vec("xi", 14)])
+    worst = np.argmax(d_xi)
+    assert d_xi[worst] <= 1e-12, f"{DOFS[worst]}: fmpy.ssp vs libcosim {d_xi[worst]:.3e}"
+    d_tau = np.array([np.max(np.abs(res[f"controller.{c}"] - cosim[c][:n])) for c in vec("tau_thr", 7)])
+    assert np.all(d_tau <= 1e-5), f"tau_thr: fmpy.ssp vs libcosim {d_tau.max():.3e} N"
 
 
 # ---------------------------------------------------------------------------------------
-# The paper comparison on the full default scenario, at the default 1 ms and at 0.5 ms
+# The paper comparison on the full default scenario: the Rust master at the default 1 ms
+# and at 0.5 ms, libcosim at 1 ms
 
-XFAIL_1MS = pytest.mark.xfail(
-    strict=True,
-    reason="at 1 ms the controller's start-up transient saturates thrusters 6 and 7 at 50 N for "
-    "~20 ms, and q6's after-settling error is 1.28e-6 rad = 10.9x the paper's (all other rows "
-    "within 4.5x); at 0.5 ms both claims hold (master/README.md, step study)",
-)
-PAPER_STEPS = [pytest.param(H, marks=XFAIL_1MS, id="1ms"), pytest.param(H / 2, id="0.5ms")]
+PAPER_STEPS = [pytest.param(H, id="1ms"), pytest.param(H / 2, id="0.5ms")]
+
+
+def _euler_rotation(e: np.ndarray) -> np.ndarray:
+    """R = Rz(psi) Ry(theta) Rx(phi) per row of e = [[phi, theta, psi], ...] (N x 3 x 3)."""
+    c, s = np.cos(e), np.sin(e)
+    cf, ct, cp = c.T
+    sf, st, sp = s.T
+    return np.stack(
+        [
+            np.stack([cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf], -1),
+            np.stack([sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf], -1),
+            np.stack([-st, ct * sf, ct * cf], -1),
+        ],
+        -2,
+    )
+
+
+def settling_time(run: dict[str, np.ndarray], setpoint: dict[str, tuple[str, float]]) -> float | None:
+    """The Rust report's t_s (master/src/analysis.rs): the first recorded time from which the
+    end-effector stays within 1 mm (|p_sp - p_ee|) and 1 mrad (angle of R_sp R_ee^T) of the
+    controller's set-point until the end; None if it is outside at the last sample. From the
+    plant's ee_position/ee_euler outputs and the set-point start values."""
+    p_sp = np.array([setpoint[f"ee_setpoint_position[{k}]"][1] for k in (1, 2, 3)])
+    e_sp = np.array([[setpoint[f"ee_setpoint_euler[{k}]"][1] for k in (1, 2, 3)]])
+    p = np.column_stack([run[f"ee_position[{k}]"] for k in (1, 2, 3)])
+    e = np.column_stack([run[f"ee_euler[{k}]"] for k in (1, 2, 3)])
+    pos = np.linalg.norm(p_sp - p, axis=1)
+    # trace(R_sp R^T) = sum of the elementwise product.
+    tr = np.einsum("ij,nij->n", _euler_rotation(e_sp)[0], _euler_rotation(e))
+    ang = np.arccos(np.clip((tr - 1) / 2, -1, 1))
+    inside = (pos <= SETTLE_POSITION) & (ang <= SETTLE_ORIENTATION)  # NaN counts as outside
+    outside = np.flatnonzero(~inside)
+    if outside.size == 0:
+        return float(run["time"][0])
+    if outside[-1] + 1 < len(inside):
+        return float(run["time"][outside[-1] + 1])
+    return None
+
+
+def after_settling_errors(run: dict[str, np.ndarray], t_s: float) -> np.ndarray:
+    """max |xi_i - xi_d,i| over t >= t_s, per DOF (Table 3's "after settling")."""
+    after = run["time"] >= t_s
+    return np.array([np.max(np.abs(run[f"xi[{i}]"][after] - run[f"xi_d[{i}]"][after])) for i in range(1, 15)])
 
 
 @pytest.fixture(scope="module")
@@ -427,15 +559,19 @@ def rust_paper(master_bin, ssp, rust_full, tmp_path_factory):
     return get
 
 
-@pytest.mark.parametrize("h", PAPER_STEPS)
-def test_thrusters_stay_below_50_newton(rust_paper, h):
+def _assert_thrust_below_limit(run: dict[str, np.ndarray]):
     # Strictly below: the plant and the allocation clamp at thrust_max = 50 N, so a force at
     # the limit is a saturated demand, which the paper's Fig. 4 does not show.
-    _, run = rust_paper(h)
     for j in range(1, 8):
         for name in (f"tau_thr[{j}]", f"thrust_applied[{j}]"):
             m = np.max(np.abs(run[name]))
             assert m < THRUST_LIMIT * (1 - 1e-9), f"{name} reaches {m:.3f} N"
+
+
+@pytest.mark.parametrize("h", PAPER_STEPS)
+def test_thrusters_stay_below_50_newton(rust_paper, h):
+    _, run = rust_paper(h)
+    _assert_thrust_below_limit(run)
 
 
 def _table3(report: str) -> dict[str, tuple[float, float]]:
@@ -449,22 +585,53 @@ def _table3(report: str) -> dict[str, tuple[float, float]]:
 
 
 @pytest.mark.parametrize("h", PAPER_STEPS)
-def test_after_settling_every_row_within_10x_of_the_paper(rust_paper, h):
+def test_after_settling_every_row_within_10x_of_the_paper(rust_paper, ssp, h):
     out, run = rust_paper(h)
     report = (out / "report.md").read_text()
     m = re.search(r"\*\*t_s = ([0-9.]+) s\.\*\*", report)
     assert m, "the end-effector did not settle"
     t_s = float(m.group(1))
+    # This file's settling criterion (used on libcosim below) is the report's: same t_s,
+    # to the report's 3 decimals.
+    t_s_here = settling_time(run, ssd_start_values(ssp)["controller"])
+    assert t_s_here is not None and abs(t_s_here - t_s) <= 5e-4 + 1e-12, (t_s_here, t_s)
+    t_s = t_s_here
     after = run["time"] >= t_s
     assert after.sum() > 1000, f"settled at {t_s} s, too late to judge"
     rows = _table3(report)
     assert list(rows) == DOFS
+    errors = after_settling_errors(run, t_s)
     for i, dof in enumerate(DOFS):
-        e = np.max(np.abs(run[f"xi[{i + 1}]"][after] - run[f"xi_d[{i + 1}]"][after]))
         # The report's number is this CSV's number (printed to 4 significant digits).
-        assert np.isclose(rows[dof][0], e, rtol=1e-3), (dof, rows[dof][0], e)
+        assert np.isclose(rows[dof][0], errors[i], rtol=1e-3), (dof, rows[dof][0], errors[i])
     bad = {d: rows[d][1] for d in DOFS if not rows[d][0] <= 10 * PAPER_AFTER[DOFS.index(d)]}
     assert not bad, f"after settling, beyond 10x of the paper (ratio): {bad}"
+
+
+@pytest.fixture(scope="module")
+def libcosim_full(ssp) -> dict[str, np.ndarray]:
+    """libcosim on the full default scenario from the .ssp: its stopTime (20 s) at 1 ms."""
+    stop = ssd_stop_time(ssp)
+    assert stop == 20.0
+    pose = {"plant": vec("ee_position", 3) + vec("ee_euler", 3)}
+    return libcosim_run(ssp, H, stop, from_ssp=True, extra=pose)
+
+
+def test_libcosim_runs_the_full_scenario_with_thrusters_below_50_newton(libcosim_full):
+    run = libcosim_full
+    assert len(run["time"]) == 20000 and abs(run["time"][-1] - 20.0) < 1e-9
+    _assert_thrust_below_limit(run)
+
+
+def test_libcosim_after_settling_every_row_within_10x_of_the_paper(ssp, libcosim_full):
+    run = libcosim_full
+    t_s = settling_time(run, ssd_start_values(ssp)["controller"])
+    assert t_s is not None, "the end-effector did not settle"
+    after = run["time"] >= t_s
+    assert after.sum() > 1000, f"settled at {t_s} s, too late to judge"
+    ratio = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
+    bad = {d: round(float(r), 2) for d, r in zip(DOFS, ratio) if not r <= 10}
+    assert not bad, f"libcosim, after settling at {t_s} s, beyond 10x of the paper (ratio): {bad}"
 
 
 def test_every_dof_moves_and_the_base_starts_on_its_reference(rust_full):
