@@ -40,9 +40,12 @@
 //!   momentum.
 //! - [`kinematics`]: Euler angles, quaternions, J(eta2).
 //! - [`plant`]: the plant state and its RK4 integration (no heap allocation).
+//! - [`names`]: names and units of the elements of xi, zeta and the thrusters, for the FMUs'
+//!   variable descriptions.
 #![forbid(unsafe_code)]
 
 pub mod kinematics;
+pub mod names;
 mod params;
 pub mod plant;
 mod robot;

@@ -27,8 +27,9 @@
 //!
 //! What the model must guarantee:
 //! - [`Model::info`] returns a table that passes [`validate::validate`]: value
-//!   references contiguous from 0 per base type in table order, legal
-//!   causality/variability/initial combinations, start values where the
+//!   references contiguous from 0 per base type in table order (which
+//!   [`TableBuilder`] hands out, checking the model's constants against them),
+//!   legal causality/variability/initial combinations, start values where the
 //!   standard requires them, declared units (checked again at fmi2Instantiate).
 //! - After [`Model::exit_initialization`] and after every successful
 //!   [`Model::do_step`], `values` holds all outputs and calculated parameters:
@@ -88,11 +89,13 @@ pub mod instance;
 pub mod logging;
 pub mod model;
 pub mod state;
+pub mod table;
 pub mod types;
 pub mod validate;
 pub mod xml;
 
 pub use model::*;
+pub use table::TableBuilder;
 
 /// Every function a complete FMI 2.0 Co-Simulation FMU exports (FMI 2.0.4
 /// sections 2.1 and 4.2), the set `exports.rs` defines. The packaging tool's

@@ -17,9 +17,10 @@ use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::types::{Joints, N_DOF, Thrusts, Vec14};
 use aiauv_dynamics::Params;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
+use aiauv_dynamics::names;
 use fmi2_export::{
-    Capabilities, Causality, DefaultExperiment, Initial, Log, Model, ModelError, ModelInfo,
-    Severity, Unit, Values, VarType, Variability, Variable,
+    Capabilities, Causality, DefaultExperiment, Log, Model, ModelError, ModelInfo, Severity,
+    TableBuilder, Unit, Values, VarType, Variability,
 };
 use nalgebra::{Isometry3, Translation3, Vector3, Vector6};
 
@@ -238,40 +239,6 @@ pub const MODEL_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
     ),
 ];
 
-const XI_NAMES: [(&str, &str); 14] = [
-    ("m", "x"),
-    ("m", "y"),
-    ("m", "z"),
-    ("rad", "phi"),
-    ("rad", "theta"),
-    ("rad", "psi"),
-    ("rad", "q1"),
-    ("rad", "q2"),
-    ("rad", "q3"),
-    ("rad", "q4"),
-    ("rad", "q5"),
-    ("rad", "q6"),
-    ("rad", "q7"),
-    ("rad", "q8"),
-];
-
-const ZETA_NAMES: [(&str, &str); 14] = [
-    ("m/s", "u"),
-    ("m/s", "v"),
-    ("m/s", "w"),
-    ("rad/s", "p"),
-    ("rad/s", "q"),
-    ("rad/s", "r"),
-    ("rad/s", "dq1"),
-    ("rad/s", "dq2"),
-    ("rad/s", "dq3"),
-    ("rad/s", "dq4"),
-    ("rad/s", "dq5"),
-    ("rad/s", "dq6"),
-    ("rad/s", "dq7"),
-    ("rad/s", "dq8"),
-];
-
 /// Unit of d/dt xi and d^2/dt^2 xi per element.
 const XI_RATE_UNITS: [&str; 14] = [
     "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s",
@@ -280,16 +247,6 @@ const XI_RATE_UNITS: [&str; 14] = [
 const XI_ACC_UNITS: [&str; 14] = [
     "m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2",
     "rad/s2", "rad/s2", "rad/s2", "rad/s2",
-];
-
-const THRUSTER_NAMES: [&str; 7] = [
-    "thruster 1: link 3, +z (down)",
-    "thruster 2: link 3, +y (starboard)",
-    "thruster 3: link 5, +x (forward), port",
-    "thruster 4: link 5, +x (forward), starboard",
-    "thruster 5: link 5, +z (down)",
-    "thruster 6: link 7, +y (starboard)",
-    "thruster 7: link 7, +z (down)",
 ];
 
 /// The HTML body of documentation/index.html (the packaging tool appends the
@@ -324,93 +281,47 @@ fn units() -> Vec<Unit> {
     ]
 }
 
-struct TableBuilder {
-    vars: Vec<Variable>,
-    next_real: u32,
-}
-
-impl TableBuilder {
-    fn real(
-        &mut self,
-        name: String,
-        description: String,
-        causality: Causality,
-        variability: Variability,
-        start: Option<f64>,
-        unit: Option<&'static str>,
-    ) {
-        let initial = match causality {
-            Causality::Output => Some(Initial::Calculated),
-            _ => None,
-        };
-        self.vars.push(Variable {
-            name,
-            value_reference: self.next_real,
-            description,
-            causality,
-            variability,
-            initial,
-            var_type: VarType::Real {
-                start,
-                unit,
-                min: None,
-                max: None,
-            },
-        });
-        self.next_real += 1;
-    }
-
-    fn expect_real_at(&self, offset: usize, what: &str) {
-        assert_eq!(
-            self.next_real as usize, offset,
-            "value-reference layout of {what} drifted"
+/// One 14-vector of gains/parameters with the paper's value in the description.
+fn gains(
+    b: &mut TableBuilder,
+    offset: usize,
+    name: &str,
+    what: &str,
+    default: &Vec14,
+    unit: Option<&'static str>,
+) {
+    b.expect_real_at(offset, name);
+    for i in 0..N_DOF {
+        b.real(
+            format!("{name}[{}]", i + 1),
+            format!("{what}, channel {} ({})", i + 1, names::XI[i].symbol),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(default[i]),
+            unit,
         );
-    }
-
-    /// One 14-vector of gains/parameters with the paper's value in the description.
-    fn gains(
-        &mut self,
-        offset: usize,
-        name: &str,
-        what: &str,
-        default: &Vec14,
-        unit: Option<&'static str>,
-    ) {
-        self.expect_real_at(offset, name);
-        for i in 0..N_DOF {
-            self.real(
-                format!("{name}[{}]", i + 1),
-                format!("{what}, channel {} ({})", i + 1, XI_NAMES[i].1),
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(default[i]),
-                unit,
-            );
-        }
     }
 }
 
 fn build_info() -> ModelInfo {
     let d = ControllerSettings::default();
-    let mut b = TableBuilder {
-        vars: Vec::new(),
-        next_real: 0,
-    };
+    let mut b = TableBuilder::new();
     use Causality::*;
     use Variability::*;
 
     b.expect_real_at(vr::XI, "xi");
-    for (i, (unit, n)) in XI_NAMES.iter().enumerate() {
+    for (i, c) in names::XI.iter().enumerate() {
         b.real(
             format!("xi[{}]", i + 1),
             format!(
-                "Measured configuration {n} (connect from the plant's xi[{}])",
+                "Measured configuration {} (connect from the plant's xi[{}])",
+                c.symbol,
                 i + 1
             ),
             Input,
             Continuous,
             Some(0.0),
-            Some(unit),
+            Some(c.unit),
         );
     }
     b.expect_real_at(vr::EE_SP_POSITION, "ee_setpoint_position");
@@ -436,7 +347,7 @@ fn build_info() -> ModelInfo {
         );
     }
     b.expect_real_at(vr::THRUST_MEASURED, "thrust_measured");
-    for (j, n) in THRUSTER_NAMES.iter().enumerate() {
+    for (j, n) in names::THRUSTERS.iter().enumerate() {
         b.real(
             format!("thrust_measured[{}]", j + 1),
             format!(
@@ -467,7 +378,7 @@ fn build_info() -> ModelInfo {
         );
     }
     b.expect_real_at(vr::TAU_THR, "tau_thr");
-    for (j, n) in THRUSTER_NAMES.iter().enumerate() {
+    for (j, n) in names::THRUSTERS.iter().enumerate() {
         b.real(
             format!("tau_thr[{}]", j + 1),
             format!(
@@ -501,10 +412,10 @@ fn build_info() -> ModelInfo {
                    what: &str,
                    units: &dyn Fn(usize) -> &'static str| {
         b.expect_real_at(offset, name);
-        for (i, (_, coordinate)) in XI_NAMES.iter().enumerate() {
+        for (i, c) in names::XI.iter().enumerate() {
             b.real(
                 format!("{name}[{}]", i + 1),
-                format!("{what}, {coordinate}"),
+                format!("{what}, {}", c.symbol),
                 Output,
                 Discrete,
                 None,
@@ -517,21 +428,21 @@ fn build_info() -> ModelInfo {
         vr::XI_D,
         "xi_d",
         "Reference configuration x1_d = xi_d (CLIK)",
-        &|i| XI_NAMES[i].0,
+        &|i| names::XI[i].unit,
     );
     vec_out(
         &mut b,
         vr::ZETA_D,
         "zeta_d",
         "Reference body-fixed velocity zeta_d (eq 6)",
-        &|i| ZETA_NAMES[i].0,
+        &|i| names::ZETA[i].unit,
     );
     vec_out(
         &mut b,
         vr::X1_HAT,
         "x1_hat",
         "Observer estimate of x1 = xi (eq 10)",
-        &|i| XI_NAMES[i].0,
+        &|i| names::XI[i].unit,
     );
     vec_out(
         &mut b,
@@ -552,13 +463,16 @@ fn build_info() -> ModelInfo {
         vr::SIGMA,
         "sigma",
         "Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s)",
-        &|i| XI_NAMES[i].0,
+        &|i| names::XI[i].unit,
     );
     b.expect_real_at(vr::ALPHA, "alpha");
-    for (i, (_, coordinate)) in XI_NAMES.iter().enumerate() {
+    for (i, c) in names::XI.iter().enumerate() {
         b.real(
             format!("alpha[{}]", i + 1),
-            format!("Adaptive super-twisting gain alpha (eq 17-19), {coordinate}"),
+            format!(
+                "Adaptive super-twisting gain alpha (eq 17-19), {}",
+                c.symbol
+            ),
             Output,
             Discrete,
             None,
@@ -588,49 +502,56 @@ fn build_info() -> ModelInfo {
     }
 
     let paper = paper_sta_gains();
-    b.gains(
+    gains(
+        &mut b,
         vr::L,
         "L",
         "Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6)",
         &d.observer_l,
         None,
     );
-    b.gains(
+    gains(
+        &mut b,
         vr::EPSILON,
         "epsilon",
         "STA epsilon of beta (eq 18; paper: 1e-4)",
         &paper.epsilon,
         None,
     );
-    b.gains(
+    gains(
+        &mut b,
         vr::LAMBDA,
         "lambda",
         "STA lambda of beta (eq 18; paper: 0.1 base, 5 joints)",
         &paper.lambda,
         None,
     );
-    b.gains(
+    gains(
+        &mut b,
         vr::GAMMA1,
         "gamma1",
         "STA gamma1 of the adaptation (eq 19; paper: 1)",
         &paper.gamma1,
         None,
     );
-    b.gains(
+    gains(
+        &mut b,
         vr::OMEGA1,
         "omega1",
         "STA omega1 of the adaptation (eq 19; paper: 8)",
         &paper.omega1,
         None,
     );
-    b.gains(
+    gains(
+        &mut b,
         vr::ALPHA_M,
         "alpha_m",
         "STA boundary alpha_m of the adaptation (eq 19; paper: 0.005)",
         &paper.alpha_m,
         None,
     );
-    b.gains(
+    gains(
+        &mut b,
         vr::ALPHA0,
         "alpha0",
         "Initial adaptive gain alpha (not given in the paper)",
@@ -691,22 +612,7 @@ fn build_info() -> ModelInfo {
     }
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
-    b.vars.push(Variable {
-        name: "observer_substeps".into(),
-        value_reference: vr::OBSERVER_SUBSTEPS as u32,
-        description: "Forward-Euler sub-steps of the sliding-mode observer per communication step \
-                      (measurement held; the paper ran everything at 1e-5 s)"
-            .into(),
-        causality: Parameter,
-        variability: Fixed,
-        initial: None,
-        var_type: VarType::Integer {
-            start: Some(OBSERVER_SUBSTEPS_DEFAULT as i32),
-            min: Some(1),
-            max: Some(10_000),
-        },
-    });
-
+    // Every Integer is a fixed parameter with a start value and a range.
     let int = |b: &mut TableBuilder,
                vr: usize,
                name: &str,
@@ -714,20 +620,29 @@ fn build_info() -> ModelInfo {
                start: i32,
                min: i32,
                max: i32| {
-        b.vars.push(Variable {
-            name: name.into(),
-            value_reference: vr as u32,
-            description: description.into(),
-            causality: Parameter,
-            variability: Fixed,
-            initial: None,
-            var_type: VarType::Integer {
+        b.expect_integer_at(vr, name);
+        b.push(
+            name,
+            description,
+            Parameter,
+            Fixed,
+            VarType::Integer {
                 start: Some(start),
                 min: Some(min),
                 max: Some(max),
             },
-        });
+        );
     };
+    int(
+        &mut b,
+        vr::OBSERVER_SUBSTEPS,
+        "observer_substeps",
+        "Forward-Euler sub-steps of the sliding-mode observer per communication step \
+         (measurement held; the paper ran everything at 1e-5 s)",
+        OBSERVER_SUBSTEPS_DEFAULT as i32,
+        1,
+        10_000,
+    );
     int(
         &mut b,
         vr::DISCRETIZATION,
@@ -774,19 +689,20 @@ fn build_info() -> ModelInfo {
         0,
         1000,
     );
-    b.vars.push(Variable {
-        name: "observer_start_from_model".into(),
-        value_reference: vr::OBSERVER_START_FROM_MODEL as u32,
-        description: "Start the observer's x3_hat at the controller model's acceleration at rest, -J M^-1 g(xi) \
-                      (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 \
-                      it needs ~50 ms to learn the bent shape's roll acceleration while the thrusters saturate. \
-                      The paper gives no initial estimate"
-            .into(),
-        causality: Parameter,
-        variability: Fixed,
-        initial: None,
-        var_type: VarType::Boolean { start: Some(true) },
-    });
+    b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
+
+    b.expect_boolean_at(vr::OBSERVER_START_FROM_MODEL, "observer_start_from_model");
+    b.push(
+        "observer_start_from_model",
+        "Start the observer's x3_hat at the controller model's acceleration at rest, -J M^-1 g(xi) \
+         (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 \
+         it needs ~50 ms to learn the bent shape's roll acceleration while the thrusters saturate. \
+         The paper gives no initial estimate",
+        Parameter,
+        Fixed,
+        VarType::Boolean { start: Some(true) },
+    );
+    b.expect_boolean_at(vr::N_BOOLEAN, "end of Boolean variables");
 
     ModelInfo {
         model_name: "aiauv_controller",
@@ -813,7 +729,7 @@ fn build_info() -> ModelInfo {
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
         },
-        variables: b.vars,
+        variables: b.finish(),
     }
 }
 

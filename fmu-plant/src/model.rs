@@ -5,11 +5,12 @@
 use std::sync::OnceLock;
 
 use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
+use aiauv_dynamics::names::{self, Coordinate};
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
 use aiauv_dynamics::{Config, Joints, Params, Robot, State, Thrusts, Vec14};
 use fmi2_export::{
-    Capabilities, Causality, DefaultExperiment, Initial, Log, Model, ModelError, ModelInfo,
-    Severity, Unit, Values, VarType, Variability, Variable,
+    Capabilities, Causality, DefaultExperiment, Log, Model, ModelError, ModelInfo, Severity,
+    TableBuilder, Unit, Values, VarType, Variability,
 };
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -137,49 +138,11 @@ pub const SCALAR_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
     ),
 ];
 
-const XI_NAMES: [(&str, &str); 14] = [
-    ("m", "x, base position north (NED)"),
-    ("m", "y, base position east (NED)"),
-    ("m", "z, base position down (NED)"),
-    ("rad", "phi, base roll (R = Rz(psi) Ry(theta) Rx(phi))"),
-    ("rad", "theta, base pitch"),
-    ("rad", "psi, base yaw, continuous (no +-pi jumps)"),
-    ("rad", "q1, joint 1 (z axis of link 1)"),
-    ("rad", "q2, joint 2 (y axis of link 2)"),
-    ("rad", "q3, joint 3 (z axis of link 3)"),
-    ("rad", "q4, joint 4 (y axis of link 4)"),
-    ("rad", "q5, joint 5 (z axis of link 5)"),
-    ("rad", "q6, joint 6 (y axis of link 6)"),
-    ("rad", "q7, joint 7 (z axis of link 7)"),
-    ("rad", "q8, joint 8 (y axis of link 8)"),
-];
-
-const ZETA_NAMES: [(&str, &str); 14] = [
-    ("m/s", "u, base surge velocity (body frame)"),
-    ("m/s", "v, base sway velocity (body frame)"),
-    ("m/s", "w, base heave velocity (body frame)"),
-    ("rad/s", "p, base roll rate (body frame)"),
-    ("rad/s", "q, base pitch rate (body frame)"),
-    ("rad/s", "r, base yaw rate (body frame)"),
-    ("rad/s", "dq1, joint 1 rate"),
-    ("rad/s", "dq2, joint 2 rate"),
-    ("rad/s", "dq3, joint 3 rate"),
-    ("rad/s", "dq4, joint 4 rate"),
-    ("rad/s", "dq5, joint 5 rate"),
-    ("rad/s", "dq6, joint 6 rate"),
-    ("rad/s", "dq7, joint 7 rate"),
-    ("rad/s", "dq8, joint 8 rate"),
-];
-
-const THRUSTER_NAMES: [&str; 7] = [
-    "thruster 1: link 3, +z (down)",
-    "thruster 2: link 3, +y (starboard)",
-    "thruster 3: link 5, +x (forward), port",
-    "thruster 4: link 5, +x (forward), starboard",
-    "thruster 5: link 5, +z (down)",
-    "thruster 6: link 7, +y (starboard)",
-    "thruster 7: link 7, +z (down)",
-];
+/// The description of an element of xi or zeta: its symbol, then what it is
+/// (`"x, base position north (NED)"`).
+fn describe(c: &Coordinate) -> String {
+    format!("{}, {}", c.symbol, c.meaning)
+}
 
 /// The HTML body of documentation/index.html (the generated variables table
 /// is appended by the packaging tool).
@@ -215,64 +178,14 @@ fn units() -> Vec<Unit> {
     ]
 }
 
-/// Builds the variable table, checking the value-reference layout of [`vr`].
-struct TableBuilder {
-    vars: Vec<Variable>,
-    next_real: u32,
-    next_integer: u32,
-}
-
-impl TableBuilder {
-    fn real(
-        &mut self,
-        name: String,
-        description: String,
-        causality: Causality,
-        variability: Variability,
-        start: Option<f64>,
-        unit: Option<&'static str>,
-    ) {
-        let initial = match causality {
-            Causality::Output => Some(Initial::Calculated),
-            _ => None,
-        };
-        self.vars.push(Variable {
-            name,
-            value_reference: self.next_real,
-            description,
-            causality,
-            variability,
-            initial,
-            var_type: VarType::Real {
-                start,
-                unit,
-                min: None,
-                max: None,
-            },
-        });
-        self.next_real += 1;
-    }
-
-    fn expect_real_at(&self, offset: usize, what: &str) {
-        assert_eq!(
-            self.next_real as usize, offset,
-            "value-reference layout of {what} drifted"
-        );
-    }
-}
-
 fn build_info() -> ModelInfo {
     let defaults = Params::default();
-    let mut b = TableBuilder {
-        vars: Vec::new(),
-        next_real: 0,
-        next_integer: 0,
-    };
+    let mut b = TableBuilder::new();
     use Causality::*;
     use Variability::*;
 
     b.expect_real_at(vr::TAU_THR, "tau_thr");
-    for (j, name) in THRUSTER_NAMES.iter().enumerate() {
+    for (j, name) in names::THRUSTERS.iter().enumerate() {
         b.real(
             format!("tau_thr[{}]", j + 1),
             format!("Commanded force of {name}; saturated at thrust_max"),
@@ -305,25 +218,25 @@ fn build_info() -> ModelInfo {
         );
     }
     b.expect_real_at(vr::XI, "xi");
-    for (i, (unit, desc)) in XI_NAMES.iter().enumerate() {
+    for (i, c) in names::XI.iter().enumerate() {
         b.real(
             format!("xi[{}]", i + 1),
-            desc.to_string(),
+            describe(c),
             Output,
             Continuous,
             None,
-            Some(unit),
+            Some(c.unit),
         );
     }
     b.expect_real_at(vr::ZETA, "zeta");
-    for (i, (unit, desc)) in ZETA_NAMES.iter().enumerate() {
+    for (i, c) in names::ZETA.iter().enumerate() {
         b.real(
             format!("zeta[{}]", i + 1),
-            desc.to_string(),
+            describe(c),
             Output,
             Continuous,
             None,
-            Some(unit),
+            Some(c.unit),
         );
     }
     b.expect_real_at(vr::EE_POSITION, "ee_position");
@@ -352,7 +265,7 @@ fn build_info() -> ModelInfo {
         );
     }
     b.expect_real_at(vr::THRUST_APPLIED, "thrust_applied");
-    for (j, name) in THRUSTER_NAMES.iter().enumerate() {
+    for (j, name) in names::THRUSTERS.iter().enumerate() {
         b.real(
             format!("thrust_applied[{}]", j + 1),
             format!("Force {name} applies now (after saturation and lag)"),
@@ -380,34 +293,33 @@ fn build_info() -> ModelInfo {
     }
     b.expect_real_at(vr::ENERGY, "energy");
     b.real(
-        "energy".into(),
-        "Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy"
-            .into(),
+        "energy",
+        "Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy",
         Output,
         Continuous,
         None,
         Some("J"),
     );
     b.expect_real_at(vr::XI0, "xi0");
-    for (i, (unit, desc)) in XI_NAMES.iter().enumerate() {
+    for (i, c) in names::XI.iter().enumerate() {
         b.real(
             format!("xi0[{}]", i + 1),
-            format!("Initial value of {desc}"),
+            format!("Initial value of {}", describe(c)),
             Parameter,
             Fixed,
             Some(0.0),
-            Some(unit),
+            Some(c.unit),
         );
     }
     b.expect_real_at(vr::ZETA0, "zeta0");
-    for (i, (unit, desc)) in ZETA_NAMES.iter().enumerate() {
+    for (i, c) in names::ZETA.iter().enumerate() {
         b.real(
             format!("zeta0[{}]", i + 1),
-            format!("Initial value of {desc}"),
+            format!("Initial value of {}", describe(c)),
             Parameter,
             Fixed,
             Some(0.0),
-            Some(unit),
+            Some(c.unit),
         );
     }
     b.expect_real_at(vr::LINK_LENGTH, "link_length");
@@ -449,39 +361,33 @@ fn build_info() -> ModelInfo {
         );
     }
     b.expect_real_at(vr::DT_INTERNAL, "dt_internal");
-    b.real(
-        "dt_internal".into(),
-        "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this"
-            .into(),
+    b.push(
+        "dt_internal",
+        "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this",
         Parameter,
         Fixed,
-        Some(DT_INTERNAL_DEFAULT),
-        Some("s"),
+        VarType::Real {
+            start: Some(DT_INTERNAL_DEFAULT),
+            unit: Some("s"),
+            min: Some(DT_INTERNAL_MIN),
+            max: None,
+        },
     );
-    if let Some(Variable {
-        var_type: VarType::Real { min, .. },
-        ..
-    }) = b.vars.last_mut()
-    {
-        *min = Some(DT_INTERNAL_MIN);
-    }
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
-    b.vars.push(Variable {
-        name: "quadrature_points".into(),
-        value_reference: b.next_integer,
-        description: "Gauss-Legendre points per link for the cross-flow drag integral".into(),
-        causality: Parameter,
-        variability: Fixed,
-        initial: None,
-        var_type: VarType::Integer {
+    b.expect_integer_at(vr::QUADRATURE_POINTS, "quadrature_points");
+    b.push(
+        "quadrature_points",
+        "Gauss-Legendre points per link for the cross-flow drag integral",
+        Parameter,
+        Fixed,
+        VarType::Integer {
             start: Some(defaults.quadrature_points as i32),
             min: Some(1),
             max: Some(aiauv_dynamics::MAX_QUADRATURE_POINTS as i32),
         },
-    });
-    b.next_integer += 1;
-    assert_eq!(b.next_integer as usize, vr::N_INTEGER);
+    );
+    b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
 
     ModelInfo {
         model_name: "aiauv_plant",
@@ -509,7 +415,7 @@ fn build_info() -> ModelInfo {
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
         },
-        variables: b.vars,
+        variables: b.finish(),
     }
 }
 
