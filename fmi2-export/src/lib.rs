@@ -91,6 +91,7 @@ pub mod model;
 pub mod state;
 pub mod table;
 pub mod types;
+pub mod units;
 pub mod validate;
 pub mod xml;
 

@@ -254,31 +254,10 @@ const XI_ACC_UNITS: [&str; 14] = [
 pub const DOCUMENTATION_HTML: &str = include_str!("../doc/body.html");
 
 fn units() -> Vec<Unit> {
-    let u = |name, kg, m, s, rad| Unit {
-        name,
-        kg,
-        m,
-        s,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-    };
-    vec![
-        u("m", 0, 1, 0, 0),
-        u("m/s", 0, 1, -1, 0),
-        u("m/s2", 0, 1, -2, 0),
-        u("m3", 0, 3, 0, 0),
-        u("rad", 0, 0, 0, 1),
-        u("rad/s", 0, 0, -1, 1),
-        u("rad/s2", 0, 0, -2, 1),
-        u("s", 0, 0, 1, 0),
-        u("1/s", 0, 0, -1, 0),
-        u("kg/m3", 1, -3, 0, 0),
-        u("N", 1, 1, -2, 0),
-        u("N.m", 1, 2, -2, 0),
-    ]
+    // Exponents from the one catalogue both FMUs use; this order is the XML's.
+    fmi2_export::units::units(&[
+        "m", "m/s", "m/s2", "m3", "rad", "rad/s", "rad/s2", "s", "1/s", "kg/m3", "N", "N.m",
+    ])
 }
 
 /// One 14-vector of gains/parameters with the paper's value in the description.

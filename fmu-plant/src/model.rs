@@ -149,33 +149,11 @@ fn describe(c: &Coordinate) -> String {
 pub const DOCUMENTATION_HTML: &str = include_str!("../doc/body.html");
 
 fn units() -> Vec<Unit> {
-    let u = |name, kg, m, s, rad| Unit {
-        name,
-        kg,
-        m,
-        s,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-    };
-    vec![
-        u("m", 0, 1, 0, 0),
-        u("m/s", 0, 1, -1, 0),
-        u("m/s2", 0, 1, -2, 0),
-        u("m3", 0, 3, 0, 0),
-        u("rad", 0, 0, 0, 1),
-        u("rad/s", 0, 0, -1, 1),
-        u("s", 0, 0, 1, 0),
-        u("kg/m3", 1, -3, 0, 0),
-        u("N", 1, 1, -2, 0),
-        u("N.m", 1, 2, -2, 0),
-        u("N.s/m2", 1, -1, -1, 0),
-        u("N.m.s", 1, 2, -1, 0),
-        u("N.m.s2", 1, 2, 0, 0),
-        u("J", 1, 2, -2, 0),
-    ]
+    // Exponents from the one catalogue both FMUs use; this order is the XML's.
+    fmi2_export::units::units(&[
+        "m", "m/s", "m/s2", "m3", "rad", "rad/s", "s", "kg/m3", "N", "N.m", "N.s/m2", "N.m.s",
+        "N.m.s2", "J",
+    ])
 }
 
 fn build_info() -> ModelInfo {

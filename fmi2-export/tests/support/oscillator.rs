@@ -10,9 +10,10 @@
 
 use std::sync::OnceLock;
 
+use fmi2_export::units::si;
 use fmi2_export::{
     Capabilities, Causality, DefaultExperiment, Initial, Log, Model, ModelError, ModelInfo,
-    Severity, Unit, Values, VarType, Variability, Variable,
+    Severity, Values, VarType, Variability, Variable,
 };
 
 pub mod vr {
@@ -41,20 +42,6 @@ pub mod vr {
 pub const FAULT_DISCARD: i32 = 1;
 pub const FAULT_ERROR: i32 = 2;
 pub const FAULT_PANIC: i32 = 3;
-
-fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
-    Unit {
-        name,
-        kg,
-        m,
-        s,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-    }
-}
 
 #[allow(clippy::too_many_arguments)]
 fn real(
@@ -290,15 +277,15 @@ pub fn oscillator_info() -> ModelInfo {
             step_size: 0.01,
         },
         units: vec![
-            unit("N/m", 1, 0, -2, 0),
-            unit("N.s/m", 1, 0, -1, 0),
-            unit("kg", 1, 0, 0, 0),
-            unit("m", 0, 1, 0, 0),
-            unit("m/s", 0, 1, -1, 0),
-            unit("s", 0, 0, 1, 0),
-            unit("N", 1, 1, -2, 0),
-            unit("J", 1, 2, -2, 0),
-            unit("rad/s", 0, 0, -1, 1),
+            si("N/m", 1, 0, -2, 0),
+            si("N.s/m", 1, 0, -1, 0),
+            si("kg", 1, 0, 0, 0),
+            si("m", 0, 1, 0, 0),
+            si("m/s", 0, 1, -1, 0),
+            si("s", 0, 0, 1, 0),
+            si("N", 1, 1, -2, 0),
+            si("J", 1, 2, -2, 0),
+            si("rad/s", 0, 0, -1, 1),
         ],
         log_categories: vec![("logSteps", "One message per communication step")],
         capabilities: Capabilities {
