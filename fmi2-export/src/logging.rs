@@ -218,3 +218,12 @@ impl Log for Logger {
         self.emit(status, category, message);
     }
 }
+
+/// A [`Log`] that drops every message without formatting it (no allocation):
+/// for driving a model directly, in benchmarks, profiles and tests.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Silent;
+
+impl Log for Silent {
+    fn log(&mut self, _: Severity, _: &'static str, _: fmt::Arguments<'_>) {}
+}

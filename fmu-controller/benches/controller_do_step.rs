@@ -2,39 +2,15 @@
 //! factor, the observer, the IK reference with J_ee, the STA, the control law,
 //! T(q) and the allocation, the outputs). Target: <= 5 us.
 
-use std::fmt;
-
 use aiauv_controller::ControllerModel;
 use aiauv_controller::model::vr;
 use criterion::{Criterion, criterion_group, criterion_main};
-use fmi2_export::{Log, Model, Severity, Values, VarType};
+use fmi2_export::{Model, Values};
 
-struct Silent;
-impl Log for Silent {
-    fn log(&mut self, _: Severity, _: &'static str, _: fmt::Arguments<'_>) {}
-}
+use fmi2_export::logging::Silent;
 
 fn start_values() -> Values {
-    let info = ControllerModel::info();
-    let mut v = Values::default();
-    for var in &info.variables {
-        let i = var.value_reference as usize;
-        match &var.var_type {
-            VarType::Real { start, .. } => {
-                v.real.resize(v.real.len().max(i + 1), 0.0);
-                v.real[i] = start.unwrap_or(0.0);
-            }
-            VarType::Integer { start, .. } => {
-                v.integer.resize(v.integer.len().max(i + 1), 0);
-                v.integer[i] = start.unwrap_or(0);
-            }
-            VarType::Boolean { start } => {
-                v.boolean.resize(v.boolean.len().max(i + 1), false);
-                v.boolean[i] = start.unwrap_or(false);
-            }
-        }
-    }
-    v
+    fmi2_export::instance::start_values(ControllerModel::info())
 }
 
 fn bench(c: &mut Criterion) {

@@ -506,11 +506,9 @@ impl Controller {
             return (*xi, MeasurementStatus::Accepted);
         }
         let predicted = st.observer.x1_hat + st.observer.x2_hat * h;
-        let (index, jump) = (xi - predicted)
-            .iter()
-            .map(|d| d.abs())
-            .enumerate()
-            .fold((0, 0.0), |a, (i, d)| if d > a.1 { (i, d) } else { a });
+        let d = xi - predicted;
+        let index = d.iamax();
+        let jump = d[index].abs();
         if jump <= s.measurement_gate {
             (*xi, MeasurementStatus::Accepted)
         } else if st.gated < s.measurement_gate_samples {

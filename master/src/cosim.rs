@@ -92,13 +92,6 @@ impl Ordering {
             _ => None,
         }
     }
-
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Ordering::GaussSeidel => "gauss-seidel",
-            Ordering::Jacobi => "jacobi",
-        }
-    }
 }
 
 impl RunOptions {

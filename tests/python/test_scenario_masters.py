@@ -62,6 +62,7 @@ t_s (9.339 s at 1 ms, 9.3375 s at 0.5 ms; libcosim 9.338 s).
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import subprocess
@@ -180,12 +181,23 @@ def rust_full(master_bin, ssp, tmp_path_factory) -> tuple[Path, dict[str, np.nda
 # The system file, as every master reads it
 
 
+@functools.lru_cache(maxsize=None)
+def _read_ssd(path: str, mtime_ns: int):
+    from fmpy.ssp.ssd import read_ssd
+
+    return read_ssd(path)  # validates against the SSP 1.0 schema
+
+
+def read_ssd_once(ssp: Path):
+    """fmpy's parse of the .ssd, read and validated once per version of the file (the
+    helpers below all read it)."""
+    return _read_ssd(str(ssp), ssp.stat().st_mtime_ns)
+
+
 def ssd_parameters(ssp: Path) -> dict[str, list]:
     """{component: [fmpy.ssp.ssd.Parameter]} from the .ssd's inline parameter sets; each
     Parameter carries its name, its .type (Real, Integer, Boolean) and its .value (text)."""
-    from fmpy.ssp.ssd import read_ssd
-
-    ssd = read_ssd(str(ssp))  # validates against the SSP 1.0 schema
+    ssd = read_ssd_once(ssp)
     params = {}
     for c in ssd.system.elements:
         params[c.name] = [p for b in c.parameterBindings for ps in b.parameterValues for p in ps.parameters]
@@ -202,9 +214,7 @@ def ssd_start_values(ssp: Path) -> dict[str, dict[str, tuple[str, float | int | 
 
 
 def ssd_order_and_outputs(ssp: Path) -> tuple[list[str], dict[str, list[str]]]:
-    from fmpy.ssp.ssd import read_ssd
-
-    ssd = read_ssd(str(ssp))
+    ssd = read_ssd_once(ssp)
     order = [c.name for c in ssd.system.elements]
     outputs = {c.name: [k.name for k in c.connectors if k.kind == "output"] for c in ssd.system.elements}
     return order, outputs
@@ -212,9 +222,7 @@ def ssd_order_and_outputs(ssp: Path) -> tuple[list[str], dict[str, list[str]]]:
 
 def ssd_connections(ssp: Path) -> list[tuple[str, str, str, str]]:
     """[(startElement, startConnector, endElement, endConnector)] in .ssd order."""
-    from fmpy.ssp.ssd import read_ssd
-
-    ssd = read_ssd(str(ssp))
+    ssd = read_ssd_once(ssp)
     return [(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections]
 
 

@@ -2,38 +2,12 @@
 //! and a Log that records what the model reports.
 #![allow(dead_code)]
 
-use fmi2_export::{Log, Model, Severity, Values, VarType};
+use fmi2_export::{Log, Model, Severity, Values};
 use std::fmt;
 
 pub fn start_values<M: Model>() -> Values {
-    let info = M::info();
-    let mut v = Values::default();
-    for var in &info.variables {
-        match &var.var_type {
-            VarType::Real { start, .. } => {
-                let i = var.value_reference as usize;
-                if v.real.len() <= i {
-                    v.real.resize(i + 1, 0.0);
-                }
-                v.real[i] = start.unwrap_or(0.0);
-            }
-            VarType::Integer { start, .. } => {
-                let i = var.value_reference as usize;
-                if v.integer.len() <= i {
-                    v.integer.resize(i + 1, 0);
-                }
-                v.integer[i] = start.unwrap_or(0);
-            }
-            VarType::Boolean { start } => {
-                let i = var.value_reference as usize;
-                if v.boolean.len() <= i {
-                    v.boolean.resize(i + 1, false);
-                }
-                v.boolean[i] = start.unwrap_or(false);
-            }
-        }
-    }
-    v
+    // The export layer's own start values, as an instance gets them.
+    fmi2_export::instance::start_values(M::info())
 }
 
 #[derive(Default)]
@@ -47,9 +21,8 @@ impl Log for Recorder {
     }
 }
 
-/// Discards messages without formatting them (no allocation).
-pub struct Silent;
-
-impl Log for Silent {
-    fn log(&mut self, _: Severity, _: &'static str, _: fmt::Arguments<'_>) {}
-}
+#[allow(
+    unused_imports,
+    reason = "not every test crate that includes this module logs silently"
+)]
+pub use fmi2_export::logging::Silent;
