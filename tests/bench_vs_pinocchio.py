@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Rust dynamics vs Pinocchio, timed in ONE run (docs: /work/shared/design/performance.md).
+"""Rust dynamics vs Pinocchio, timed in ONE run (docs: dynamics/README.md, "Reference timings").
 
 1. Runs the criterion benches of `aiauv-dynamics`
    (`cargo bench -p aiauv-dynamics --bench dynamics -- --warm-up-time 1 --measurement-time 3`)
@@ -7,10 +7,10 @@
 2. Compiles tests/bench/pinocchio_bench.cpp against the headers of the `pin` wheel (cmeel
    prefix, header-only, Eigen from `cmeel-eigen`) with g++ -O3 into target/pinocchio_bench/,
    checks that its model gives the same M, bias and ABA acceleration as the Python oracle
-   (aiauv_pinocchio.py, built from model.md), and runs it: medians of CRBA, RNEA
-   (nonLinearEffects), ABA and CRBA + Cholesky.
+   (aiauv_pinocchio.py, built from the tables of dynamics/README.md), and runs it: medians of
+   CRBA, RNEA (nonLinearEffects), ABA and CRBA + Cholesky.
 3. Times the same Pinocchio calls from Python (timeit) and the Python call overhead.
-4. Prints one table with ratios and performance.md's targets.
+4. Prints one table with ratios and the targets of dynamics/README.md's benchmark table.
 
 Absolute times drift between runs and machines, so only the ratios of one run mean much.
 Run through tests/bench_vs_pinocchio.sh (which sets up the venv), or with the venv python.
@@ -48,7 +48,8 @@ PINOCCHIO_DEFINES = [
     "-DBOOST_MPL_LIMIT_VECTOR_SIZE=30",
     "-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS",
 ]
-# MuJoCo 4.0 (C), one step with fluid forces on, RK4: performance.md's reference.
+# MuJoCo 4.0 (C), one step with fluid forces on, RK4: the reference of dynamics/README.md
+# ("Reference timings"), measured once on the project's build machine, not in this run.
 MUJOCO_RK4_US = 17.8
 
 
@@ -197,7 +198,7 @@ def main() -> int:
                      help="compile the C++ benchmark with -march=native (the Rust build is "
                           "not, so the default compares the same instruction set)")  # fmt: skip
     ap_.add_argument("--strict", action="store_true",
-                     help="exit 1 if a performance.md target is missed")  # fmt: skip
+                     help="exit 1 if a benchmark target is missed")  # fmt: skip
     args = ap_.parse_args()
 
     target = target_dir()
@@ -242,7 +243,7 @@ def main() -> int:
           "of 2000 calls over 64 random states.")  # fmt: skip
     print(f"Pinocchio from Python: timeit median, including a call overhead of "
           f"{py['overhead']:.0f} ns (a no-op binding).")  # fmt: skip
-    print("RK4 reference: MuJoCo 4.0, one step with fluid forces on (performance.md, 17.8 us).")
+    print("RK4 reference: MuJoCo 4.0, one step with fluid forces on (dynamics/README.md, 17.8 us).")
     print("Rust: criterion medians (target/criterion/<id>/new/estimates.json).")
     for note in (rust_note, cxx_note):
         if note:

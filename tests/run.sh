@@ -11,12 +11,15 @@ for tool in cargo python3 cc nm valgrind; do
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "tests/run.sh: missing ${missing[*]}." >&2
-  echo "  Rust: https://rustup.rs ; on Debian/Ubuntu: apt-get install gcc binutils python3-venv valgrind libclang-dev fonts-dejavu-core" >&2
+  echo "  Rust: https://rustup.rs ; on Debian/Ubuntu: apt-get install gcc binutils python3-venv valgrind" >&2
   exit 2
 fi
 
 echo "== Python environment (tests/setup_venv.sh)"
 bash tests/setup_venv.sh
+
+echo "== build prerequisites: C compiler, libclang, font (cargo xtask setup)"
+cargo xtask setup
 
 echo "== generated files are up to date (cargo xtask check)"
 cargo xtask check

@@ -1,4 +1,4 @@
-//! Criterion benchmarks of the hot paths (performance.md): run with
+//! Criterion benchmarks of the hot paths (README.md, "Benchmarks"): run with
 //! `cargo bench -p aiauv-dynamics -- --warm-up-time 1 --measurement-time 3`.
 
 use std::hint::black_box;

@@ -1,5 +1,5 @@
 //! Dumps the rigid-body model and M(q), bias(q, zeta) at random states as JSON, for the
-//! Pinocchio oracle (model.md, "Independent checks").
+//! Pinocchio oracle (README.md, "Tests" and "Oracle dump").
 //!
 //! ```text
 //! cargo run --release -p aiauv-dynamics --example oracle_dump -- <n_states> <seed>

@@ -1,6 +1,6 @@
 //! Floating-base articulated dynamics of the Eelume-class AIAUV of Borlaug, Pettersen and
 //! Gravdahl, "Trajectory tracking for an articulated intervention AUV using a super-twisting
-//! algorithm in 6 DOF", with the plant model of the design document `model.md`.
+//! algorithm in 6 DOF", with the plant model described in the crate's README.md.
 //!
 //! Both FMUs use it: the plant integrates eq. (1) and (5); the controller needs M(q), T(q),
 //! J(eta2) and the end-effector kinematics.

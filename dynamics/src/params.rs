@@ -1,4 +1,4 @@
-//! The physical coefficients of the plant (design document `model.md`), with their defaults,
+//! The physical coefficients of the plant (README.md, "Parameters"), with their defaults,
 //! and their validation.
 
 use std::fmt;
@@ -19,46 +19,46 @@ pub struct ThrusterSpec {
     pub direction: [f64; 3],
 }
 
-/// Every coefficient of the plant model. `Default` gives the values of `model.md`.
+/// Every coefficient of the plant model. `Default` gives the values of README.md.
 ///
 /// Indices of arrays are 0-based links (index 0 = link 1 = the base, index 8 = link 9, the head).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
-    /// Water density rho (kg/m^3). Default 1025 (sea water), model.md.
+    /// Water density rho (kg/m^3). Default 1025 (sea water).
     pub rho: f64,
-    /// Gravitational acceleration g (m/s^2), along +z of NED. Default 9.81, model.md.
+    /// Gravitational acceleration g (m/s^2), along +z of NED. Default 9.81.
     pub gravity: f64,
-    /// Radius r of every module (m). Default 0.085 (diameter 0.17 m), paper / model.md.
+    /// Radius r of every module (m). Default 0.085 (diameter 0.17 m), Eelume parameters.
     pub radius: f64,
     /// Link lengths L_i (m). Default [0.62, 0.104, 0.584, 0.104, 0.726, 0.104, 0.584, 0.104, 0.37],
     /// paper Table 1.
     pub link_length: [f64; N_LINKS],
     /// Link volumes V_i (m^3). Default [0.0143, 0.006, 0.0127, 0.006, 0.0098, 0.006, 0.0127, 0.006,
-    /// 0.0078]: paper Table 1 divided by 10 (erratum 1 of controller.md). The link mass is
+    /// 0.0078]: paper Table 1 divided by 10 (erratum 1 in README.md). The link mass is
     /// m_i = rho V_i (neutrally buoyant modules).
     pub link_volume: [f64; N_LINKS],
     /// Buoyancy over weight B_i / W_i (dimensionless), the same for every link: 1 = neutral, > 1 light,
-    /// 0 = no buoyancy. Default 1, model.md ("all modules neutrally buoyant").
+    /// 0 = no buoyancy. Default 1 (all modules neutrally buoyant).
     pub buoyancy_ratio: f64,
     /// z_g (m): distance of each link's centre of gravity below its centre of buoyancy
-    /// (the geometric centre), along the link's z axis. Default 0.015, model.md (0.01-0.02).
+    /// (the geometric centre), along the link's z axis. Default 0.015 (a choice in 0.01-0.02).
     pub cg_below_cb: f64,
     /// alpha (dimensionless): axial added mass as a fraction of the displaced mass rho pi r^2 L.
-    /// Default 0.1, model.md (cylinder approximation of Schjolberg and Fossen 1994).
+    /// Default 0.1 (cylinder approximation of Schjolberg and Fossen 1994).
     pub added_mass_axial: f64,
-    /// Ca (dimensionless): transverse added-mass coefficient of the cylinder. Default 1.0, model.md.
+    /// Ca (dimensionless): transverse added-mass coefficient of the cylinder. Default 1.0 (same).
     pub added_mass_ca: f64,
     /// Cd (dimensionless): quadratic cross-flow drag coefficient, force per metre
-    /// -1/2 rho (2 r) Cd |v_perp| v_perp. Default 1.0, model.md.
+    /// -1/2 rho (2 r) Cd |v_perp| v_perp. Default 1.0.
     pub drag_cross_cd: f64,
     /// Linear cross-flow damping per metre of link (N s/m^2), force per metre -d v_perp.
     /// Default 1.0 (engineering choice: a small term, a tenth of the quadratic one at 0.1 m/s).
     pub drag_cross_linear: f64,
     /// Cf (dimensionless): axial skin-friction coefficient on the wetted surface 2 pi r L of every link,
-    /// axial force -1/2 rho Cf (2 pi r L) |u| u. Default 0.004, model.md.
+    /// axial force -1/2 rho Cf (2 pi r L) |u| u. Default 0.004.
     pub skin_friction_cf: f64,
     /// Cd (dimensionless): axial form-drag coefficient on the frontal area pi r^2 of each of the two end
-    /// links (1 and 9), force -1/2 rho Cd (pi r^2) |u| u. Default 0.2, model.md.
+    /// links (1 and 9), force -1/2 rho Cd (pi r^2) |u| u. Default 0.2.
     pub axial_form_cd: f64,
     /// Quadratic roll damping per metre of link (N m s^2/m): moment per metre -k |p| p.
     /// Default 0.008, about pi rho Cf r^3 (skin friction on the spinning surface).
@@ -66,13 +66,13 @@ pub struct Params {
     /// Linear roll damping per metre of link (N m s/m): moment per metre -k p.
     /// Default 0.01 (engineering choice: small, so roll still decays at low rates).
     pub roll_damping_linear: f64,
-    /// The seven thrusters. Default: the table of model.md (paper's thruster layout).
+    /// The seven thrusters. Default: the thruster table of README.md (paper's thruster layout).
     pub thrusters: [ThrusterSpec; N_THRUSTERS],
     /// Force limit of every thruster (N): the applied force saturates at +-thrust_max.
     /// Default 50, paper Section 4.3.
     pub thrust_max: f64,
     /// Time constant of the first-order thruster lag (s); 0 = ideal (the applied force is the
-    /// saturated command). Default 0, model.md.
+    /// saturated command). Default 0.
     pub thruster_time_constant: f64,
     /// Gauss-Legendre points per link for the cross-flow drag integral, 1..=8 (dimensionless).
     /// Default 4 (see the crate README for the quadrature error).
@@ -290,7 +290,7 @@ mod tests {
                 0.0143, 0.006, 0.0127, 0.006, 0.0098, 0.006, 0.0127, 0.006, 0.0078
             ]
         );
-        // Total mass about 83 kg (model.md).
+        // Total mass about 83 kg (README.md).
         let m: f64 = p.link_volume.iter().map(|v| v * p.rho).sum();
         assert!((m - 83.33).abs() < 0.01, "{m}");
         // Thrusters on links 3, 5, 7 (0-based 2, 4, 6): 2 + 3 + 2.

@@ -1,5 +1,5 @@
-//! The plant's continuous state and its fixed-step integration (model.md, "Equations of
-//! motion"): classical RK4 on (eta1, base quaternion, q, zeta), inputs held over the step,
+//! The plant's continuous state and its fixed-step integration (eqs. (1) and (5); crate
+//! README): classical RK4 on (eta1, base quaternion, q, zeta), inputs held over the step,
 //! the quaternion renormalised after each step, and the thruster lag integrated exactly.
 //!
 //! Kinematics (eq. 5 with a quaternion instead of Euler angles, so the plant has no

@@ -1,6 +1,6 @@
 //! The robot: model constants precomputed from [`Params`] and the recursive algorithms
 //! (CRBA for M(q), RNEA for the bias terms, ABA for the forward dynamics) on the floating-base
-//! chain of model.md, with added mass inside the link inertias and the fluid forces of strip
+//! chain of README.md, with added mass inside the link inertias and the fluid forces of strip
 //! theory as external link wrenches.
 //!
 //! Loop names follow Featherstone (Rigid Body Dynamics Algorithms, 2008): `x_up[j]` is the
@@ -152,12 +152,12 @@ impl Robot {
             let centre = Vector3::new(tail + 0.5 * length, 0.0, 0.0);
             let com = centre + Vector3::new(0.0, 0.0, p.cg_below_cb);
             let mass = p.rho * p.link_volume[i];
-            // Solid cylinder about its centre of gravity (model.md).
+            // Solid cylinder about its centre of gravity (README.md).
             let i_xx = 0.5 * mass * r * r;
             let i_yy = mass * length * length / 12.0 + 0.25 * mass * r * r;
             let inertia_com = Matrix3::from_diagonal(&Vector3::new(i_xx, i_yy, i_yy));
             let rigid_inertia = SpatialInertia::rigid_body(mass, &com, &inertia_com);
-            // Cylinder added mass about the link centre (Schjolberg and Fossen 1994, model.md).
+            // Cylinder added mass about the link centre (Schjolberg and Fossen 1994, README.md).
             let displaced = p.rho * area * length;
             let a_t = p.added_mass_ca * displaced;
             let a_r = p.added_mass_ca * displaced * length * length / 12.0;
@@ -314,7 +314,7 @@ impl Robot {
         let l = &self.links[i];
         let x = &nu_r.0;
         let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
-        // Cross flow: strip theory, integrated in the physical coordinate s (model.md).
+        // Cross flow: strip theory, integrated in the physical coordinate s (README.md).
         let (mut fy, mut fz, mut ny, mut nz) = (0.0, 0.0, 0.0, 0.0);
         for k in 0..self.n_quad {
             let s = l.nodes[k];
@@ -418,7 +418,7 @@ impl Robot {
     /// body terms are unchanged, and the added mass then acts on the relative acceleration,
     /// which for the base is `zeta_dot[0..6] + [omega x c_b; 0]` (c_b = R^T c, whose body-frame
     /// derivative is -omega x c_b). The link bias wrench is nu_r x* (M_i nu_r) =
-    /// -ad(nu_r)^T (M_i nu_r), the Kirchhoff / C_RB + C_A term of model.md.
+    /// -ad(nu_r)^T (M_i nu_r), the Kirchhoff / C_RB + C_A term (README.md).
     pub fn inverse_dynamics(
         &self,
         s: &State,

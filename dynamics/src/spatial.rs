@@ -323,7 +323,7 @@ impl Axis {
 ///
 /// Same meaning as [`Transform`] with E = R_axis(q)^T and r = (offset, 0, 0), but every
 /// operation touches only the entries that are not structurally zero (about a quarter of the
-/// flops of a general 6x6 transform, performance.md).
+/// flops of a general 6x6 transform, README.md "Benchmarks").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointTransform {
     /// The joint axis.

@@ -1,4 +1,4 @@
-//! Analytic cases: a straight robot under constant surge thrust (model.md, last check), and
+//! Analytic cases: a straight robot under constant surge thrust (README.md, "Tests"), and
 //! the strip-theory drag of simple motions against closed-form integrals.
 
 mod common;

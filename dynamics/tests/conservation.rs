@@ -1,4 +1,4 @@
-//! Conservation laws of the model (model.md, "Independent checks"): energy without
+//! Conservation laws of the model (README.md, "Tests"): energy without
 //! dissipation, energy change = joint work, and total momentum (bodies + added fluid mass)
 //! under internal joint torques. Run with `--release` for speed (they also pass in debug).
 

@@ -4,7 +4,7 @@
 mod common;
 
 use aiauv_dynamics::kinematics::{
-    euler_from_quaternion, euler_rate_matrix, quaternion_from_euler, velocity_transform,
+    euler_from_quaternion, euler_rate, quaternion_from_euler, velocity_transform,
 };
 use aiauv_dynamics::{Config, Joints, Params, Robot, Vec14};
 use common::{Rng, perturb};
@@ -144,7 +144,7 @@ fn euler_angles_round_trip_and_stay_continuous() {
 }
 
 #[test]
-fn euler_rate_matrix_maps_body_rates_to_angle_rates() {
+fn euler_rate_maps_body_rates_to_angle_rates() {
     // eta2(t) of R(t) = R0 exp(t omega^): d eta2/dt at t = 0 equals T(eta2) omega.
     let mut rng = Rng::new(24);
     for _ in 0..100 {
@@ -156,7 +156,7 @@ fn euler_rate_matrix_maps_body_rates_to_angle_rates() {
         };
         let fd = (at(H) - at(-H)) / (2.0 * H);
         // Entries of T grow like 1/cos(theta) <= 4 here: FD tolerance scaled by 10.
-        assert!((euler_rate_matrix(&e) * w - fd).amax() < 10.0 * FD_TOL);
+        assert!((euler_rate(&e) * w - fd).amax() < 10.0 * FD_TOL);
         // J(eta2) of eq. (5): xi_dot = J zeta, R maps body velocities to NED.
         let zeta = Vec14::from_fn(|_, _| rng.sym(1.0));
         let xi_dot = velocity_transform(&e) * zeta;

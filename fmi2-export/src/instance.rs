@@ -115,27 +115,6 @@ impl Kind {
     }
 }
 
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
 /// In which states fmi2Set* may change this variable (FMI 2.0.4 section 4.2.4,
 /// footnotes of the Co-Simulation table), and the rule in words for messages.
 fn settable_in(var: &Variable, state: State) -> Result<(), &'static str> {
@@ -307,8 +286,8 @@ impl<M: Model> Instance<M> {
                     "cannot set `{}` (vr {}, {} {}) in state {}: {rule}",
                     var.name,
                     var.value_reference,
-                    variability_name(var.variability),
-                    causality_name(var.causality),
+                    var.variability.as_str(),
+                    var.causality.as_str(),
                     state
                 ),
             )

@@ -22,6 +22,20 @@ pub enum Causality {
     Independent,
 }
 
+impl Causality {
+    /// The attribute value of modelDescription.xml (`calculatedParameter`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Variability {
     Constant,
@@ -29,6 +43,19 @@ pub enum Variability {
     Tunable,
     Discrete,
     Continuous,
+}
+
+impl Variability {
+    /// The attribute value of modelDescription.xml.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -118,6 +145,26 @@ pub struct ModelInfo {
     pub log_categories: Vec<(&'static str, &'static str)>,
     pub capabilities: Capabilities,
     pub variables: Vec<Variable>,
+}
+
+impl ModelInfo {
+    /// The variable called `name`, by a scan of the table: for messages, tests
+    /// and tools, not for a model's step (which indexes [`Values`] by value
+    /// reference through its constants).
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The name of the Real with value reference `vr`, by a scan of the table:
+    /// for the message that names a bad value (an error path only).
+    pub fn real_name(&self, vr: usize) -> Option<&str> {
+        self.variables
+            .iter()
+            .find(|v| {
+                matches!(v.var_type, VarType::Real { .. }) && v.value_reference as usize == vr
+            })
+            .map(|v| v.name.as_str())
+    }
 }
 
 /// Current values of every variable, indexed by value reference per base type.

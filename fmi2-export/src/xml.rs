@@ -24,7 +24,7 @@ use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
 use crate::logging::all_log_categories;
-use crate::model::{Causality, Initial, ModelInfo, Unit, VarType, Variability, Variable};
+use crate::model::{Causality, Initial, ModelInfo, Unit, VarType, Variable};
 use crate::validate::{effective_initial, validate};
 
 /// `generationTool` attribute.
@@ -38,27 +38,6 @@ fn real(x: f64) -> String {
 
 fn flag(b: bool) -> &'static str {
     if b { "true" } else { "false" }
-}
-
-pub fn causality_attr(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-pub fn variability_attr(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
 }
 
 pub fn initial_attr(i: Initial) -> &'static str {
@@ -238,8 +217,8 @@ fn write_document<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo, guid: &str)
                     ("name", var.name.clone()),
                     ("valueReference", var.value_reference.to_string()),
                     ("description", var.description.clone()),
-                    ("causality", causality_attr(var.causality).into()),
-                    ("variability", variability_attr(var.variability).into()),
+                    ("causality", var.causality.as_str().into()),
+                    ("variability", var.variability.as_str().into()),
                 ];
                 if let Some(i) = var.initial {
                     a.push(("initial", initial_attr(i).into()));

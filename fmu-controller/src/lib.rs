@@ -1,63 +1,12 @@
-//! # aiauv_controller: trajectory-tracking controller of the Eelume-class AIAUV
+//! # aiauv_controller: the shared library of the `aiauv_controller` FMU
 //!
-//! The control chain of Borlaug, Pettersen & Gravdahl, *Trajectory tracking for
-//! an articulated intervention AUV using a super-twisting algorithm in 6 DOF*,
-//! as an FMI 2.0 Co-Simulation FMU (modelIdentifier `aiauv_controller`):
-//!
-//! 1. [`reference`]: closed-loop inverse kinematics from the end-effector
-//!    set-point to zeta_d (eq 6) by damped least squares on the 6x14 Jacobian,
-//!    base weighted, joint limits +-65 deg kept by weighting and a null-space
-//!    term, filtered so x1_d_dot and x2_d_dot are continuous, integrated into
-//!    xi_d from the first measured state (Section 4.2: zero initial base error).
-//! 2. [`observer`]: the third-order sliding-mode observer of eqs (10)-(11)
-//!    with the corrected input term J(eta2) M(q)^-1 tau (erratum 3).
-//! 3. [`sta`]: the adaptive super-twisting algorithm of eqs (16)-(19), beta
-//!    with alpha (erratum 4).
-//! 4. [`control_law`]: eq (21) in the corrected order tau = M(q) J(eta2)^-1 (..)
-//!    (erratum 3), so that sigma_hat_dot = u_sta (22).
-//! 5. [`allocation`]: tau onto 7 thrusters (+-50 N) and 8 joint motors through
-//!    the (6+8)x7 T(q) (erratum 2), the joint motors cancelling the thrusters'
-//!    joint torques.
-//!
-//! [`controller`] runs the chain for one communication step; [`model`] maps it
-//! onto FMI variables. The physics (M(q), T(q), kinematics) is the shared
-//! [`aiauv_dynamics`] library with the controller's own copy of the model
-//! parameters, so a user can give the controller a wrong model. Every pointer
-//! and call-order check lives in [`fmi2_export`]; this crate has no `unsafe`.
-//!
-//! Deviations from the paper and why (details in the README): the observer
-//! and the STA are discretised by implicit Euler by default (forward Euler,
-//! the paper's continuous-time equations sampled at 1 ms, chatters enough to
-//! saturate the thrusters and diverge, in the closed-loop step study at every
-//! step tried down to 1e-4 s (the paper used 1e-5 s); it is kept as
-//! `discretization = 0`); an anti-windup on the STA integrator when the
-//! thrusters saturate; the observer's x3_hat started at the model's
-//! acceleration at rest (gravity and buoyancy) instead of 0; the start at
-//! fmi2ExitInitializationMode with a measurement gate (a master's placeholder
-//! 0.0 on the first doStep is replaced by the prediction); the measured
-//! forces of the plant for the observer, and the output delay of the master's
-//! ordering (configured, or detected from the measured forces) with sigma
-//! predicted one step ahead by (22) when the master applies the output a step
-//! later (Jacobi).
-
-pub mod allocation;
-pub mod control_law;
-pub mod controller;
-pub mod linalg;
-pub mod model;
-pub mod observer;
-pub mod reference;
-pub mod sta;
-#[cfg(test)]
-mod testkit;
-pub mod transforms;
-pub mod types;
-
-pub use model::{ControllerModel, DOCUMENTATION_HTML};
+//! The model is [`aiauv_controller_model`]; this crate only exports the FMI 2.0
+//! Co-Simulation C entry points for it. They are one plain source file of the
+//! export layer (not a macro), so that cbindgen reads exactly the code this
+//! library is built from, and every pointer and call-order check is in
+//! [`fmi2_export`].
 
 /// The model the shared FMI entry points below export.
-pub type FmuModel = model::ControllerModel;
+pub type FmuModel = aiauv_controller_model::ControllerModel;
 
-// The FMI 2.0 C entry points shared by both FMUs (a plain source file of the
-// export layer, so cbindgen reads exactly the code the library is built from).
 include!("../../fmi2-export/src/exports.rs");

@@ -23,7 +23,7 @@
 use nalgebra::{Rotation3, Vector3};
 
 use crate::cosim::RunOutcome;
-use crate::system::{CONTROLLER, ParamValue};
+use aiauv_system::{CONTROLLER, ParamValue};
 
 /// One row of the paper's Table 3 (maximum absolute errors).
 #[derive(Clone, Copy, Debug)]

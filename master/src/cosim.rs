@@ -38,18 +38,18 @@
 //! point is the stop time to within one rounding.
 
 use std::collections::HashMap;
-use std::io::{IsTerminal, Read as _};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use fmi2_export::Model as _;
 
+use aiauv_system::{CONTROLLER_ID, PLANT_ID, ParamValue, SystemDescription};
+
 use crate::error::MasterError;
-use crate::fmu::{Causality, Fmu, Slave, SlaveTiming, VarType, install_logger};
-use crate::ssd::parse_ssd;
-use crate::system::{
-    CONTROLLER_ID, ConnectorKind, PLANT_ID, ParamValue, SystemDescription, source_file_name,
-};
+pub use crate::files::{SystemFiles, read_system_files};
+use crate::fmu::{Fmu, Slave, SlaveTiming, install_logger};
+use crate::progress::Progress;
+use crate::wiring::{self, Recording, StartValues, Transfer, apply_transfers_into, record};
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -74,7 +74,7 @@ pub struct RunOptions {
 }
 
 /// The master's stepping order.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum Ordering {
     /// Each component's inputs set from the current outputs right before it
     /// steps, in the .ssd's order (controller, then plant).
@@ -82,16 +82,6 @@ pub enum Ordering {
     GaussSeidel,
     /// Every input set from the outputs at t before any component steps.
     Jacobi,
-}
-
-impl Ordering {
-    pub fn parse(s: &str) -> Option<Ordering> {
-        match s {
-            "gauss-seidel" => Some(Ordering::GaussSeidel),
-            "jacobi" => Some(Ordering::Jacobi),
-            _ => None,
-        }
-    }
 }
 
 impl RunOptions {
@@ -154,6 +144,8 @@ pub struct RunOutcome {
     pub start_values: HashMap<String, Vec<(String, ParamValue)>>,
     /// Why the run stopped early, if it did (the data up to there is kept).
     pub failure: Option<MasterError>,
+    /// What the user should know about the run's set-up (printed and reported).
+    pub warnings: Vec<String>,
 }
 
 impl RunOutcome {
@@ -177,139 +169,11 @@ impl RunOutcome {
     }
 }
 
-/// The .ssd text and, per component, the FMU archive bytes.
-pub struct SystemFiles {
-    pub ssd_label: String,
-    pub ssd: String,
-    /// component source -> (label for messages, bytes)
-    pub fmus: HashMap<String, (String, Vec<u8>)>,
-}
-
-fn io_err(path: &Path) -> impl Fn(std::io::Error) -> MasterError + '_ {
-    move |error| MasterError::Io {
-        path: path.to_path_buf(),
-        error,
-    }
-}
-
-/// Reads one FMU archive by its component source; `None` if it is absent.
-type FmuReader = Box<dyn FnMut(&str) -> Result<Option<Vec<u8>>, MasterError>>;
-
-/// Reads the .ssd and the FMU archives it names, from an .ssp or beside an .ssd.
-pub fn read_system_files(path: &Path) -> Result<(SystemDescription, SystemFiles), MasterError> {
-    if !path.exists() {
-        return Err(MasterError::Missing {
-            path: path.to_path_buf(),
-            what: "the system file".into(),
-        });
-    }
-    let is_ssp = path.extension().is_some_and(|e| e == "ssp");
-    let label = path.display().to_string();
-    let (ssd, mut reader): (String, FmuReader) = if is_ssp {
-        let bytes = std::fs::read(path).map_err(io_err(path))?;
-        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| {
-            MasterError::Other(format!(
-                "{label} is not a readable SSP archive ({e}); {}",
-                crate::error::PACKAGE_HINT
-            ))
-        })?;
-        let mut ssd = String::new();
-        zip.by_name("SystemStructure.ssd")
-            .map_err(|_| {
-                MasterError::Other(format!(
-                    "{label} has no SystemStructure.ssd; {}",
-                    crate::error::PACKAGE_HINT
-                ))
-            })?
-            .read_to_string(&mut ssd)
-            .map_err(io_err(path))?;
-        let p = path.to_path_buf();
-        (
-            ssd,
-            Box::new(move |source: &str| {
-                let mut f = match zip.by_name(source) {
-                    Ok(f) => f,
-                    Err(_) => return Ok(None),
-                };
-                let mut v = Vec::new();
-                f.read_to_end(&mut v).map_err(|error| MasterError::Io {
-                    path: p.clone(),
-                    error,
-                })?;
-                Ok(Some(v))
-            }),
-        )
-    } else {
-        let ssd = std::fs::read_to_string(path).map_err(io_err(path))?;
-        let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
-        (
-            ssd,
-            Box::new(move |source: &str| {
-                let p = dir.join(source);
-                if !p.is_file() {
-                    return Ok(None);
-                }
-                std::fs::read(&p)
-                    .map(Some)
-                    .map_err(|error| MasterError::Io {
-                        path: p.clone(),
-                        error,
-                    })
-            }),
-        )
-    };
-    let sys = parse_ssd(&ssd).map_err(|error| MasterError::Ssd {
-        file: format!("{label} (SystemStructure.ssd)"),
-        error,
-    })?;
-    let mut fmus = HashMap::new();
-    for c in &sys.components {
-        let Some(bytes) = reader(&c.source)? else {
-            return Err(MasterError::Missing {
-                path: if is_ssp {
-                    PathBuf::from(format!("{label}!/{}", c.source))
-                } else {
-                    path.with_file_name(&c.source)
-                },
-                what: format!("the FMU of component '{}'", c.name),
-            });
-        };
-        fmus.insert(
-            c.source.clone(),
-            (source_file_name(&c.source).to_string(), bytes),
-        );
-    }
-    // An .ssp carries copies of the FMUs: if the packaged FMU beside it
-    // differs, the .ssp was not rewritten after the FMUs were.
-    if is_ssp && let Some(dir) = path.parent() {
-        for (label_fmu, bytes) in fmus.values() {
-            let beside = dir.join(label_fmu);
-            if let Ok(current) = std::fs::read(&beside)
-                && current != *bytes
-            {
-                return Err(MasterError::Other(format!(
-                    "{label} is stale: its copy of {label_fmu} differs from {} beside it; {}",
-                    beside.display(),
-                    crate::error::PACKAGE_HINT
-                )));
-            }
-        }
-    }
-    Ok((
-        sys,
-        SystemFiles {
-            ssd_label: label,
-            ssd,
-            fmus,
-        },
-    ))
-}
-
 /// GUID the current sources give to one of the project's FMUs.
 pub fn source_guid(model_identifier: &str) -> Option<String> {
     let info = match model_identifier {
-        PLANT_ID => aiauv_plant::PlantModel::info(),
-        CONTROLLER_ID => aiauv_controller::ControllerModel::info(),
+        PLANT_ID => aiauv_plant_model::PlantModel::info(),
+        CONTROLLER_ID => aiauv_controller_model::ControllerModel::info(),
         _ => return None,
     };
     fmi2_export::guid::guid(info).ok()
@@ -343,52 +207,57 @@ pub fn steps_for(start: f64, stop: f64, h: f64) -> Result<u64, MasterError> {
     Ok(n as u64)
 }
 
-/// A component-to-component transfer: one get on the source, one set on the target.
-struct Transfer {
-    from: usize,
-    to: usize,
-    src: Vec<u32>,
-    dst: Vec<u32>,
-    buf: Vec<f64>,
+/// The run's time grid: t_k = start + k h for k = 0..=steps.
+#[derive(Clone, Copy, Debug)]
+struct Span {
+    start: f64,
+    stop: f64,
+    h: f64,
+    steps: u64,
 }
 
-/// What the loop reads into each row: per component, the value references
-/// and the column where they start.
-struct Recording {
-    per_slave: Vec<(usize, Vec<u32>, usize)>,
-    ncols: usize,
+impl Span {
+    fn of(sys: &SystemDescription, opts: &RunOptions, label: &str) -> Result<Span, MasterError> {
+        let start = sys.start_time;
+        let stop = opts.stop.unwrap_or(sys.stop_time);
+        let h = opts.step.unwrap_or(sys.step_size);
+        if h.is_nan() {
+            return Err(MasterError::BadStep {
+                message: format!(
+                    "{label} gives no step size (no osp:FixedStepAlgorithm baseStepSize): pass --step"
+                ),
+            });
+        }
+        if stop.is_nan() {
+            return Err(MasterError::BadStep {
+                message: format!("{label} gives no stopTime: pass --stop"),
+            });
+        }
+        let steps = steps_for(start, stop, h)?;
+        Ok(Span {
+            start,
+            stop,
+            h,
+            steps,
+        })
+    }
+
+    fn t(&self, k: u64) -> f64 {
+        self.start + k as f64 * self.h
+    }
 }
 
-/// Runs the system; a failure before the loop is an `Err`, a failure during
-/// the loop is an `Ok` outcome with `failure` set and the rows reached.
-pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
-    install_logger(opts.fmu_logging);
-    let t_load = Instant::now();
-    let (sys, files) = read_system_files(&opts.system)?;
-    let start = sys.start_time;
-    let stop = opts.stop.unwrap_or(sys.stop_time);
-    let h = opts.step.unwrap_or(sys.step_size);
-    if h.is_nan() {
-        return Err(MasterError::BadStep {
-            message: format!(
-                "{} gives no step size (no osp:FixedStepAlgorithm baseStepSize): pass --step",
-                files.ssd_label
-            ),
-        });
-    }
-    if stop.is_nan() {
-        return Err(MasterError::BadStep {
-            message: format!("{} gives no stopTime: pass --stop", files.ssd_label),
-        });
-    }
-    let n_steps = steps_for(start, stop, h)?;
-
-    // Load and check every FMU, and resolve every name the .ssd uses.
+/// Loads and checks every FMU of the system, in component order.
+fn load_fmus(
+    sys: &SystemDescription,
+    files: &SystemFiles,
+    check_fresh: bool,
+) -> Result<Vec<Fmu>, MasterError> {
     let mut fmus = Vec::new();
     for c in &sys.components {
         let (label, bytes) = &files.fmus[&c.source];
         let fmu = Fmu::load(&c.name, label, bytes)?;
-        if opts.check_fresh
+        if check_fresh
             && let Some(expected) = source_guid(&fmu.model_identifier)
             && expected != fmu.guid
         {
@@ -401,249 +270,170 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
         }
         fmus.push(fmu);
     }
-    let index: HashMap<&str, usize> = sys
-        .components
-        .iter()
-        .enumerate()
-        .map(|(i, c)| (c.name.as_str(), i))
-        .collect();
+    Ok(fmus)
+}
 
-    // Transfers, grouped per (source, target) pair in connection order.
-    let mut transfers: Vec<Transfer> = Vec::new();
-    for conn in &sys.connections {
-        let (from, to) = (
-            index[conn.start_element.as_str()],
-            index[conn.end_element.as_str()],
-        );
-        let out = fmus[from].var(
-            &conn.start_connector,
-            "connection source",
-            &[Causality::Output],
-        )?;
-        let inp = fmus[to].var(
-            &conn.end_connector,
-            "connection target",
-            &[Causality::Input],
-        )?;
-        for (v, f) in [(out, &fmus[from]), (inp, &fmus[to])] {
-            if v.ty != VarType::Real {
-                return Err(MasterError::Other(format!(
-                    "{}.{} is not a Real: this master connects Real variables only",
-                    f.component,
-                    if std::ptr::eq(f, &fmus[from]) {
-                        &conn.start_connector
-                    } else {
-                        &conn.end_connector
-                    }
-                )));
-            }
-        }
-        match transfers.iter_mut().find(|t| t.from == from && t.to == to) {
-            Some(t) => {
-                t.src.push(out.vr);
-                t.dst.push(inp.vr);
-                t.buf.push(0.0);
-            }
-            None => transfers.push(Transfer {
-                from,
-                to,
-                src: vec![out.vr],
-                dst: vec![inp.vr],
-                buf: vec![0.0],
-            }),
-        }
-    }
-
-    // Recorded columns: every output connector, in .ssd order.
-    let mut columns = vec!["time".to_string()];
-    let mut per_slave = Vec::new();
-    let mut names: Vec<(usize, String)> = Vec::new();
-    for (i, c) in sys.components.iter().enumerate() {
-        let mut vrs = Vec::new();
-        let first = columns.len();
-        for k in c
-            .connectors
-            .iter()
-            .filter(|k| k.kind == ConnectorKind::Output)
-        {
-            let v = fmus[i].var(&k.name, "recorded output", &[Causality::Output])?;
-            if v.ty != VarType::Real {
-                continue;
-            }
-            vrs.push(v.vr);
-            names.push((i, k.name.clone()));
-            columns.push(k.name.clone());
-        }
-        per_slave.push((i, vrs, first));
-    }
-    // Prefix a name that two components record with its component.
-    for j in 0..names.len() {
-        let clash = names.iter().filter(|(_, n)| *n == names[j].1).count() > 1;
-        if clash {
-            columns[1 + j] = format!("{}.{}", sys.components[names[j].0].name, names[j].1);
-        }
-    }
-    let recording = Recording {
-        per_slave,
-        ncols: columns.len(),
-    };
-
-    // Start values: the .ssd's, then the overrides.
-    let mut start_values: HashMap<String, Vec<(String, ParamValue)>> = HashMap::new();
-    for c in &sys.components {
-        start_values.insert(c.name.clone(), c.parameters.clone());
-    }
-    for (comp, var, v) in &opts.overrides {
-        let Some(list) = start_values.get_mut(comp) else {
-            return Err(MasterError::Usage(format!(
-                "--set {comp}.{var}: the system has no component '{comp}'"
-            )));
-        };
-        list.retain(|(n, _)| n != var);
-        list.push((var.clone(), *v));
-    }
-    let mut settable = Vec::new();
-    for (i, c) in sys.components.iter().enumerate() {
-        let mut reals = (Vec::new(), Vec::new());
-        let mut ints = (Vec::new(), Vec::new());
-        let mut bools = (Vec::new(), Vec::new());
-        for (name, v) in &start_values[&c.name] {
-            let info = fmus[i].var(
-                name,
-                "start value",
-                &[Causality::Parameter, Causality::Input],
-            )?;
-            match (info.ty, v) {
-                (VarType::Real, ParamValue::Real(x)) => {
-                    reals.0.push(info.vr);
-                    reals.1.push(*x);
-                }
-                (VarType::Real, ParamValue::Integer(x)) => {
-                    reals.0.push(info.vr);
-                    reals.1.push(*x as f64);
-                }
-                (VarType::Integer | VarType::Enumeration, ParamValue::Integer(x)) => {
-                    ints.0.push(info.vr);
-                    ints.1.push(*x);
-                }
-                (VarType::Boolean, ParamValue::Boolean(b)) => {
-                    bools.0.push(info.vr);
-                    bools.1.push(*b as i32);
-                }
-                (ty, v) => {
-                    return Err(MasterError::UnknownVariable {
-                        component: c.name.clone(),
-                        fmu: fmus[i].file.clone(),
-                        variable: name.clone(),
-                        role: "start value".into(),
-                        reason: format!("declares it as {ty:?}, but the system gives {v:?}"),
-                    });
-                }
-            }
-        }
-        settable.push((reals, ints, bools));
-    }
-    let load = t_load.elapsed();
-
-    // Instantiate, set start values, initialise.
-    let t_init = Instant::now();
+/// Instantiates the FMUs, sets the start values, initialises them, and
+/// propagates the connections once in initialisation mode, in stepping order,
+/// so that each component leaves initialisation with consistent inputs.
+fn initialise(
+    fmus: Vec<Fmu>,
+    settable: &[StartValues],
+    transfers: &mut [Transfer],
+    span: Span,
+    logging: bool,
+) -> Result<Vec<Slave>, MasterError> {
     let mut slaves: Vec<Slave> = Vec::new();
     for fmu in fmus {
-        slaves.push(fmu.instantiate(opts.fmu_logging)?);
+        slaves.push(fmu.instantiate(logging)?);
     }
-    for (s, (reals, ints, bools)) in slaves.iter_mut().zip(&settable) {
-        if !reals.0.is_empty() {
-            s.set_real(&reals.0, &reals.1, start)?;
+    let start = span.start;
+    for (s, v) in slaves.iter_mut().zip(settable) {
+        if !v.reals.0.is_empty() {
+            s.set_real(&v.reals.0, &v.reals.1, start)?;
         }
-        if !ints.0.is_empty() {
-            s.set_integer(&ints.0, &ints.1, start)?;
+        if !v.ints.0.is_empty() {
+            s.set_integer(&v.ints.0, &v.ints.1, start)?;
         }
-        if !bools.0.is_empty() {
-            s.set_boolean(&bools.0, &bools.1, start)?;
+        if !v.bools.0.is_empty() {
+            s.set_boolean(&v.bools.0, &v.bools.1, start)?;
         }
     }
     for s in slaves.iter_mut() {
-        s.enter_initialization(start, stop)?;
+        s.enter_initialization(start, span.stop)?;
     }
-    // Propagate once in initialisation mode, in stepping order, so that each
-    // component leaves initialisation with its connected inputs consistent.
     for i in 0..slaves.len() {
-        apply_transfers_into(i, &mut transfers, &mut slaves, start)?;
+        apply_transfers_into(i, transfers, &mut slaves, start)?;
     }
     for s in slaves.iter_mut() {
         s.exit_initialization(start)?;
     }
-    let init = t_init.elapsed();
     for s in slaves.iter_mut() {
         s.timing = SlaveTiming::default();
     }
+    Ok(slaves)
+}
 
-    let rows = n_steps as usize + 1;
+/// One communication step from t to t + h in the chosen ordering.
+fn step_once(
+    ordering: Ordering,
+    slaves: &mut [Slave],
+    transfers: &mut [Transfer],
+    t: f64,
+    h: f64,
+) -> Result<(), MasterError> {
+    match ordering {
+        Ordering::GaussSeidel => {
+            for i in 0..slaves.len() {
+                apply_transfers_into(i, transfers, slaves, t)?;
+                slaves[i].do_step(t, h)?;
+            }
+        }
+        Ordering::Jacobi => {
+            // All reads before any write: setting the plant's inputs
+            // changes outputs of its (thrust_applied, tau_q_applied).
+            for tr in transfers.iter_mut() {
+                slaves[tr.from].get_real(&tr.src, &mut tr.buf, t)?;
+            }
+            for tr in transfers.iter() {
+                slaves[tr.to].set_real(&tr.dst, &tr.buf, t)?;
+            }
+            for s in slaves.iter_mut() {
+                s.do_step(t, h)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// What the stepping loop gives back.
+struct Stepped {
+    data: Vec<f64>,
+    steps_done: u64,
+    failure: Option<MasterError>,
+    lp: Duration,
+}
+
+/// Steps to the stop time, recording a row after initialisation and after
+/// every step; a failed step ends the loop and keeps the rows reached.
+fn step_all(
+    slaves: &mut [Slave],
+    transfers: &mut [Transfer],
+    recording: &Recording,
+    span: Span,
+    opts: &RunOptions,
+) -> Result<Stepped, MasterError> {
+    let rows = span.steps as usize + 1;
     let mut data: Vec<f64> = Vec::with_capacity(rows * recording.ncols);
-    record(&recording, &mut slaves, &mut data, start)?;
+    record(recording, slaves, &mut data, span.start)?;
 
     let mut failure = None;
     let mut steps_done = 0u64;
-    let mut progress = Progress::new(opts.progress, start, stop);
+    let progress = Progress::new(opts.progress, span.start, span.h, span.steps);
     let t_loop = Instant::now();
-    for k in 0..n_steps {
-        let t = start + k as f64 * h;
-        let step = (|| -> Result<(), MasterError> {
-            match opts.ordering {
-                Ordering::GaussSeidel => {
-                    for i in 0..slaves.len() {
-                        apply_transfers_into(i, &mut transfers, &mut slaves, t)?;
-                        slaves[i].do_step(t, h)?;
-                    }
-                }
-                Ordering::Jacobi => {
-                    // All reads before any write: setting the plant's inputs
-                    // changes outputs of its (thrust_applied, tau_q_applied).
-                    for tr in transfers.iter_mut() {
-                        slaves[tr.from].get_real(&tr.src, &mut tr.buf, t)?;
-                    }
-                    for tr in transfers.iter() {
-                        slaves[tr.to].set_real(&tr.dst, &tr.buf, t)?;
-                    }
-                    for s in slaves.iter_mut() {
-                        s.do_step(t, h)?;
-                    }
-                }
-            }
-            record(
-                &recording,
-                &mut slaves,
-                &mut data,
-                start + (k + 1) as f64 * h,
-            )
-        })();
+    for k in 0..span.steps {
+        let step = step_once(opts.ordering, slaves, transfers, span.t(k), span.h)
+            .and_then(|()| record(recording, slaves, &mut data, span.t(k + 1)));
         if let Err(e) = step {
             failure = Some(e);
             break;
         }
         steps_done = k + 1;
         if k & 255 == 255 {
-            progress.update(start + (k + 1) as f64 * h, t_loop.elapsed());
+            progress.update(steps_done, t_loop.elapsed());
         }
     }
     let lp = t_loop.elapsed();
-    progress.finish(start + steps_done as f64 * h, lp, failure.is_none());
+    progress.finish(steps_done, lp, failure.is_none());
+    // A row may be half written if a get failed inside `record`.
+    data.truncate((data.len() / recording.ncols) * recording.ncols);
+    Ok(Stepped {
+        data,
+        steps_done,
+        failure,
+        lp,
+    })
+}
+
+/// Runs the system; a failure before the loop is an `Err`, a failure during
+/// the loop is an `Ok` outcome with `failure` set and the rows reached.
+pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
+    install_logger(opts.fmu_logging);
+
+    // Set-up: files, FMUs, and every name resolved before any FMU code runs.
+    let t_load = Instant::now();
+    let (sys, files) = read_system_files(&opts.system)?;
+    let span = Span::of(&sys, opts, &files.ssd_label)?;
+    let fmus = load_fmus(&sys, &files, opts.check_fresh)?;
+    let mut transfers = wiring::transfers(&sys, &fmus)?;
+    let (columns, recording) = wiring::recording(&sys, &fmus)?;
+    let (mut start_values, warnings) = wiring::merged_start_values(&sys, &opts.overrides)?;
+    let settable = wiring::start_values(&sys, &fmus, &mut start_values)?;
+    for w in &warnings {
+        eprintln!("aiauv-master: warning: {w}");
+    }
+    let load = t_load.elapsed();
+
+    let t_init = Instant::now();
+    let mut slaves = initialise(fmus, &settable, &mut transfers, span, opts.fmu_logging)?;
+    let init = t_init.elapsed();
+
+    // Stepping and recording.
+    let mut stepped = step_all(&mut slaves, &mut transfers, &recording, span, opts)?;
     crate::fmu::report_repeats();
-    if failure.is_none() {
+    if stepped.failure.is_none() {
         for s in slaves.iter_mut() {
-            if let Err(e) = s.terminate(stop) {
-                failure = Some(e);
+            if let Err(e) = s.terminate(span.stop) {
+                stepped.failure = Some(e);
                 break;
             }
         }
     }
-    // A row may be half written if a get failed inside `record`.
-    data.truncate((data.len() / recording.ncols) * recording.ncols);
 
     let timing = Timing {
         load,
         init,
-        lp,
+        lp: stepped.lp,
         slaves: slaves
             .iter()
             .map(|s| (s.name().to_string(), s.timing))
@@ -653,112 +443,16 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
     Ok(RunOutcome {
         system: sys,
         columns,
-        data,
-        step: h,
-        start,
-        stop,
-        steps_done,
-        steps_total: n_steps,
+        data: stepped.data,
+        step: span.h,
+        start: span.start,
+        stop: span.stop,
+        steps_done: stepped.steps_done,
+        steps_total: span.steps,
         ordering: opts.ordering,
         timing,
         start_values,
-        failure,
+        failure: stepped.failure,
+        warnings,
     })
-}
-
-fn apply_transfers_into(
-    to: usize,
-    transfers: &mut [Transfer],
-    slaves: &mut [Slave],
-    t: f64,
-) -> Result<(), MasterError> {
-    for tr in transfers.iter_mut().filter(|tr| tr.to == to) {
-        slaves[tr.from].get_real(&tr.src, &mut tr.buf, t)?;
-        slaves[tr.to].set_real(&tr.dst, &tr.buf, t)?;
-    }
-    Ok(())
-}
-
-fn record(
-    rec: &Recording,
-    slaves: &mut [Slave],
-    data: &mut Vec<f64>,
-    t: f64,
-) -> Result<(), MasterError> {
-    let base = data.len();
-    // Within the preallocated capacity: no reallocation in the loop.
-    data.resize(base + rec.ncols, 0.0);
-    data[base] = t;
-    for (i, vrs, first) in &rec.per_slave {
-        if vrs.is_empty() {
-            continue;
-        }
-        let row = &mut data[base + first..base + first + vrs.len()];
-        slaves[*i].get_real(vrs, row, t)?;
-    }
-    Ok(())
-}
-
-/// Progress on stderr: a carriage-return line on a terminal, a line per 10 %
-/// otherwise.
-struct Progress {
-    on: bool,
-    tty: bool,
-    start: f64,
-    stop: f64,
-    last_print: Duration,
-    last_decile: i64,
-}
-
-impl Progress {
-    fn new(on: bool, start: f64, stop: f64) -> Progress {
-        Progress {
-            on,
-            tty: std::io::stderr().is_terminal(),
-            start,
-            stop,
-            last_print: Duration::ZERO,
-            last_decile: 0,
-        }
-    }
-
-    fn line(&self, t: f64, wall: Duration) -> String {
-        let frac = (t - self.start) / (self.stop - self.start);
-        let rtf = (t - self.start) / wall.as_secs_f64().max(1e-9);
-        format!(
-            "  t = {t:8.3} s of {} s ({:3.0} %), {rtf:.0}x real time",
-            self.stop,
-            100.0 * frac
-        )
-    }
-
-    fn update(&mut self, t: f64, wall: Duration) {
-        if !self.on {
-            return;
-        }
-        if self.tty {
-            if wall - self.last_print >= Duration::from_millis(200) {
-                self.last_print = wall;
-                eprint!("\r{}", self.line(t, wall));
-            }
-        } else {
-            let decile = (10.0 * (t - self.start) / (self.stop - self.start)).floor() as i64;
-            if decile > self.last_decile {
-                self.last_decile = decile;
-                eprintln!("{}", self.line(t, wall));
-            }
-        }
-    }
-
-    fn finish(&mut self, t: f64, wall: Duration, ok: bool) {
-        if !self.on {
-            return;
-        }
-        let end = if ok { "" } else { "  <- stopped" };
-        if self.tty {
-            eprintln!("\r{}{end}", self.line(t, wall));
-        } else if !ok || self.last_decile < 10 {
-            eprintln!("{}{end}", self.line(t, wall));
-        }
-    }
 }

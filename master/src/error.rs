@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use crate::ssd::SsdError;
+use aiauv_system::SsdError;
 
 /// Hint printed with every error about the packaged FMUs.
 pub const PACKAGE_HINT: &str =

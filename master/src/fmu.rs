@@ -24,8 +24,9 @@ use fmi::fmi2::{Fmi2Error, schema};
 use fmi::traits::{FmiImport, FmiInstance};
 
 use crate::error::MasterError;
+pub use fmi2_export::Causality;
 
-/// Every function an FMI 2.0 Co-Simulation FMU must export (fmi.md).
+/// Every function an FMI 2.0 Co-Simulation FMU must export (FMI 2.0 standard, chapters 2 and 4).
 pub use fmi2_export::FMI2_CS_FUNCTIONS;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,29 +36,6 @@ pub enum VarType {
     Boolean,
     String,
     Enumeration,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-impl Causality {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        }
-    }
 }
 
 /// One scalar variable of an FMU's modelDescription.

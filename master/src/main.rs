@@ -1,149 +1,118 @@
-//! `aiauv-master`: the tracking scenario's command line.
+//! `aiauv-master`: the tracking scenario's command line (`aiauv-master --help`).
 //!
-//! ```text
-//! aiauv-master scenario   [--step H] [--stop T] [--out DIR] [--system FILE] [--set comp.var=value]...
-//!                         [--ordering gauss-seidel|jacobi] [--csv-every N] [--settle P,A]
-//!                         [--no-plots] [--quiet] [--fmu-logging]
-//! aiauv-master step-study [--steps 0.01,0.005,...] [--stop T] [--out DIR] [--system FILE]
-//!                         [--ordering gauss-seidel|jacobi]
-//! aiauv-master system     [--fmu-dir DIR]     write aiauv_tracking.ssp and OspSystemStructure.xml
-//! aiauv-master generate   [--check]           write/check the committed copies in master/system/
-//! ```
 //! Exit status: 0 success, 1 a run or output failed (partial results are kept),
 //! 2 bad input (usage, missing or stale files, bad system file).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use clap::{Args, Parser, Subcommand};
+
 use aiauv_master::analysis::SettleCriterion;
-use aiauv_master::cosim::RunOptions;
+use aiauv_master::cosim::{Ordering, RunOptions};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
-use aiauv_master::system::{self, ParamValue, SSP_FILE};
+use aiauv_system::layout::{fmu_dir, workspace_root};
+use aiauv_system::{self as system, ParamValue, SSP_FILE};
 
-const USAGE: &str = "usage: aiauv-master <command> [options]
-
-commands:
-  scenario     run the tracking scenario; write timeseries.csv, report.md and plots
-      --step H          communication step [s] (default: the system file's, 0.001)
-      --stop T          stop time [s] (default: the system file's, 20)
-      --out DIR         output folder (default: out/scenario)
-      --system FILE     .ssp or .ssd to run (default: target/fmu/aiauv_tracking.ssp)
-      --set C.V=X       extra start value, e.g. --set controller.L[1]=8 (repeatable)
-      --ordering O      gauss-seidel (default: controller, then plant, each fed the
-                        outputs of the moment) or jacobi (as libcosim and fmpy's
-                        simulate_ssp: all inputs from the outputs at t, then all step)
-      --csv-every N     write every N-th row to the CSV (default: 1 ms resolution)
-      --settle P,A      settled once the end-effector stays within P m and A rad of its
-                        set-point (default 0.001,0.001)
-      --no-plots        skip the PNG figures
-      --quiet           no progress output
-      --fmu-logging     instantiate the FMUs with logging on and print their messages
-      --no-fresh-check  run FMUs whose GUID differs from the sources' (not recommended)
-  step-study   run the scenario for several communication steps; write step_study.md
-      --steps LIST      comma-separated steps [s] (default 0.01,0.005,0.002,0.001,0.0005,0.00025,0.0001)
-      --stop T, --out DIR (default out/step-study), --system FILE, --set C.V=X, --settle P,A,
-      --ordering O
-  system       write aiauv_tracking.ssp and OspSystemStructure.xml beside the FMUs
-      --fmu-dir DIR     folder of the packaged FMUs (default: target/fmu)
-  generate     write the committed copies master/system/SystemStructure.ssd and
-               master/system/OspSystemStructure.xml (--check: fail if they differ)";
-
-fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(PathBuf::from)
-        .unwrap_or_else(|| ".".into())
+/// The project's fixed-step FMI 2.0 co-simulation master for the AIAUV
+/// tracking system (plant and super-twisting controller FMUs).
+#[derive(Parser)]
+#[command(name = "aiauv-master", version, arg_required_else_help = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
 }
 
-/// Cargo's target folder: CARGO_TARGET_DIR if set, as cargo itself does.
-fn target_dir() -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) => {
-            let d = PathBuf::from(d);
-            if d.is_absolute() {
-                d
-            } else {
-                workspace_root().join(d)
-            }
-        }
-        None => workspace_root().join("target"),
-    }
+#[derive(Subcommand)]
+enum Command {
+    /// Run the tracking scenario; write timeseries.csv, report.md and plots.
+    Scenario(ScenarioCmd),
+    /// Run the scenario for several communication steps; write step_study.md.
+    StepStudy(StepStudyCmd),
+    /// Write aiauv_tracking.ssp and OspSystemStructure.xml beside the packaged FMUs.
+    System {
+        /// Folder of the packaged FMUs [default: target/fmu].
+        #[arg(long, value_name = "DIR")]
+        fmu_dir: Option<PathBuf>,
+    },
 }
 
-struct Args {
-    list: Vec<String>,
+/// Options of every run.
+#[derive(Args)]
+struct RunArgs {
+    /// Stop time [s] [default: the system file's, 20].
+    #[arg(long, value_name = "T", value_parser = number)]
+    stop: Option<f64>,
+    /// The .ssp or .ssd to run [default: target/fmu/aiauv_tracking.ssp].
+    #[arg(long, value_name = "FILE")]
+    system: Option<PathBuf>,
+    /// Extra start value, e.g. --set controller.L[1]=8 (repeatable).
+    #[arg(long = "set", value_name = "C.V=X", value_parser = parse_set)]
+    set: Vec<(String, String, ParamValue)>,
+    /// gauss-seidel: controller, then plant, each fed the outputs of the moment;
+    /// jacobi (as libcosim and fmpy's simulate_ssp): all inputs from the outputs
+    /// at t, then all step.
+    #[arg(long, value_enum, default_value_t = Ordering::GaussSeidel)]
+    ordering: Ordering,
+    /// Settled once the end-effector stays within P m and A rad of its set-point.
+    #[arg(long, value_name = "P,A", value_parser = parse_settle, default_value = "0.001,0.001")]
+    settle: SettleCriterion,
+    /// Instantiate the FMUs with logging on and print their messages.
+    #[arg(long)]
+    fmu_logging: bool,
+    /// Run FMUs whose GUID differs from the sources' (not recommended).
+    #[arg(long)]
+    no_fresh_check: bool,
 }
 
-impl Args {
-    fn flag(&mut self, name: &str) -> bool {
-        match self.list.iter().position(|a| a == name) {
-            Some(i) => {
-                self.list.remove(i);
-                true
-            }
-            None => false,
-        }
-    }
-
-    fn values(&mut self, name: &str) -> Result<Vec<String>, MasterError> {
-        let mut out = Vec::new();
-        while let Some(i) = self
-            .list
-            .iter()
-            .position(|a| a == name || a.starts_with(&format!("{name}=")))
-        {
-            let a = self.list.remove(i);
-            if let Some(v) = a.strip_prefix(&format!("{name}=")) {
-                out.push(v.to_string());
-            } else if i < self.list.len() {
-                out.push(self.list.remove(i));
-            } else {
-                return Err(MasterError::Usage(format!(
-                    "{name} needs a value\n\n{USAGE}"
-                )));
-            }
-        }
-        Ok(out)
-    }
-
-    fn value(&mut self, name: &str) -> Result<Option<String>, MasterError> {
-        let mut v = self.values(name)?;
-        if v.len() > 1 {
-            return Err(MasterError::Usage(format!(
-                "{name} given {} times",
-                v.len()
-            )));
-        }
-        Ok(v.pop())
-    }
-
-    fn number(&mut self, name: &str) -> Result<Option<f64>, MasterError> {
-        match self.value(name)? {
-            None => Ok(None),
-            Some(s) => s
-                .parse::<f64>()
-                .map(Some)
-                .map_err(|_| MasterError::Usage(format!("{name} {s}: not a number"))),
-        }
-    }
-
-    fn finish(&self) -> Result<(), MasterError> {
-        match self.list.first() {
-            None => Ok(()),
-            Some(a) => Err(MasterError::Usage(format!(
-                "unexpected argument '{a}'\n\n{USAGE}"
-            ))),
-        }
-    }
+#[derive(Args)]
+struct ScenarioCmd {
+    /// Communication step [s] [default: the system file's, 0.001].
+    #[arg(long, value_name = "H", value_parser = number)]
+    step: Option<f64>,
+    #[command(flatten)]
+    run: RunArgs,
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "out/scenario")]
+    out: PathBuf,
+    /// Write every N-th step to the CSV [default: the rows 10 ms apart; 1 = every step].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    csv_every: Option<u64>,
+    /// Skip the PNG figures.
+    #[arg(long)]
+    no_plots: bool,
+    /// No progress output.
+    #[arg(long)]
+    quiet: bool,
 }
 
-fn parse_set(s: &str) -> Result<(String, String, ParamValue), MasterError> {
-    let bad = || {
-        MasterError::Usage(format!(
-            "--set {s}: expected component.variable=value, e.g. controller.L[1]=8"
-        ))
-    };
+#[derive(Args)]
+struct StepStudyCmd {
+    /// Comma-separated communication steps [s].
+    #[arg(
+        long,
+        value_name = "LIST",
+        value_delimiter = ',',
+        value_parser = number,
+        default_value = "0.01,0.005,0.002,0.001,0.0005,0.00025,0.0001"
+    )]
+    steps: Vec<f64>,
+    #[command(flatten)]
+    run: RunArgs,
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "out/step-study")]
+    out: PathBuf,
+}
+
+fn number(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .map_err(|_| format!("'{s}' is not a number"))
+}
+
+fn parse_set(s: &str) -> Result<(String, String, ParamValue), String> {
+    let bad = || format!("'{s}': expected component.variable=value, e.g. controller.L[1]=8");
     let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
     let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
     let v = match value.trim() {
@@ -157,15 +126,8 @@ fn parse_set(s: &str) -> Result<(String, String, ParamValue), MasterError> {
     Ok((comp.to_string(), var.to_string(), v))
 }
 
-fn settle_criterion(a: &mut Args) -> Result<SettleCriterion, MasterError> {
-    let Some(v) = a.value("--settle")? else {
-        return Ok(SettleCriterion::default());
-    };
-    let bad = || {
-        MasterError::Usage(format!(
-            "--settle {v}: expected two thresholds > 0, e.g. 0.001,0.001"
-        ))
-    };
+fn parse_settle(v: &str) -> Result<SettleCriterion, String> {
+    let bad = || format!("'{v}': expected two thresholds > 0, e.g. 0.001,0.001");
     let (p, o) = v.split_once(',').ok_or_else(bad)?;
     let (p, o) = (
         p.trim().parse::<f64>().map_err(|_| bad())?,
@@ -214,15 +176,15 @@ fn warn_if_sources_are_newer(fmu_dir: &std::path::Path) {
         ("aiauv_plant.fmu", "fmu-plant"),
         ("aiauv_controller.fmu", "fmu-controller"),
     ];
-    for (fmu, krate) in fmus {
+    for (fmu, folder) in fmus {
         let Some(built) = std::fs::metadata(fmu_dir.join(fmu))
             .ok()
             .and_then(|m| m.modified().ok())
         else {
             continue;
         };
-        for dir in [krate, "dynamics", "fmi2-export"] {
-            if let Some((t, path)) = newest_source(&root.join(dir).join("src"))
+        for dir in [folder, "dynamics", "fmi2-export"] {
+            if let Some((t, path)) = newest_source(&root.join(dir))
                 && t > built
             {
                 eprintln!(
@@ -240,7 +202,7 @@ fn warn_if_sources_are_newer(fmu_dir: &std::path::Path) {
 /// table and those FMUs give: it is derived from them only. Whether the
 /// FMUs themselves are current is checked when they are loaded.
 fn default_system() -> Result<PathBuf, MasterError> {
-    let dir = target_dir().join("fmu");
+    let dir = fmu_dir();
     let ssp = dir.join(SSP_FILE);
     let fmus_there = ["aiauv_plant.fmu", "aiauv_controller.fmu"]
         .iter()
@@ -256,54 +218,33 @@ fn default_system() -> Result<PathBuf, MasterError> {
     Ok(ssp)
 }
 
-fn run_options(a: &mut Args) -> Result<RunOptions, MasterError> {
-    let system = match a.value("--system")? {
-        Some(p) => PathBuf::from(p),
-        None => default_system()?,
-    };
-    let mut o = RunOptions::new(system);
-    o.stop = a.number("--stop")?;
-    o.overrides = a
-        .values("--set")?
-        .iter()
-        .map(|s| parse_set(s))
-        .collect::<Result<_, _>>()?;
-    o.check_fresh = !a.flag("--no-fresh-check");
-    if let Some(v) = a.value("--ordering")? {
-        o.ordering = aiauv_master::cosim::Ordering::parse(&v).ok_or_else(|| {
-            MasterError::Usage(format!("--ordering {v}: expected gauss-seidel or jacobi"))
-        })?;
+impl RunArgs {
+    fn options(self) -> Result<(RunOptions, SettleCriterion), MasterError> {
+        let system = match self.system {
+            Some(p) => p,
+            None => default_system()?,
+        };
+        let mut o = RunOptions::new(system);
+        o.stop = self.stop;
+        o.overrides = self.set;
+        o.check_fresh = !self.no_fresh_check;
+        o.ordering = self.ordering;
+        o.fmu_logging = self.fmu_logging;
+        Ok((o, self.settle))
     }
-    o.fmu_logging = a.flag("--fmu-logging");
-    Ok(o)
 }
 
-fn cmd_scenario(mut a: Args, command: String) -> Result<(), MasterError> {
-    let mut run = run_options(&mut a)?;
-    run.step = a.number("--step")?;
-    let out = a
-        .value("--out")?
-        .map(PathBuf::from)
-        .unwrap_or_else(|| "out/scenario".into());
-    let csv_every = match a.number("--csv-every")? {
-        None => None,
-        Some(n) if n >= 1.0 && n.fract() == 0.0 => Some(n as usize),
-        Some(n) => {
-            return Err(MasterError::Usage(format!(
-                "--csv-every {n}: expected a whole number >= 1"
-            )));
-        }
-    };
-    let settle = settle_criterion(&mut a)?;
-    let plots = !a.flag("--no-plots");
-    let quiet = a.flag("--quiet");
-    a.finish()?;
-    run.progress = !quiet;
+fn cmd_scenario(a: ScenarioCmd, command: String) -> Result<(), MasterError> {
+    let (mut run, settle) = a.run.options()?;
+    run.step = a.step;
+    run.progress = !a.quiet;
+    let quiet = a.quiet;
+    let out = a.out;
     let args = ScenarioArgs {
         run,
         out: out.clone(),
-        csv_every,
-        plots,
+        csv_every: a.csv_every.map(|n| n as usize),
+        plots: !a.no_plots,
         settle,
         command,
     };
@@ -347,41 +288,20 @@ fn cmd_scenario(mut a: Args, command: String) -> Result<(), MasterError> {
     }
 }
 
-fn cmd_step_study(mut a: Args) -> Result<(), MasterError> {
-    let mut run = run_options(&mut a)?;
-    let steps: Vec<f64> = match a.value("--steps")? {
-        None => vec![0.01, 0.005, 0.002, 0.001, 0.0005, 0.00025, 0.0001],
-        Some(s) => s
-            .split(',')
-            .map(|x| {
-                x.trim()
-                    .parse::<f64>()
-                    .map_err(|_| MasterError::Usage(format!("--steps {s}: not a list of numbers")))
-            })
-            .collect::<Result<_, _>>()?,
-    };
-    let out = a
-        .value("--out")?
-        .map(PathBuf::from)
-        .unwrap_or_else(|| "out/step-study".into());
-    let settle = settle_criterion(&mut a)?;
-    a.finish()?;
+fn cmd_step_study(a: StepStudyCmd) -> Result<(), MasterError> {
+    let (mut run, settle) = a.run.options()?;
     run.progress = false;
-    let rows = step_study(&run, &steps, settle, &out)?;
+    let rows = step_study(&run, &a.steps, settle, &a.out)?;
     print!("{}", aiauv_master::scenario::step_study_markdown(&rows));
     eprintln!(
         "aiauv-master: wrote {}",
-        out.join("step_study.md").display()
+        a.out.join("step_study.md").display()
     );
     Ok(())
 }
 
-fn cmd_system(mut a: Args) -> Result<(), MasterError> {
-    let dir = a
-        .value("--fmu-dir")?
-        .map(PathBuf::from)
-        .unwrap_or_else(|| target_dir().join("fmu"));
-    a.finish()?;
+fn cmd_system(fmu_dir: Option<PathBuf>) -> Result<(), MasterError> {
+    let dir = fmu_dir.unwrap_or_else(aiauv_system::layout::fmu_dir);
     let written = system::write_system_files(&dir).map_err(|e| match e {
         system::SystemFilesError::MissingFmu(path) => MasterError::Missing {
             path,
@@ -395,41 +315,16 @@ fn cmd_system(mut a: Args) -> Result<(), MasterError> {
     Ok(())
 }
 
-fn cmd_generate(mut a: Args) -> Result<(), MasterError> {
-    let check = a.flag("--check");
-    a.finish()?;
-    let dir = workspace_root().join("master").join("system");
-    let stale = system::write_committed_copies(&dir, check).map_err(MasterError::Other)?;
-    if check && !stale.is_empty() {
-        return Err(MasterError::Other(format!(
-            "not up to date: {}; run `cargo run -p aiauv-master -- generate`",
-            stale.join(", ")
-        )));
-    }
-    Ok(())
-}
-
 fn main() -> ExitCode {
-    let mut list: Vec<String> = std::env::args().skip(1).collect();
-    let command = format!("aiauv-master {}", list.join(" "));
-    if list.is_empty() || matches!(list[0].as_str(), "help" | "--help" | "-h") {
-        println!("{USAGE}");
-        return if list.is_empty() {
-            ExitCode::from(2)
-        } else {
-            ExitCode::SUCCESS
-        };
-    }
-    let sub = list.remove(0);
-    let args = Args { list };
-    let result = match sub.as_str() {
-        "scenario" => cmd_scenario(args, command),
-        "step-study" => cmd_step_study(args),
-        "system" => cmd_system(args),
-        "generate" => cmd_generate(args),
-        other => Err(MasterError::Usage(format!(
-            "unknown command '{other}'\n\n{USAGE}"
-        ))),
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let command = format!("aiauv-master {}", args.join(" "));
+    // clap prints --help/--version (exit 0) and usage errors naming the
+    // wrong token (exit 2) itself.
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Scenario(a) => cmd_scenario(a, command),
+        Command::StepStudy(a) => cmd_step_study(a),
+        Command::System { fmu_dir } => cmd_system(fmu_dir),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

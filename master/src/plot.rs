@@ -1,11 +1,13 @@
 //! PNG figures like the paper's Figures 2-4, drawn with plotters' bitmap
 //! backend: base position and orientation against the reference (Fig. 2),
 //! joint angles against the reference (Fig. 3), thruster forces with the 50 N
-//! limit (Fig. 4), plus the tracking errors on a log scale with t_s marked.
+//! limit (Fig. 4), plus the tracking errors on a log scale with t_s marked,
+//! the end-effector error to the set-point, and the joint torques.
 //!
-//! Text needs a TrueType font: DejaVu Sans from Debian's fonts-dejavu-core
-//! (`/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf`), or the file named by
-//! the environment variable `AIAUV_FONT`.
+//! Text needs a TrueType font: the file named by the environment variable
+//! `AIAUV_FONT`, else DejaVu Sans from Debian's fonts-dejavu-core
+//! (`/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf`), else the copy that
+//! `cargo xtask setup` puts in `.tools/font/`.
 //!
 //! Long series are reduced to at most [`MAX_POINTS`] points per line by keeping
 //! the minimum and the maximum of each bucket, so chattering or a spike stays
@@ -37,11 +39,20 @@ fn ensure_font() -> Result<(), String> {
     static RESULT: OnceLock<Result<(), String>> = OnceLock::new();
     RESULT
         .get_or_init(|| {
-            let path = std::env::var_os("AIAUV_FONT").map(PathBuf::from).unwrap_or_else(|| DEFAULT_FONT_PATH.into());
+            // AIAUV_FONT, else Debian's, else the copy `cargo xtask setup`
+            // takes from a PyPI wheel when Debian's is not installed.
+            let path = std::env::var_os("AIAUV_FONT").map(PathBuf::from).unwrap_or_else(|| {
+                let copy = aiauv_system::layout::workspace_root().join(".tools/font/DejaVuSans.ttf");
+                if Path::new(DEFAULT_FONT_PATH).is_file() || !copy.is_file() {
+                    DEFAULT_FONT_PATH.into()
+                } else {
+                    copy
+                }
+            });
             let bytes = std::fs::read(&path).map_err(|e| {
                 format!(
-                    "the plots need a TrueType font and {} cannot be read ({e}): install Debian's fonts-dejavu-core \
-                     (apt-get install fonts-dejavu-core) or set AIAUV_FONT to a .ttf file",
+                    "the plots need a TrueType font and {} cannot be read ({e}): run `cargo xtask setup`, \
+                     install Debian's fonts-dejavu-core (apt-get install fonts-dejavu-core) or set AIAUV_FONT to a .ttf file",
                     path.display()
                 )
             })?;
@@ -224,32 +235,39 @@ const PALETTE: [RGBColor; 14] = [
     RGBColor(0, 0, 0),
 ];
 
-fn figure_thrusters(o: &RunOutcome, path: &Path) -> Result<(), String> {
+/// The lines `array[1..=n]` of one figure (thruster forces, joint torques),
+/// with dashed +-`limit` lines when the values come near it.
+struct Lines<'a> {
+    array: &'a str,
+    n: usize,
+    title: &'a str,
+    y_desc: &'a str,
+    label: &'a str,
+    limit: Option<f64>,
+}
+
+fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String> {
     let t = column(o, "time").ok_or("no time column")?;
     let t_end = *t.last().unwrap_or(&1.0);
-    let series: Vec<Vec<(f64, f64)>> = (1..=7)
+    let series: Vec<Vec<(f64, f64)>> = (1..=f.n)
         .map(|j| {
-            column(o, &format!("tau_thr[{j}]"))
+            column(o, &format!("{}[{j}]", f.array))
                 .map(|y| decimate(&t, &y, MAX_POINTS))
-                .ok_or_else(|| format!("no tau_thr[{j}]"))
+                .ok_or_else(|| format!("no {}[{j}]", f.array))
         })
         .collect::<Result<_, _>>()?;
     let refs: Vec<&[(f64, f64)]> = series.iter().map(Vec::as_slice).collect();
     let (lo, hi) = y_range(&refs);
-    // Show the limit when the forces come near it, otherwise zoom on the forces.
-    let (lo, hi) = if hi.abs().max(lo.abs()) > 0.5 * THRUST_LIMIT {
-        (lo.min(-1.1 * THRUST_LIMIT), hi.max(1.1 * THRUST_LIMIT))
-    } else {
-        (lo, hi)
+    // Show the limit when the values come near it, otherwise zoom on them.
+    let (lo, hi) = match f.limit {
+        Some(limit) if hi.abs().max(lo.abs()) > 0.5 * limit => {
+            (lo.min(-1.1 * limit), hi.max(1.1 * limit))
+        }
+        _ => (lo, hi),
     };
     let root = BitMapBackend::new(path, (1400, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
-    let root = root
-        .titled(
-            "Thruster forces tau_thr (commanded by the controller, applied by the plant)",
-            (FONT, 24),
-        )
-        .map_err(err)?;
+    let root = root.titled(f.title, (FONT, 24)).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
         .margin(12)
         .margin_right(32)
@@ -260,7 +278,7 @@ fn figure_thrusters(o: &RunOutcome, path: &Path) -> Result<(), String> {
     chart
         .configure_mesh()
         .x_desc("t [s]")
-        .y_desc("force [N]")
+        .y_desc(f.y_desc)
         .label_style((FONT, 14))
         .axis_desc_style((FONT, 15))
         .light_line_style(RGBColor(238, 238, 238))
@@ -275,11 +293,13 @@ fn figure_thrusters(o: &RunOutcome, path: &Path) -> Result<(), String> {
                 c.stroke_width(DATA_LINE_WIDTH),
             ))
             .map_err(err)?
-            .label(format!("thruster {}", j + 1))
+            .label(format!("{} {}", f.label, j + 1))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
     }
-    if hi >= THRUST_LIMIT || lo <= -THRUST_LIMIT {
-        for lim in [THRUST_LIMIT, -THRUST_LIMIT] {
+    if let Some(limit) = f.limit
+        && (hi >= limit || lo <= -limit)
+    {
+        for lim in [limit, -limit] {
             chart
                 .draw_series(DashedLineSeries::new(
                     vec![(t[0], lim), (t_end, lim)],
@@ -289,6 +309,111 @@ fn figure_thrusters(o: &RunOutcome, path: &Path) -> Result<(), String> {
                 ))
                 .map_err(err)?;
         }
+    }
+    chart
+        .configure_series_labels()
+        .label_font((FONT, 13))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)
+}
+
+/// The end-effector pose error of the controller's `ee_error` (set-point minus
+/// pose, position and rotation vector), as magnitudes on a log scale.
+fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String> {
+    let t = column(o, "time").ok_or("no time column")?;
+    let t_end = *t.last().unwrap_or(&1.0);
+    let floor = 1e-10;
+    let e: Vec<Vec<f64>> = (1..=6)
+        .map(|k| column(o, &format!("ee_error[{k}]")).ok_or_else(|| format!("no ee_error[{k}]")))
+        .collect::<Result<_, _>>()?;
+    let norm = |r: std::ops::Range<usize>| -> Vec<f64> {
+        (0..t.len())
+            .map(|i| {
+                r.clone()
+                    .map(|k| e[k][i] * e[k][i])
+                    .sum::<f64>()
+                    .sqrt()
+                    .max(floor)
+            })
+            .collect()
+    };
+    let series = [
+        (
+            "|position error| [m]",
+            decimate(&t, &norm(0..3), MAX_POINTS),
+        ),
+        (
+            "|orientation error| [rad]",
+            decimate(&t, &norm(3..6), MAX_POINTS),
+        ),
+    ];
+    let hi = series
+        .iter()
+        .flat_map(|(_, s)| s.iter().map(|p| p.1))
+        .filter(|x| x.is_finite())
+        .fold(floor * 10.0, f64::max);
+    let root = BitMapBackend::new(path, (1400, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let criterion = a.settling.as_ref().map(|s| s.criterion);
+    let title = match a.settling.as_ref().and_then(|s| s.t_s) {
+        Some(ts) => format!("End-effector error to the set-point (t_s = {ts:.2} s, dashed)"),
+        None => "End-effector error to the set-point (did not settle)".to_string(),
+    };
+    let root = root.titled(&title, (FONT, 24)).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .margin(12)
+        .margin_right(32)
+        .x_label_area_size(36)
+        .y_label_area_size(80)
+        .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), (floor..hi * 2.0).log_scale())
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc("error [m], [rad]")
+        .y_label_formatter(&|y| format!("{y:.0e}"))
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 15))
+        .light_line_style(RGBColor(238, 238, 238))
+        .max_light_lines(2)
+        .draw()
+        .map_err(err)?;
+    for (j, (label, s)) in series.iter().enumerate() {
+        let c = PALETTE[j];
+        chart
+            .draw_series(LineSeries::new(
+                s.iter().copied(),
+                c.stroke_width(DATA_LINE_WIDTH),
+            ))
+            .map_err(err)?
+            .label(*label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    if let Some(c) = criterion {
+        for (j, level) in [c.position, c.orientation].into_iter().enumerate() {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(t[0], level), (t_end, level)],
+                    4,
+                    4,
+                    PALETTE[j].stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
+    }
+    if let Some(ts) = a.settling.as_ref().and_then(|s| s.t_s) {
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(ts, floor), (ts, hi * 2.0)],
+                8,
+                6,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(err)?;
     }
     chart
         .configure_series_labels()
@@ -388,8 +513,12 @@ fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String
     root.present().map_err(err)
 }
 
-/// Writes the figures into `dir`; returns the file names written.
-pub fn write_plots(o: &RunOutcome, a: &Analysis, dir: &Path) -> Result<Vec<String>, String> {
+/// Writes the figures into `dir`; returns (file name, what it shows).
+pub fn write_plots(
+    o: &RunOutcome,
+    a: &Analysis,
+    dir: &Path,
+) -> Result<Vec<(String, String)>, String> {
     ensure_font()?;
     if o.rows() < 2 {
         return Err("fewer than two samples: nothing to plot".into());
@@ -412,7 +541,10 @@ pub fn write_plots(o: &RunOutcome, a: &Analysis, dir: &Path) -> Result<Vec<Strin
         (3, 2),
         (1400, 1100),
     )?;
-    written.push(f.to_string());
+    written.push((
+        f.to_string(),
+        "Fig. 2: base position and orientation against the reference".to_string(),
+    ));
     let joints: Vec<(usize, String)> = (1..=8).map(|i| (6 + i, format!("q{i}"))).collect();
     let joints: Vec<(usize, &str, &str)> = joints
         .iter()
@@ -427,13 +559,56 @@ pub fn write_plots(o: &RunOutcome, a: &Analysis, dir: &Path) -> Result<Vec<Strin
         (4, 2),
         (1400, 1300),
     )?;
-    written.push(f.to_string());
+    written.push((
+        f.to_string(),
+        "Fig. 3: joint angles against the reference".to_string(),
+    ));
     let f = "fig4_thrusters.png";
-    figure_thrusters(o, &dir.join(f))?;
-    written.push(f.to_string());
+    figure_lines(
+        o,
+        &dir.join(f),
+        &Lines {
+            array: "tau_thr",
+            n: 7,
+            title: "Thruster forces tau_thr (commanded by the controller, applied by the plant)",
+            y_desc: "force [N]",
+            label: "thruster",
+            limit: Some(THRUST_LIMIT),
+        },
+    )?;
+    written.push((
+        f.to_string(),
+        "Fig. 4: thruster forces with the 50 N limit".to_string(),
+    ));
     let f = "fig5_errors.png";
     figure_errors(o, a, &dir.join(f))?;
-    written.push(f.to_string());
+    written.push((
+        f.to_string(),
+        "Tracking errors |xi - xi_d| on a log scale".to_string(),
+    ));
+    let f = "fig6_ee_error.png";
+    figure_ee_error(o, a, &dir.join(f))?;
+    written.push((
+        f.to_string(),
+        "End-effector error to the set-point, with the settling band".to_string(),
+    ));
+    let f = "fig7_joint_torques.png";
+    figure_lines(
+        o,
+        &dir.join(f),
+        &Lines {
+            array: "tau_q",
+            n: 8,
+            title: "Joint torques tau_q (commanded by the controller)",
+            y_desc: "torque [N.m]",
+            label: "joint",
+            limit: None,
+        },
+    )?;
+    written.push((
+        f.to_string(),
+        "Joint torques commanded by the controller".to_string(),
+    ));
     Ok(written)
 }
 

@@ -61,8 +61,8 @@ pub struct ReportContext<'a> {
     pub command: &'a str,
     /// Scenario text (initial shape, set-point) from the system module.
     pub scenario: &'a str,
-    /// Files written beside the report.
-    pub files: &'a [String],
+    /// Files written beside the report: (file name, what it shows).
+    pub files: &'a [(String, String)],
     /// Time spent writing the CSV [s], measured by the caller.
     pub csv_seconds: Option<f64>,
 }
@@ -145,18 +145,7 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     for r in &a.errors {
         let after = r.after.map(sci).unwrap_or_else(|| "-".into());
-        let ratio = r
-            .ratio_after()
-            .map(|x| {
-                if x >= 100.0 {
-                    format!("{x:.0}")
-                } else if x >= 10.0 {
-                    format!("{x:.1}")
-                } else {
-                    format!("{x:.2}")
-                }
-            })
-            .unwrap_or_else(|| "-".into());
+        let ratio = r.ratio_after().map(ratio).unwrap_or_else(|| "-".into());
         let _ = writeln!(
             s,
             "| {} [{}] | {} | {} | {} | {} | {} |",
@@ -287,11 +276,37 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
         100.0 * (1.0 - fmu_share)
     );
 
+    let figures: Vec<&(String, String)> = ctx
+        .files
+        .iter()
+        .filter(|(name, _)| name.ends_with(".png"))
+        .collect();
+    if !figures.is_empty() {
+        let _ = writeln!(s, "## Figures\n");
+        for (name, what) in figures {
+            let _ = writeln!(s, "### {what}\n\n![{what}]({name})\n");
+        }
+    }
     if !ctx.files.is_empty() {
         let _ = writeln!(s, "## Files\n");
-        for f in ctx.files {
-            let _ = writeln!(s, "- {f}");
+        for (name, what) in ctx.files {
+            let _ = writeln!(s, "- [{name}]({name}): {what}");
         }
     }
     s
+}
+
+/// A ratio with three significant digits, in plain or scientific notation
+/// (0.0123, 4.39, 98.1, 1.23e-3): never rounded to 0.00.
+fn ratio(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor();
+    if (-2.0..3.0).contains(&e) {
+        let decimals = (2.0 - e).max(0.0) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.2e}")
+    }
 }

@@ -9,15 +9,18 @@ use crate::analysis::{Analysis, SettleCriterion, analyse};
 use crate::cosim::{RunOptions, RunOutcome, run};
 use crate::error::MasterError;
 use crate::report::{ReportContext, report_markdown, write_csv};
-use crate::system::{Scenario, describe_scenario};
+use aiauv_system::{Scenario, describe_scenario};
+
+/// Time between CSV rows when `--csv-every` is not given [s].
+pub const CSV_DEFAULT_INTERVAL: f64 = 0.01;
 
 /// Everything `aiauv-master scenario` does.
 #[derive(Clone, Debug)]
 pub struct ScenarioArgs {
     pub run: RunOptions,
     pub out: PathBuf,
-    /// Write every n-th row to the CSV; `None` = every row at steps >= 1 ms,
-    /// and one row per millisecond at finer steps (the analysis uses every row).
+    /// Write every n-th row to the CSV; `None` = rows [`CSV_DEFAULT_INTERVAL`]
+    /// apart (the analysis uses every row).
     pub csv_every: Option<usize>,
     pub plots: bool,
     pub settle: SettleCriterion,
@@ -41,8 +44,8 @@ impl ScenarioArgs {
 pub struct ScenarioResult {
     pub outcome: RunOutcome,
     pub analysis: Option<Analysis>,
-    /// Files written, relative to the output folder.
-    pub files: Vec<String>,
+    /// Files written, relative to the output folder: (name, what it holds).
+    pub files: Vec<(String, String)>,
     /// Why the plots are missing, if they are.
     pub plot_error: Option<String>,
     pub analysis_error: Option<String>,
@@ -65,7 +68,7 @@ impl ScenarioResult {
 /// otherwise lists the controller's set-point as bound in the system file.
 fn scenario_text(o: &RunOutcome) -> String {
     let default = Scenario::default();
-    let sys_default = crate::system::tracking_system(&default);
+    let sys_default = aiauv_system::tracking_system(&default);
     let same = sys_default.components.iter().all(|c| {
         o.system
             .component(&c.name)
@@ -91,7 +94,7 @@ fn scenario_text(o: &RunOutcome) -> String {
         for c in names {
             let list: Vec<String> = o.start_values[c]
                 .iter()
-                .map(|(n, v)| format!("{n} = {v:?}"))
+                .map(|(n, v)| format!("`{n} = {v}`"))
                 .collect();
             let _ = writeln!(s, "- {c}: {}", list.join(", "));
         }
@@ -112,9 +115,12 @@ fn scenario_text(o: &RunOutcome) -> String {
     };
     let _ = writeln!(
         s,
-        "\nCommunication step {} s, stop time {} s, {ordering} (master/src/cosim.rs).\n",
-        o.step, o.stop,
+        "\nThis run: communication step {} s, from {} s to {} s, {ordering} (master/src/cosim.rs).\n",
+        o.step, o.start, o.stop,
     );
+    for w in &o.warnings {
+        let _ = writeln!(s, "**Warning:** {w}\n");
+    }
     s
 }
 
@@ -130,21 +136,23 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
     })?;
     let mut files = Vec::new();
 
-    let every = args.csv_every.unwrap_or_else(|| {
-        if outcome.step < 1e-3 {
-            (1e-3 / outcome.step).round() as usize
-        } else {
-            1
-        }
-    });
+    // Default: rows 10 ms apart (2001 rows for the 20 s scenario, enough for
+    // plots and post-processing; the analysis uses every step in memory).
+    // `--csv-every 1` writes every step.
+    let every = args
+        .csv_every
+        .unwrap_or_else(|| ((CSV_DEFAULT_INTERVAL / outcome.step).round() as usize).max(1));
     let csv = "timeseries.csv";
     let t0 = Instant::now();
     write_csv(&outcome, &args.out.join(csv), every)?;
     let csv_seconds = t0.elapsed().as_secs_f64();
-    files.push(format!(
-        "{csv}: time series, {} columns, every {} communication step(s)",
-        outcome.columns.len(),
-        every
+    files.push((
+        csv.to_string(),
+        format!(
+            "time series, {} columns, every {} communication step(s)",
+            outcome.columns.len(),
+            every
+        ),
     ));
 
     let (analysis, analysis_error) = match analyse(&outcome, args.settle) {
@@ -161,7 +169,7 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
         }
     }
     let report = "report.md";
-    files.insert(0, report.to_string());
+    files.insert(0, (report.to_string(), "this report".to_string()));
     let text = report_markdown(
         &outcome,
         analysis.as_ref(),

@@ -49,19 +49,121 @@ fn a_short_run_writes_csv_report_and_figures() {
     ] {
         assert!(header.contains(&name), "{name} missing from the CSV");
     }
-    assert_eq!(lines.count(), 201);
+    // Default resolution: rows 10 ms apart (t = 0, 0.01, ..., 0.2 s).
+    assert_eq!(lines.count(), 21);
+    assert!(
+        report.contains("every 10 communication step(s)"),
+        "{report}"
+    );
     for f in [
         "fig2_base.png",
         "fig3_joints.png",
         "fig4_thrusters.png",
         "fig5_errors.png",
+        "fig6_ee_error.png",
+        "fig7_joint_torques.png",
     ] {
+        assert!(
+            report.contains(&format!("]({f})")),
+            "report.md links {f}: {report}"
+        );
         let bytes = std::fs::read(out.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{f} is a PNG");
         assert!(
             bytes.len() > 20_000,
             "{f} has content ({} bytes)",
             bytes.len()
+        );
+    }
+}
+
+#[test]
+fn csv_every_1_writes_every_step() {
+    let out = common::temp_dir("cli-every");
+    let p = master()
+        .args([
+            "scenario",
+            "--quiet",
+            "--no-plots",
+            "--stop",
+            "0.05",
+            "--csv-every",
+            "1",
+            "--system",
+        ])
+        .arg(common::ssp())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    assert_eq!(
+        csv.lines().count(),
+        1 + 51,
+        "header and t = 0 .. 0.05 s at 1 ms"
+    );
+}
+
+/// The report states the run's own step and stop time, start values as
+/// `name = value` (a Real given as `0` reads `0.0`), and warns when a start
+/// value targets a connected input, which the connection overwrites.
+#[test]
+fn the_report_says_what_ran() {
+    let out = common::temp_dir("cli-report");
+    let p = master()
+        .args([
+            "scenario",
+            "--quiet",
+            "--no-plots",
+            "--stop",
+            "0.04",
+            "--step",
+            "0.002",
+            "--set",
+            "plant.tau_thr[1]=0",
+            "--set",
+            "controller.L[1]=8",
+            "--system",
+        ])
+        .arg(common::ssp())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert!(p.status.success(), "{stderr}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("communication step 0.002 s, from 0 s to 0.04 s"),
+        "{report}"
+    );
+    assert!(report.contains("`tau_thr[1] = 0.0`"), "{report}");
+    assert!(report.contains("`L[1] = 8.0`"), "{report}");
+    assert!(!report.contains("Real("), "{report}");
+    for text in [stderr.as_ref(), report.as_str()] {
+        assert!(
+            text.contains("plant.tau_thr[1]: this input is connected to controller.tau_thr[1]"),
+            "{text}"
+        );
+    }
+    assert!(!report.contains("controller.L[1]: this input is connected"));
+}
+
+#[test]
+fn help_and_version_exit_0() {
+    for args in [
+        &["--help"][..],
+        &["-h"],
+        &["--version"],
+        &["scenario", "--help"],
+    ] {
+        let p = master().args(args).output().unwrap();
+        assert_eq!(p.status.code(), Some(0), "{args:?}");
+        let stdout = String::from_utf8_lossy(&p.stdout);
+        assert!(
+            stdout.contains("aiauv-master") || stdout.contains("Usage"),
+            "{args:?}: {stdout}"
         );
     }
 }

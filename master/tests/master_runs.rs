@@ -6,7 +6,7 @@ mod common;
 
 use aiauv_master::cosim::{RunOptions, run, steps_for};
 use aiauv_master::error::MasterError;
-use aiauv_master::system::{
+use aiauv_system::{
     Component, Connector, ConnectorKind, PLANT, ParamValue, Scenario, SystemDescription,
     array_names, ssd_xml, tracking_system,
 };
@@ -68,7 +68,7 @@ fn closed_loop_exchange_is_gauss_seidel() {
 /// The plant alone, straight and at rest, with 20 N on each of the two surge
 /// thrusters (3 and 4) given as start values of its inputs. Before drag
 /// matters it accelerates at F / (m + sum of the axial added masses)
-/// (model.md): over 0.1 s the speed reaches ~0.05 m/s, where skin friction and
+/// (dynamics/README.md): over 0.1 s the speed reaches ~0.05 m/s, where skin friction and
 /// form drag are below 0.05 N, i.e. < 0.2 % of the 40 N; the symmetric pair
 /// adds no yaw and the small CG offset only a second-order pitch coupling, so
 /// 1 % is a safe bound that still catches a wrong force or a lost input.
@@ -217,13 +217,13 @@ fn stale_or_broken_fmus_are_refused_before_any_call() {
     // An FMU whose modelDescription carries another GUID than the sources give.
     let info = aiauv_master::cosim::source_guid("aiauv_plant").unwrap();
     let xml = fmi2_export::xml::model_description(
-        <aiauv_plant::PlantModel as fmi2_export::Model>::info(),
+        <aiauv_plant_model::PlantModel as fmi2_export::Model>::info(),
     )
     .unwrap();
     let old = xml.replace(&info, "{00000000-0000-8000-8000-000000000000}");
     let plant_so = common::shared_library("aiauv_plant");
     common::write_fmu(&dir, "aiauv_plant", &old, &plant_so);
-    aiauv_master::system::write_system_files(&dir).unwrap();
+    aiauv_system::write_system_files(&dir).unwrap();
     let e = run(&RunOptions::new(dir.join("aiauv_tracking.ssp"))).expect_err("refused");
     assert!(matches!(e, MasterError::StaleFmu { .. }), "{e:?}");
     assert!(
@@ -241,7 +241,7 @@ fn stale_or_broken_fmus_are_refused_before_any_call() {
     .find(|p| p.is_file())
     .expect("libm exists on Linux");
     common::write_fmu(&dir, "aiauv_plant", &xml, &libm);
-    aiauv_master::system::write_system_files(&dir).unwrap();
+    aiauv_system::write_system_files(&dir).unwrap();
     let e = run(&RunOptions::new(dir.join("aiauv_tracking.ssp"))).expect_err("refused");
     let m = message(&e);
     assert!(

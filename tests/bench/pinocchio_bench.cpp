@@ -2,9 +2,9 @@
 // AIAUV chain, as the C++ reference of tests/bench_vs_pinocchio.py.
 //
 // The chain is not hard-coded here: the Python driver writes it (from aiauv_pinocchio.py,
-// i.e. model.md) into a small text file, and this program also prints M, the bias and the
-// ABA acceleration at one given state so the driver can check that the C++ model is the
-// very model the Python oracle uses.
+// i.e. the tables of dynamics/README.md) into a small text file, and this program also
+// prints M, the bias and the ABA acceleration at one given state so the driver can check that
+// the C++ model is the very model the Python oracle uses.
 //
 // Input file (whitespace separated):
 //   gravity gx gy gz

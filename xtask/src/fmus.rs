@@ -1,10 +1,11 @@
-//! The FMUs this workspace builds: one row per FMU crate. Adding an FMU is one
-//! row here (plus the crate as a dependency of xtask).
+//! The FMUs this workspace builds: one row per FMU. Adding an FMU is one row
+//! here (plus its model crate as a dependency of xtask: the model crates carry
+//! no exported symbols, so xtask links them like any library).
 
 use fmi2_export::{Model, ModelInfo};
 
 pub struct FmuCrate {
-    /// Cargo package name, for `cargo build -p`.
+    /// Cargo package of the FMU's shared library, for `cargo build -p`.
     pub package: &'static str,
     /// The crate's `[lib] name`: the build writes `lib<lib_name>.so`. Must equal
     /// the model identifier (FMI: `binaries/linux64/<modelIdentifier>.so`).
@@ -18,13 +19,13 @@ pub const FMUS: &[FmuCrate] = &[
     FmuCrate {
         package: "fmu-plant",
         lib_name: "aiauv_plant",
-        info: <aiauv_plant::PlantModel as Model>::info,
-        documentation_html: aiauv_plant::DOCUMENTATION_HTML,
+        info: <aiauv_plant_model::PlantModel as Model>::info,
+        documentation_html: aiauv_plant_model::DOCUMENTATION_HTML,
     },
     FmuCrate {
         package: "fmu-controller",
         lib_name: "aiauv_controller",
-        info: <aiauv_controller::ControllerModel as Model>::info,
-        documentation_html: aiauv_controller::DOCUMENTATION_HTML,
+        info: <aiauv_controller_model::ControllerModel as Model>::info,
+        documentation_html: aiauv_controller_model::DOCUMENTATION_HTML,
     },
 ];

@@ -1,6 +1,9 @@
 //! `cargo xtask generate` / `cargo xtask check`: the committed generated files.
 //!
 //! - `modelDescription/<modelIdentifier>.xml` for every FMU, from its ModelInfo.
+//! - `system/generated/SystemStructure.ssd` and `OspSystemStructure.xml`:
+//!   copies of the default system's files for review (the packaged
+//!   `aiauv_tracking.ssp` carries the same .ssd).
 //! - `packaging/include/aiauv_fmi2.h`: the declarations of the exported fmi2*
 //!   functions, written by cbindgen from exactly the source the FMUs compile
 //!   (`fmi2-export/src/exports.rs` with the types of `types.rs`). It includes
@@ -8,7 +11,7 @@
 //!   functions, so that a C file including it after `fmi2Functions.h` fails to
 //!   compile if any exported signature differs from the standard's.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use crate::fmus::FMUS;
 use crate::paths::workspace_root;
@@ -64,34 +67,45 @@ pub fn generated_files() -> Result<Vec<(PathBuf, String)>, String> {
         ));
     }
     files.push((PathBuf::from(HEADER), header()?));
+    let sys = aiauv_system::tracking_system(&aiauv_system::Scenario::default());
+    files.push((
+        PathBuf::from("system/generated/SystemStructure.ssd"),
+        aiauv_system::ssd_xml(&sys),
+    ));
+    files.push((
+        PathBuf::from(format!("system/generated/{}", aiauv_system::OSP_FILE)),
+        aiauv_system::osp_xml(&sys),
+    ));
     Ok(files)
+}
+
+/// The one write-or-check helper: with `check`, fails if `rel` (relative to
+/// the workspace root) differs from `content`; else writes it if it differs.
+pub fn ensure_file_contents(rel: &Path, content: &str, check: bool) -> Result<(), String> {
+    let path = workspace_root().join(rel);
+    let current = std::fs::read_to_string(&path).ok();
+    if current.as_deref() == Some(content) {
+        println!("{} is up to date", rel.display());
+        return Ok(());
+    }
+    if check {
+        return Err(format!(
+            "{} is not up to date, run `cargo xtask generate`",
+            rel.display()
+        ));
+    }
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
+    }
+    std::fs::write(&path, content).map_err(|e| format!("writing {}: {e}", path.display()))?;
+    println!("wrote {}", rel.display());
+    Ok(())
 }
 
 /// Writes the files (`check == false`) or fails on the first that differs.
 pub fn run(check: bool) -> Result<(), String> {
-    let root = workspace_root();
     for (rel, content) in generated_files()? {
-        let path = root.join(&rel);
-        let current = std::fs::read_to_string(&path).ok();
-        if check {
-            if current.as_deref() != Some(content.as_str()) {
-                return Err(format!(
-                    "{} is not up to date, run `cargo xtask generate`",
-                    rel.display()
-                ));
-            }
-            println!("{} is up to date", rel.display());
-        } else if current.as_deref() == Some(content.as_str()) {
-            println!("{} unchanged", rel.display());
-        } else {
-            if let Some(dir) = path.parent() {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("creating {}: {e}", dir.display()))?;
-            }
-            std::fs::write(&path, content)
-                .map_err(|e| format!("writing {}: {e}", path.display()))?;
-            println!("wrote {}", rel.display());
-        }
+        ensure_file_contents(&rel, &content, check)?;
     }
     Ok(())
 }

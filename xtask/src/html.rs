@@ -1,7 +1,6 @@
 //! documentation/index.html of an FMU: the model's own HTML body followed by
 //! the generated table of variables.
 
-use fmi2_export::xml::{causality_attr, variability_attr};
 use fmi2_export::{ModelInfo, VarType};
 
 pub fn escape(s: &str) -> String {
@@ -31,8 +30,8 @@ pub fn documentation(info: &ModelInfo, guid: &str, body: &str) -> String {
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),
-            causality_attr(v.causality),
-            variability_attr(v.variability),
+            v.causality.as_str(),
+            v.variability.as_str(),
             escape(unit),
             escape(start.as_deref().unwrap_or("")),
             escape(&v.description),

@@ -1,14 +1,10 @@
 //! `cargo xtask <task>`: the project's build and packaging tasks, in Rust
 //! (rust-analyzer style: a plain binary behind a cargo alias, one module per
-//! task).
+//! task). `cargo xtask --help` lists them.
 //!
-//! - `package-fmu`: release-build the FMU crates and write `target/fmu/*.fmu`.
-//! - `generate`: write the committed generated files (modelDescription/*.xml,
-//!   packaging/include/aiauv_fmi2.h).
-//! - `check`: fail if a committed generated file differs from what
-//!   `generate` would write.
-//! - `scenario [args]`: the main job: `package-fmu`, then the tracking
-//!   scenario in the project's Rust master (`aiauv-master scenario [args]`).
+//! xtask links the model crates (no exported symbols) and the system crate,
+//! never an FMU's shared library nor the master: the master's FMU importer
+//! needs libclang to build, which `setup` provides first.
 
 #[cfg(test)]
 mod c_tests;
@@ -18,35 +14,57 @@ mod html;
 mod package;
 mod paths;
 mod scenario;
+mod setup;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cargo xtask <task>
+use clap::{Parser, Subcommand};
 
-tasks:
-  package-fmu   cargo build --release the FMU crates and write target/fmu/<modelIdentifier>.fmu
-  generate      write modelDescription/*.xml and packaging/include/aiauv_fmi2.h
-  check         fail if a generated file is not up to date
-  scenario      package-fmu, then run the tracking scenario in the Rust master
-                (report, CSV and plots in out/scenario/; extra arguments go to
-                `aiauv-master scenario`, e.g. --step 0.0005 --stop 20)";
+#[derive(Parser)]
+#[command(name = "cargo xtask", version, arg_required_else_help = true)]
+/// Build, package, generate and run the AIAUV FMUs.
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Check the C compiler; install libclang (for the master's FMU importer)
+    /// and a font (for the figures) into .tools/ when missing.
+    Setup,
+    /// Release-build the FMU libraries; write target/fmu/<modelIdentifier>.fmu,
+    /// aiauv_tracking.ssp and OspSystemStructure.xml.
+    PackageFmu,
+    /// Write every committed generated file (modelDescription/*.xml, the C
+    /// header, system/generated/*).
+    Generate,
+    /// Fail if a committed generated file is not what `generate` would write.
+    Check,
+    /// The main job: setup, package-fmu, then the tracking scenario in the Rust
+    /// master (report, CSV and figures in out/scenario/).
+    Scenario {
+        /// Options of `aiauv-master scenario`, e.g. --step 0.0005 --stop 20
+        /// --ordering jacobi (`cargo run --release -p aiauv-master -- scenario --help`).
+        #[arg(
+            trailing_var_arg = true,
+            allow_hyphen_values = true,
+            value_name = "MASTER OPTIONS"
+        )]
+        args: Vec<String>,
+    },
+}
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args
-        .iter()
-        .map(String::as_str)
-        .collect::<Vec<_>>()
-        .as_slice()
-    {
-        ["package-fmu"] => package::run(),
-        ["generate"] => generate::run(false),
-        ["check"] => generate::run(true),
-        ["scenario", rest @ ..] => package::run().and_then(|()| scenario::run(rest)),
-        _ => {
-            eprintln!("{USAGE}");
-            return ExitCode::from(2);
-        }
+    let cli = Cli::parse();
+    let result = match cli.task {
+        Task::Setup => setup::run(),
+        Task::PackageFmu => setup::run().and_then(|()| package::run()),
+        Task::Generate => generate::run(false),
+        Task::Check => generate::run(true),
+        Task::Scenario { args } => setup::run()
+            .and_then(|()| package::run())
+            .and_then(|()| scenario::run(&args)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

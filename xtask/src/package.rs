@@ -12,7 +12,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 use crate::fmus::{FMUS, FmuCrate};
-use crate::paths::{cargo, release_library, target_dir, workspace_root};
+use crate::paths::{cargo, fmu_dir, release_library, workspace_root};
 
 /// `cargo build --release -p <every FMU crate>`.
 pub fn build_release() -> Result<(), String> {
@@ -71,15 +71,15 @@ pub fn package_one(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Stri
 
 pub fn run() -> Result<(), String> {
     build_release()?;
-    let dir = target_dir().join("fmu");
+    let dir = fmu_dir();
     for fmu in FMUS {
         let (path, guid) = package_one(fmu, &dir)?;
         println!("wrote {} (GUID {guid})", path.display());
     }
     // The system description (SSP with both FMUs inside, OspSystemStructure.xml)
-    // comes from the master's one connection table, so it is written after the
+    // comes from the one connection table (aiauv-system), so it is written after the
     // FMUs it embeds.
-    let written = aiauv_master::system::write_system_files(&dir)
+    let written = aiauv_system::write_system_files(&dir)
         .map_err(|e| format!("writing the system files: {e}"))?;
     for path in written {
         println!("wrote {}", path.display());
@@ -98,7 +98,7 @@ mod tests {
     #[test]
     fn packaged_fmus_have_the_standard_layout() {
         build_release().unwrap();
-        let dir = target_dir().join("xtask-tests/package");
+        let dir = crate::paths::target_dir().join("xtask-tests/package");
         for fmu in FMUS {
             let (path, guid) = package_one(fmu, &dir).unwrap();
             let info = (fmu.info)();

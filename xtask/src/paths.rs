@@ -1,28 +1,9 @@
-//! Where things are.
+//! Where things are: the workspace layout is `aiauv_system::layout`'s; this
+//! adds what only xtask needs.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives in the workspace root")
-        .to_path_buf()
-}
-
-/// Cargo's target directory (CARGO_TARGET_DIR if set, as cargo itself does).
-pub fn target_dir() -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) => {
-            let d = PathBuf::from(d);
-            if d.is_absolute() {
-                d
-            } else {
-                workspace_root().join(d)
-            }
-        }
-        None => workspace_root().join("target"),
-    }
-}
+pub use aiauv_system::layout::{fmu_dir, target_dir, workspace_root};
 
 /// The cargo that runs us (set by cargo for `cargo run` and tests).
 pub fn cargo() -> PathBuf {

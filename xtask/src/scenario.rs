@@ -1,26 +1,36 @@
 //! `cargo xtask scenario`: the main job. Packages the FMUs, then runs the
 //! tracking scenario in the project's Rust master, which loads the packaged
-//! FMUs and the shipped .ssd like any other master would.
+//! FMUs and the shipped .ssp like any other master would.
 
 use std::process::Command;
 
-use crate::paths::{cargo, workspace_root};
+use crate::paths::{cargo, target_dir, workspace_root};
 
-pub fn run(args: &[&str]) -> Result<(), String> {
+pub fn run(args: &[String]) -> Result<(), String> {
+    // Built with the same profile and package selection as `package-fmu`
+    // plus the master, so a second run reuses every artefact.
     let status = Command::new(cargo())
         .current_dir(workspace_root())
         .args([
-            "run",
-            "--quiet",
+            "build",
             "--release",
             "-p",
             "aiauv-master",
-            "--",
-            "scenario",
+            "--bin",
+            "aiauv-master",
         ])
+        .status()
+        .map_err(|e| format!("running cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("building the master failed ({status})"));
+    }
+    let master = target_dir().join("release/aiauv-master");
+    let status = Command::new(&master)
+        .current_dir(workspace_root())
+        .arg("scenario")
         .args(args)
         .status()
-        .map_err(|e| format!("running the master: {e}"))?;
+        .map_err(|e| format!("running {}: {e}", master.display()))?;
     if status.success() {
         Ok(())
     } else {

@@ -10,31 +10,50 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use aiauv_master::system::{
-    CONTROLLER_ID, PLANT_ID, Scenario, tracking_system, write_system_files_for,
-};
+use aiauv_system::{CONTROLLER_ID, PLANT_ID, Scenario, tracking_system, write_system_files_for};
 use fmi2_export::{Model, ModelInfo};
 
 pub fn fmu_infos() -> [(&'static str, &'static ModelInfo); 2] {
     [
-        (PLANT_ID, aiauv_plant::PlantModel::info()),
-        (CONTROLLER_ID, aiauv_controller::ControllerModel::info()),
+        (PLANT_ID, aiauv_plant_model::PlantModel::info()),
+        (
+            CONTROLLER_ID,
+            aiauv_controller_model::ControllerModel::info(),
+        ),
     ]
 }
 
+/// The release shared library `lib<id>.so` of an FMU, built once per test
+/// process by `cargo build --release -p fmu-plant -p fmu-controller`, the same
+/// command `cargo xtask package-fmu` runs (so neither rebuilds for the other;
+/// cargo decides from the sources, so a test never runs a stale library).
 pub fn shared_library(id: &str) -> PathBuf {
-    let exe = std::env::current_exe().expect("test binary path");
-    let deps = exe.parent().expect("deps folder");
-    for dir in [deps, deps.parent().unwrap_or(deps)] {
-        let p = dir.join(format!("lib{id}.so"));
-        if p.is_file() {
-            return p;
-        }
-    }
-    panic!(
-        "cargo did not build lib{id}.so next to {}: the FMU crates must keep crate-type cdylib",
-        exe.display()
-    );
+    static BUILT: std::sync::OnceLock<()> = std::sync::OnceLock::new();
+    BUILT.get_or_init(|| {
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let status = std::process::Command::new(cargo)
+            .current_dir(aiauv_system::layout::workspace_root())
+            .args([
+                "build",
+                "--release",
+                "--quiet",
+                "-p",
+                "fmu-plant",
+                "-p",
+                "fmu-controller",
+            ])
+            .status()
+            .expect("cargo runs");
+        assert!(
+            status.success(),
+            "building the FMU libraries failed ({status})"
+        );
+    });
+    let p = aiauv_system::layout::target_dir()
+        .join("release")
+        .join(format!("lib{id}.so"));
+    assert!(p.is_file(), "cargo did not build {}", p.display());
+    p
 }
 
 /// Writes `<dir>/<id>.fmu` from a modelDescription text and a shared library.
@@ -83,7 +102,7 @@ pub fn fmu_dir() -> &'static Path {
 
 /// The default .ssp of the test FMUs.
 pub fn ssp() -> PathBuf {
-    fmu_dir().join(aiauv_master::system::SSP_FILE)
+    fmu_dir().join(aiauv_system::SSP_FILE)
 }
 
 /// A loose-.ssd layout (`<dir>/SystemStructure.ssd`, FMUs in `<dir>/resources/`)

@@ -1,0 +1,753 @@
+//! The complete control chain of one communication step, without FFI:
+//! reference (CLIK) -> sliding-mode observer (10)-(11) -> sliding variable
+//! (15) -> adaptive super-twisting (16)-(19) -> control law (21) ->
+//! allocation onto thrusters and joint motors.
+//!
+//! Discrete implementation (fmu-controller/README.md, "Deviations"): the
+//! measurement xi is sampled at the start of the step and held; the observer
+//! is integrated over the step in `observer_substeps` forward-Euler sub-steps
+//! with the generalized force that was applied over it (the previous output,
+//! as realised by the allocation); the reference is advanced over the step;
+//! then sigma_hat, u_sta and tau are evaluated at the end of the step and
+//! held by the master over the next one. The outputs depend on the inputs
+//! only through this state, so there is no direct feed-through and Jacobi
+//! and Gauss-Seidel masters see the same controller.
+
+use crate::allocation::{Allocation, AllocationSettings, AllocationStatus, Allocator};
+use crate::control_law::{commanded_acceleration, generalized_force_with};
+use crate::linalg::CholeskyFactor;
+use crate::observer::{ObserverGains, SlidingModeObserver};
+use crate::reference::{ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi};
+use crate::sta::{AdaptiveSuperTwisting, StaGains};
+use crate::types::Mat14;
+use crate::types::{Joints, N_DOF, Thrusts, Vec14};
+use aiauv_dynamics::kinematics::VelocityTransform;
+use aiauv_dynamics::{Params, Robot, State};
+use nalgebra::{Isometry3, Vector3, Vector6};
+use std::ops::AddAssign;
+
+/// How the observer and the super-twisting algorithm are discretised over a
+/// communication step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Discretization {
+    /// Forward Euler (the paper's equations sampled; chatters by O(k3 h) in x3_hat).
+    Explicit,
+    /// Implicit Euler with set-valued sgn (no numerical chattering).
+    Implicit,
+}
+
+/// Where the observer's known input J M^-1 tau of (10) comes from: the
+/// force the plant applied over the step just ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForceSource {
+    /// The controller's own output `output_delay_steps` steps back: right
+    /// only when the delay of the master's ordering is known.
+    OwnOutput,
+    /// The plant's applied thruster forces and joint torques, given to
+    /// [`Controller::step_with`] (`thrust_measured`, `tau_q_measured` of the
+    /// FMU): right in any master ordering, and with thruster lag.
+    Measured,
+}
+
+/// Every setting of the controller.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerSettings {
+    /// Discretisation of (10) and (16).
+    pub discretization: Discretization,
+    /// Source of the applied force the observer is fed.
+    pub force_source: ForceSource,
+    /// Communication steps between an output and the step over which the
+    /// plant applies it: `Some(0)` for a Gauss-Seidel master that steps the
+    /// controller first (the plant applies the output over the same step),
+    /// `Some(1)` for a Jacobi master (the plant applies it one step later);
+    /// `None`: detected every step from the measured forces, which echo
+    /// either the last output (0) or the one before (1) (needs
+    /// [`ForceSource::Measured`]). The delay selects the force the observer
+    /// is fed (without measured forces) and the reference sample the output
+    /// aims at: t_k with 0, t_{k+1} with 1, when the output starts to act.
+    pub output_delay_steps: Option<usize>,
+    /// Start x3_hat at the controller model's acceleration at rest,
+    /// -J M^-1 g(xi) (gravity and buoyancy), instead of 0. The paper gives no
+    /// initial estimate; the observer's x3_hat can move only k3 = 6 L per
+    /// second, so from 0 it needs ~50 ms to learn the 1.7 rad/s^2 roll
+    /// acceleration the bent default shape has at rest, and the thrusters
+    /// saturate meanwhile.
+    pub observer_start_from_model: bool,
+    /// Largest credible jump of any element of xi from the observer's
+    /// one-step prediction [m or rad]; 0 switches the gate off. A sample
+    /// beyond it (a master that hands 0.0 before its first exchange, a
+    /// sensor spike) is replaced by the prediction.
+    pub measurement_gate: f64,
+    /// Consecutive samples the gate may replace; the next one restarts the
+    /// observer and the reference at the measurement (the measurement was
+    /// right and the controller's start was not).
+    pub measurement_gate_samples: usize,
+    /// Observer gain L of k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (paper: 6).
+    pub observer_l: Vec14,
+    /// Forward-Euler sub-steps of the observer per communication step.
+    pub observer_substeps: usize,
+    pub sta: StaGains<N_DOF>,
+    /// Initial adaptive gain alpha (not given by the paper).
+    pub alpha0: Vec14,
+    pub reference: ReferenceSettings,
+    pub allocation: AllocationSettings,
+    /// The controller's own model (defaults = the plant's nominal values).
+    pub params: Params,
+    /// Anti-windup of the STA when the allocation saturates (v takes the
+    /// acceleration deficit, alpha is held). Default on; not an FMU
+    /// variable: off only to show what it does (closed-loop test).
+    pub anti_windup: bool,
+}
+
+/// The paper's gains (Section 4.2).
+pub fn paper_sta_gains() -> StaGains<N_DOF> {
+    let mut lambda = Vec14::repeat(5.0);
+    lambda.fixed_rows_mut::<6>(0).fill(0.1);
+    StaGains {
+        epsilon: Vec14::repeat(1e-4),
+        lambda,
+        gamma1: Vec14::repeat(1.0),
+        omega1: Vec14::repeat(8.0),
+        alpha_m: Vec14::repeat(0.005),
+    }
+}
+
+/// Default initial alpha: chosen (the paper gives none) so that the
+/// |sigma|^(1/2) term already dominates the O(alpha_m) boundary layer at the
+/// start; adaptation then raises it where needed.
+pub const ALPHA0_DEFAULT: f64 = 1.0;
+
+/// Default observer sub-steps per communication step (see README: step study).
+pub const OBSERVER_SUBSTEPS_DEFAULT: usize = 1;
+
+/// Default measurement gate [m or rad]: 0.1 m (or rad) in one step is 100 m/s
+/// at 1 ms and still 1 m/s at 0.1 s steps, beyond what the robot does; the
+/// observer's prediction error is ~1e-5 in the scenario.
+pub const MEASUREMENT_GATE_DEFAULT: f64 = 0.1;
+
+/// Default number of consecutive samples the gate may replace.
+pub const MEASUREMENT_GATE_SAMPLES_DEFAULT: usize = 3;
+
+impl Default for ControllerSettings {
+    fn default() -> Self {
+        let params = Params::default();
+        Self {
+            discretization: Discretization::Implicit,
+            force_source: ForceSource::OwnOutput,
+            output_delay_steps: Some(0),
+            observer_start_from_model: true,
+            measurement_gate: MEASUREMENT_GATE_DEFAULT,
+            measurement_gate_samples: MEASUREMENT_GATE_SAMPLES_DEFAULT,
+            observer_l: Vec14::repeat(6.0),
+            observer_substeps: OBSERVER_SUBSTEPS_DEFAULT,
+            sta: paper_sta_gains(),
+            alpha0: Vec14::repeat(ALPHA0_DEFAULT),
+            reference: ReferenceSettings::default(),
+            allocation: AllocationSettings {
+                thrust_max: params.thrust_max,
+                ..AllocationSettings::default()
+            },
+            params,
+            anti_windup: true,
+        }
+    }
+}
+
+impl ControllerSettings {
+    /// Names the first invalid setting.
+    pub fn validate(&self) -> Result<(), String> {
+        let vectors: [(&str, &Vec14, bool); 7] = [
+            ("L", &self.observer_l, true),
+            ("epsilon", &self.sta.epsilon, false),
+            ("lambda", &self.sta.lambda, false),
+            ("gamma1", &self.sta.gamma1, false),
+            ("omega1", &self.sta.omega1, false),
+            ("alpha_m", &self.sta.alpha_m, false),
+            ("alpha0", &self.alpha0, false),
+        ];
+        for (name, v, strictly) in vectors {
+            for (i, &x) in v.iter().enumerate() {
+                let ok = x.is_finite() && if strictly { x > 0.0 } else { x >= 0.0 };
+                if !ok {
+                    let want = if strictly { "> 0" } else { ">= 0" };
+                    return Err(format!(
+                        "{name}[{}] = {x}, expected a finite value {want}",
+                        i + 1
+                    ));
+                }
+            }
+        }
+        match self.output_delay_steps {
+            Some(0 | 1) => {}
+            Some(d) => {
+                return Err(format!(
+                    "output_delay_steps = {d}, expected -1 (auto), 0 or 1"
+                ));
+            }
+            None if self.force_source != ForceSource::Measured => {
+                return Err(
+                    "output_delay_steps = -1 (detect the delay) needs observer_force_source = 1: the delay is \
+                     detected from the measured forces"
+                        .to_string(),
+                );
+            }
+            None => {}
+        }
+        if !(self.measurement_gate.is_finite() && self.measurement_gate >= 0.0) {
+            return Err(format!(
+                "measurement_gate = {}, expected a finite value >= 0 (0 = off)",
+                self.measurement_gate
+            ));
+        }
+        if self.measurement_gate_samples > 1000 {
+            return Err(format!(
+                "measurement_gate_samples = {}, expected an integer in 0..=1000",
+                self.measurement_gate_samples
+            ));
+        }
+        if self.observer_substeps == 0 || self.observer_substeps > 10_000 {
+            return Err(format!(
+                "observer_substeps = {}, expected an integer in 1..=10000",
+                self.observer_substeps
+            ));
+        }
+        self.reference.validate()?;
+        let a = &self.allocation;
+        for (n, x) in [
+            ("alloc_singular_threshold", a.singular_threshold),
+            ("alloc_damping_max", a.damping_max),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!("{n} = {x}, expected a finite value >= 0"));
+            }
+        }
+        if !(a.thrust_max.is_finite() && a.thrust_max > 0.0) {
+            return Err(format!(
+                "thrust_max = {}, expected a finite value > 0",
+                a.thrust_max
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Why a step failed. The controller's state is unchanged by a failed step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// A measurement or set-point is NaN or infinite.
+    NonFinite {
+        what: &'static str,
+        index: usize,
+        value: f64,
+    },
+    /// theta at +-90 deg: J(eta2) of eq (5) is singular (Remark 1).
+    EulerSingularity { what: &'static str, theta: f64 },
+    /// The controller's M(q) is not positive definite (wrong model parameters).
+    MassMatrix,
+    /// Something non-finite appeared inside the controller (never expected
+    /// with finite inputs; reported rather than emitted as a force).
+    Internal(&'static str),
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::NonFinite { what, index, value } => {
+                write!(
+                    f,
+                    "{what}[{}] is {value}, expected a finite number",
+                    index + 1
+                )
+            }
+            StepError::EulerSingularity { what, theta } => write!(
+                f,
+                "{what} pitch theta = {theta} rad is at the Euler-angle singularity (|theta| = 90 deg): \
+                 J(eta2) of eq (5) cannot be inverted (paper, Remark 1)"
+            ),
+            StepError::MassMatrix => {
+                write!(
+                    f,
+                    "the controller's M(q) is not positive definite: check its model parameters"
+                )
+            }
+            StepError::Internal(what) => write!(f, "internal value {what} became non-finite"),
+        }
+    }
+}
+
+/// Everything the controller integrates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerState {
+    pub observer: SlidingModeObserver<N_DOF>,
+    pub sta: AdaptiveSuperTwisting<N_DOF>,
+    pub reference: ReferenceState,
+    pub allocator: Allocator,
+    /// Generalized force realised by the last allocation, fed to the
+    /// observer over the next step when `output_delay_steps` = 0.
+    pub tau_applied: Vec14,
+    /// The one before (what a Jacobi master's plant applies).
+    pub tau_applied_previous: Vec14,
+    /// Consecutive samples the measurement gate has replaced.
+    pub gated: usize,
+    /// The last two outputs [tau_thr; tau_q] as sent, newest first, to
+    /// recognise which one the measured forces echo.
+    pub sent: [Vec15; 2],
+    /// Output delay in use (configured, or the last one detected).
+    pub delay: usize,
+    /// u_sta of the last output (the one on its way to the plant when the
+    /// delay is 1).
+    pub u_sta_sent: Vec14,
+}
+
+/// [tau_thr; tau_q]: what the controller sends and the plant reports back.
+pub type Vec15 = nalgebra::SVector<f64, 15>;
+
+fn stack(thrust: &Thrusts, tau_q: &Joints) -> Vec15 {
+    let mut v = Vec15::zeros();
+    v.fixed_rows_mut::<7>(0).copy_from(thrust);
+    v.fixed_rows_mut::<8>(7).copy_from(tau_q);
+    v
+}
+
+/// Which output the measured forces echo: 0 (the last one), 1 (the one
+/// before), or `None` when they cannot tell (equal outputs, or neither
+/// matches, e.g. with thruster lag). The plant applies a command within the
+/// thrust limit unchanged, so a match is exact up to the relative 1e-9 left
+/// for a master that converts the doubles.
+pub fn detect_delay(measured: &Vec15, sent: &[Vec15; 2]) -> Option<usize> {
+    let tol = 1e-9 * measured.amax().max(1.0);
+    let echoes = |o: &Vec15| (measured - o).amax() <= tol;
+    match (echoes(&sent[0]), echoes(&sent[1])) {
+        (true, false) => Some(0),
+        (false, true) => Some(1),
+        _ => None,
+    }
+}
+
+/// Outputs and diagnostics of a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerOutput {
+    pub tau_thr: Thrusts,
+    pub tau_q: Joints,
+    /// Generalized force demanded by eq (21).
+    pub tau: Vec14,
+    pub sigma: Vec14,
+    pub reference_status: ReferenceStatus,
+    pub allocation_status: AllocationStatus,
+    /// What the measurement gate did on this step.
+    pub measurement: MeasurementStatus,
+}
+
+/// What the measurement gate did with a step's sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum MeasurementStatus {
+    /// Used as measured.
+    #[default]
+    Accepted,
+    /// Replaced by the prediction: the sample was `jump` away from it in
+    /// element `index`.
+    Gated { index: usize, jump: f64 },
+    /// Accepted after `measurement_gate_samples` replaced ones: the
+    /// observer and the reference restarted at it.
+    Restarted { index: usize, jump: f64 },
+}
+
+impl ControllerOutput {
+    /// Before the first measurement: zero forces.
+    pub fn zero() -> Self {
+        Self {
+            tau_thr: Thrusts::zeros(),
+            tau_q: Joints::zeros(),
+            tau: Vec14::zeros(),
+            sigma: Vec14::zeros(),
+            reference_status: ReferenceStatus::default(),
+            allocation_status: AllocationStatus::default(),
+            measurement: MeasurementStatus::Accepted,
+        }
+    }
+}
+
+/// The forces the plant applied over the step just ended, as it reports
+/// them (input of [`Controller::step_with`] with [`ForceSource::Measured`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeasuredForces {
+    pub thrust: Thrusts,
+    pub tau_q: Joints,
+}
+
+/// The controller: settings, its model, and its state once started.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    pub settings: ControllerSettings,
+    robot: Robot,
+    gains: ObserverGains<N_DOF>,
+    state: Option<ControllerState>,
+    output: ControllerOutput,
+}
+
+fn check_finite(what: &'static str, v: &[f64]) -> Result<(), StepError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(index) => Err(StepError::NonFinite {
+            what,
+            index,
+            value: v[index],
+        }),
+        None => Ok(()),
+    }
+}
+
+impl Controller {
+    pub fn new(settings: ControllerSettings) -> Result<Self, String> {
+        settings.validate()?;
+        let robot = Robot::new(&settings.params).map_err(|e| format!("controller model: {e}"))?;
+        let gains = ObserverGains::from_l(&settings.observer_l);
+        Ok(Self {
+            settings,
+            robot,
+            gains,
+            state: None,
+            output: ControllerOutput::zero(),
+        })
+    }
+
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    pub fn state(&self) -> Option<&ControllerState> {
+        self.state.as_ref()
+    }
+
+    pub fn set_state(&mut self, state: Option<ControllerState>, output: ControllerOutput) {
+        self.state = state;
+        self.output = output;
+    }
+
+    pub fn output(&self) -> &ControllerOutput {
+        &self.output
+    }
+
+    /// End-effector pose error of the measured configuration towards the
+    /// set-point, in NED: [p_sp - p_ee; rotation vector of R_sp R_ee^T].
+    pub fn ee_error(&self, xi: &Vec14, setpoint: &Isometry3<f64>) -> Vector6<f64> {
+        let ee = self.robot.end_effector_pose(&config_from_xi(xi));
+        let dp = setpoint.translation.vector - ee.translation.vector;
+        let dr = (setpoint.rotation * ee.rotation.inverse()).scaled_axis();
+        Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
+    }
+
+    /// The state at the first measurement `xi`: the observer at `xi`, at
+    /// rest, and (with `observer_start_from_model`) x3_hat at the
+    /// acceleration the controller's model gives at rest in that shape,
+    /// -J M^-1 g(xi): gravity and buoyancy, the only part of F of eq (12)
+    /// that does not vanish with the velocity.
+    fn initial_state(
+        &self,
+        xi: &Vec14,
+        j: &VelocityTransform,
+        chol: &CholeskyFactor<N_DOF>,
+    ) -> ControllerState {
+        let mut observer = SlidingModeObserver::new(xi);
+        if self.settings.observer_start_from_model {
+            let g = self
+                .robot
+                .bias(&State::at_rest(config_from_xi(xi)), &Vector3::zeros());
+            observer.x3_hat = -j.apply(&chol.solve(&g));
+        }
+        ControllerState {
+            observer,
+            sta: AdaptiveSuperTwisting::new(&self.settings.alpha0),
+            reference: ReferenceState::new(xi),
+            allocator: Allocator::default(),
+            tau_applied: Vec14::zeros(),
+            tau_applied_previous: Vec14::zeros(),
+            gated: 0,
+            sent: [Vec15::zeros(); 2],
+            delay: self.settings.output_delay_steps.unwrap_or(0),
+            u_sta_sent: Vec14::zeros(),
+        }
+    }
+
+    /// Starts (or restarts) the observer and the reference at `xi`, as the
+    /// first [`Self::step`] would: the FMU calls it at
+    /// fmi2ExitInitializationMode with its `xi` inputs, so a master whose
+    /// first doStep hands a placeholder (fmpy's `simulate_ssp` hands 0.0)
+    /// meets the measurement gate instead of starting the reference there.
+    pub fn start_at(&mut self, xi: &Vec14) -> Result<(), StepError> {
+        check_finite("xi", xi.as_slice())?;
+        let (j, _, chol) = self.model_at(xi)?;
+        self.state = Some(self.initial_state(xi, &j, &chol));
+        self.output = ControllerOutput::zero();
+        Ok(())
+    }
+
+    /// J(eta2), M(q) and its Cholesky factor at the configuration `xi`.
+    fn model_at(
+        &self,
+        xi: &Vec14,
+    ) -> Result<(VelocityTransform, Mat14, CholeskyFactor<N_DOF>), StepError> {
+        let eta2 = xi.fixed_rows::<3>(3).into_owned();
+        let j = VelocityTransform::new(&eta2);
+        if !j.regular() {
+            return Err(StepError::EulerSingularity {
+                what: "measured",
+                theta: eta2[1],
+            });
+        }
+        let q: Joints = xi.fixed_rows::<8>(6).into_owned();
+        let m = self.robot.mass_matrix(&q);
+        let chol = CholeskyFactor::new(&m).ok_or(StepError::MassMatrix)?;
+        Ok((j, m, chol))
+    }
+
+    /// The measurement gate: the sample, or the observer's one-step
+    /// prediction x1_hat + h x2_hat in its place, and what was done.
+    fn gate(&self, xi: &Vec14, h: f64) -> (Vec14, MeasurementStatus) {
+        let s = &self.settings;
+        let Some(st) = &self.state else {
+            return (*xi, MeasurementStatus::Accepted);
+        };
+        if s.measurement_gate <= 0.0 {
+            return (*xi, MeasurementStatus::Accepted);
+        }
+        let predicted = st.observer.x1_hat + st.observer.x2_hat * h;
+        let d = xi - predicted;
+        let index = d.iamax();
+        let jump = d[index].abs();
+        if jump <= s.measurement_gate {
+            (*xi, MeasurementStatus::Accepted)
+        } else if st.gated < s.measurement_gate_samples {
+            (predicted, MeasurementStatus::Gated { index, jump })
+        } else {
+            (*xi, MeasurementStatus::Restarted { index, jump })
+        }
+    }
+
+    /// One communication step of length `h` with the measurement `xi` and
+    /// the end-effector set-point, the observer fed the controller's own
+    /// outputs ([`ForceSource::OwnOutput`] whatever the setting). The first
+    /// call starts the observer and the reference at `xi` unless
+    /// [`Self::start_at`] did. On error nothing changes.
+    pub fn step(
+        &mut self,
+        xi: &Vec14,
+        setpoint: &Isometry3<f64>,
+        h: f64,
+    ) -> Result<&ControllerOutput, StepError> {
+        self.step_with(xi, setpoint, None, h)
+    }
+
+    /// [`Self::step`] with the forces the plant reports it applied over the
+    /// step just ended, used by the observer when the settings say
+    /// [`ForceSource::Measured`].
+    pub fn step_with(
+        &mut self,
+        xi: &Vec14,
+        setpoint: &Isometry3<f64>,
+        measured: Option<&MeasuredForces>,
+        h: f64,
+    ) -> Result<&ControllerOutput, StepError> {
+        check_finite("xi", xi.as_slice())?;
+        check_finite(
+            "ee_setpoint_position",
+            setpoint.translation.vector.as_slice(),
+        )?;
+        check_finite(
+            "ee_setpoint_orientation",
+            setpoint.rotation.coords.as_slice(),
+        )?;
+        if let Some(f) = measured {
+            check_finite("thrust_measured", f.thrust.as_slice())?;
+            check_finite("tau_q_measured", f.tau_q.as_slice())?;
+        }
+        let (sample, measurement) = self.gate(xi, h);
+        let xi = &sample;
+        // J(eta2) of the measurement, evaluated once for the step's three
+        // products with it; M(q) at the measured shape, held over the step;
+        // its Cholesky factor serves the observer's J M^-1 tau.
+        let (j, m, chol) = self.model_at(xi)?;
+        let q: Joints = xi.fixed_rows::<8>(6).into_owned();
+        let mut st = match (self.state, measurement) {
+            (Some(st), MeasurementStatus::Accepted) => ControllerState { gated: 0, ..st },
+            (Some(st), MeasurementStatus::Gated { .. }) => ControllerState {
+                gated: st.gated + 1,
+                ..st
+            },
+            (None, _) | (Some(_), MeasurementStatus::Restarted { .. }) => {
+                self.initial_state(xi, &j, &chol)
+            }
+        };
+        let s = &self.settings;
+        let t = self.robot.thruster_matrix(&q);
+        let measured = measured.filter(|_| s.force_source == ForceSource::Measured);
+        st.delay = match (s.output_delay_steps, measured) {
+            (Some(d), _) => d,
+            (None, Some(f)) => {
+                detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent).unwrap_or(st.delay)
+            }
+            (None, None) => st.delay,
+        };
+        let applied = match measured {
+            Some(f) => {
+                let mut tau = t * f.thrust;
+                tau.fixed_rows_mut::<8>(6).add_assign(&f.tau_q);
+                tau
+            }
+            None if st.delay == 0 => st.tau_applied,
+            None => st.tau_applied_previous,
+        };
+        let known_accel = j.apply(&chol.solve(&applied));
+
+        // Observer (10)-(11) over the step, measurement held. The implicit
+        // step solves for the end-of-step error, so it also gives the
+        // injections (11) the control law needs at the end of the step.
+        let n = s.observer_substeps;
+        let dt = h / n as f64;
+        let mut z_end = None;
+        for _ in 0..n {
+            match s.discretization {
+                Discretization::Explicit => st.observer.step(xi, &known_accel, &self.gains, dt),
+                Discretization::Implicit => {
+                    z_end = Some(st.observer.step_implicit_injections(
+                        xi,
+                        &known_accel,
+                        &self.gains,
+                        dt,
+                    ))
+                }
+            }
+        }
+
+        // The reference now (t_k), for sigma, and at the time the output
+        // will start to act, for the feed-forward x1_d_dot, x2_d_dot of
+        // (21): t_k with no delay, t_{k+1} with one step of delay. The
+        // reference is advanced to t_{k+1} for the next step either way. (Comparing the
+        // estimate at t_k with the reference at t_{k+1} in a Gauss-Seidel
+        // loop made the plant lead its reference by one step: an error of
+        // h x1_d_dot, 3x the after-settling base errors of the default
+        // scenario.)
+        let r_now = st.reference.signals();
+        let reference_status = st
+            .reference
+            .advance(&self.robot, setpoint, &s.reference, h)
+            .map_err(|_| StepError::EulerSingularity {
+                what: "reference",
+                theta: st.reference.xi_d[4],
+            })?;
+        let r = if st.delay == 0 {
+            r_now
+        } else {
+            st.reference.signals()
+        };
+        // Sliding variable (15), STA (16)-(19), control law (21), on the
+        // observer's estimate at t_k. (Carrying the whole estimate one step
+        // ahead with the output on its way, through the observer's model,
+        // was tried for the delayed case: it settles into a period-2 limit
+        // cycle of the thrust, +-7 N at 1 ms, with 5e-5 rad offsets. The
+        // prediction of sigma alone, below, is what (22) says.)
+        let z = z_end.unwrap_or_else(|| st.observer.injections(xi, &self.gains));
+        let obs = &st.observer;
+        let mut sigma = (obs.x1_hat - r_now.x1_d) + (obs.x2_hat - r_now.x2_d);
+        if st.delay == 1 {
+            // The output computed now acts from t_{k+1}; until then the
+            // plant follows the previous one, under which the sliding
+            // variable moves as (22), sigma_hat_dot = u_sta (the reference's
+            // motion included). So the STA acts on the predicted
+            // sigma(t_{k+1}) = sigma(t_k) + h u_sta,previous, and the
+            // feed-forward below is the reference's at t_{k+1}.
+            sigma += st.u_sta_sent * h;
+        }
+        let sta_before = st.sta;
+        let u_sta = match s.discretization {
+            Discretization::Explicit => st.sta.step(&sigma, &s.sta, h),
+            Discretization::Implicit => st.sta.step_implicit(&sigma, &s.sta, h),
+        };
+        let w = commanded_acceleration(
+            &obs.x2_hat,
+            &obs.x3_hat,
+            &z.z1,
+            &z.z2,
+            &r.x1_d_dot,
+            &r.x2_d_dot,
+            &u_sta,
+        );
+        st.u_sta_sent = u_sta;
+        let tau = generalized_force_with(&m, &j, &w);
+        check_finite("tau", tau.as_slice()).map_err(|_| StepError::Internal("tau"))?;
+
+        // Allocation.
+        let Allocation {
+            tau_thr,
+            tau_q,
+            tau_realised,
+            status,
+        } = st.allocator.allocate(&t, &tau, &s.allocation);
+        check_finite("tau_thr", tau_thr.as_slice()).map_err(|_| StepError::Internal("tau_thr"))?;
+        check_finite("tau_q", tau_q.as_slice()).map_err(|_| StepError::Internal("tau_q"))?;
+        st.tau_applied_previous = st.tau_applied;
+        st.tau_applied = tau_realised;
+        st.sent = [stack(&tau_thr, &tau_q), st.sent[0]];
+        if status.saturated && s.anti_windup {
+            // Anti-windup. What sigma_hat will feel is u_sta plus the
+            // acceleration deficit J M^-1 (tau_realised - tau) (the observer is
+            // fed the realised force). Back-calculation: v takes the deficit,
+            // so the integrator holds the achievable value instead of winding
+            // up, and alpha does not adapt on a step the actuators could not
+            // follow (its growth would be a response to saturation, not to
+            // the disturbance it is meant to dominate).
+            let deficit = j.apply(&chol.solve(&(tau_realised - tau)));
+            st.sta.v += deficit;
+            st.sta.alpha = sta_before.alpha;
+        }
+
+        self.state = Some(st);
+        self.output = ControllerOutput {
+            tau_thr,
+            tau_q,
+            tau,
+            sigma,
+            reference_status,
+            allocation_status: status,
+            measurement,
+        };
+        Ok(&self.output)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_delay_is_read_from_which_output_the_measured_forces_echo() {
+        let a = Vec15::from_fn(|i, _| i as f64 - 3.0);
+        let b = Vec15::from_fn(|i, _| 0.5 * i as f64);
+        assert_eq!(detect_delay(&a, &[a, b]), Some(0));
+        assert_eq!(detect_delay(&b, &[a, b]), Some(1));
+        // Equal outputs (a steady command, or the start at zero): no evidence.
+        assert_eq!(detect_delay(&a, &[a, a]), None);
+        // Neither (thruster lag, a plant limit below the controller's): none.
+        assert_eq!(detect_delay(&(a * 0.9), &[a, b]), None);
+        // Last-bit changes by a master still match (relative 1e-9); a
+        // relative 1e-7 (float32 rounding) does not.
+        let near = a.map(|x| x * (1.0 + 1e-12));
+        assert_eq!(detect_delay(&near, &[a, b]), Some(0));
+        let coarse = a.map(|x| x * (1.0 + 1e-7));
+        assert_eq!(detect_delay(&coarse, &[a, b]), None);
+    }
+
+    #[test]
+    fn auto_delay_needs_measured_forces() {
+        let s = ControllerSettings {
+            output_delay_steps: None,
+            ..ControllerSettings::default()
+        };
+        let e = s.validate().unwrap_err();
+        assert!(e.contains("observer_force_source = 1"), "{e}");
+        let s = ControllerSettings {
+            output_delay_steps: Some(2),
+            ..ControllerSettings::default()
+        };
+        assert!(s.validate().unwrap_err().contains("output_delay_steps = 2"));
+    }
+}

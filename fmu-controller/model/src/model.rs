@@ -1,0 +1,226 @@
+//! The controller model behind the FMU: [`ControllerModel`], the
+//! `fmi2_export::Model` that runs [`crate::controller::Controller`] on FMI
+//! values. Its parts: the variable table ([`crate::variables`]), the mapping
+//! of parameters and inputs ([`crate::settings`]), the status logging
+//! ([`crate::status`]) and the FMU state words ([`crate::state`]).
+
+use std::sync::OnceLock;
+
+use crate::controller::{Controller, MeasuredForces, MeasurementStatus, StepError};
+use crate::settings::{build_controller, check_inputs, measurement, setpoint};
+use crate::status::Reported;
+use crate::types::{Joints, Thrusts, Vec14};
+use crate::variables::build_info;
+use fmi2_export::{Log, Model, ModelError, ModelInfo, Severity, Values};
+use nalgebra::Isometry3;
+
+pub use crate::settings::{MODEL_PARAMS, SETTINGS};
+pub use crate::variables::{EE_SETPOINT_EULER_DEFAULT, EE_SETPOINT_POSITION_DEFAULT, vr};
+
+/// The HTML body of documentation/index.html (the packaging tool appends the
+/// generated variables table).
+pub const DOCUMENTATION_HTML: &str = include_str!("../doc/body.html");
+
+/// The controller FMU's model.
+#[derive(Clone, Debug)]
+pub struct ControllerModel {
+    /// Built from the parameters at exitInitializationMode.
+    controller: Option<Controller>,
+    reported: Reported,
+}
+
+impl ControllerModel {
+    /// Write every output; no allocation.
+    fn write_outputs(controller: &Controller, values: &mut Values) {
+        let xi = measurement(values);
+        let sp = setpoint(values);
+        Self::write_outputs_for(controller, values, &xi, &sp);
+    }
+
+    /// [`Self::write_outputs`] with the inputs already read from `values`.
+    fn write_outputs_for(
+        controller: &Controller,
+        values: &mut Values,
+        xi: &Vec14,
+        sp: &Isometry3<f64>,
+    ) {
+        let xi = *xi;
+        let sp = *sp;
+        let out = *controller.output();
+        let r = &mut values.real;
+        r[vr::TAU_THR..vr::TAU_THR + 7].copy_from_slice(out.tau_thr.as_slice());
+        r[vr::TAU_Q..vr::TAU_Q + 8].copy_from_slice(out.tau_q.as_slice());
+        r[vr::SIGMA..vr::SIGMA + 14].copy_from_slice(out.sigma.as_slice());
+        match controller.state() {
+            Some(st) => {
+                r[vr::XI_D..vr::XI_D + 14].copy_from_slice(st.reference.xi_d.as_slice());
+                r[vr::ZETA_D..vr::ZETA_D + 14].copy_from_slice(st.reference.zeta_d.as_slice());
+                r[vr::X1_HAT..vr::X1_HAT + 14].copy_from_slice(st.observer.x1_hat.as_slice());
+                r[vr::X2_HAT..vr::X2_HAT + 14].copy_from_slice(st.observer.x2_hat.as_slice());
+                r[vr::X3_HAT..vr::X3_HAT + 14].copy_from_slice(st.observer.x3_hat.as_slice());
+                r[vr::ALPHA..vr::ALPHA + 14].copy_from_slice(st.sta.alpha.as_slice());
+            }
+            None => {
+                // Not started: what the first doStep will start from.
+                let start = if xi.iter().all(|x| x.is_finite()) {
+                    xi
+                } else {
+                    Vec14::zeros()
+                };
+                r[vr::XI_D..vr::XI_D + 14].copy_from_slice(start.as_slice());
+                r[vr::ZETA_D..vr::ZETA_D + 14].fill(0.0);
+                r[vr::X1_HAT..vr::X1_HAT + 14].copy_from_slice(start.as_slice());
+                r[vr::X2_HAT..vr::X2_HAT + 14].fill(0.0);
+                r[vr::X3_HAT..vr::X3_HAT + 14].fill(0.0);
+                r[vr::ALPHA..vr::ALPHA + 14].copy_from_slice(controller.settings.alpha0.as_slice());
+            }
+        }
+        let inputs_finite = xi.iter().all(|x| x.is_finite())
+            && sp
+                .translation
+                .vector
+                .iter()
+                .chain(sp.rotation.coords.iter())
+                .all(|x| x.is_finite());
+        // With a non-finite input (refused by every caller before this point)
+        // the last finite end-effector error is kept rather than a NaN.
+        if inputs_finite {
+            let e = controller.ee_error(&xi, &sp);
+            r[vr::EE_ERROR..vr::EE_ERROR + 6].copy_from_slice(e.as_slice());
+        }
+    }
+}
+
+impl Model for ControllerModel {
+    fn info() -> &'static ModelInfo {
+        static INFO: OnceLock<ModelInfo> = OnceLock::new();
+        INFO.get_or_init(build_info)
+    }
+
+    fn new() -> Self {
+        ControllerModel {
+            controller: None,
+            reported: Reported::default(),
+        }
+    }
+
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
+        check_inputs(Self::info(), values, "at fmi2ExitInitializationMode")?;
+        let mut c = build_controller(values)?;
+        // Start at the xi the master set in initialisation mode (propagated
+        // from the plant, or the start values the system file binds).
+        c.start_at(&measurement(values)).map_err(|e| {
+            ModelError::Error(format!(
+                "cannot start at the xi inputs at fmi2ExitInitializationMode: {e}"
+            ))
+        })?;
+        log.log(
+            Severity::Info,
+            "logController",
+            format_args!(
+                "initialised: observer L = {:.3}, {} observer sub-step(s) per communication step, thrust limit {} N",
+                c.settings.observer_l[0], c.settings.observer_substeps, c.settings.allocation.thrust_max
+            ),
+        );
+        Self::write_outputs(&c, values);
+        self.controller = Some(c);
+        self.reported = Reported::default();
+        Ok(())
+    }
+
+    fn calculate_values(
+        &mut self,
+        values: &mut Values,
+        _log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
+        check_inputs(Self::info(), values, "when the outputs were read")?;
+        match &self.controller {
+            Some(c) => Self::write_outputs(c, values),
+            // Initialization mode: zero forces, diagnostics from the current
+            // inputs and parameters (libcosim reads outputs here).
+            None => Self::write_outputs(&build_controller(values)?, values),
+        }
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
+        let xi = measurement(values);
+        let sp = setpoint(values);
+        let c = self.controller.as_mut().ok_or_else(|| {
+            ModelError::Error("doStep before the controller was initialised".to_string())
+        })?;
+        let r = &values.real;
+        let measured = MeasuredForces {
+            thrust: Thrusts::from_column_slice(&r[vr::THRUST_MEASURED..vr::THRUST_MEASURED + 7]),
+            tau_q: Joints::from_column_slice(&r[vr::TAU_Q_MEASURED..vr::TAU_Q_MEASURED + 8]),
+        };
+        let out = match c.step_with(&xi, &sp, Some(&measured), h) {
+            Ok(out) => *out,
+            Err(e) => {
+                let msg = format!(
+                    "step from t = {t} s to t = {} s refused: {e}; the outputs keep their previous values",
+                    t + h
+                );
+                return Err(match e {
+                    StepError::NonFinite { .. } | StepError::EulerSingularity { .. } => {
+                        ModelError::Discard(msg)
+                    }
+                    _ => ModelError::Error(msg),
+                });
+            }
+        };
+        let c = self.controller.as_ref().expect("checked above");
+        let gate = c.settings.measurement_gate;
+        match out.measurement {
+            MeasurementStatus::Accepted => {}
+            MeasurementStatus::Gated { index, jump } => log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "step at t = {t} s: xi[{}] = {} is {jump:.3e} from the observer's prediction, beyond \
+                     measurement_gate = {gate}: sample replaced by the prediction ({} of at most {} in a row)",
+                    index + 1,
+                    xi[index],
+                    c.state().map_or(0, |st| st.gated),
+                    c.settings.measurement_gate_samples
+                ),
+            ),
+            MeasurementStatus::Restarted { index, jump } => log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "step at t = {t} s: xi[{}] = {} is still {jump:.3e} from the observer's prediction after {} \
+                     replaced samples: observer and reference restarted at the measurement (check that the \
+                     controller's xi start values match the plant)",
+                    index + 1,
+                    xi[index],
+                    c.settings.measurement_gate_samples
+                ),
+            ),
+        }
+        Self::write_outputs_for(c, values, &xi, &sp);
+        self.reported.report(&out, log);
+        Ok(())
+    }
+
+    fn serialize_state(&self, out: &mut Vec<f64>) {
+        crate::state::serialize(self.controller.as_ref(), &self.reported, out);
+    }
+
+    fn deserialize_state(&mut self, data: &[f64], values: &Values) -> Result<(), ModelError> {
+        let (controller, reported) = crate::state::deserialize(data, values)?;
+        self.controller = controller;
+        self.reported = reported;
+        Ok(())
+    }
+}

@@ -1,0 +1,569 @@
+//! Third-order sliding-mode (Levant) observer, eqs (10)-(12) of the paper.
+//!
+//! With the change of variables x1 = xi, x2 = J(eta2) zeta of eq (8), the
+//! measured configuration x1 is the only input and the observer reconstructs
+//! the velocity x2 and the lumped unknown acceleration x3 = F of eq (12):
+//!
+//! ```text
+//! e1 = x1 - x1_hat
+//! z1 = k1 |e1|^(2/3) sgn(e1),  z2 = k2 |e1|^(1/3) sgn(e1),  z3 = k3 sgn(e1)   (11)
+//! x1_hat_dot = x2_hat + z1
+//! x2_hat_dot = x3_hat + z2 + J(eta2) M(q)^-1 tau                            (10, corrected)
+//! x3_hat_dot = z3
+//! ```
+//!
+//! **Erratum 3**: the paper prints `M(q)^-1 J(eta2) tau` in (10); differentiating
+//! x2 = J zeta with zeta_dot = M^-1 (tau - f) gives `J M^-1 tau`, which is what
+//! the argument `known_accel` of [`SlidingModeObserver::step`] must hold.
+//!
+//! Gains follow Chalanga et al. (2016) as the paper does: k1 = 6 L^(1/3),
+//! k2 = 11 L^(1/2), k3 = 6 L, element-wise, with L a bound on |F_dot|.
+//!
+//! The implementation is element-wise over a fixed-size vector of any length N,
+//! so the same code serves the 14-DOF controller and scalar unit tests.
+
+use nalgebra::SVector;
+
+/// Observer gains k1, k2, k3 of eq (11) for every channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObserverGains<const N: usize> {
+    pub k1: SVector<f64, N>,
+    pub k2: SVector<f64, N>,
+    pub k3: SVector<f64, N>,
+}
+
+impl<const N: usize> ObserverGains<N> {
+    /// The gain family of Chalanga et al. (2016) used by the paper (Section 3.1):
+    /// k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L. `l` must be positive.
+    pub fn from_l(l: &SVector<f64, N>) -> Self {
+        Self {
+            k1: l.map(|l| 6.0 * l.cbrt()),
+            k2: l.map(|l| 11.0 * l.sqrt()),
+            k3: l.map(|l| 6.0 * l),
+        }
+    }
+}
+
+/// Output injections z1, z2, z3 of eq (11).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Injections<const N: usize> {
+    pub z1: SVector<f64, N>,
+    pub z2: SVector<f64, N>,
+    pub z3: SVector<f64, N>,
+}
+
+/// State of the observer: the estimates x1_hat (configuration), x2_hat
+/// (x1's time derivative) and x3_hat (the unknown part F of x2's derivative).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlidingModeObserver<const N: usize> {
+    pub x1_hat: SVector<f64, N>,
+    pub x2_hat: SVector<f64, N>,
+    pub x3_hat: SVector<f64, N>,
+}
+
+impl<const N: usize> SlidingModeObserver<N> {
+    /// Start at the first measurement, at rest and with no disturbance estimate:
+    /// e1 = 0, so the injections start at zero and nothing steps.
+    pub fn new(x1: &SVector<f64, N>) -> Self {
+        Self {
+            x1_hat: *x1,
+            x2_hat: SVector::zeros(),
+            x3_hat: SVector::zeros(),
+        }
+    }
+
+    /// The injections of eq (11) for the measurement `x1`.
+    ///
+    /// |e|^(2/3) is computed as (|e|^(1/3))^2: one cube root per channel, which
+    /// matters because this runs several times per communication step.
+    pub fn injections(&self, x1: &SVector<f64, N>, gains: &ObserverGains<N>) -> Injections<N> {
+        let mut z = Injections {
+            z1: SVector::zeros(),
+            z2: SVector::zeros(),
+            z3: SVector::zeros(),
+        };
+        for i in 0..N {
+            let e1 = x1[i] - self.x1_hat[i];
+            let s = sgn(e1);
+            let c = e1.abs().cbrt();
+            z.z1[i] = gains.k1[i] * c * c * s;
+            z.z2[i] = gains.k2[i] * c * s;
+            z.z3[i] = gains.k3[i] * s;
+        }
+        z
+    }
+
+    /// One forward-Euler step of eq (10) over `dt` with the measurement `x1`
+    /// and the known input acceleration `known_accel` = J(eta2) M(q)^-1 tau held.
+    ///
+    /// Forward Euler is the baseline (eq. (10) sampled); the sign injection makes
+    /// a higher-order scheme pointless (the right-hand side is discontinuous),
+    /// and the discretisation error is the known O(dt^3), O(dt^2), O(dt)
+    /// chattering of e1, e2, e3 of a Levant differentiator.
+    pub fn step(
+        &mut self,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        gains: &ObserverGains<N>,
+        dt: f64,
+    ) {
+        let z = self.injections(x1, gains);
+        let x1_hat_dot = self.x2_hat + z.z1;
+        let x2_hat_dot = self.x3_hat + z.z2 + known_accel;
+        self.x1_hat += x1_hat_dot * dt;
+        self.x2_hat += x2_hat_dot * dt;
+        self.x3_hat += z.z3 * dt;
+    }
+}
+
+impl<const N: usize> SlidingModeObserver<N> {
+    /// One implicit (backward) Euler step of eq (10) over `dt`: the
+    /// injections are evaluated at the new error e1' = x1 - x1_hat(t + dt),
+    /// and sgn(0) is the set [-1, 1] (Acary and Brogliato, 2010; for this
+    /// differentiator see Mojallizadeh, Brogliato et al., 2021).
+    ///
+    /// Why: with forward Euler the estimate x3_hat chatters by k3 dt around
+    /// F whatever the accuracy of the measurement, and the control law (21)
+    /// feeds x3_hat and z2 straight into the thrusters: at dt = 1 ms that is
+    /// k3 dt = 0.036 rad/s^2 of chatter on every channel, times M(q), which
+    /// saturates the thrusters. The implicit step has no numerical chattering
+    /// and the same continuous-time limit.
+    ///
+    /// Per channel, with r = x1 - x1_hat - dt x2_hat - dt^2 (x3_hat + u):
+    /// e1' + dt k1 |e1'|^(2/3) sgn + dt^2 k2 |e1'|^(1/3) sgn + dt^3 k3 s = r,
+    /// s in sgn(e1'). If |r| <= dt^3 k3 then e1' = 0 and s = r / (dt^3 k3);
+    /// otherwise c = |e1'|^(1/3) is the unique positive root of
+    /// c^3 + dt k1 c^2 + dt^2 k2 c = |r| - dt^3 k3 (Newton from above).
+    pub fn step_implicit(
+        &mut self,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        gains: &ObserverGains<N>,
+        dt: f64,
+    ) {
+        self.step_implicit_injections(x1, known_accel, gains, dt);
+    }
+
+    /// [`Self::step_implicit`], returning the injections of eq (11) at the
+    /// new error e1' = x1 - x1_hat(t + dt), which the step has just solved
+    /// for: |e1'|^(1/3) = c and sgn(e1') = sgn(r), or 0 when e1' = 0. These
+    /// are the values [`Self::injections`] gives after the step, up to the
+    /// rounding of x1 - x1_hat, without its cube root per channel (the
+    /// controller's end-of-step z1, z2).
+    ///
+    /// The Newton iterations of all channels run in lock-step, each channel
+    /// stopping exactly where [`positive_root_cubic`] would (the same bits):
+    /// the channels' divisions then overlap instead of waiting on each other.
+    pub fn step_implicit_injections(
+        &mut self,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        gains: &ObserverGains<N>,
+        dt: f64,
+    ) -> Injections<N> {
+        let mut r = [0.0; N];
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        let mut a = [0.0; N];
+        let mut b = [0.0; N];
+        let mut rhs = [0.0; N];
+        let mut active = [false; N];
+        for i in 0..N {
+            let u = known_accel[i];
+            r[i] = x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - dt * dt * (self.x3_hat[i] + u);
+            let thr = dt * dt * dt * gains.k3[i];
+            if r[i].abs() <= thr {
+                s[i] = if thr > 0.0 { r[i] / thr } else { 0.0 };
+            } else {
+                s[i] = sgn(r[i]);
+                a[i] = dt * gains.k1[i];
+                b[i] = dt * dt * gains.k2[i];
+                rhs[i] = r[i].abs() - thr;
+                c[i] = cubic_start(a[i], b[i], rhs[i]);
+                active[i] = true;
+            }
+        }
+        for _ in 0..CUBIC_MAX_ITERATIONS {
+            let mut any = false;
+            for i in 0..N {
+                let (next, more) = cubic_newton(c[i], a[i], b[i], rhs[i]);
+                if active[i] {
+                    c[i] = next;
+                    active[i] = more;
+                    any |= more;
+                }
+            }
+            if !any {
+                break;
+            }
+        }
+        let mut z = Injections {
+            z1: SVector::zeros(),
+            z2: SVector::zeros(),
+            z3: SVector::zeros(),
+        };
+        for i in 0..N {
+            let (k1, k2, k3) = (gains.k1[i], gains.k2[i], gains.k3[i]);
+            let c = c[i].max(0.0);
+            let sr = sgn(r[i]);
+            self.x3_hat[i] += dt * k3 * s[i];
+            self.x2_hat[i] += dt * (self.x3_hat[i] + k2 * c * sr + known_accel[i]);
+            self.x1_hat[i] = x1[i] - sr * c * c * c;
+            let se = if c > 0.0 { sr } else { 0.0 };
+            z.z1[i] = k1 * c * c * se;
+            z.z2[i] = k2 * c * se;
+            z.z3[i] = k3 * se;
+        }
+        z
+    }
+}
+
+/// Newton iterations of [`positive_root_cubic`] at most.
+const CUBIC_MAX_ITERATIONS: usize = 60;
+
+/// Newton's start for [`positive_root_cubic`]: the smallest of three upper
+/// bounds of the root, each term of the cubic alone equal to `rhs`:
+/// rhs / b, sqrt(rhs / a), cbrt(rhs). Which one is smallest follows from
+/// products (rhs / b <= sqrt(rhs / a) iff a rhs <= b^2, rhs / b <= cbrt(rhs)
+/// iff rhs^2 <= b^3, sqrt(rhs / a) <= cbrt(rhs) iff rhs <= a^3), so only that
+/// one is computed: the divisions, not the multiplications, set the time of
+/// the observer's step. (Were a comparison to round the wrong way, the
+/// start would be the second smallest bound: still above the root.)
+fn cubic_start(a: f64, b: f64, rhs: f64) -> f64 {
+    let has_lin = b > 0.0;
+    let has_quad = a > 0.0;
+    let lin_below_quad = !has_quad || a * rhs <= b * b;
+    let lin_below_cube = rhs * rhs <= b * b * b;
+    let quad_below_cube = rhs <= a * a * a;
+    if has_lin && lin_below_quad && lin_below_cube {
+        rhs / b
+    } else if has_quad && quad_below_cube && !(has_lin && lin_below_quad) {
+        (rhs / a).sqrt()
+    } else {
+        cbrt_upper(rhs)
+    }
+}
+
+/// cbrt(x) for x > 0 from above, to about 1e-6 relative: a start that only
+/// has to bound the cubic's root, without the ~150 instructions of the
+/// correctly rounded `cbrt` (14 of them per step were 5 % of a doStep's
+/// instructions).
+///
+/// The exponent divided by three through the bit pattern (to a few per cent),
+/// then two Newton steps y <- (2 y + x / y^2) / 3 on y^3 = x, each of which
+/// lands at or above cbrt(x) (arithmetic-geometric mean inequality, up to
+/// rounding) and about squares the relative error. The cubic's root lies
+/// below cbrt(x); were the start ever below it, Newton on the convex cubic
+/// would still converge (its first step overshoots above the root).
+fn cbrt_upper(x: f64) -> f64 {
+    let y = f64::from_bits(x.to_bits() / 3 + 0x2a9f_7893_782d_a1ce);
+    let y = (2.0 * y + x / (y * y)) / 3.0;
+    (2.0 * y + x / (y * y)) / 3.0
+}
+
+/// One Newton step on c^3 + a c^2 + b c - rhs from `c`: the new iterate and
+/// whether to go on (false once the step is below 1e-15 c, or if the
+/// derivative is not positive, when `c` is kept). Branch-free, so the
+/// lock-step loop of [`SlidingModeObserver::step_implicit_injections`] can
+/// evaluate it for every channel and keep what it needs.
+#[inline]
+fn cubic_newton(c: f64, a: f64, b: f64, rhs: f64) -> (f64, bool) {
+    let p = ((c + a) * c + b) * c - rhs;
+    let dp = (3.0 * c + 2.0 * a) * c + b;
+    let usable = dp > 0.0;
+    let step = p / dp;
+    let next = c - step;
+    let converged = step.abs() <= 1e-15 * next.abs();
+    if usable {
+        (next, !converged)
+    } else {
+        (c, false)
+    }
+}
+
+/// The positive root c of c^3 + a c^2 + b c = rhs for a, b >= 0, rhs > 0.
+/// Newton's method on this increasing convex function, started above the
+/// root, decreases monotonically to it (quadratic convergence near it).
+/// One channel at a time: the reference the lock-step loop is tested against.
+#[cfg(test)]
+pub(crate) fn positive_root_cubic(a: f64, b: f64, rhs: f64) -> f64 {
+    let mut c = cubic_start(a, b, rhs);
+    for _ in 0..CUBIC_MAX_ITERATIONS {
+        let (next, more) = cubic_newton(c, a, b, rhs);
+        c = next;
+        if !more {
+            break;
+        }
+    }
+    c.max(0.0)
+}
+
+/// sgn with sgn(0) = 0, as the set-valued sign of sliding-mode theory is
+/// implemented in practice (so an exact zero error injects nothing).
+#[inline]
+pub(crate) fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::SVector;
+
+    type V2 = SVector<f64, 2>;
+
+    /// Measured signal with known derivatives: x1 = a sin(w t) + b t^2 / 2 in
+    /// channel 0 (|x1'''| = a w^3), and a uniformly accelerating signal in
+    /// channel 1 (x1''' = 0). No known input: the observer must estimate the
+    /// whole second derivative in x3.
+    fn signal(t: f64) -> (V2, V2, V2) {
+        let (a, w, b) = (0.3, 1.5, 0.2);
+        let x1 = V2::new(
+            a * (w * t).sin() + 0.5 * b * t * t,
+            0.5 - 0.1 * t + 0.25 * t * t,
+        );
+        let x2 = V2::new(a * w * (w * t).cos() + b * t, -0.1 + 0.5 * t);
+        let x3 = V2::new(-a * w * w * (w * t).sin() + b, 0.5);
+        (x1, x2, x3)
+    }
+
+    #[test]
+    fn gains_follow_chalanga() {
+        let g = ObserverGains::<1>::from_l(&SVector::from([6.0]));
+        // Paper's L = 6: k1 = 6 * 6^(1/3) = 10.902, k2 = 11 sqrt(6) = 26.944, k3 = 36.
+        assert!((g.k1[0] - 10.902_723_556_992_836).abs() < 1e-12);
+        assert!((g.k2[0] - 26.944_387_170_614_96).abs() < 1e-12);
+        assert_eq!(g.k3[0], 36.0);
+    }
+
+    #[test]
+    fn x2_estimate_converges_in_finite_time_and_stays_bounded() {
+        // L = 6 as in the paper; |x1'''| <= a w^3 = 1.01 < L, so Moreno (2012)
+        // guarantees finite-time convergence of the continuous-time errors.
+        let gains = ObserverGains::<2>::from_l(&V2::repeat(6.0));
+        let dt = 1e-5; // the paper's Simulink step
+        let (x1_0, _, _) = signal(0.0);
+        // Start with a wrong configuration estimate as well as zero velocity.
+        let mut obs = SlidingModeObserver::new(&(x1_0 + V2::new(0.05, -0.05)));
+        let zero = V2::zeros();
+        let mut t = 0.0;
+        let mut converged_at = None;
+        let mut max_err_after = 0.0_f64;
+        // Steps counted in integers so the time grid is exact.
+        for k in 0..800_000 {
+            let (x1, x2, _) = signal(t);
+            let err = (obs.x2_hat - x2).amax();
+            // The discrete Levant differentiator has x2 error O(L dt^2)..O(dt)
+            // depending on the sampling; 1e-3 is a bound well above the
+            // steady chattering (measured ~1e-5 at dt = 1e-5) and far below the
+            // initial error (0.5 in channel 0).
+            if err < 1e-3 && converged_at.is_none() {
+                converged_at = Some(t);
+            }
+            if t > 4.0 {
+                max_err_after = max_err_after.max(err);
+            }
+            obs.step(&x1, &zero, &gains, dt);
+            t = (k + 1) as f64 * dt;
+        }
+        let tc = converged_at.expect("x2 estimate never converged");
+        // Finite-time convergence: within a few seconds for these gains/errors.
+        assert!(tc < 4.0, "converged only at t = {tc}");
+        assert!(
+            max_err_after < 1e-3,
+            "x2 error after convergence {max_err_after}"
+        );
+        // x3 estimates the second derivative; its discrete chattering is O(k3 dt).
+        let (_, _, x3) = signal(t);
+        assert!((obs.x3_hat - x3).amax() < 2e-2);
+    }
+
+    #[test]
+    fn known_input_is_used_not_estimated() {
+        // x1 = c t^3 / 6 has x1''' = c: with the acceleration fed as known
+        // input the observer's x3 must stay near zero (F = 0).
+        let gains = ObserverGains::<1>::from_l(&SVector::from([6.0]));
+        let dt = 1e-4;
+        let c = 2.0;
+        let mut obs = SlidingModeObserver::<1>::new(&SVector::from([0.0]));
+        for k in 0..50_000 {
+            let t = k as f64 * dt;
+            let x1 = SVector::from([c * t * t * t / 6.0]);
+            let accel = SVector::from([c * t]);
+            obs.step(&x1, &accel, &gains, dt);
+        }
+        let t = 5.0;
+        assert!((obs.x2_hat[0] - 0.5 * c * t * t).abs() < 1e-3);
+        // k3 dt = 3.6e-3 bounds the chattering of x3 around F = 0.
+        assert!(obs.x3_hat[0].abs() < 1e-2, "x3 = {}", obs.x3_hat[0]);
+    }
+
+    #[test]
+    fn lock_step_implicit_step_is_the_channel_by_channel_one() {
+        // The implicit step as first written, one channel and one Newton
+        // loop at a time: the lock-step version must give the same bits.
+        fn reference<const N: usize>(
+            o: &mut SlidingModeObserver<N>,
+            x1: &SVector<f64, N>,
+            known: &SVector<f64, N>,
+            g: &ObserverGains<N>,
+            dt: f64,
+        ) {
+            for i in 0..N {
+                let (k1, k2, k3) = (g.k1[i], g.k2[i], g.k3[i]);
+                let u = known[i];
+                let r = x1[i] - o.x1_hat[i] - dt * o.x2_hat[i] - dt * dt * (o.x3_hat[i] + u);
+                let thr = dt * dt * dt * k3;
+                let (c, s) = if r.abs() <= thr {
+                    (0.0, if thr > 0.0 { r / thr } else { 0.0 })
+                } else {
+                    (
+                        positive_root_cubic(dt * k1, dt * dt * k2, r.abs() - thr),
+                        sgn(r),
+                    )
+                };
+                let sr = sgn(r);
+                o.x3_hat[i] += dt * k3 * s;
+                o.x2_hat[i] += dt * (o.x3_hat[i] + k2 * c * sr + u);
+                o.x1_hat[i] = x1[i] - sr * c * c * c;
+            }
+        }
+        type V14 = SVector<f64, 14>;
+        let gains = ObserverGains::<14>::from_l(&V14::from_fn(|i, _| 1.0 + i as f64));
+        let mut seed = 11u64;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        };
+        let mut newton_channels = 0;
+        let mut zero_channels = 0;
+        for trial in 0..400 {
+            // Errors from 1e-16 to 1 (both branches, short and long Newton
+            // runs), steps from 1e-5 to 1e-1.
+            let scale = 10f64.powi(-(trial % 17));
+            let dt = 10f64.powi(-1 - (trial % 5));
+            let x1 = V14::from_fn(|_, _| 3.0 * rnd());
+            let mut obs = SlidingModeObserver::new(&(x1 + V14::from_fn(|_, _| scale * rnd())));
+            obs.x2_hat = V14::from_fn(|_, _| scale * rnd());
+            obs.x3_hat = V14::from_fn(|_, _| rnd());
+            let known = V14::from_fn(|_, _| rnd());
+            let mut expected = obs;
+            reference(&mut expected, &x1, &known, &gains, dt);
+            let z = obs.step_implicit_injections(&x1, &known, &gains, dt);
+            assert_eq!(obs, expected, "trial {trial}");
+            // The injections returned are those at the new error.
+            let after = obs.injections(&x1, &gains);
+            for i in 0..14 {
+                if z.z3[i] == 0.0 {
+                    // e1' = 0 exactly (x1_hat = x1 - 0).
+                    zero_channels += 1;
+                    assert_eq!((z.z1[i], z.z2[i]), (0.0, 0.0));
+                    assert_eq!((after.z1[i], after.z2[i], after.z3[i]), (0.0, 0.0, 0.0));
+                    continue;
+                }
+                let c = (z.z2[i] / gains.k2[i]).abs();
+                if after.z3[i] == 0.0 {
+                    // c^3 below the rounding of x1 - sgn c^3 (|x1| <= 3):
+                    // the recomputed error is 0, the solved one is not.
+                    assert!(c * c * c <= 1e-15, "trial {trial} channel {i}: c = {c:e}");
+                    continue;
+                }
+                newton_channels += 1;
+                assert_eq!(z.z3[i], after.z3[i], "trial {trial} channel {i}");
+                // |e1'| recomputed is c^3 + d with |d| <= ulp(3) = 4.4e-16,
+                // so its cube root differs by d / (3 |e1'|) relative.
+                let e = (x1[i] - obs.x1_hat[i]).abs();
+                let tol = (1e-15 / e).min(1.0) + 1e-14;
+                let d2 = ((z.z2[i] - after.z2[i]) / after.z2[i]).abs();
+                let d1 = ((z.z1[i] - after.z1[i]) / after.z1[i]).abs();
+                assert!(
+                    d2 < tol && d1 < 2.0 * tol,
+                    "trial {trial} channel {i}: {d2:e} {d1:e} (e {e:e})"
+                );
+            }
+        }
+        assert!(newton_channels > 1000 && zero_channels > 100);
+    }
+
+    #[test]
+    fn cube_root_start_is_an_upper_bound_and_close() {
+        for k in -300..300 {
+            for m in [1.0, 1.3, 2.0, 2.9, 5.5, 7.99] {
+                let x = m * 10f64.powi(k);
+                let y = cbrt_upper(x);
+                let exact = x.cbrt();
+                // Above to rounding, within 1e-5 (the start of a Newton
+                // iteration that converges quadratically from there).
+                assert!(y >= exact * (1.0 - 1e-15), "x {x:e}: {y:e} < {exact:e}");
+                assert!(y <= exact * (1.0 + 1e-5), "x {x:e}: {y:e} vs {exact:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn cubic_start_is_the_smallest_bound() {
+        for (a, b) in [
+            (0.011, 2.7e-5),
+            (0.1, 1e-2),
+            (1e-4, 1e-8),
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (0.0, 3.0),
+        ] {
+            for k in -40..12 {
+                let rhs = 2.3 * 10f64.powi(k);
+                let mut smallest = rhs.cbrt();
+                if b > 0.0 {
+                    smallest = smallest.min(rhs / b);
+                }
+                if a > 0.0 {
+                    smallest = smallest.min((rhs / a).sqrt());
+                }
+                let c = cubic_start(a, b, rhs);
+                assert!(
+                    (c - smallest).abs() <= 1e-5 * smallest,
+                    "a {a} b {b} rhs {rhs:e}: {c:e} vs {smallest:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn root_of_the_cubic() {
+        // c^3 + a c^2 + b c = rhs, across the regimes of the implicit step
+        // (linear, quadratic or cubic term dominant); checked by the residual.
+        for (a, b) in [
+            (0.011, 2.7e-5),
+            (0.1, 1e-2),
+            (1e-4, 1e-8),
+            (0.0, 0.0),
+            (2.0, 0.0),
+        ] {
+            for k in -20..6 {
+                let rhs = 3.7 * 10f64.powi(k);
+                let c = positive_root_cubic(a, b, rhs);
+                let p = ((c + a) * c + b) * c;
+                assert!(
+                    c > 0.0 && ((p - rhs) / rhs).abs() < 1e-14,
+                    "a {a} b {b} rhs {rhs:e}: c {c:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn sgn_of_zero_is_zero() {
+        assert_eq!(sgn(0.0), 0.0);
+        assert_eq!(sgn(-0.0), 0.0);
+        assert_eq!(sgn(-3.0), -1.0);
+        assert_eq!(sgn(1e-300), 1.0);
+    }
+}

@@ -1,0 +1,697 @@
+//! Reference generation (Section 2, "desired velocities", and Section 4.2):
+//! closed-loop inverse kinematics (CLIK) from the end-effector set-point to
+//! body-fixed velocity references zeta_d (eq 6) for the base and the joints,
+//! integrated into xi_d = [eta1_d; eta2_d; q_d] from the first measured state,
+//! so the initial base error is zero as in the paper.
+//!
+//! Per step, with the reference's own end-effector pose and Jacobian
+//! J_ee(q_d) (6x14, ee twist in the ee frame = J_ee zeta):
+//!
+//! ```text
+//! e      = [R_ee^T (p_sp - p_ee); 2 sgn(w) vec(q_ee^-1 q_sp)]       pose error, ee frame
+//! zeta_ik = W^-1 J^T (J W^-1 J^T + mu^2 I)^-1 K e  +  (I - J# J) z0   damped least squares
+//! z0_i   = -k_ns W^-1 dH/dq_i                                          joint-limit null-space term
+//! zeta_d_ddot = (zeta_ik - zeta_d) / T_f^2 - 2 zeta_d_dot / T_f          critically damped filter
+//! xi_d_dot = J(eta2_d) zeta_d                                           eq (5)
+//! ```
+//!
+//! - W = diag(w_lin I3, w_ang I3, w_q (1 + |g(q_i)|)) weights the base heavily
+//!   so the joints do most of the work, and raises the weight of a joint as it
+//!   approaches its +-65 deg limit (Chan and Dubey, 1995), g(q) being the
+//!   barrier gradient below that is zero away from the limits and diverges at
+//!   them: a joint at its limit is not used, the base takes over (the floating
+//!   base keeps J W^-1 J^T full rank), so the limits hold.
+//! - mu^2 is zero away from singularities and grows smoothly as the smallest
+//!   eigenvalue of J W^-1 J^T drops below a threshold (only reachable when the
+//!   base weight is made very large, i.e. the arm alone must do the task).
+//! - The filter makes zeta_d and its derivative continuous, so
+//!   x1_d_dot = J(eta2_d) zeta_d and x2_d_dot = d/dt(J) zeta_d + J zeta_d_dot
+//!   needed by the control law (21) never step, even when the set-point does.
+//! - K e is limited in norm (linear and angular separately), which bounds the
+//!   reference speeds for large set-point changes without a discontinuity.
+
+use crate::linalg::{DampedFactor, damped_factor, reset_direction, symmetric_product};
+use crate::types::{Joints, Mat6x14, N_DOF, Vec14};
+use aiauv_dynamics::kinematics::VelocityTransform;
+use aiauv_dynamics::kinematics::quaternion_from_euler;
+use aiauv_dynamics::{Config, Robot};
+use nalgebra::{Isometry3, Matrix6, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
+
+/// What the reference generator needs from a kinematic model; implemented by
+/// the dynamics crate's [`Robot`] and, in tests, by independent models.
+pub trait EndEffectorKinematics {
+    /// End-effector pose in NED for a configuration.
+    fn ee_pose(&self, c: &Config) -> Isometry3<f64>;
+    /// J_ee(q): ee twist [v; omega] in the ee frame = J_ee zeta.
+    fn ee_jacobian(&self, q: &Joints) -> Mat6x14;
+    /// Both for one configuration (what the CLIK needs every sub-step). The
+    /// default calls the two; a model whose Jacobian already holds the
+    /// forward kinematics overrides it.
+    fn ee_pose_and_jacobian(&self, c: &Config) -> (Isometry3<f64>, Mat6x14) {
+        (self.ee_pose(c), self.ee_jacobian(&c.q))
+    }
+}
+
+impl EndEffectorKinematics for Robot {
+    fn ee_pose(&self, c: &Config) -> Isometry3<f64> {
+        self.end_effector_pose(c)
+    }
+    fn ee_jacobian(&self, q: &Joints) -> Mat6x14 {
+        self.end_effector_jacobian(q)
+    }
+    /// One pass of forward kinematics instead of two: the pose is read off
+    /// the Jacobian's base block ([`ee_pose_from_jacobian`]), which the
+    /// dynamics library builds from the same link transforms as its
+    /// `end_effector_pose` (agreement to rounding is tested).
+    fn ee_pose_and_jacobian(&self, c: &Config) -> (Isometry3<f64>, Mat6x14) {
+        let j = self.end_effector_jacobian(&c.q);
+        (ee_pose_from_jacobian(c, &j), j)
+    }
+}
+
+/// The end-effector pose in NED from the base pose of `c` and the base block
+/// of J_ee(q).
+///
+/// With the joints frozen the end effector moves rigidly with the base, so the
+/// base columns of J_ee (base twist [v; omega] in base coordinates -> ee twist
+/// in ee coordinates) are the motion transform X = [E, -E [r]x; 0, E] from the
+/// base frame to the ee frame: E = R_be^T (R_be the ee axes in base
+/// coordinates) and r the ee origin in base coordinates. Hence R_be = E^T
+/// (angular block transposed) and [r]x = -R_be B (B the linear-angular
+/// block); r is taken from the antisymmetric part. Then p_ee = eta1 + R_b r
+/// and R_ee = R_b R_be.
+pub fn ee_pose_from_jacobian(c: &Config, j: &Mat6x14) -> Isometry3<f64> {
+    let r_be = j.fixed_view::<3, 3>(3, 3).transpose();
+    let s = -(r_be * j.fixed_view::<3, 3>(0, 3));
+    let r = Vector3::new(
+        0.5 * (s[(2, 1)] - s[(1, 2)]),
+        0.5 * (s[(0, 2)] - s[(2, 0)]),
+        0.5 * (s[(1, 0)] - s[(0, 1)]),
+    );
+    let q_be = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r_be));
+    Isometry3::from_parts(
+        Translation3::from(c.eta1 + c.orientation * r),
+        c.orientation * q_be,
+    )
+}
+
+/// Settings of the reference generator (FMU parameters `ik_*`, `joint_limit*`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceSettings {
+    /// Weight of the base linear velocity in W [-].
+    pub weight_base_linear: f64,
+    /// Weight of the base angular velocity in W [-].
+    pub weight_base_angular: f64,
+    /// Weight of each joint rate in W away from its limits [-].
+    pub weight_joint: f64,
+    /// mu^2 reached at a singularity.
+    pub damping_max: f64,
+    /// Eigenvalue of J W^-1 J^T below which damping starts.
+    pub singular_threshold: f64,
+    /// CLIK gain on the position error [1/s].
+    pub gain_position: f64,
+    /// CLIK gain on the orientation error [1/s].
+    pub gain_orientation: f64,
+    /// Largest commanded end-effector speed |K_p e_p| [m/s].
+    pub max_speed: f64,
+    /// Largest commanded end-effector rate |K_o e_o| [rad/s].
+    pub max_rate: f64,
+    /// Time constant T_f of the critically damped zeta_d filter [s].
+    pub filter_time_constant: f64,
+    /// Joint limit q_max [rad] (the real robot's +-65 deg).
+    pub joint_limit: f64,
+    /// Fraction of q_max where the joint-limit barrier starts [-].
+    pub joint_limit_activation: f64,
+    /// Null-space gain k_ns pushing joints away from their limits [1/s].
+    pub nullspace_gain: f64,
+}
+
+impl Default for ReferenceSettings {
+    fn default() -> Self {
+        Self {
+            weight_base_linear: 20.0,
+            weight_base_angular: 20.0,
+            weight_joint: 1.0,
+            damping_max: 1e-2,
+            singular_threshold: 1e-3,
+            gain_position: 0.5,
+            gain_orientation: 0.5,
+            max_speed: 0.1,
+            max_rate: 0.2,
+            filter_time_constant: 0.5,
+            joint_limit: 65f64.to_radians(),
+            joint_limit_activation: 0.7,
+            nullspace_gain: 0.5,
+        }
+    }
+}
+
+impl ReferenceSettings {
+    /// Names the first invalid setting.
+    pub fn validate(&self) -> Result<(), String> {
+        let pos = [
+            ("ik_weight_base_linear", self.weight_base_linear),
+            ("ik_weight_base_angular", self.weight_base_angular),
+            ("ik_weight_joint", self.weight_joint),
+            ("ik_filter_time_constant", self.filter_time_constant),
+            ("joint_limit", self.joint_limit),
+            ("ik_max_speed", self.max_speed),
+            ("ik_max_rate", self.max_rate),
+        ];
+        for (n, x) in pos {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(format!("{n} = {x}, expected a finite value > 0"));
+            }
+        }
+        let nonneg = [
+            ("ik_damping_max", self.damping_max),
+            ("ik_singular_threshold", self.singular_threshold),
+            ("ik_gain_position", self.gain_position),
+            ("ik_gain_orientation", self.gain_orientation),
+            ("ik_nullspace_gain", self.nullspace_gain),
+        ];
+        for (n, x) in nonneg {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!("{n} = {x}, expected a finite value >= 0"));
+            }
+        }
+        if !(self.joint_limit_activation >= 0.0 && self.joint_limit_activation < 1.0) {
+            return Err(format!(
+                "joint_limit_activation = {}, expected a value in [0, 1)",
+                self.joint_limit_activation
+            ));
+        }
+        if self.joint_limit >= std::f64::consts::PI {
+            return Err(format!(
+                "joint_limit = {}, expected a value < pi rad",
+                self.joint_limit
+            ));
+        }
+        Ok(())
+    }
+
+    /// Barrier gradient g(q) = dH/dq of one joint: zero for |q| below the
+    /// activation angle, s^2/(1-s) sgn(q) beyond it with s the fraction of the
+    /// remaining range used (C1 at the activation angle, infinite at the limit).
+    pub fn barrier_gradient(&self, q: f64) -> f64 {
+        let q_act = self.joint_limit_activation * self.joint_limit;
+        let a = q.abs();
+        if a <= q_act {
+            return 0.0;
+        }
+        let s = (a - q_act) / (self.joint_limit - q_act);
+        if s >= 1.0 {
+            // At or beyond the limit (possible for a measured start state):
+            // a large finite value keeps the algebra finite.
+            return 1e12 * q.signum();
+        }
+        s * s / (1.0 - s) * q.signum()
+    }
+}
+
+/// Diagnostics of one reference update.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ReferenceStatus {
+    /// Smallest eigenvalue estimate of J W^-1 J^T.
+    pub s2_min: f64,
+    /// Damping mu^2 applied (0 away from singularities).
+    pub damping: f64,
+}
+
+/// The reference trajectory and what the control law needs of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceState {
+    /// xi_d = x1_d.
+    pub xi_d: Vec14,
+    /// zeta_d of eq (6).
+    pub zeta_d: Vec14,
+    /// d/dt zeta_d (state of the filter).
+    pub zeta_d_dot: Vec14,
+    /// Warm-started eigenvector of J W^-1 J^T for the damping schedule.
+    pub u_min: Vector6<f64>,
+}
+
+/// Reference quantities of eq (13)-(21) at the current time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceSignals {
+    pub x1_d: Vec14,
+    pub x2_d: Vec14,
+    pub x1_d_dot: Vec14,
+    pub x2_d_dot: Vec14,
+}
+
+impl ReferenceState {
+    /// Start at the measured configuration, at rest: the initial base error
+    /// is zero (Section 4.2) and zeta_d starts at zero without a step.
+    pub fn new(xi: &Vec14) -> Self {
+        let mut u_min = Vector6::zeros();
+        reset_direction(&mut u_min);
+        Self {
+            xi_d: *xi,
+            zeta_d: Vec14::zeros(),
+            zeta_d_dot: Vec14::zeros(),
+            u_min,
+        }
+    }
+
+    /// The reference configuration as the kinematics library's Config.
+    pub fn config(&self) -> Config {
+        config_from_xi(&self.xi_d)
+    }
+
+    /// x1_d, x2_d and their derivatives (exact for the integrated reference).
+    pub fn signals(&self) -> ReferenceSignals {
+        let j = VelocityTransform::new(&self.xi_d.fixed_rows::<3>(3).into_owned());
+        let x2_d = j.apply(&self.zeta_d);
+        let x2_d_dot = j.apply_dot(&self.zeta_d) + j.apply(&self.zeta_d_dot);
+        ReferenceSignals {
+            x1_d: self.xi_d,
+            x2_d,
+            x1_d_dot: x2_d,
+            x2_d_dot,
+        }
+    }
+
+    /// The damped least-squares CLIK velocity zeta_ik for the set-point.
+    pub fn clik_velocity<K: EndEffectorKinematics>(
+        &mut self,
+        kin: &K,
+        setpoint: &Isometry3<f64>,
+        s: &ReferenceSettings,
+    ) -> (Vec14, ReferenceStatus) {
+        let config = self.config();
+        let (ee, j) = kin.ee_pose_and_jacobian(&config);
+        let e = pose_error(&ee, setpoint);
+
+        // Task-space command K e, each half limited in norm.
+        let mut task = Vector6::zeros();
+        let vp = clamp_norm(
+            e.fixed_rows::<3>(0).into_owned() * s.gain_position,
+            s.max_speed,
+        );
+        let vo = clamp_norm(
+            e.fixed_rows::<3>(3).into_owned() * s.gain_orientation,
+            s.max_rate,
+        );
+        task.fixed_rows_mut::<3>(0).copy_from(&vp);
+        task.fixed_rows_mut::<3>(3).copy_from(&vo);
+
+        // W^-1 as a vector (W is diagonal).
+        let mut w_inv = Vec14::zeros();
+        let mut grad = Vec14::zeros();
+        for i in 0..3 {
+            w_inv[i] = 1.0 / s.weight_base_linear;
+            w_inv[3 + i] = 1.0 / s.weight_base_angular;
+        }
+        for i in 0..8 {
+            let g = s.barrier_gradient(self.xi_d[6 + i]);
+            grad[6 + i] = g;
+            w_inv[6 + i] = 1.0 / (s.weight_joint * (1.0 + g.abs()));
+        }
+
+        // J W^-1 and the Gram matrix A = J W^-1 J^T (6x6).
+        let mut jw = j;
+        for c in 0..N_DOF {
+            let wc = w_inv[c];
+            jw.column_mut(c).scale_mut(wc);
+        }
+        let a: Matrix6<f64> = symmetric_product(&jw, &j);
+        // One factorisation serves the eigenvalue estimate and, away from
+        // singularities (mu = 0), the solves (see linalg::damped_factor).
+        let DampedFactor {
+            factor,
+            s2_min,
+            damping: mu2,
+        } = damped_factor(
+            &a,
+            false,
+            &mut self.u_min,
+            2,
+            s.singular_threshold,
+            s.damping_max,
+        );
+        let Some(chol) = factor else {
+            // Only with non-finite kinematics, which the caller has excluded.
+            return (
+                Vec14::zeros(),
+                ReferenceStatus {
+                    s2_min,
+                    damping: mu2,
+                },
+            );
+        };
+
+        // Primary task: W^-1 J^T A^-1 K e.
+        let zeta_task = jw.transpose() * chol.solve(&task);
+        // Secondary: z0 = -k_ns W^-1 g, projected on the (W-weighted) null space
+        // of the task: z0 - W^-1 J^T A^-1 J z0.
+        let z0 = grad.component_mul(&w_inv) * (-s.nullspace_gain);
+        // Zero (every joint below its activation angle, the usual case): so
+        // is its projection, up to the sign of zero.
+        let zeta_ns = if z0.iter().all(|&x| x == 0.0) {
+            Vec14::zeros()
+        } else {
+            z0 - jw.transpose() * chol.solve(&(j * z0))
+        };
+        (
+            zeta_task + zeta_ns,
+            ReferenceStatus {
+                s2_min,
+                damping: mu2,
+            },
+        )
+    }
+
+    /// Advance the reference over `h` (sub-stepped so that every sub-step is at
+    /// most T_f / 20, which keeps the explicit filter accurate).
+    pub fn advance<K: EndEffectorKinematics>(
+        &mut self,
+        kin: &K,
+        setpoint: &Isometry3<f64>,
+        s: &ReferenceSettings,
+        h: f64,
+    ) -> Result<ReferenceStatus, String> {
+        let n = ((h / (0.05 * s.filter_time_constant)).ceil() as usize).clamp(1, 10_000);
+        let dt = h / n as f64;
+        let wf = 1.0 / s.filter_time_constant;
+        let mut status = ReferenceStatus::default();
+        for _ in 0..n {
+            let eta2_d = self.xi_d.fixed_rows::<3>(3).into_owned();
+            let j = VelocityTransform::new(&eta2_d);
+            if !j.regular() {
+                return Err(format!(
+                    "the reference pitch theta_d = {} rad reached the Euler-angle singularity (Remark 1)",
+                    eta2_d[1]
+                ));
+            }
+            let (zeta_ik, st) = self.clik_velocity(kin, setpoint, s);
+            status = st;
+            let acc = (zeta_ik - self.zeta_d) * (wf * wf) - self.zeta_d_dot * (2.0 * wf);
+            // Semi-implicit Euler: stable for wf dt < 2, here wf dt <= 0.05.
+            let xi_rate = j.apply(&self.zeta_d);
+            self.zeta_d_dot += acc * dt;
+            self.zeta_d += self.zeta_d_dot * dt;
+            self.xi_d += xi_rate * dt;
+        }
+        Ok(status)
+    }
+}
+
+/// Config from xi = [eta1; eta2; q].
+pub fn config_from_xi(xi: &Vec14) -> Config {
+    let eta2 = xi.fixed_rows::<3>(3).into_owned();
+    Config {
+        eta1: xi.fixed_rows::<3>(0).into_owned(),
+        orientation: quaternion_from_euler(&eta2),
+        q: xi.fixed_rows::<8>(6).into_owned(),
+    }
+}
+
+/// Pose error of `ee` towards `setpoint`, in the ee frame: position
+/// R_ee^T (p_sp - p_ee) and orientation 2 sgn(w) vec(q_ee^-1 q_sp) (the
+/// rotation vector to first order, bounded and smooth away from a half turn).
+pub fn pose_error(ee: &Isometry3<f64>, setpoint: &Isometry3<f64>) -> Vector6<f64> {
+    let dp = ee.rotation.inverse() * (setpoint.translation.vector - ee.translation.vector);
+    let dq: UnitQuaternion<f64> = ee.rotation.inverse() * setpoint.rotation;
+    let sign = if dq.w < 0.0 { -1.0 } else { 1.0 };
+    let dv = dq.imag() * (2.0 * sign);
+    Vector6::new(dp.x, dp.y, dp.z, dv.x, dv.y, dv.z)
+}
+
+/// x scaled down to norm `max` if longer (continuous in x).
+fn clamp_norm(x: Vector3<f64>, max: f64) -> Vector3<f64> {
+    let n = x.norm();
+    if n > max { x * (max / n) } else { x }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testkit::EelumeChain;
+    use nalgebra::Translation3;
+
+    fn bent_xi() -> Vec14 {
+        let mut xi = Vec14::zeros();
+        xi[0] = 1.0;
+        xi[2] = 5.0;
+        xi[5] = 0.3;
+        let q = [0.3, 0.15, -0.35, -0.1, 0.3, 0.15, -0.3, 0.1];
+        xi.fixed_rows_mut::<8>(6).copy_from_slice(&q);
+        xi
+    }
+
+    fn offset_setpoint(
+        chain: &EelumeChain,
+        xi: &Vec14,
+        dp: Vector3<f64>,
+        rot: Vector3<f64>,
+    ) -> Isometry3<f64> {
+        let ee = chain.fk(&config_from_xi(xi));
+        Isometry3::from_parts(
+            Translation3::from(ee.translation.vector + dp),
+            UnitQuaternion::from_scaled_axis(rot) * ee.rotation,
+        )
+    }
+
+    /// A purely kinematic robot: integrates zeta_d itself, with a unit
+    /// quaternion for the base (not the reference's Euler angles).
+    struct KinematicRobot {
+        c: Config,
+    }
+
+    impl KinematicRobot {
+        fn step(&mut self, zeta: &Vec14, dt: f64) {
+            let v = zeta.fixed_rows::<3>(0).into_owned();
+            let w = zeta.fixed_rows::<3>(3).into_owned();
+            self.c.eta1 += self.c.orientation * v * dt;
+            self.c.orientation *= UnitQuaternion::from_scaled_axis(w * dt);
+            self.c.q += zeta.fixed_rows::<8>(6) * dt;
+        }
+    }
+
+    struct Run {
+        max_joint: f64,
+        max_dzeta: f64,
+        max_dx2_dot: f64,
+        final_error: f64,
+        kinematic_error: f64,
+        max_damping: f64,
+    }
+
+    fn run(xi0: &Vec14, sp: &[(f64, Isometry3<f64>)], s: &ReferenceSettings, t_end: f64) -> Run {
+        let chain = EelumeChain::default();
+        let h = 1e-3;
+        let mut r = ReferenceState::new(xi0);
+        let mut robot = KinematicRobot {
+            c: config_from_xi(xi0),
+        };
+        let mut prev = r.signals();
+        let mut prev_zeta = r.zeta_d;
+        let mut out = Run {
+            max_joint: 0.0,
+            max_dzeta: 0.0,
+            max_dx2_dot: 0.0,
+            final_error: 0.0,
+            kinematic_error: 0.0,
+            max_damping: 0.0,
+        };
+        let steps = (t_end / h).round() as usize;
+        let mut target = sp[0].1;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            for (ts, p) in sp {
+                if t >= *ts {
+                    target = *p;
+                }
+            }
+            // The kinematic robot moves with the reference velocity held over the step.
+            robot.step(&r.zeta_d, h);
+            let st = r.advance(&chain, &target, s, h).unwrap();
+            out.max_damping = out.max_damping.max(st.damping);
+            let sig = r.signals();
+            out.max_joint = out.max_joint.max(r.xi_d.fixed_rows::<8>(6).amax());
+            out.max_dzeta = out.max_dzeta.max((r.zeta_d - prev_zeta).amax());
+            out.max_dx2_dot = out.max_dx2_dot.max((sig.x2_d_dot - prev.x2_d_dot).amax());
+            prev = sig;
+            prev_zeta = r.zeta_d;
+        }
+        out.final_error = pose_error(&chain.fk(&r.config()), &target).amax();
+        out.kinematic_error = pose_error(&chain.fk(&robot.c), &target).amax();
+        eprintln!(
+            "ik run: max |q_d| {:.4} rad, max dzeta {:.2e}, max dx2_dot {:.2e}, final error {:.2e}, kinematic robot {:.2e}",
+            out.max_joint, out.max_dzeta, out.max_dx2_dot, out.final_error, out.kinematic_error
+        );
+        out
+    }
+
+    #[test]
+    fn end_effector_error_decays_to_zero_without_steps() {
+        let chain = EelumeChain::default();
+        let xi0 = bent_xi();
+        let sp1 = offset_setpoint(
+            &chain,
+            &xi0,
+            Vector3::new(0.3, -0.2, 0.15),
+            Vector3::new(0.0, 0.1, 0.2),
+        );
+        // A second set-point step at t = 20 s: the velocity references must
+        // still be continuous.
+        let sp2 = offset_setpoint(
+            &chain,
+            &xi0,
+            Vector3::new(0.1, 0.2, 0.0),
+            Vector3::new(0.1, 0.0, -0.1),
+        );
+        let s = ReferenceSettings::default();
+        let r = run(&xi0, &[(0.0, sp1), (20.0, sp2)], &s, 45.0);
+        // 25 s after the last step with K = 0.5 1/s and a 0.5 s filter the
+        // error has decayed by e^-11 (1e-5 of a 0.4 m step, ~ 1e-5 m, the
+        // estimate): measured 8.1e-7. The bound is 10x the measurement: the
+        // run is deterministic, other machines' libm rounding moves it by
+        // many orders less, and a slower decay (a changed gain or filter)
+        // fails.
+        assert!(r.final_error < 8e-6, "final ee error {}", r.final_error);
+        // The kinematic robot integrates the same zeta_d on SO(3) instead of
+        // Euler angles: it agrees to the O(h) difference of two first-order
+        // integrations (h = 1 ms over a 0.5 m, 0.3 rad motion), which has
+        // decayed with the motion: measured 9.1e-7, bound 10x as above.
+        assert!(
+            r.kinematic_error < 9e-6,
+            "kinematic robot ee error {}",
+            r.kinematic_error
+        );
+        assert!(r.max_joint < s.joint_limit);
+        // No step: zeta_d changes by h |zeta_d_dot| per 1 ms step, with
+        // |zeta_d_dot| ~ max_speed / T_f = 0.2 (measured 1.2e-4 per step);
+        // without the filter the set-point step would move zeta_d by O(0.1)
+        // in one step.
+        assert!(r.max_dzeta < 1e-3, "zeta_d jumped by {}", r.max_dzeta);
+        // x2_d_dot continuous too: it changes by h |zeta_d_ddot| ~ h speed /
+        // T_f^2 = 4e-4 per step (measured 6.7e-4); a step would be O(0.1-1).
+        assert!(r.max_dx2_dot < 5e-3, "x2_d_dot jumped by {}", r.max_dx2_dot);
+        assert_eq!(
+            r.max_damping, 0.0,
+            "the floating base keeps J W^-1 J^T regular"
+        );
+    }
+
+    #[test]
+    fn joint_limits_hold_when_the_task_wants_more() {
+        // A heavy base pushes the task onto the joints, and the set-point is a
+        // 1.5 m sideways move plus a yaw turn that the arm alone cannot reach.
+        let chain = EelumeChain::default();
+        let xi0 = bent_xi();
+        let sp = offset_setpoint(
+            &chain,
+            &xi0,
+            Vector3::new(-0.5, 1.5, 0.3),
+            Vector3::new(0.0, 0.0, 1.0),
+        );
+        let s = ReferenceSettings {
+            weight_base_linear: 1e3,
+            weight_base_angular: 1e3,
+            max_speed: 0.3,
+            ..ReferenceSettings::default()
+        };
+        let r = run(&xi0, &[(0.0, sp)], &s, 60.0);
+        assert!(
+            r.max_joint < s.joint_limit,
+            "joint reached {} rad",
+            r.max_joint
+        );
+        assert!(
+            r.max_joint > 0.8 * s.joint_limit,
+            "the test did not push the joints ({})",
+            r.max_joint
+        );
+        // The base takes over: the task is still achieved. Measured 1.5e-9
+        // (the README's "ee error 1.5e-9" is this run); bound 10x.
+        assert!(r.final_error < 1.5e-8, "final ee error {}", r.final_error);
+    }
+
+    #[test]
+    fn arm_only_singularity_is_damped() {
+        // Straight robot, base practically frozen: the joints alone cannot
+        // move the head tip along x or roll it, J W^-1 J^T is singular.
+        let chain = EelumeChain::default();
+        let xi0 = Vec14::zeros();
+        let sp = offset_setpoint(
+            &chain,
+            &xi0,
+            Vector3::new(0.2, 0.0, 0.0),
+            Vector3::new(0.2, 0.0, 0.0),
+        );
+        let s = ReferenceSettings {
+            weight_base_linear: 1e12,
+            weight_base_angular: 1e12,
+            ..ReferenceSettings::default()
+        };
+        let mut r = ReferenceState::new(&xi0);
+        let (zeta, st) = r.clik_velocity(&chain, &sp, &s);
+        assert!(st.s2_min < 1e-9, "s2_min = {}", st.s2_min);
+        assert!(st.damping > 0.9 * s.damping_max);
+        assert!(zeta.iter().all(|x| x.is_finite()));
+        // Damped least squares: the velocity stays bounded (|J^T e| / mu^2).
+        assert!(zeta.amax() < 10.0, "{}", zeta.amax());
+    }
+
+    #[test]
+    fn pose_read_off_the_jacobian_is_the_forward_kinematics() {
+        // Against the dynamics library's own forward kinematics (what the
+        // Robot override replaces) and the independent chain of the tests.
+        let robot = Robot::new(&aiauv_dynamics::Params::default()).unwrap();
+        let chain = EelumeChain::default();
+        let mut xi = bent_xi();
+        xi[3] = -0.4;
+        xi[4] = 0.6;
+        for k in 0..6 {
+            xi[5] = 0.3 + 0.9 * k as f64;
+            xi[6 + k] = -0.8 + 0.3 * k as f64;
+            let c = config_from_xi(&xi);
+            let reference = robot.end_effector_pose(&c);
+            let (pose, j) = robot.ee_pose_and_jacobian(&c);
+            assert_eq!(j, robot.end_effector_jacobian(&c.q));
+            // Positions O(5 m), rotations O(1): rounding of two different
+            // products of eight joint transforms.
+            let dp = (pose.translation.vector - reference.translation.vector).amax();
+            let dr = pose.rotation.angle_to(&reference.rotation);
+            assert!(dp < 1e-13 && dr < 1e-13, "dp {dp:e}, dr {dr:e}");
+            // The chain's Jacobian is by central differences (h = 1e-6:
+            // rounding eps / h ~ 1e-10 per entry); a sign or transpose slip
+            // in the relation would be O(1).
+            let from_chain = ee_pose_from_jacobian(&c, &chain.ee_jacobian(&c.q));
+            let fk = chain.fk(&c);
+            assert!((from_chain.translation.vector - fk.translation.vector).amax() < 1e-8);
+            assert!(from_chain.rotation.angle_to(&fk.rotation) < 1e-8);
+        }
+    }
+
+    #[test]
+    fn barrier_gradient_shape() {
+        let s = ReferenceSettings::default();
+        assert_eq!(s.barrier_gradient(0.0), 0.0);
+        assert_eq!(s.barrier_gradient(0.69 * s.joint_limit), 0.0);
+        assert!(s.barrier_gradient(0.9 * s.joint_limit) > 0.0);
+        assert!(s.barrier_gradient(-0.9 * s.joint_limit) < 0.0);
+        assert!(s.barrier_gradient(0.999 * s.joint_limit) > 100.0);
+        assert!(s.barrier_gradient(1.2 * s.joint_limit).is_finite());
+    }
+
+    #[test]
+    fn pose_error_is_zero_at_the_setpoint_and_first_order_elsewhere() {
+        let p = Isometry3::from_parts(
+            Translation3::new(1.0, 2.0, 3.0),
+            UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3),
+        );
+        assert!(pose_error(&p, &p).amax() < 1e-15);
+        let small = Vector3::new(1e-4, -2e-4, 3e-4);
+        let q = Isometry3::from_parts(
+            p.translation,
+            p.rotation * UnitQuaternion::from_scaled_axis(small),
+        );
+        let e = pose_error(&p, &q);
+        // 2 vec(q) = theta axis (1 - theta^2/24): relative 6e-9 at 3.7e-4 rad,
+        // i.e. 2e-12 absolute.
+        assert!((e.fixed_rows::<3>(3) - small).amax() < 1e-11);
+    }
+}

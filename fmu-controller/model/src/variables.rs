@@ -1,0 +1,540 @@
+//! The controller's variable table: the value-reference constants ([`vr`]) and
+//! [`build_info`], the one source of truth for get/set, modelDescription.xml and
+//! the GUID. The mapping from these values to the controller's settings is in
+//! [`crate::settings`].
+
+use crate::controller::{
+    ALPHA0_DEFAULT, ControllerSettings, MEASUREMENT_GATE_SAMPLES_DEFAULT,
+    OBSERVER_SUBSTEPS_DEFAULT, paper_sta_gains,
+};
+use crate::settings::{MODEL_PARAMS, SETTINGS};
+use crate::types::{N_DOF, Vec14};
+use aiauv_dynamics::names;
+use fmi2_export::{
+    Capabilities, Causality, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType, Variability,
+};
+
+/// Value references of the Real variables, in table order. [`build_info`]
+/// checks each offset as it pushes the variables, so these cannot drift.
+pub mod vr {
+    pub const XI: usize = 0;
+    pub const EE_SP_POSITION: usize = XI + 14;
+    pub const EE_SP_EULER: usize = EE_SP_POSITION + 3;
+    pub const THRUST_MEASURED: usize = EE_SP_EULER + 3;
+    pub const TAU_Q_MEASURED: usize = THRUST_MEASURED + 7;
+    pub const TAU_THR: usize = TAU_Q_MEASURED + 8;
+    pub const TAU_Q: usize = TAU_THR + 7;
+    pub const XI_D: usize = TAU_Q + 8;
+    pub const ZETA_D: usize = XI_D + 14;
+    pub const X1_HAT: usize = ZETA_D + 14;
+    pub const X2_HAT: usize = X1_HAT + 14;
+    pub const X3_HAT: usize = X2_HAT + 14;
+    pub const SIGMA: usize = X3_HAT + 14;
+    pub const ALPHA: usize = SIGMA + 14;
+    pub const EE_ERROR: usize = ALPHA + 14;
+    pub const L: usize = EE_ERROR + 6;
+    pub const EPSILON: usize = L + 14;
+    pub const LAMBDA: usize = EPSILON + 14;
+    pub const GAMMA1: usize = LAMBDA + 14;
+    pub const OMEGA1: usize = GAMMA1 + 14;
+    pub const ALPHA_M: usize = OMEGA1 + 14;
+    pub const ALPHA0: usize = ALPHA_M + 14;
+    /// First of [`crate::settings::SETTINGS`].
+    pub const SETTINGS: usize = ALPHA0 + 14;
+    pub const LINK_LENGTH: usize = SETTINGS + crate::settings::SETTINGS.len();
+    pub const LINK_VOLUME: usize = LINK_LENGTH + 9;
+    /// First of [`crate::settings::MODEL_PARAMS`].
+    pub const MODEL: usize = LINK_VOLUME + 9;
+    pub const N_REAL: usize = MODEL + crate::settings::MODEL_PARAMS.len();
+
+    /// Integer value references.
+    pub const OBSERVER_SUBSTEPS: usize = 0;
+    pub const DISCRETIZATION: usize = 1;
+    pub const OUTPUT_DELAY_STEPS: usize = 2;
+    pub const OBSERVER_FORCE_SOURCE: usize = 3;
+    pub const MEASUREMENT_GATE_SAMPLES: usize = 4;
+    pub const N_INTEGER: usize = 5;
+
+    /// Boolean value references.
+    pub const OBSERVER_START_FROM_MODEL: usize = 0;
+    pub const N_BOOLEAN: usize = 1;
+}
+
+/// Default end-effector set-point of the default scenario (the plant starts
+/// straight and level at the origin, head tip at x = 2.99 m): move the head
+/// tip 0.3 m forward, 0.3 m to starboard and 0.2 m down and turn it 0.2 rad
+/// to starboard, which bends the body (the straight shape cannot roll with
+/// its thrusters) and moves the base a little, as in the paper's Fig. 2-3.
+pub const EE_SETPOINT_POSITION_DEFAULT: [f64; 3] = [3.29, 0.3, 0.2];
+pub const EE_SETPOINT_EULER_DEFAULT: [f64; 3] = [0.0, 0.0, 0.2];
+
+/// Unit of d/dt xi and d^2/dt^2 xi per element.
+const XI_RATE_UNITS: [&str; 14] = [
+    "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s",
+    "rad/s", "rad/s", "rad/s",
+];
+const XI_ACC_UNITS: [&str; 14] = [
+    "m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s2",
+    "rad/s2", "rad/s2", "rad/s2", "rad/s2",
+];
+
+fn units() -> Vec<Unit> {
+    // Exponents from the one catalogue both FMUs use; this order is the XML's.
+    fmi2_export::units::units(&[
+        "m", "m/s", "m/s2", "m3", "rad", "rad/s", "rad/s2", "s", "1/s", "kg/m3", "N", "N.m",
+    ])
+}
+
+/// One 14-vector of gains/parameters with the paper's value in the description.
+fn gains(
+    b: &mut TableBuilder,
+    offset: usize,
+    name: &str,
+    what: &str,
+    default: &Vec14,
+    unit: Option<&'static str>,
+) {
+    b.expect_real_at(offset, name);
+    for i in 0..N_DOF {
+        b.real(
+            format!("{name}[{}]", i + 1),
+            format!("{what}, channel {} ({})", i + 1, names::XI[i].symbol),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(default[i]),
+            unit,
+        );
+    }
+}
+
+/// The variable table and the rest of modelDescription.xml (built once, by
+/// [`crate::ControllerModel`]'s `info()`).
+pub(crate) fn build_info() -> ModelInfo {
+    let d = ControllerSettings::default();
+    let mut b = TableBuilder::new();
+    use Causality::*;
+    use Variability::*;
+
+    b.expect_real_at(vr::XI, "xi");
+    for (i, c) in names::XI.iter().enumerate() {
+        b.real(
+            format!("xi[{}]", i + 1),
+            format!(
+                "Measured configuration {} (connect from the plant's xi[{}])",
+                c.symbol,
+                i + 1
+            ),
+            Input,
+            Continuous,
+            Some(0.0),
+            Some(c.unit),
+        );
+    }
+    b.expect_real_at(vr::EE_SP_POSITION, "ee_setpoint_position");
+    for (k, axis) in ["north", "east", "down"].iter().enumerate() {
+        b.real(
+            format!("ee_setpoint_position[{}]", k + 1),
+            format!("End-effector set-point position, {axis} (NED)"),
+            Input,
+            Continuous,
+            Some(EE_SETPOINT_POSITION_DEFAULT[k]),
+            Some("m"),
+        );
+    }
+    b.expect_real_at(vr::EE_SP_EULER, "ee_setpoint_euler");
+    for (k, angle) in ["roll phi", "pitch theta", "yaw psi"].iter().enumerate() {
+        b.real(
+            format!("ee_setpoint_euler[{}]", k + 1),
+            format!("End-effector set-point orientation, {angle} (R = Rz(psi) Ry(theta) Rx(phi), to NED)"),
+            Input,
+            Continuous,
+            Some(EE_SETPOINT_EULER_DEFAULT[k]),
+            Some("rad"),
+        );
+    }
+    b.expect_real_at(vr::THRUST_MEASURED, "thrust_measured");
+    for (j, n) in names::THRUSTERS.iter().enumerate() {
+        b.real(
+            format!("thrust_measured[{}]", j + 1),
+            format!(
+                "Force {n} applied over the last communication step, as the plant reports it (connect from the \
+                 plant's thrust_applied[{}]; used when observer_force_source = 1)",
+                j + 1
+            ),
+            Input,
+            Continuous,
+            Some(0.0),
+            Some("N"),
+        );
+    }
+    b.expect_real_at(vr::TAU_Q_MEASURED, "tau_q_measured");
+    for i in 0..8 {
+        b.real(
+            format!("tau_q_measured[{}]", i + 1),
+            format!(
+                "Torque of joint {} motor applied over the last communication step (connect from the plant's \
+                 tau_q_applied[{}]; used when observer_force_source = 1)",
+                i + 1,
+                i + 1
+            ),
+            Input,
+            Continuous,
+            Some(0.0),
+            Some("N.m"),
+        );
+    }
+    b.expect_real_at(vr::TAU_THR, "tau_thr");
+    for (j, n) in names::THRUSTERS.iter().enumerate() {
+        b.real(
+            format!("tau_thr[{}]", j + 1),
+            format!(
+                "Commanded force of {n}, within +-thrust_max (connect to the plant's tau_thr[{}])",
+                j + 1
+            ),
+            Output,
+            Discrete,
+            None,
+            Some("N"),
+        );
+    }
+    b.expect_real_at(vr::TAU_Q, "tau_q");
+    for i in 0..8 {
+        b.real(
+            format!("tau_q[{}]", i + 1),
+            format!(
+                "Commanded torque of joint {} motor, cancelling the thrusters' joint torques (connect to the plant's tau_q[{}])",
+                i + 1,
+                i + 1
+            ),
+            Output,
+            Discrete,
+            None,
+            Some("N.m"),
+        );
+    }
+    let vec_out = |b: &mut TableBuilder,
+                   offset: usize,
+                   name: &str,
+                   what: &str,
+                   units: &dyn Fn(usize) -> &'static str| {
+        b.expect_real_at(offset, name);
+        for (i, c) in names::XI.iter().enumerate() {
+            b.real(
+                format!("{name}[{}]", i + 1),
+                format!("{what}, {}", c.symbol),
+                Output,
+                Discrete,
+                None,
+                Some(units(i)),
+            );
+        }
+    };
+    vec_out(
+        &mut b,
+        vr::XI_D,
+        "xi_d",
+        "Reference configuration x1_d = xi_d (CLIK)",
+        &|i| names::XI[i].unit,
+    );
+    vec_out(
+        &mut b,
+        vr::ZETA_D,
+        "zeta_d",
+        "Reference body-fixed velocity zeta_d (eq 6)",
+        &|i| names::ZETA[i].unit,
+    );
+    vec_out(
+        &mut b,
+        vr::X1_HAT,
+        "x1_hat",
+        "Observer estimate of x1 = xi (eq 10)",
+        &|i| names::XI[i].unit,
+    );
+    vec_out(
+        &mut b,
+        vr::X2_HAT,
+        "x2_hat",
+        "Observer estimate of x2 = J(eta2) zeta (eq 10)",
+        &|i| XI_RATE_UNITS[i],
+    );
+    vec_out(
+        &mut b,
+        vr::X3_HAT,
+        "x3_hat",
+        "Observer estimate of the unknown acceleration F (eq 12)",
+        &|i| XI_ACC_UNITS[i],
+    );
+    vec_out(
+        &mut b,
+        vr::SIGMA,
+        "sigma",
+        "Sliding variable sigma_hat = (x1_hat - x1_d) + (x2_hat - x2_d) (eq 15; the rate part counts with 1 s)",
+        &|i| names::XI[i].unit,
+    );
+    b.expect_real_at(vr::ALPHA, "alpha");
+    for (i, c) in names::XI.iter().enumerate() {
+        b.real(
+            format!("alpha[{}]", i + 1),
+            format!(
+                "Adaptive super-twisting gain alpha (eq 17-19), {}",
+                c.symbol
+            ),
+            Output,
+            Discrete,
+            None,
+            None,
+        );
+    }
+    b.expect_real_at(vr::EE_ERROR, "ee_error");
+    for (k, (unit, what)) in [
+        ("m", "north"),
+        ("m", "east"),
+        ("m", "down"),
+        ("rad", "rotation vector about north"),
+        ("rad", "rotation vector about east"),
+        ("rad", "rotation vector about down"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        b.real(
+            format!("ee_error[{}]", k + 1),
+            format!("Set-point minus measured end-effector pose (from xi and the controller's model), {what} (NED)"),
+            Output,
+            Discrete,
+            None,
+            Some(unit),
+        );
+    }
+
+    let paper = paper_sta_gains();
+    gains(
+        &mut b,
+        vr::L,
+        "L",
+        "Observer gain L: k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (eq 11; paper: 6)",
+        &d.observer_l,
+        None,
+    );
+    gains(
+        &mut b,
+        vr::EPSILON,
+        "epsilon",
+        "STA epsilon of beta (eq 18; paper: 1e-4)",
+        &paper.epsilon,
+        None,
+    );
+    gains(
+        &mut b,
+        vr::LAMBDA,
+        "lambda",
+        "STA lambda of beta (eq 18; paper: 0.1 base, 5 joints)",
+        &paper.lambda,
+        None,
+    );
+    gains(
+        &mut b,
+        vr::GAMMA1,
+        "gamma1",
+        "STA gamma1 of the adaptation (eq 19; paper: 1)",
+        &paper.gamma1,
+        None,
+    );
+    gains(
+        &mut b,
+        vr::OMEGA1,
+        "omega1",
+        "STA omega1 of the adaptation (eq 19; paper: 8)",
+        &paper.omega1,
+        None,
+    );
+    gains(
+        &mut b,
+        vr::ALPHA_M,
+        "alpha_m",
+        "STA boundary alpha_m of the adaptation (eq 19; paper: 0.005)",
+        &paper.alpha_m,
+        None,
+    );
+    gains(
+        &mut b,
+        vr::ALPHA0,
+        "alpha0",
+        "Initial adaptive gain alpha (not given in the paper)",
+        &Vec14::repeat(ALPHA0_DEFAULT),
+        None,
+    );
+
+    b.expect_real_at(vr::SETTINGS, "settings");
+    for (name, unit, desc, field) in SETTINGS {
+        let mut s = d.clone();
+        let start = *field(&mut s);
+        b.real(
+            name.to_string(),
+            desc.to_string(),
+            Parameter,
+            Fixed,
+            Some(start),
+            *unit,
+        );
+    }
+    b.expect_real_at(vr::LINK_LENGTH, "link_length");
+    for (i, l) in d.params.link_length.iter().enumerate() {
+        b.real(
+            format!("link_length[{}]", i + 1),
+            format!("Controller model: length of link {} (paper Table 1)", i + 1),
+            Parameter,
+            Fixed,
+            Some(*l),
+            Some("m"),
+        );
+    }
+    b.expect_real_at(vr::LINK_VOLUME, "link_volume");
+    for (i, v) in d.params.link_volume.iter().enumerate() {
+        b.real(
+            format!("link_volume[{}]", i + 1),
+            format!(
+                "Controller model: volume of link {} (paper Table 1 corrected: its volumes are 10x too large)",
+                i + 1
+            ),
+            Parameter,
+            Fixed,
+            Some(*v),
+            Some("m3"),
+        );
+    }
+    b.expect_real_at(vr::MODEL, "model parameters");
+    for (name, unit, desc, field) in MODEL_PARAMS {
+        let mut p = d.params.clone();
+        let start = *field(&mut p);
+        b.real(
+            name.to_string(),
+            desc.to_string(),
+            Parameter,
+            Fixed,
+            Some(start),
+            *unit,
+        );
+    }
+    b.expect_real_at(vr::N_REAL, "end of Real variables");
+
+    // Every Integer is a fixed parameter with a start value and a range.
+    let int = |b: &mut TableBuilder,
+               vr: usize,
+               name: &str,
+               description: &str,
+               start: i32,
+               min: i32,
+               max: i32| {
+        b.expect_integer_at(vr, name);
+        b.push(
+            name,
+            description,
+            Parameter,
+            Fixed,
+            VarType::Integer {
+                start: Some(start),
+                min: Some(min),
+                max: Some(max),
+            },
+        );
+    };
+    int(
+        &mut b,
+        vr::OBSERVER_SUBSTEPS,
+        "observer_substeps",
+        "Forward-Euler sub-steps of the sliding-mode observer per communication step \
+         (measurement held; the paper ran everything at 1e-5 s)",
+        OBSERVER_SUBSTEPS_DEFAULT as i32,
+        1,
+        10_000,
+    );
+    int(
+        &mut b,
+        vr::DISCRETIZATION,
+        "discretization",
+        "Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with \
+         set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md's baseline, \
+         diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)",
+        1,
+        0,
+        1,
+    );
+    int(
+        &mut b,
+        vr::OUTPUT_DELAY_STEPS,
+        "output_delay_steps",
+        "Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping \
+         the controller first (default), 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by \
+         (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect \
+         it every step from which output the measured forces echo (needs observer_force_source = 1; the shipped \
+         system files use it)",
+        0,
+        -1,
+        1,
+    );
+    int(
+        &mut b,
+        vr::OBSERVER_FORCE_SOURCE,
+        "observer_force_source",
+        "Force the observer's J M^-1 tau of (10) is computed from: 0 = the controller's own outputs, delayed by \
+         output_delay_steps (default; needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured \
+         (connect them from the plant's thrust_applied and tau_q_applied: right in any master ordering, Jacobi or \
+         Gauss-Seidel, and with thruster lag; the shipped system files do this)",
+        0,
+        0,
+        1,
+    );
+    int(
+        &mut b,
+        vr::MEASUREMENT_GATE_SAMPLES,
+        "measurement_gate_samples",
+        "Consecutive samples the measurement gate may replace; the next one restarts the observer and the reference \
+         at the measurement, with a warning",
+        MEASUREMENT_GATE_SAMPLES_DEFAULT as i32,
+        0,
+        1000,
+    );
+    b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
+
+    b.expect_boolean_at(vr::OBSERVER_START_FROM_MODEL, "observer_start_from_model");
+    b.push(
+        "observer_start_from_model",
+        "Start the observer's x3_hat at the controller model's acceleration at rest, -J M^-1 g(xi) \
+         (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 \
+         it needs ~50 ms to learn the bent shape's roll acceleration while the thrusters saturate. \
+         The paper gives no initial estimate",
+        Parameter,
+        Fixed,
+        VarType::Boolean { start: Some(true) },
+    );
+    b.expect_boolean_at(vr::N_BOOLEAN, "end of Boolean variables");
+
+    ModelInfo {
+        model_name: "aiauv_controller",
+        model_identifier: "aiauv_controller",
+        description: "Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, \
+                      third-order sliding-mode observer, adaptive super-twisting control and thruster \
+                      allocation (Borlaug, Pettersen, Gravdahl)",
+        author: "AIAUV co-simulation team",
+        version: env!("CARGO_PKG_VERSION"),
+        copyright: "AIAUV co-simulation team",
+        license: "MIT OR Apache-2.0",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 20.0,
+            step_size: 1e-3,
+        },
+        units: units(),
+        log_categories: vec![(
+            "logController",
+            "Controller messages (parameters, singular configurations, saturation, faults)",
+        )],
+        capabilities: Capabilities {
+            can_handle_variable_communication_step_size: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+        },
+        variables: b.finish(),
+    }
+}

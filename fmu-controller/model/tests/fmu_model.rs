@@ -1,0 +1,396 @@
+//! The controller's `fmi2_export::Model` implementation, called directly:
+//! variable table, initialization-mode outputs, first step, bad input,
+//! singular configurations, FMU state.
+
+mod common;
+
+use aiauv_controller_model::ControllerModel;
+use aiauv_controller_model::model::vr;
+use common::{Recorder, start_values};
+use fmi2_export::{Model, ModelError, Severity};
+
+fn bent(values: &mut fmi2_export::Values) {
+    let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
+    values.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
+}
+
+#[test]
+fn table_is_valid_and_matches_the_value_reference_constants() {
+    let info = ControllerModel::info();
+    fmi2_export::validate::validate(info).unwrap();
+    let by_name = |n: &str| info.variable(n).unwrap().value_reference as usize;
+    assert_eq!(by_name("xi[1]"), vr::XI);
+    assert_eq!(by_name("tau_thr[1]"), vr::TAU_THR);
+    assert_eq!(by_name("tau_q[8]"), vr::TAU_Q + 7);
+    assert_eq!(by_name("alpha[14]"), vr::ALPHA + 13);
+    assert_eq!(by_name("ee_error[6]"), vr::EE_ERROR + 5);
+    assert_eq!(by_name("L[1]"), vr::L);
+    assert_eq!(by_name("alpha0[1]"), vr::ALPHA0);
+    assert_eq!(by_name("rho"), vr::MODEL);
+    assert_eq!(by_name("thrust_max"), vr::N_REAL - 1);
+    assert_eq!(by_name("observer_substeps"), vr::OBSERVER_SUBSTEPS);
+    assert_eq!(by_name("output_delay_steps"), vr::OUTPUT_DELAY_STEPS);
+    assert_eq!(by_name("observer_force_source"), vr::OBSERVER_FORCE_SOURCE);
+    assert_eq!(
+        by_name("measurement_gate_samples"),
+        vr::MEASUREMENT_GATE_SAMPLES
+    );
+    assert_eq!(
+        by_name("observer_start_from_model"),
+        vr::OBSERVER_START_FROM_MODEL
+    );
+    assert_eq!(by_name("thrust_measured[1]"), vr::THRUST_MEASURED);
+    assert_eq!(by_name("tau_q_measured[8]"), vr::TAU_Q_MEASURED + 7);
+    // The paper's gains are the defaults.
+    let v = start_values::<ControllerModel>();
+    assert_eq!(v.real[vr::L], 6.0);
+    assert_eq!(v.real[vr::LAMBDA], 0.1);
+    assert_eq!(v.real[vr::LAMBDA + 6], 5.0);
+    assert_eq!(v.real[vr::OMEGA1], 8.0);
+    assert_eq!(v.real[vr::ALPHA_M], 0.005);
+    assert_eq!(v.real[vr::EPSILON], 1e-4);
+}
+
+#[test]
+fn initialization_mode_outputs_are_zero_forces() {
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.calculate_values(&mut v, &mut log).unwrap();
+    assert!(v.real[vr::TAU_THR..vr::TAU_Q + 8].iter().all(|&x| x == 0.0));
+    // Diagnostics show where the first step will start.
+    assert_eq!(
+        &v.real[vr::XI_D..vr::XI_D + 14],
+        &v.real[vr::XI..vr::XI + 14]
+    );
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    assert!(v.real[vr::TAU_THR..vr::TAU_Q + 8].iter().all(|&x| x == 0.0));
+    assert!(
+        v.real[vr::EE_ERROR..vr::EE_ERROR + 6]
+            .iter()
+            .all(|x| x.is_finite())
+    );
+}
+
+fn real_vr(name: &str) -> usize {
+    ControllerModel::info()
+        .variables
+        .iter()
+        .find(|x| x.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference as usize
+}
+
+#[test]
+fn exit_initialization_starts_at_the_xi_inputs_with_the_model_at_rest() {
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    assert_eq!(
+        &v.real[vr::XI_D..vr::XI_D + 14],
+        &v.real[vr::XI..vr::XI + 14]
+    );
+    assert_eq!(
+        &v.real[vr::X1_HAT..vr::X1_HAT + 14],
+        &v.real[vr::XI..vr::XI + 14]
+    );
+    // Bent, the body at rest has a roll acceleration from gravity and
+    // buoyancy (the CGs hang below the CBs of tilted links): x3_hat starts
+    // there. Measured -1.66 rad/s^2 for the plant of the closed-loop tests
+    // (its first roll rate sample, 1.66e-3 rad/s after 1 ms); here a
+    // different bent shape, so only its order is asserted.
+    let x3: Vec<f64> = v.real[vr::X3_HAT..vr::X3_HAT + 14].to_vec();
+    assert!(x3[3].abs() > 0.1, "x3_hat = {x3:?}");
+    assert!(x3.iter().all(|x| x.is_finite()));
+    // Switched off: the paper-literal zero start.
+    let mut v0 = start_values::<ControllerModel>();
+    bent(&mut v0);
+    v0.boolean[vr::OBSERVER_START_FROM_MODEL] = false;
+    let mut m0 = ControllerModel::new();
+    m0.exit_initialization(&mut v0, &mut log).unwrap();
+    assert!(
+        v0.real[vr::X3_HAT..vr::X3_HAT + 14]
+            .iter()
+            .all(|&x| x == 0.0)
+    );
+}
+
+#[test]
+fn a_placeholder_first_sample_is_replaced_by_the_prediction() {
+    // fmpy's simulate_ssp hands every input 0.0 on its first doStep.
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    let xi0: Vec<f64> = v.real[vr::XI..vr::XI + 14].to_vec();
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    v.real[vr::XI..vr::XI + 14].fill(0.0);
+    m.do_step(&mut v, 0.0, 1e-3, &mut log).unwrap();
+    let gated: Vec<_> = log
+        .messages
+        .iter()
+        .filter(|(s, msg)| *s == Severity::Warning && msg.contains("replaced by the prediction"))
+        .collect();
+    assert_eq!(gated.len(), 1, "{:?}", log.messages);
+    // The largest jump: q3 = -0.25 rad (xi[9]) against a 0.1 gate.
+    assert!(
+        gated[0].1.contains("xi[9] = 0 is 2.500e-1")
+            && gated[0].1.contains("measurement_gate = 0.1"),
+        "{}",
+        gated[0].1
+    );
+    // The reference stayed at the start (within its 1 ms of motion), not at 0.
+    for (i, x) in xi0.iter().enumerate() {
+        let d = (v.real[vr::XI_D + i] - x).abs();
+        assert!(
+            d < 1e-6,
+            "xi_d[{}] moved {d} towards the placeholder",
+            i + 1
+        );
+    }
+    assert!(
+        v.real[vr::TAU_THR..vr::TAU_Q + 8]
+            .iter()
+            .all(|x| x.is_finite() && x.abs() < 50.0)
+    );
+    // The real measurement is accepted again.
+    v.real[vr::XI..vr::XI + 14].copy_from_slice(&xi0);
+    m.do_step(&mut v, 1e-3, 1e-3, &mut log).unwrap();
+    assert_eq!(
+        log.messages
+            .iter()
+            .filter(|(s, _)| *s == Severity::Warning)
+            .count(),
+        1,
+        "{:?}",
+        log.messages
+    );
+}
+
+#[test]
+fn a_lasting_jump_restarts_the_controller_after_the_gate_samples() {
+    // The controller was started at the wrong shape (start values that do
+    // not match the plant, in a master that propagates nothing): after
+    // measurement_gate_samples replaced samples it restarts at the truth.
+    let mut v = start_values::<ControllerModel>();
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    bent(&mut v);
+    let truth: Vec<f64> = v.real[vr::XI..vr::XI + 14].to_vec();
+    let n = v.integer[vr::MEASUREMENT_GATE_SAMPLES] as usize;
+    assert_eq!(n, 3);
+    for k in 0..=n {
+        m.do_step(&mut v, k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+    }
+    let warnings: Vec<&String> = log
+        .messages
+        .iter()
+        .filter(|(s, m)| *s == Severity::Warning && m.contains("observer's prediction"))
+        .map(|(_, m)| m)
+        .collect();
+    assert_eq!(warnings.len(), n + 1, "{warnings:?}");
+    assert!(
+        warnings[n].contains("restarted at the measurement"),
+        "{}",
+        warnings[n]
+    );
+    for (i, x) in truth.iter().enumerate() {
+        let d = (v.real[vr::XI_D + i] - x).abs();
+        assert!(d < 1e-6, "xi_d[{}] - xi = {d} after the restart", i + 1);
+    }
+    // The gate off: the jump goes straight to the observer, no warning.
+    let mut v = start_values::<ControllerModel>();
+    v.real[real_vr("measurement_gate")] = 0.0;
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    bent(&mut v);
+    m.do_step(&mut v, 0.0, 1e-3, &mut log).unwrap();
+    assert!(
+        log.messages.iter().all(|(_, m)| !m.contains("prediction")),
+        "{:?}",
+        log.messages
+    );
+}
+
+#[test]
+fn first_step_starts_the_reference_at_the_measurement() {
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    v.real[vr::XI] = 1.5;
+    v.real[vr::XI + 5] = 0.4;
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    m.do_step(&mut v, 0.0, 1e-3, &mut log).unwrap();
+    // After one 1 ms step the reference has moved by at most h^2/2 times its
+    // acceleration (the zeta_d filter starts at rest): the base error is zero
+    // to ~1e-7, the paper's "initial errors of the base are zero".
+    for i in 0..14 {
+        let d = (v.real[vr::XI_D + i] - v.real[vr::XI + i]).abs();
+        assert!(d < 1e-6, "xi_d[{}] - xi = {d}", i + 1);
+    }
+    assert!(
+        v.real[vr::TAU_THR..vr::TAU_Q + 8]
+            .iter()
+            .all(|x| x.is_finite())
+    );
+}
+
+#[test]
+fn non_finite_measurement_is_refused_without_nan_forces() {
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    for k in 0..10 {
+        m.do_step(&mut v, k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+    }
+    let before: Vec<f64> = v.real[vr::TAU_THR..vr::TAU_Q + 8].to_vec();
+    for bad in [f64::NAN, f64::INFINITY] {
+        let mut w = v.clone();
+        w.real[vr::XI + 7] = bad;
+        let err = m.clone().do_step(&mut w, 0.01, 1e-3, &mut log).unwrap_err();
+        let msg = match &err {
+            ModelError::Discard(s) | ModelError::Error(s) => s.clone(),
+        };
+        assert!(msg.contains("xi[8]"), "{msg}");
+        assert_eq!(&w.real[vr::TAU_THR..vr::TAU_Q + 8], before.as_slice());
+    }
+    let mut w = v.clone();
+    w.real[vr::EE_SP_POSITION] = f64::NAN;
+    assert!(m.clone().do_step(&mut w, 0.01, 1e-3, &mut log).is_err());
+    // pitch at 90 deg: J(eta2) singular. The measurement gate would replace
+    // so large a jump by the prediction: switched off to reach the check.
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    v.real[real_vr("measurement_gate")] = 0.0;
+    let mut m = ControllerModel::new();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    let mut w = v.clone();
+    w.real[vr::XI + 4] = std::f64::consts::FRAC_PI_2;
+    let err = m.clone().do_step(&mut w, 0.0, 1e-3, &mut log).unwrap_err();
+    assert!(format!("{err:?}").contains("singularity"), "{err:?}");
+}
+
+#[test]
+fn invalid_parameters_are_rejected_by_name() {
+    let mut v = start_values::<ControllerModel>();
+    v.real[vr::L + 3] = -1.0;
+    let mut log = Recorder::default();
+    let err = ControllerModel::new()
+        .exit_initialization(&mut v, &mut log)
+        .unwrap_err();
+    assert!(format!("{err:?}").contains("L[4]"), "{err:?}");
+    let mut v = start_values::<ControllerModel>();
+    v.integer[vr::OBSERVER_SUBSTEPS] = 0;
+    assert!(
+        ControllerModel::new()
+            .exit_initialization(&mut v, &mut log)
+            .is_err()
+    );
+    let mut v = start_values::<ControllerModel>();
+    v.real[vr::MODEL] = 0.0; // rho
+    assert!(
+        ControllerModel::new()
+            .exit_initialization(&mut v, &mut log)
+            .is_err()
+    );
+}
+
+#[test]
+fn straight_robot_warns_about_the_singular_allocation() {
+    // The default start (straight): the thrusters cannot roll, T_base T_base^T
+    // is singular. Damping, a warning once, and finite forces.
+    let mut v = start_values::<ControllerModel>();
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    for k in 0..50 {
+        m.do_step(&mut v, k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+        assert!(
+            v.real[vr::TAU_THR..vr::TAU_Q + 8]
+                .iter()
+                .all(|x| x.is_finite())
+        );
+    }
+    let warnings: Vec<_> = log
+        .messages
+        .iter()
+        .filter(|(s, m)| {
+            *s == Severity::Warning && m.contains("thruster configuration near singular")
+        })
+        .collect();
+    assert_eq!(warnings.len(), 1, "{:?}", log.messages);
+}
+
+#[test]
+fn ik_singularity_warns() {
+    // Base weights so large that the arm alone must do the task, straight
+    // robot: J W^-1 J^T is singular.
+    let mut v = start_values::<ControllerModel>();
+    let info = ControllerModel::info();
+    for name in ["ik_weight_base_linear", "ik_weight_base_angular"] {
+        let i = info
+            .variables
+            .iter()
+            .find(|x| x.name == name)
+            .unwrap()
+            .value_reference as usize;
+        v.real[i] = 1e12;
+    }
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    m.do_step(&mut v, 0.0, 1e-3, &mut log).unwrap();
+    assert!(
+        log.messages
+            .iter()
+            .any(|(s, m)| *s == Severity::Warning && m.contains("inverse kinematics"))
+    );
+    assert!(
+        v.real[vr::ZETA_D..vr::ZETA_D + 14]
+            .iter()
+            .all(|x| x.is_finite())
+    );
+}
+
+#[test]
+fn fmu_state_round_trip_reproduces_the_run() {
+    let mut v = start_values::<ControllerModel>();
+    bent(&mut v);
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    let mut t = 0.0;
+    for _ in 0..200 {
+        m.do_step(&mut v, t, 1e-3, &mut log).unwrap();
+        t += 1e-3;
+    }
+    let mut data = Vec::new();
+    m.serialize_state(&mut data);
+    let saved_values = v.clone();
+    for _ in 0..100 {
+        m.do_step(&mut v, t, 1e-3, &mut log).unwrap();
+    }
+    let mut m2 = ControllerModel::new();
+    let mut v2 = saved_values;
+    m2.deserialize_state(&data, &v2).unwrap();
+    for _ in 0..100 {
+        m2.do_step(&mut v2, t, 1e-3, &mut log).unwrap();
+    }
+    assert_eq!(
+        v.real, v2.real,
+        "a restored controller must continue bit-identically"
+    );
+    assert!(m2.deserialize_state(&data[1..], &v2).is_err());
+    // Uninitialised and initialised-but-not-started states have the same length.
+    let mut d0 = Vec::new();
+    ControllerModel::new().serialize_state(&mut d0);
+    assert_eq!(d0.len(), data.len());
+}

@@ -1,0 +1,59 @@
+//! doStep must not touch the heap (the export layer's contract, and a real-time
+//! requirement): a counting global allocator around 1000 controller steps.
+
+mod common;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use aiauv_controller_model::ControllerModel;
+use aiauv_controller_model::model::vr;
+use common::{Silent, start_values};
+use fmi2_export::Model;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn do_step_does_not_allocate() {
+    let mut v = start_values::<ControllerModel>();
+    let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
+    v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
+    let mut m = ControllerModel::new();
+    m.exit_initialization(&mut v, &mut Silent).unwrap();
+    // Also through saturation (a far set-point) and the warm-up of the first step.
+    v.real[vr::EE_SP_POSITION + 1] = 3.0;
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let mut t = 0.0;
+    for k in 0..1000 {
+        // A measurement that moves, so every branch of the observer is used.
+        v.real[vr::XI + 2] = 1e-4 * (k as f64 * 0.01).sin();
+        m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
+        t += 1e-3;
+    }
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    assert_eq!(
+        after - before,
+        0,
+        "doStep allocated {} times in 1000 steps",
+        after - before
+    );
+}

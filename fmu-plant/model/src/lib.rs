@@ -1,0 +1,17 @@
+//! # aiauv_plant_model: the Eelume-class AIAUV plant behind the `aiauv_plant` FMU
+//!
+//! The physics is the shared [`aiauv_dynamics`] library: eq. (1) of Borlaug,
+//! Pettersen & Gravdahl, `M(q) zeta_dot + C zeta + D zeta + g = T(q) tau_thr + [0; tau_q]`
+//! with the (6+8)x7 thruster matrix (erratum 2), the kinematics of eq. (5)
+//! integrated with a unit quaternion, and the corrected volumes of Table 1
+//! (erratum 1). This crate only maps FMI variables onto that model
+//! ([`model`]); every pointer and call-order check is in [`fmi2_export`].
+//!
+//! Interface: inputs `tau_thr[1..7]`, `tau_q[1..8]`, `current_ned[1..3]`;
+//! outputs `xi[1..14]`, `zeta[1..14]`, `ee_position[1..3]`, `ee_euler[1..3]`,
+//! `thrust_applied[1..7]`, `energy`; parameters `xi0`, `zeta0`, every
+//! coefficient of the model and `dt_internal`.
+
+pub mod model;
+
+pub use model::{DOCUMENTATION_HTML, PlantModel};

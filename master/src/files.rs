@@ -1,0 +1,138 @@
+//! Reading a system file: the .ssd and the FMU archives it names, from an
+//! .ssp archive or from beside an .ssd.
+
+use std::collections::HashMap;
+use std::io::Read as _;
+use std::path::{Path, PathBuf};
+
+use aiauv_system::{SystemDescription, parse_ssd, source_file_name};
+
+use crate::error::{MasterError, PACKAGE_HINT};
+
+/// The .ssd text and, per component, the FMU archive bytes.
+pub struct SystemFiles {
+    pub ssd_label: String,
+    pub ssd: String,
+    /// component source -> (label for messages, bytes)
+    pub fmus: HashMap<String, (String, Vec<u8>)>,
+}
+
+fn io_err(path: &Path) -> impl Fn(std::io::Error) -> MasterError + '_ {
+    move |error| MasterError::Io {
+        path: path.to_path_buf(),
+        error,
+    }
+}
+
+/// Reads one FMU archive by its component source; `None` if it is absent.
+type FmuReader = Box<dyn FnMut(&str) -> Result<Option<Vec<u8>>, MasterError>>;
+
+/// Reads the .ssd and the FMU archives it names, from an .ssp or beside an .ssd.
+pub fn read_system_files(path: &Path) -> Result<(SystemDescription, SystemFiles), MasterError> {
+    if !path.exists() {
+        return Err(MasterError::Missing {
+            path: path.to_path_buf(),
+            what: "the system file".into(),
+        });
+    }
+    let is_ssp = path.extension().is_some_and(|e| e == "ssp");
+    let label = path.display().to_string();
+    let (ssd, mut reader): (String, FmuReader) = if is_ssp {
+        let bytes = std::fs::read(path).map_err(io_err(path))?;
+        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| {
+            MasterError::Other(format!(
+                "{label} is not a readable SSP archive ({e}); {}",
+                PACKAGE_HINT
+            ))
+        })?;
+        let mut ssd = String::new();
+        zip.by_name("SystemStructure.ssd")
+            .map_err(|_| {
+                MasterError::Other(format!(
+                    "{label} has no SystemStructure.ssd; {}",
+                    PACKAGE_HINT
+                ))
+            })?
+            .read_to_string(&mut ssd)
+            .map_err(io_err(path))?;
+        let p = path.to_path_buf();
+        (
+            ssd,
+            Box::new(move |source: &str| {
+                let mut f = match zip.by_name(source) {
+                    Ok(f) => f,
+                    Err(_) => return Ok(None),
+                };
+                let mut v = Vec::new();
+                f.read_to_end(&mut v).map_err(|error| MasterError::Io {
+                    path: p.clone(),
+                    error,
+                })?;
+                Ok(Some(v))
+            }),
+        )
+    } else {
+        let ssd = std::fs::read_to_string(path).map_err(io_err(path))?;
+        let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        (
+            ssd,
+            Box::new(move |source: &str| {
+                let p = dir.join(source);
+                if !p.is_file() {
+                    return Ok(None);
+                }
+                std::fs::read(&p)
+                    .map(Some)
+                    .map_err(|error| MasterError::Io {
+                        path: p.clone(),
+                        error,
+                    })
+            }),
+        )
+    };
+    let sys = parse_ssd(&ssd).map_err(|error| MasterError::Ssd {
+        file: format!("{label} (SystemStructure.ssd)"),
+        error,
+    })?;
+    let mut fmus = HashMap::new();
+    for c in &sys.components {
+        let Some(bytes) = reader(&c.source)? else {
+            return Err(MasterError::Missing {
+                path: if is_ssp {
+                    PathBuf::from(format!("{label}!/{}", c.source))
+                } else {
+                    path.with_file_name(&c.source)
+                },
+                what: format!("the FMU of component '{}'", c.name),
+            });
+        };
+        fmus.insert(
+            c.source.clone(),
+            (source_file_name(&c.source).to_string(), bytes),
+        );
+    }
+    // An .ssp carries copies of the FMUs: if the packaged FMU beside it
+    // differs, the .ssp was not rewritten after the FMUs were.
+    if is_ssp && let Some(dir) = path.parent() {
+        for (label_fmu, bytes) in fmus.values() {
+            let beside = dir.join(label_fmu);
+            if let Ok(current) = std::fs::read(&beside)
+                && current != *bytes
+            {
+                return Err(MasterError::Other(format!(
+                    "{label} is stale: its copy of {label_fmu} differs from {} beside it; {}",
+                    beside.display(),
+                    PACKAGE_HINT
+                )));
+            }
+        }
+    }
+    Ok((
+        sys,
+        SystemFiles {
+            ssd_label: label,
+            ssd,
+            fmus,
+        },
+    ))
+}
