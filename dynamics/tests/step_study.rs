@@ -1,7 +1,7 @@
 //! The step study that sets the default internal step (plant parameter `dt_internal`):
 //! xi at the default step must be within 1e-6 of xi at a 10x smaller step on a demanding input.
-//! Run with `cargo test --release -p aiauv-dynamics --test step_study -- --nocapture` to see
-//! the table of the crate README.
+//! `cargo test --release -p aiauv-dynamics --test step_study -- --nocapture` prints the table
+//! of the crate README, which the second test checks figure by figure.
 
 mod common;
 
@@ -101,18 +101,53 @@ fn default_step_is_within_1e_6_of_a_ten_times_smaller_step() {
     assert!(err <= 1e-6, "max |xi(dt) - xi(dt/10)| = {err:e}");
 }
 
+/// The table of the crate README ("Step study: the default internal step"), as measured:
+/// (torque amplitude [N m], max |zeta_i|, error at dt = 4, 2, 1, 0.5, 0.25 ms).
+const README_TABLE: [(f64, f64, [f64; 5]); 5] = [
+    (1.0, 10.8, [1.9e-6, 1.2e-7, 7.5e-9, 4.6e-10, 9.2e-11]),
+    (2.0, 9.3, [6.1e-7, 3.7e-8, 2.1e-9, 1.8e-10, 6.4e-12]),
+    (3.0, 10.2, [5.1e-5, 3.6e-6, 1.7e-7, 4.7e-9, 2.2e-10]),
+    (5.0, 18.0, [2.4e-3, 1.5e-4, 9.5e-6, 6.1e-7, 3.8e-8]),
+    (10.0, 27.9, [2.0e-2, 1.4e-3, 9.8e-5, 6.9e-6, 3.8e-7]),
+];
+
+/// Every figure of the README's table, recomputed (about 13 s in release; 14 s of it the
+/// 10x finer reference runs). The README prints two digits, so each value must be within
+/// 10 % of it, plus a factor 1.5 below 1e-10 where round-off of the reference run (about
+/// 1e-12 on a 1 m scale) is a visible share of the difference. And the claim beside it:
+/// where the error is well above round-off (> 1e-8), halving dt divides it by 8..32
+/// (RK4's 16, with the held inputs' switching adding some scatter).
 #[test]
-#[ignore = "the full table of the README; slow in debug builds"]
-fn step_study_table() {
+fn step_study_table_matches_the_readme() {
     let robot = robot();
-    for torque in [1.0, 2.0, 3.0, 5.0, 10.0] {
-        for dt in [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4] {
+    for (torque, zeta_readme, errors) in README_TABLE {
+        let mut previous: Option<f64> = None;
+        for (dt, readme) in [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4].into_iter().zip(errors) {
             let (coarse, fastest) = run(&robot, dt, torque);
             let (fine, _) = run(&robot, dt / 10.0, torque);
+            let err = max_difference(&coarse, &fine);
             println!(
-                "torque {torque} N m, dt = {dt:e}: max |xi - xi_ref| = {:.1e}, max |zeta_i| = {fastest:.1}",
-                max_difference(&coarse, &fine)
+                "torque {torque} N m, dt = {dt:e}: max |xi - xi_ref| = {err:.1e}, max |zeta_i| = {fastest:.1}"
             );
+            let tol = if readme < 1e-10 { 0.5 } else { 0.1 };
+            assert!(
+                (err / readme - 1.0).abs() <= tol,
+                "torque {torque}, dt {dt}: {err:e} against the README's {readme:e}"
+            );
+            assert!(
+                (fastest - zeta_readme).abs() <= 0.05,
+                "torque {torque}: max |zeta_i| {fastest}"
+            );
+            if let Some(p) = previous
+                && err > 1e-8
+            {
+                let ratio = p / err;
+                assert!(
+                    (8.0..=32.0).contains(&ratio),
+                    "torque {torque}, dt {dt}: ratio {ratio}"
+                );
+            }
+            previous = Some(err);
         }
     }
 }

@@ -1,9 +1,9 @@
 """Independent Pinocchio model of the Eelume-class AIAUV chain (rigid body only).
 
-Built directly from the geometry of /work/shared/design/model.md, never from numbers that
+Built directly from the geometry tables of dynamics/README.md, never from numbers that
 the Rust crate prints, so that agreement with `aiauv-dynamics` is a real cross-check:
 
-- links 1..9 from tail (base) to head, lengths and volumes of the model.md table;
+- links 1..9 from tail (base) to head, lengths and volumes of that table;
 - neutrally buoyant modules: m_i = rho * V_i with rho = 1025 kg/m^3;
 - CG z_g = 0.015 m below the link centre (+z in the link frame, z down);
 - solid-cylinder inertia about the CG: Ixx = m r^2 / 2, Iyy = Izz = m L^2 / 12 + m r^2 / 4;
@@ -22,11 +22,11 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-# --- model.md numbers (source / default) -------------------------------------------------
+# --- dynamics/README.md numbers (source / default) -----------------------------------------
 RHO = 1025.0  # kg/m^3, water density (default)
 GRAVITY = 9.81  # m/s^2
 RADIUS = 0.085  # m, every module (source)
-Z_G = 0.015  # m, CG below the link centre (default within model.md's 0.01-0.02 m)
+Z_G = 0.015  # m, CG below the link centre (default within the documented 0.01-0.02 m)
 LINK_LENGTH = np.array([0.620, 0.104, 0.584, 0.104, 0.726, 0.104, 0.584, 0.104, 0.370])
 LINK_VOLUME = np.array([0.0143, 0.0060, 0.0127, 0.0060, 0.0098, 0.0060, 0.0127, 0.0060, 0.0078])
 N_LINKS = 9
@@ -36,7 +36,7 @@ JOINT_AXIS = ["z" if (i % 2 == 1) else "y" for i in range(1, N_JOINTS + 1)]
 
 
 def link_mass() -> np.ndarray:
-    """m_i = rho V_i: every module is neutrally buoyant (model.md)."""
+    """m_i = rho V_i: every module is neutrally buoyant (dynamics/README.md)."""
     return RHO * LINK_VOLUME
 
 
@@ -139,7 +139,7 @@ def _frame_jacobian(model: pin.Model, q: np.ndarray, link: int, point: np.ndarra
 
 
 def added_mass_matrix(model: pin.Model, q: np.ndarray, alpha=ADDED_MASS_AXIAL, ca=ADDED_MASS_CA):
-    """M_A(q) = sum_i J_i^T A_i J_i with model.md's cylinder added mass A_i about the link
+    """M_A(q) = sum_i J_i^T A_i J_i with the documented cylinder added mass A_i about the link
     centre, A_i = diag(alpha m_d, Ca m_d, Ca m_d, 0, Ca m_d L^2/12, Ca m_d L^2/12),
     m_d = rho pi r^2 L. Assembled outside any recursion: valid for accelerations from rest
     (the J_dot terms vanish with zero velocity)."""

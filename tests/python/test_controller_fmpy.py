@@ -90,14 +90,21 @@ def test_interface_and_paper_defaults(fmus):
 
 
 def test_runs_alone_in_simulate_fmu(fmus):
-    # A constant bent measurement: the controller runs, its outputs stay finite
-    # and within the thrust limit.
+    # A constant bent measurement that never moves toward the default set-point: the
+    # error never shrinks, the demand grows and the allocator saturates (measured: every
+    # thruster at the limit from t = 28 ms at the default thrust_max = 50 N, from 21 ms at
+    # 20 N). Outputs must stay finite, and the peak must be the limit exactly: above it
+    # the clamp is broken, below it the command never saturated (or the parameter did not
+    # reach the allocator, hence the second run at 20 N). A bound "<= 50" alone could not
+    # fail: the clamp guarantees it.
     start = {f"xi[{i + 7}]": q for i, q in enumerate(BENT)}
-    res = fmpy.simulate_fmu(str(fmus[0]), stop_time=0.5, step_size=1e-3, start_values=start,
-                            output=[f"tau_thr[{i}]" for i in range(1, 8)] + ["tau_q[1]", "sigma[7]"])
-    data = np.array([list(r) for r in res])
-    assert np.all(np.isfinite(data))
-    assert np.max(np.abs(data[:, 1:8])) <= 50.0
+    for extra, thrust_max in (({}, 50.0), ({"thrust_max": 20.0}, 20.0)):  # the default, then 20 N
+        res = fmpy.simulate_fmu(str(fmus[0]), stop_time=0.5, step_size=1e-3, start_values=start | extra,
+                                output=[f"tau_thr[{i}]" for i in range(1, 8)] + ["tau_q[1]", "sigma[7]"])
+        data = np.array([list(r) for r in res])
+        assert np.all(np.isfinite(data)), thrust_max
+        peak = float(np.max(np.abs(data[:, 1:8])))
+        assert peak == thrust_max, (thrust_max, peak)
 
 
 def test_closed_loop_with_the_plant_tracks(fmus, tmp_path):
@@ -122,7 +129,7 @@ def test_closed_loop_with_the_plant_tracks(fmus, tmp_path):
     # Initialization-mode / initial outputs: zero forces before any measurement step.
     assert np.all(ctl.get("tau_thr", 7) == 0.0)
     h, t = 1e-3, 0.0
-    max_thrust, err_late = 0.0, 0.0
+    max_thrust, err_late, thrust_finite = 0.0, 0.0, True
     for k in range(10000):  # 10 s, Gauss-Seidel: controller first
         ctl.set("xi", plant.get("xi", 14))
         ctl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
@@ -131,16 +138,32 @@ def test_closed_loop_with_the_plant_tracks(fmus, tmp_path):
         plant.set("tau_q", ctl.get("tau_q", 8))
         plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         t += h
+        thrust_finite = thrust_finite and bool(np.all(np.isfinite(thr)))
         max_thrust = max(max_thrust, float(np.max(np.abs(thr))))
         if k >= 8000:
             err_late = max(err_late, float(np.max(np.abs(plant.get("xi", 14) - ctl.get("xi_d", 14)))))
     ee_err = float(np.max(np.abs(ctl.get("ee_error", 6))))
-    # The Rust closed-loop test measures ~3e-7 rad / ~1e-7 m after settling on
-    # a similar scenario; 1e-4 leaves room for the different set-point.
-    assert err_late < 1e-4, err_late
-    assert max_thrust <= 50.0
-    # 10 s: the head tip is within a few cm and still converging (0.36 m move).
-    assert ee_err < 0.05, ee_err
+    # Measured 8.21e-6 (x, m; every other DOF <= 4.7e-6) over t = 8..10 s. The set-point
+    # is the Rust closed-loop test's (fmu-controller/tests/closed_loop.rs, bent_case: the
+    # same bent shape and offsets; its 5 m depth does not enter the dynamics, measured
+    # here 8.21e-6 as well); its ~3e-7 rad is the maximum over the last 5 s of a 20 s
+    # run, this is over 8..10 s of a 10 s run, still converging (3.0e-6 over 9..10 s).
+    # The run is bit-reproducible for given binaries; 3x leaves room for another
+    # build's rounding of the chattering loop (two masters of the same scenario differ
+    # per Table-3 row by up to 2.2x, test_scenario_masters.py) and still fails a slower
+    # convergence (the old bound 1e-4 was 12x the measurement).
+    assert err_late < 2.5e-5, err_late
+    # Peak command: measured 43.32 N (thruster 5 at t = 7.463 s, chattering 35-43 N
+    # about a slowly changing mean; the Rust test measures 43 N on the same case). The
+    # allocator clamps at thrust_max = 50 N, so "<= 50" could not fail: 45 N is 4 %
+    # above the measurement (bit-reproducible for given binaries) and 5 N below the
+    # clamp, so a saturated demand fails. NaN compares false and max() would drop it:
+    # finiteness is checked on its own.
+    assert thrust_finite, "non-finite thruster command"
+    assert max_thrust < 45.0, max_thrust
+    # 10 s: the head tip is still converging (0.36 m move); measured 1.48e-3 (position,
+    # m; orientation <= 2.6e-4 rad). 5e-3 = 3.4x the measurement.
+    assert ee_err < 5e-3, ee_err
     ctl.fmu.terminate(); ctl.fmu.freeInstance()
     plant.fmu.terminate(); plant.fmu.freeInstance()
 

@@ -1,15 +1,16 @@
-"""Rigid-body M(q) and bias forces of `aiauv-dynamics` against Pinocchio (model.md,
-"Independent checks").
+"""Rigid-body M(q) and bias forces of `aiauv-dynamics` against Pinocchio (one of the
+independent checks of dynamics/README.md, "Tests").
 
 The Rust side prints its parameters and, for random states, M(q) and the bias
 C(q, zeta) zeta + g(q) of `Params::rigid_body_only()` (gravity only, no buoyancy, no
 hydrodynamics) through `cargo run --release -p aiauv-dynamics --example oracle_dump`.
-The Pinocchio model is built here from model.md's geometry (aiauv_pinocchio.py), so the
-test checks both the numbers the Rust crate derives from model.md and its algorithms.
+The Pinocchio model is built here from the documented geometry (aiauv_pinocchio.py, from the
+tables of dynamics/README.md), so the test checks both the numbers the Rust crate derives
+from those tables and its algorithms.
 
 Tolerances:
 - parameters 1e-12 (relative, with a 1e-12 absolute floor): both sides compute the same
-  few products of model.md's decimals, so they differ by a few ulps at most;
+  few products of the documented decimals, so they differ by a few ulps at most;
 - M and bias 1e-9 relative (Frobenius / 2-norm, relative to the norm of Pinocchio's
   value): two double-precision O(n) recursions over 9 bodies differ by summation order only,
   ~1e-14 relative in practice; a modelling mistake (a CoM off by 1 mm, a wrong joint axis,
@@ -60,11 +61,11 @@ def _close(actual, expected, name: str, tol: float = PARAM_TOL) -> None:
     err = np.abs(actual - expected)
     bound = tol * np.maximum(np.abs(expected), 1.0)
     assert np.all(err <= bound), (
-        f"{name}: Rust {actual.tolist()} vs model.md {expected.tolist()} (max err {err.max():.3e})"
+        f"{name}: Rust {actual.tolist()} vs docs {expected.tolist()} (max err {err.max():.3e})"
     )
 
 
-def test_params_agree_with_model_md(dump):
+def test_params_agree_with_documented_model(dump):
     p = dump["params"]
     _close(p["link_length"], ap.LINK_LENGTH, "link_length")
     _close(p["link_mass"], ap.link_mass(), "link_mass")
@@ -139,7 +140,7 @@ def _rot(axis: str, angle: float) -> np.ndarray:
 
 
 def test_oracle_model_against_hand_kinematics(model):
-    """The Pinocchio model encodes model.md: total mass, CoM from a hand-written forward
+    """The Pinocchio model encodes the documented plant: total mass, CoM from a hand-written forward
     kinematics, and the gravity bias -m_total g along z at any configuration (NED)."""
     data = model.createData()
     rng = np.random.default_rng(7)

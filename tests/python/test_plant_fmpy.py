@@ -2,7 +2,8 @@
 
 Interface, physics and robustness, through the FMI API only: nothing here links against
 the Rust crates, so these tests see what any FMI master sees. Expected numbers come from
-/work/shared/design/model.md, written out below, not from the FMU.
+the plant model of dynamics/README.md (geometry, thrusters, parameters), written out below,
+not from the FMU.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from plant_fmu import MODEL_IDENTIFIER, vec
 
 HERE = Path(__file__).resolve().parent
 
-# --- model.md numbers -------------------------------------------------------------------------
+# --- the documented plant model (dynamics/README.md) -------------------------------------------
 RHO = 1025.0
 GRAVITY = 9.81
 RADIUS = 0.085
@@ -88,8 +89,8 @@ def test_interface_matches_the_contract(plant):
         assert plant.variables[name].unit, f"{name} has no unit"
 
 
-def test_default_parameters_are_model_md(plant):
-    """The physics tests below compute their expectations from model.md: the FMU's
+def test_default_parameters_are_documented(plant):
+    """The physics tests below compute their expectations from dynamics/README.md: the FMU's
     defaults must be those numbers (1e-12: they are the same decimals)."""
     for name, value in [
         *zip(vec("link_length", 9), LINK_LENGTH),
@@ -180,7 +181,7 @@ def test_at_rest_stays_at_rest(plant, xi0):
 
 
 def _initial_acceleration(generalized_force) -> np.ndarray:
-    """zeta_dot at rest, straight and level, from the Pinocchio model of model.md plus the
+    """zeta_dot at rest, straight and level, from the Pinocchio model of the plant plus the
     cylinder added mass assembled as sum J^T A J (aiauv_pinocchio): M^-1 tau. At rest the
     Coriolis and drag terms vanish, so this is the exact initial acceleration."""
     model = ap.build_model()
@@ -220,14 +221,14 @@ def test_heavy_robot_sinks_at_g_times_excess_weight(plant):
 SURGE = {"tau_thr[3]": 20.0, "tau_thr[4]": 20.0}  # port + starboard surge thrusters
 A0 = 40.0 / (M_TOTAL + M_AXIAL_ADDED)  # initial surge acceleration, ~0.44 m/s^2
 # Terminal speed where thrust = axial drag: skin friction on 2 pi r L of every link plus form
-# drag on pi r^2 of each of the two end links (model.md; params.rs documents the same).
+# drag on pi r^2 of each of the two end links (dynamics/README.md, params.rs).
 DRAG_K = 0.5 * RHO * (SKIN_FRICTION_CF * 2 * math.pi * RADIUS * sum(LINK_LENGTH)
                       + AXIAL_FORM_CD * 2 * math.pi * RADIUS**2)  # fmt: skip
 U_TERMINAL = math.sqrt(40.0 / DRAG_K)  # ~2.2 m/s
 
 
 def test_surge_thrust_initial_acceleration(plant):
-    """Before drag matters, du/dt = 2F / (m_total + axial added mass) (model.md). That lumped
+    """Before drag matters, du/dt = 2F / (m_total + axial added mass) (dynamics README). That lumped
     formula leaves out the surge-pitch coupling of the CG 0.015 m below the thrust line,
     4.2e-4 here: tolerance 1e-3 (leaving out the added mass is 9% off, Ca instead of alpha
     90%). Against the exact M^-1 tau of every DOF: 1e-4, as in the heave test."""
@@ -259,7 +260,7 @@ def _surge_with_joint_servo(t: float, y: np.ndarray) -> dict[str, float]:
 def test_surge_thrust_reaches_terminal_speed(plant):
     """u(t) from rest under constant thrust against quadratic axial drag with constant
     effective mass is U tanh(a0 t / U), U where thrust = drag: check the whole curve, the
-    monotone approach, the plateau and U from model.md's coefficients.
+    monotone approach, the plateau and U from the documented coefficients.
 
     Transverse added mass is switched off (added_mass_ca = 0): with it, the Munk moment
     (A_heave - A_surge) u w ~ 330 N m/rad at 2 m/s dwarfs the hydrostatic 12 N m/rad, and a

@@ -35,9 +35,10 @@ Tolerances, and why:
   forces and acts on sigma predicted one step ahead by eq (22), which removes the
   first-order part: the difference must shrink by more than 2.4 per halving of h (order >
   1.26) for every DOF that shows one (measured from 1 to 0.5 ms: 2.72-4.15, phi 2.80; the
-  same 2.73-4.66 from 0.5 to 0.25 ms), and at 1 ms stay below 2 % of each DOF's motion
-  (measured: phi 1.78 % of its 4.19 mrad, the roll start-up at t = 85 ms where the roll
-  acceleration is largest, 1.7 rad/s^2 on the smallest inertia; every other DOF <= 0.093 %).
+  same 2.73-4.66 from 0.5 to 0.25 ms), and at 1 ms stay below each DOF's own bound, 3x its
+  measured fraction of the DOF's motion (MEASURED_GS_JACOBI: 1.5e-6 (y) to 9.3e-4 (q2)),
+  phi at 2 % (measured 1.78 % of its 4.19 mrad, the roll start-up at t = 85 ms where the
+  roll acceleration is largest, 1.7 rad/s^2 on the smallest inertia).
 - fmpy.ssp.simulate_ssp: Jacobi too, but it starts every connector at 0.0 and writes all
   declared inputs before each step, so its first controller step sees xi = 0 instead of
   the plant's xi0; the controller's measurement gate replaces that sample by its own
@@ -54,10 +55,11 @@ Paper comparison (the full 20 s default scenario): thruster forces strictly belo
 along, and after settling every Table-3 row within 10x of the paper's value, for the Rust
 master at 1 ms (the default; measured: max 26.54 N, worst row q6 at 4.39x) and at 0.5 ms
 (22.12 N, q6 at 1.77x), and for libcosim at 1 ms from the .ssp (25.1 N, every row within
-10x). Settling: the Rust report's criterion
-(master/src/analysis.rs: the plant's end-effector pose within 1 mm and 1 mrad of the
-controller's set-point until the end), recomputed here and checked against the report's
-t_s (9.339 s at 1 ms, 9.3375 s at 0.5 ms; libcosim 9.338 s).
+10x). The base rows x..theta are 2e-6..7e-4 of the paper, where 10x cannot fail: every row
+is also bounded by 3x its own measured value (MEASURED_AFTER, why there). Settling: the Rust
+report's criterion (master/src/analysis.rs: the plant's end-effector pose within 1 mm and
+1 mrad of the controller's set-point until the end), recomputed here and checked against the
+report's t_s (9.339 s at 1 ms, 9.3375 s at 0.5 ms; libcosim 9.339 s).
 """
 
 from __future__ import annotations
@@ -82,6 +84,34 @@ DOFS = ["x", "y", "z", "phi", "theta", "psi"] + [f"q{i}" for i in range(1, 9)]
 # Table 3 of the paper, after settling (m, rad).
 PAPER_AFTER = [4.2240e-4, 3.3649e-4, 0.0023, 0.0043, 0.0023, 2.5682e-7, 1.8732e-7, 1.7646e-7,
                3.0269e-7, 1.3706e-7, 2.3196e-7, 1.1751e-7, 2.1077e-7, 1.4460e-7]  # fmt: skip
+# Table 3 as this project measures it after settling (m, rad; 4 significant digits of the
+# CSV's numbers), per master and step. The runs are bit-reproducible for given binaries
+# (the fmpy loop reproduces the Rust master exactly), but each number is the maximum of
+# the observer's and the super-twisting's chatter, whose realisation moves with any
+# rounding-level change of the exchange: the same scenario at the same step in the
+# Jacobi ordering (libcosim) differs per row from Gauss-Seidel by 0.79x (phi) to 2.23x
+# (q2). The bound is AFTER_MARGIN = 3x these, above that spread. The 10x-of-the-paper
+# check, kept as the product claim, cannot fail for x..theta, where the runs are
+# 2e-6..7e-4 of the paper (10x is 1.5e4-5e6 times the measurement); it is within 40x of
+# the measurement only for psi (0.12-0.24 of the paper) and the joints (0.42-4.4).
+MEASURED_AFTER = {
+    "rust-1ms": [2.857e-07, 1.311e-07, 5.743e-08, 5.427e-08, 1.133e-08, 6.249e-08, 6.831e-07,
+                 2.743e-07, 4.159e-07, 4.205e-07, 4.645e-07, 5.165e-07, 8.411e-07, 1.369e-07],
+    "rust-0.5ms": [1.423e-07, 6.582e-08, 2.795e-08, 2.512e-08, 4.950e-09, 3.086e-08, 2.609e-07,
+                   7.414e-08, 2.032e-07, 1.452e-07, 1.939e-07, 2.080e-07, 3.587e-07, 7.086e-08],
+    "libcosim-1ms": [2.852e-07, 1.318e-07, 5.557e-08, 6.864e-08, 8.792e-09, 6.240e-08, 4.183e-07,
+                     1.231e-07, 3.864e-07, 2.734e-07, 3.274e-07, 5.027e-07, 6.015e-07, 1.645e-07],
+}  # fmt: skip
+AFTER_MARGIN = 3.0
+# Rust Gauss-Seidel vs libcosim (Jacobi) at 1 ms over STOP_SHORT: max |difference| per DOF as
+# a fraction of the DOF's motion (ptp of the Gauss-Seidel run), measured. The difference is
+# the deterministic O(h^2) effect of the ordering, reproduced to rounding (Rust Jacobi and
+# libcosim agree to 5.6e-15): it moves only with the model or the controller. Bound: 3x
+# each, except phi, kept at the previous bound of 2 % (1.12x its 1.778 %) since 3x would
+# loosen it.
+MEASURED_GS_JACOBI = [8.089e-06, 1.515e-06, 7.650e-06, 1.778e-02, 7.820e-04, 4.853e-04, 2.076e-04,
+                      9.318e-04, 6.044e-05, 4.250e-06, 2.784e-05, 2.634e-05, 3.015e-05, 1.880e-05]  # fmt: skip
+GS_JACOBI_BOUND = np.minimum(3.0 * np.array(MEASURED_GS_JACOBI), 0.02)
 THRUST_LIMIT = 50.0
 # The settling band of the Rust report (master/src/analysis.rs: SETTLE_POSITION,
 # SETTLE_ORIENTATION): 1 mm and 1 mrad.
@@ -444,11 +474,12 @@ def test_libcosim_and_rust_gauss_seidel_converge_to_each_other(rust_short, libco
         assert np.allclose(cosim["time"], rust["time"][1:], rtol=0, atol=1e-9)
         diffs[h] = _max_diff(rust, cosim, names, slice(1, None), slice(None))
     motion = _motion(rust_short[(GS, h1)], names)
-    worst = np.argmax(diffs[h1] / motion)
-    assert np.all(diffs[h1] <= 0.02 * motion + 1e-9), (
-        f"{DOFS[worst]}: Gauss-Seidel vs Jacobi differ by {diffs[h1][worst]:.3e} over a motion of "
-        f"{motion[worst]:.3e} at h = {h1}"
-    )
+    # Every DOF moves (theta least, 0.47 mrad), so the relative difference is well defined.
+    assert np.all(motion > 1e-4), dict(zip(DOFS, motion))
+    rel = diffs[h1] / motion
+    outside = np.flatnonzero(~(rel <= GS_JACOBI_BOUND))  # NaN counts as outside
+    bad = {DOFS[i]: f"{rel[i]:.3e} > {GS_JACOBI_BOUND[i]:.3e}" for i in outside}
+    assert not bad, f"Gauss-Seidel vs Jacobi at h = {h1}, difference / motion beyond the bound: {bad}"
     # Faster than first order: halving h divides the difference by more than 2.4 (order >
     # 1.26) for every DOF whose difference is above 1e-5 of its motion (below that, rounding
     # and the settling of the observer's chatter take over).
@@ -592,6 +623,12 @@ def _table3(report: str) -> dict[str, tuple[float, float]]:
     return out
 
 
+def _assert_within_measured(errors: np.ndarray, run_id: str):
+    bound = AFTER_MARGIN * np.array(MEASURED_AFTER[run_id])
+    bad = {d: f"{e:.3e} > {b:.3e}" for d, e, b in zip(DOFS, errors, bound) if not e <= b}
+    assert not bad, f"{run_id}, after settling, beyond {AFTER_MARGIN}x the measured value: {bad}"
+
+
 @pytest.mark.parametrize("h", PAPER_STEPS)
 def test_after_settling_every_row_within_10x_of_the_paper(rust_paper, ssp, h):
     out, run = rust_paper(h)
@@ -614,6 +651,7 @@ def test_after_settling_every_row_within_10x_of_the_paper(rust_paper, ssp, h):
         assert np.isclose(rows[dof][0], errors[i], rtol=1e-3), (dof, rows[dof][0], errors[i])
     bad = {d: rows[d][1] for d in DOFS if not rows[d][0] <= 10 * PAPER_AFTER[DOFS.index(d)]}
     assert not bad, f"after settling, beyond 10x of the paper (ratio): {bad}"
+    _assert_within_measured(errors, {H: "rust-1ms", H / 2: "rust-0.5ms"}[h])
 
 
 @pytest.fixture(scope="module")
@@ -637,9 +675,11 @@ def test_libcosim_after_settling_every_row_within_10x_of_the_paper(ssp, libcosim
     assert t_s is not None, "the end-effector did not settle"
     after = run["time"] >= t_s
     assert after.sum() > 1000, f"settled at {t_s} s, too late to judge"
-    ratio = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
+    errors = after_settling_errors(run, t_s)
+    ratio = errors / np.array(PAPER_AFTER)
     bad = {d: round(float(r), 2) for d, r in zip(DOFS, ratio) if not r <= 10}
     assert not bad, f"libcosim, after settling at {t_s} s, beyond 10x of the paper (ratio): {bad}"
+    _assert_within_measured(errors, "libcosim-1ms")
 
 
 def test_every_dof_moves_and_the_base_starts_on_its_reference(rust_full):

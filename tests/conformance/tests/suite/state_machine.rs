@@ -324,10 +324,10 @@ fn matrix(fmu: &'static Fmu) -> (usize, Vec<State>) {
                 fmu.id
             );
             b.inst.log.take();
-            cases += 1;
             let Some(status) = call(&mut b, function) else {
                 // fmi2FreeInstance: nothing is left to check but that the process
                 // lives on (and, under valgrind, that nothing leaked).
+                cases += 1;
                 continue;
             };
             let messages = b.inst.log.take();
@@ -400,9 +400,28 @@ fn matrix(fmu: &'static Fmu) -> (usize, Vec<State>) {
             if after == State::Error {
                 assert_recovers(&b.inst, &reference, RECOVERY_STEPS, &context);
             }
+            // Counted once every check of the case has run.
+            cases += 1;
         }
     }
     (cases, reached)
+}
+
+/// The states the matrix must cover for each FMU, from its documented behaviour
+/// rather than from what [`bring_to`] managed: every FMU reaches the five states
+/// that need no failed step; stepFailed only an FMU whose fmi2DoStep answers
+/// non-finite inputs with fmi2Discard, which the controller does (it refuses
+/// the step and keeps its outputs) and the plant does not (fmi2Error).
+fn expected_states(fmu: &Fmu) -> Vec<State> {
+    let step_failed = match fmu.id {
+        "aiauv_controller" => true,
+        "aiauv_plant" => false,
+        other => panic!("{other}: say here whether it reaches stepFailed"),
+    };
+    State::REACHABLE
+        .into_iter()
+        .filter(|&s| s != State::StepFailed || step_failed)
+        .collect()
 }
 
 #[test]
@@ -417,7 +436,20 @@ fn every_function_in_every_reachable_state_follows_the_standard_table() {
             FUNCTION_NAMES.len(),
             reached
         );
-        assert_eq!(cases, reached.len() * FUNCTION_NAMES.len());
+        // A state that bring_to cannot reach any more is skipped without a failing
+        // case: compare with the expected states, not with `reached` itself.
+        let expected = expected_states(fmu);
+        assert_eq!(
+            reached, expected,
+            "{}: the states the matrix covered",
+            fmu.id
+        );
+        assert_eq!(
+            cases,
+            expected.len() * FUNCTION_NAMES.len(),
+            "{}: cases checked to the end",
+            fmu.id
+        );
         total += cases;
     });
     eprintln!("state machine: {total} cases in total");
