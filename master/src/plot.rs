@@ -16,6 +16,8 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::{FontStyle, register_font};
 
@@ -105,6 +107,13 @@ fn column(o: &RunOutcome, name: &str) -> Option<Vec<f64>> {
     Some((0..o.rows()).map(|r| o.row(r)[j]).collect())
 }
 
+/// The time column and the time of its last row.
+fn time(o: &RunOutcome) -> Result<(Vec<f64>, f64), String> {
+    let t = column(o, "time").ok_or("no time column")?;
+    let t_end = *t.last().unwrap_or(&1.0);
+    Ok((t, t_end))
+}
+
 fn y_range(series: &[&[(f64, f64)]]) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for s in series {
@@ -134,6 +143,111 @@ fn err<E: std::fmt::Debug>(e: E) -> String {
     format!("drawing failed: {e:?}")
 }
 
+/// A chart against time, its y axis linear or logarithmic.
+type Chart<'a, 'b, Y> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, Y>>;
+
+/// The drawing area of a figure: `size` pixels, white, `title` on top.
+fn figure<'a>(path: &'a Path, size: (u32, u32), title: &str) -> Result<Area<'a>, String> {
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    root.titled(title, (FONT, 24)).map_err(err)
+}
+
+/// Tick labels of a logarithmic axis.
+fn power_of_ten(y: &f64) -> String {
+    format!("{y:.0e}")
+}
+
+/// Axes and grid: tick labels `text` px high, axis descriptions one more;
+/// `y_labels` formats the y ticks (plotters' default if `None`).
+fn draw_mesh<Y>(
+    chart: &mut Chart<'_, '_, Y>,
+    y_desc: &str,
+    text: u32,
+    y_labels: Option<&dyn Fn(&f64) -> String>,
+) -> Result<(), String>
+where
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc("t [s]")
+        .y_desc(y_desc)
+        .label_style((FONT, text))
+        .axis_desc_style((FONT, text + 1))
+        .light_line_style(RGBColor(238, 238, 238))
+        .max_light_lines(2);
+    if let Some(format) = y_labels {
+        mesh.y_label_formatter(format);
+    }
+    mesh.draw().map_err(err)
+}
+
+/// The legend of the labelled series, labels `text` px high.
+fn draw_legend<'a, 'b: 'a, Y>(
+    chart: &mut Chart<'a, 'b, Y>,
+    text: u32,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
+where
+    Y: Ranged<ValueType = f64>,
+{
+    chart
+        .configure_series_labels()
+        .label_font((FONT, text))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .position(position)
+        .draw()
+        .map_err(err)
+}
+
+/// What the legend shows for a line drawn in `color`.
+fn swatch(color: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+}
+
+/// A solid data line, labelled in the legend.
+fn draw_line<Y>(
+    chart: &mut Chart<'_, '_, Y>,
+    points: &[(f64, f64)],
+    color: RGBColor,
+    label: impl Into<String>,
+) -> Result<(), String>
+where
+    Y: Ranged<ValueType = f64>,
+{
+    chart
+        .draw_series(LineSeries::new(
+            points.iter().copied(),
+            color.stroke_width(DATA_LINE_WIDTH),
+        ))
+        .map_err(err)?
+        .label(label)
+        .legend(swatch(color));
+    Ok(())
+}
+
+/// A dashed 1 px straight line between two points, not in the legend.
+fn draw_dashed<Y>(
+    chart: &mut Chart<'_, '_, Y>,
+    ends: [(f64, f64); 2],
+    (dash, gap): (u32, u32),
+    color: RGBColor,
+) -> Result<(), String>
+where
+    Y: Ranged<ValueType = f64>,
+{
+    chart
+        .draw_series(DashedLineSeries::new(
+            ends,
+            dash,
+            gap,
+            color.stroke_width(1),
+        ))
+        .map_err(err)?;
+    Ok(())
+}
+
 /// One panel: measured (solid) against reference (dashed).
 fn panel_pair(
     area: &Area<'_>,
@@ -153,26 +267,10 @@ fn panel_pair(
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t_end.max(t0 + 1e-9), lo..hi)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("t [s]")
-        .y_desc(unit)
-        .label_style((FONT, 13))
-        .axis_desc_style((FONT, 14))
-        .light_line_style(RGBColor(238, 238, 238))
-        .max_light_lines(2)
-        .draw()
-        .map_err(err)?;
+    draw_mesh(&mut chart, unit, 13, None)?;
     let blue = RGBColor(31, 119, 180);
     let red = RGBColor(214, 39, 40);
-    chart
-        .draw_series(LineSeries::new(
-            measured.iter().copied(),
-            blue.stroke_width(DATA_LINE_WIDTH),
-        ))
-        .map_err(err)?
-        .label("measured")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], blue.stroke_width(2)));
+    draw_line(&mut chart, measured, blue, "measured")?;
     chart
         .draw_series(DashedLineSeries::new(
             reference.iter().copied(),
@@ -182,16 +280,8 @@ fn panel_pair(
         ))
         .map_err(err)?
         .label("reference")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], red.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 12))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(err)?;
-    Ok(())
+        .legend(swatch(red));
+    draw_legend(&mut chart, 12, SeriesLabelPosition::LowerRight)
 }
 
 fn figure_pairs(
@@ -202,11 +292,8 @@ fn figure_pairs(
     grid: (usize, usize),
     size: (u32, u32),
 ) -> Result<(), String> {
-    let t = column(o, "time").ok_or("no time column")?;
-    let t_end = *t.last().unwrap_or(&1.0);
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let root = root.titled(title, (FONT, 24)).map_err(err)?;
+    let (t, t_end) = time(o)?;
+    let root = figure(path, size, title)?;
     let areas = root.split_evenly(grid);
     for (area, &(i, name, unit)) in areas.iter().zip(dofs) {
         let xi = column(o, &format!("xi[{i}]")).ok_or_else(|| format!("no xi[{i}]"))?;
@@ -247,8 +334,7 @@ struct Lines<'a> {
 }
 
 fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String> {
-    let t = column(o, "time").ok_or("no time column")?;
-    let t_end = *t.last().unwrap_or(&1.0);
+    let (t, t_end) = time(o)?;
     let series: Vec<Vec<(f64, f64)>> = (1..=f.n)
         .map(|j| {
             column(o, &format!("{}[{j}]", f.array))
@@ -265,9 +351,7 @@ fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String
         }
         _ => (lo, hi),
     };
-    let root = BitMapBackend::new(path, (1400, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let root = root.titled(f.title, (FONT, 24)).map_err(err)?;
+    let root = figure(path, (1400, 700), f.title)?;
     let mut chart = ChartBuilder::on(&root)
         .margin(12)
         .margin_right(32)
@@ -275,57 +359,25 @@ fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String
         .y_label_area_size(70)
         .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), lo..hi)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("t [s]")
-        .y_desc(f.y_desc)
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 15))
-        .light_line_style(RGBColor(238, 238, 238))
-        .max_light_lines(2)
-        .draw()
-        .map_err(err)?;
+    draw_mesh(&mut chart, f.y_desc, 14, None)?;
     for (j, s) in series.iter().enumerate() {
-        let c = PALETTE[j];
-        chart
-            .draw_series(LineSeries::new(
-                s.iter().copied(),
-                c.stroke_width(DATA_LINE_WIDTH),
-            ))
-            .map_err(err)?
-            .label(format!("{} {}", f.label, j + 1))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        draw_line(&mut chart, s, PALETTE[j], format!("{} {}", f.label, j + 1))?;
     }
     if let Some(limit) = f.limit
         && (hi >= limit || lo <= -limit)
     {
         for lim in [limit, -limit] {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(t[0], lim), (t_end, lim)],
-                    10,
-                    6,
-                    BLACK.stroke_width(1),
-                ))
-                .map_err(err)?;
+            draw_dashed(&mut chart, [(t[0], lim), (t_end, lim)], (10, 6), BLACK)?;
         }
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 13))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(err)?;
+    draw_legend(&mut chart, 13, SeriesLabelPosition::UpperRight)?;
     root.present().map_err(err)
 }
 
 /// The end-effector pose error of the controller's `ee_error` (set-point minus
 /// pose, position and rotation vector), as magnitudes on a log scale.
 fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String> {
-    let t = column(o, "time").ok_or("no time column")?;
-    let t_end = *t.last().unwrap_or(&1.0);
+    let (t, t_end) = time(o)?;
     let floor = 1e-10;
     let e: Vec<Vec<f64>> = (1..=6)
         .map(|k| column(o, &format!("ee_error[{k}]")).ok_or_else(|| format!("no ee_error[{k}]")))
@@ -356,14 +408,12 @@ fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), Stri
         .flat_map(|(_, s)| s.iter().map(|p| p.1))
         .filter(|x| x.is_finite())
         .fold(floor * 10.0, f64::max);
-    let root = BitMapBackend::new(path, (1400, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
     let criterion = a.settling.as_ref().map(|s| s.criterion);
     let title = match a.settling.as_ref().and_then(|s| s.t_s) {
         Some(ts) => format!("End-effector error to the set-point (t_s = {ts:.2} s, dashed)"),
         None => "End-effector error to the set-point (did not settle)".to_string(),
     };
-    let root = root.titled(&title, (FONT, 24)).map_err(err)?;
+    let root = figure(path, (1400, 700), &title)?;
     let mut chart = ChartBuilder::on(&root)
         .margin(12)
         .margin_right(32)
@@ -371,75 +421,38 @@ fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), Stri
         .y_label_area_size(80)
         .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), (floor..hi * 2.0).log_scale())
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("t [s]")
-        .y_desc("error [m], [rad]")
-        .y_label_formatter(&|y| format!("{y:.0e}"))
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 15))
-        .light_line_style(RGBColor(238, 238, 238))
-        .max_light_lines(2)
-        .draw()
-        .map_err(err)?;
+    draw_mesh(&mut chart, "error [m], [rad]", 14, Some(&power_of_ten))?;
     for (j, (label, s)) in series.iter().enumerate() {
-        let c = PALETTE[j];
-        chart
-            .draw_series(LineSeries::new(
-                s.iter().copied(),
-                c.stroke_width(DATA_LINE_WIDTH),
-            ))
-            .map_err(err)?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        draw_line(&mut chart, s, PALETTE[j], *label)?;
     }
     if let Some(c) = criterion {
         for (j, level) in [c.position, c.orientation].into_iter().enumerate() {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(t[0], level), (t_end, level)],
-                    4,
-                    4,
-                    PALETTE[j].stroke_width(1),
-                ))
-                .map_err(err)?;
+            draw_dashed(
+                &mut chart,
+                [(t[0], level), (t_end, level)],
+                (4, 4),
+                PALETTE[j],
+            )?;
         }
     }
     if let Some(ts) = a.settling.as_ref().and_then(|s| s.t_s) {
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(ts, floor), (ts, hi * 2.0)],
-                8,
-                6,
-                BLACK.stroke_width(1),
-            ))
-            .map_err(err)?;
+        draw_dashed(&mut chart, [(ts, floor), (ts, hi * 2.0)], (8, 6), BLACK)?;
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 13))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(err)?;
+    draw_legend(&mut chart, 13, SeriesLabelPosition::UpperRight)?;
     root.present().map_err(err)
 }
 
 fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String> {
-    let t = column(o, "time").ok_or("no time column")?;
-    let t_end = *t.last().unwrap_or(&1.0);
+    let (t, t_end) = time(o)?;
     let floor = 1e-10;
     let names = [
         "x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8",
     ];
-    let root = BitMapBackend::new(path, (1400, 900)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
     let title = match a.settling.as_ref().and_then(|s| s.t_s) {
         Some(ts) => format!("Tracking errors |xi - xi_d| (t_s = {ts:.2} s, dashed)"),
         None => "Tracking errors |xi - xi_d| (did not settle)".to_string(),
     };
-    let root = root.titled(&title, (FONT, 24)).map_err(err)?;
+    let root = figure(path, (1400, 900), &title)?;
     let halves = root.split_evenly((1, 2));
     for (h, (range, what)) in halves
         .iter()
@@ -470,45 +483,14 @@ fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String
             .y_label_area_size(80)
             .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), (floor..hi * 2.0).log_scale())
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("t [s]")
-            .y_desc("|error|")
-            .y_label_formatter(&|y| format!("{y:.0e}"))
-            .label_style((FONT, 13))
-            .axis_desc_style((FONT, 14))
-            .light_line_style(RGBColor(238, 238, 238))
-            .max_light_lines(2)
-            .draw()
-            .map_err(err)?;
+        draw_mesh(&mut chart, "|error|", 13, Some(&power_of_ten))?;
         for (i, s) in &series {
-            let c = PALETTE[*i];
-            chart
-                .draw_series(LineSeries::new(s.iter().copied(), c.stroke_width(1)))
-                .map_err(err)?
-                .label(names[*i])
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
+            draw_line(&mut chart, s, PALETTE[*i], names[*i])?;
         }
         if let Some(ts) = a.settling.as_ref().and_then(|s| s.t_s) {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(ts, floor), (ts, hi * 2.0)],
-                    8,
-                    6,
-                    BLACK.stroke_width(1),
-                ))
-                .map_err(err)?;
+            draw_dashed(&mut chart, [(ts, floor), (ts, hi * 2.0)], (8, 6), BLACK)?;
         }
-        chart
-            .configure_series_labels()
-            .label_font((FONT, 12))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(err)?;
+        draw_legend(&mut chart, 12, SeriesLabelPosition::UpperRight)?;
     }
     root.present().map_err(err)
 }
@@ -524,6 +506,12 @@ pub fn write_plots(
         return Err("fewer than two samples: nothing to plot".into());
     }
     let mut written = Vec::new();
+    // Draws the figure `file` and lists it.
+    let mut draw = |file: &str, what: &str, figure: &dyn Fn(&Path) -> Result<(), String>| {
+        figure(&dir.join(file))?;
+        written.push((file.to_string(), what.to_string()));
+        Ok::<(), String>(())
+    };
     let base = [
         (1, "x", "[m]"),
         (2, "y", "[m]"),
@@ -532,83 +520,63 @@ pub fn write_plots(
         (5, "theta", "[rad]"),
         (6, "psi", "[rad]"),
     ];
-    let f = "fig2_base.png";
-    figure_pairs(
-        o,
-        &dir.join(f),
-        "Position and orientation of the base (cf. paper Fig. 2)",
-        &base,
-        (3, 2),
-        (1400, 1100),
+    draw(
+        "fig2_base.png",
+        "Fig. 2: base position and orientation against the reference",
+        &|p| {
+            let title = "Position and orientation of the base (cf. paper Fig. 2)";
+            figure_pairs(o, p, title, &base, (3, 2), (1400, 1100))
+        },
     )?;
-    written.push((
-        f.to_string(),
-        "Fig. 2: base position and orientation against the reference".to_string(),
-    ));
     let joints: Vec<(usize, String)> = (1..=8).map(|i| (6 + i, format!("q{i}"))).collect();
     let joints: Vec<(usize, &str, &str)> = joints
         .iter()
         .map(|(i, n)| (*i, n.as_str(), "[rad]"))
         .collect();
-    let f = "fig3_joints.png";
-    figure_pairs(
-        o,
-        &dir.join(f),
-        "Joint angles (cf. paper Fig. 3)",
-        &joints,
-        (4, 2),
-        (1400, 1300),
-    )?;
-    written.push((
-        f.to_string(),
-        "Fig. 3: joint angles against the reference".to_string(),
-    ));
-    let f = "fig4_thrusters.png";
-    figure_lines(
-        o,
-        &dir.join(f),
-        &Lines {
-            array: "tau_thr",
-            n: 7,
-            title: "Thruster forces tau_thr (commanded by the controller, applied by the plant)",
-            y_desc: "force [N]",
-            label: "thruster",
-            limit: Some(THRUST_LIMIT),
+    draw(
+        "fig3_joints.png",
+        "Fig. 3: joint angles against the reference",
+        &|p| {
+            let title = "Joint angles (cf. paper Fig. 3)";
+            figure_pairs(o, p, title, &joints, (4, 2), (1400, 1300))
         },
     )?;
-    written.push((
-        f.to_string(),
-        "Fig. 4: thruster forces with the 50 N limit".to_string(),
-    ));
-    let f = "fig5_errors.png";
-    figure_errors(o, a, &dir.join(f))?;
-    written.push((
-        f.to_string(),
-        "Tracking errors |xi - xi_d| on a log scale".to_string(),
-    ));
-    let f = "fig6_ee_error.png";
-    figure_ee_error(o, a, &dir.join(f))?;
-    written.push((
-        f.to_string(),
-        "End-effector error to the set-point, with the settling band".to_string(),
-    ));
-    let f = "fig7_joint_torques.png";
-    figure_lines(
-        o,
-        &dir.join(f),
-        &Lines {
-            array: "tau_q",
-            n: 8,
-            title: "Joint torques tau_q (commanded by the controller)",
-            y_desc: "torque [N.m]",
-            label: "joint",
-            limit: None,
-        },
+    let thrusters = Lines {
+        array: "tau_thr",
+        n: 7,
+        title: "Thruster forces tau_thr (commanded by the controller, applied by the plant)",
+        y_desc: "force [N]",
+        label: "thruster",
+        limit: Some(THRUST_LIMIT),
+    };
+    draw(
+        "fig4_thrusters.png",
+        "Fig. 4: thruster forces with the 50 N limit",
+        &|p| figure_lines(o, p, &thrusters),
     )?;
-    written.push((
-        f.to_string(),
-        "Joint torques commanded by the controller".to_string(),
-    ));
+    draw(
+        "fig5_errors.png",
+        "Tracking errors |xi - xi_d| on a log scale",
+        &|p| figure_errors(o, a, p),
+    )?;
+    draw(
+        "fig6_ee_error.png",
+        "End-effector error to the set-point, with the settling band",
+        &|p| figure_ee_error(o, a, p),
+    )?;
+    let torques = Lines {
+        array: "tau_q",
+        n: 8,
+        title: "Joint torques tau_q (commanded by the controller)",
+        y_desc: "torque [N.m]",
+        label: "joint",
+        limit: None,
+    };
+    draw(
+        "fig7_joint_torques.png",
+        "Joint torques commanded by the controller",
+        &|p| figure_lines(o, p, &torques),
+    )?;
     Ok(written)
 }
 

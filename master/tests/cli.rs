@@ -3,10 +3,24 @@
 
 mod common;
 
-use std::process::Command;
+use std::path::Path;
+use std::process::{Command, Output};
 
 fn master() -> Command {
     Command::new(env!("CARGO_BIN_EXE_aiauv-master"))
+}
+
+/// `aiauv-master scenario --quiet` on the test FMUs' .ssp, writing into
+/// `out`, with `args` after.
+fn scenario(out: &Path, args: &[&str]) -> Output {
+    master()
+        .args(["scenario", "--quiet", "--system"])
+        .arg(common::ssp())
+        .arg("--out")
+        .arg(out)
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn no_panic(stderr: &str) {
@@ -19,14 +33,7 @@ fn no_panic(stderr: &str) {
 #[test]
 fn a_short_run_writes_csv_report_and_figures() {
     let out = common::temp_dir("cli-ok");
-    let ssp = common::ssp();
-    let p = master()
-        .args(["scenario", "--quiet", "--stop", "0.2", "--system"])
-        .arg(&ssp)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let p = scenario(&out, &["--stop", "0.2"]);
     let stderr = String::from_utf8_lossy(&p.stderr);
     assert!(p.status.success(), "{stderr}");
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
@@ -80,22 +87,7 @@ fn a_short_run_writes_csv_report_and_figures() {
 #[test]
 fn csv_every_1_writes_every_step() {
     let out = common::temp_dir("cli-every");
-    let p = master()
-        .args([
-            "scenario",
-            "--quiet",
-            "--no-plots",
-            "--stop",
-            "0.05",
-            "--csv-every",
-            "1",
-            "--system",
-        ])
-        .arg(common::ssp())
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let p = scenario(&out, &["--no-plots", "--stop", "0.05", "--csv-every", "1"]);
     assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     assert_eq!(
@@ -111,10 +103,9 @@ fn csv_every_1_writes_every_step() {
 #[test]
 fn the_report_says_what_ran() {
     let out = common::temp_dir("cli-report");
-    let p = master()
-        .args([
-            "scenario",
-            "--quiet",
+    let p = scenario(
+        &out,
+        &[
             "--no-plots",
             "--stop",
             "0.04",
@@ -124,13 +115,8 @@ fn the_report_says_what_ran() {
             "plant.tau_thr[1]=0",
             "--set",
             "controller.L[1]=8",
-            "--system",
-        ])
-        .arg(common::ssp())
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+        ],
+    );
     let stderr = String::from_utf8_lossy(&p.stderr);
     assert!(p.status.success(), "{stderr}");
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
@@ -170,7 +156,6 @@ fn help_and_version_exit_0() {
 
 #[test]
 fn bad_input_exits_2_with_a_message() {
-    let ssp = common::ssp();
     let out = common::temp_dir("cli-bad");
     let cases: [(&[&str], &str); 5] = [
         (&["--step", "0.003", "--stop", "1"], "does not divide"),
@@ -186,14 +171,7 @@ fn bad_input_exits_2_with_a_message() {
         (&["--frobnicate"], "unexpected argument"),
     ];
     for (args, needle) in cases {
-        let p = master()
-            .args(["scenario", "--quiet", "--system"])
-            .arg(&ssp)
-            .arg("--out")
-            .arg(&out)
-            .args(args)
-            .output()
-            .unwrap();
+        let p = scenario(&out, args);
         let stderr = String::from_utf8_lossy(&p.stderr);
         assert_eq!(p.status.code(), Some(2), "{args:?}: {stderr}");
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
@@ -218,28 +196,20 @@ fn bad_input_exits_2_with_a_message() {
 #[test]
 fn a_failing_fmu_exits_1_and_keeps_the_partial_results() {
     let out = common::temp_dir("cli-fail");
-    let p = master()
-        .args([
-            "scenario",
-            "--quiet",
+    let p = scenario(
+        &out,
+        &[
             "--no-plots",
             "--stop",
             "1",
-            "--system",
-        ])
-        .arg(common::ssp())
-        .arg("--out")
-        .arg(&out)
-        .args([
             "--set",
             "plant.xi0[5]=1.5",
             "--set",
             "plant.zeta0[5]=1.0",
             "--set",
             "controller.xi[5]=1.5",
-        ])
-        .output()
-        .unwrap();
+        ],
+    );
     let stderr = String::from_utf8_lossy(&p.stderr);
     assert_eq!(p.status.code(), Some(1), "{stderr}");
     assert!(

@@ -44,6 +44,7 @@ pub mod scenario;
 pub mod ssd;
 pub mod ssp;
 pub mod table;
+mod xml;
 
 pub use description::{
     Component, Connection, Connector, ConnectorKind, ParamValue, SystemDescription,
