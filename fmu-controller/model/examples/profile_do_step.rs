@@ -2,7 +2,7 @@
 //! instruction-count profile that does not depend on the machine's load:
 //!
 //! ```text
-//! cargo build --profile bench -p fmu-controller --example profile_do_step
+//! cargo build --profile bench -p aiauv-controller-model --example profile_do_step
 //! valgrind --tool=callgrind --toggle-collect='*profile_do_step::measured_steps*' \
 //!     target/release/examples/profile_do_step 2000
 //! callgrind_annotate --inclusive=yes callgrind.out.<pid>

@@ -296,6 +296,10 @@ pub struct DampedFactor {
 /// has rank < 6 by construction (then s2_min = 0 without trying to factor).
 /// When `a` is singular with damping switched off (threshold 0), the maximum
 /// damping is used rather than failing.
+///
+/// Inlined into its two callers so the returned factor is built in place
+/// (measured: without it, copying it costs 0.8 % of a controller doStep).
+#[inline(always)]
 pub fn damped_factor(
     a: &Matrix6<f64>,
     known_singular: bool,
