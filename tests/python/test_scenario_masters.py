@@ -200,9 +200,10 @@ def rust_short(master_bin, ssp, tmp_path_factory) -> dict[tuple[str, float], dic
 
 @pytest.fixture(scope="module")
 def rust_full(master_bin, ssp, tmp_path_factory) -> tuple[Path, dict[str, np.ndarray]]:
-    """The default scenario as the README runs it: 20 s at 1 ms, with plots."""
+    """The default scenario as the README runs it: 20 s at 1 ms, with plots, and the CSV at
+    every step (the default writes every 10th) for the analyses below."""
     out = tmp_path_factory.mktemp("rust_full")
-    proc = run_rust(master_bin, ssp, out)
+    proc = run_rust(master_bin, ssp, out, "--csv-every", "1")
     assert proc.returncode == 0, f"the default scenario failed:\n{proc.stderr[-4000:]}"
     return out, read_csv(out / "timeseries.csv")
 
