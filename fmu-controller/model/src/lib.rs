@@ -32,7 +32,10 @@
 //! the paper's continuous-time equations sampled at 1 ms, chatters enough to
 //! saturate the thrusters and diverge, in the closed-loop step study at every
 //! step tried down to 1e-4 s (the paper used 1e-5 s); it is kept as
-//! `discretization = 0`); an anti-windup on the STA integrator when the
+//! `discretization = 0`), the implicit observer predicting its own model
+//! exactly over the held step (plain backward Euler fed half of every change
+//! of the command back through x3_hat: 170 Hz thrust chatter at rest); an
+//! anti-windup on the STA integrator when the
 //! thrusters saturate; the observer's x3_hat started at the model's
 //! acceleration at rest (gravity and buoyancy) instead of 0; the start at
 //! fmi2ExitInitializationMode with a measurement gate (a master's placeholder

@@ -117,23 +117,53 @@ impl<const N: usize> SlidingModeObserver<N> {
 }
 
 impl<const N: usize> SlidingModeObserver<N> {
-    /// One implicit (backward) Euler step of eq (10) over `dt`: the
-    /// injections are evaluated at the new error e1' = x1 - x1_hat(t + dt),
-    /// and sgn(0) is the set [-1, 1] (Acary and Brogliato, 2010; for this
-    /// differentiator see Mojallizadeh, Brogliato et al., 2021).
+    /// One implicit step of eq (10) over `dt`: the observer's own model
+    /// (x1_hat'' = x3_hat + u with the known input u and x3_hat held over the
+    /// step, as the plant holds the force) is predicted exactly, and the
+    /// output injections are implicit (backward Euler): evaluated at the new
+    /// error e1' = x1 - x1_hat(t + dt), with sgn(0) the set [-1, 1] (Acary and
+    /// Brogliato, 2010; for this differentiator see Mojallizadeh, Brogliato
+    /// et al., 2021).
     ///
-    /// Why: with forward Euler the estimate x3_hat chatters by k3 dt around
-    /// F whatever the accuracy of the measurement, and the control law (21)
-    /// feeds x3_hat and z2 straight into the thrusters: at dt = 1 ms that is
-    /// k3 dt = 0.036 rad/s^2 of chatter on every channel, times M(q), which
+    /// Why implicit: with forward Euler the estimate x3_hat chatters by k3 dt
+    /// around F whatever the accuracy of the measurement, and the control law
+    /// (21) feeds x3_hat and z2 straight into the thrusters: at dt = 1 ms that
+    /// is k3 dt = 0.036 rad/s^2 of chatter on every channel, times M(q), which
     /// saturates the thrusters. The implicit step has no numerical chattering
     /// and the same continuous-time limit.
     ///
-    /// Per channel, with r = x1 - x1_hat - dt x2_hat - dt^2 (x3_hat + u):
-    /// e1' + dt k1 |e1'|^(2/3) sgn + dt^2 k2 |e1'|^(1/3) sgn + dt^3 k3 s = r,
+    /// Why the exact prediction: once e1' = 0 (the sliding phase, where the
+    /// loop spends its time at rest) the step is a dead-beat estimator: x3_hat
+    /// takes the whole one-step prediction error r / dt^2. A plant under a
+    /// zero-order hold moves by dt^2 u / 2 over the step, not the dt^2 u of
+    /// plain backward Euler (x1' = x1 + dt x2', x2' = x2 + dt (x3' + u)), so
+    /// that scheme estimated x3_hat = F - (u_k - u_{k-1}) / 2: every change of
+    /// the command came back half into the disturbance estimate, which the
+    /// control law cancels. Closed through (21) this is a pole pair at
+    /// |z| = 0.71, 193 Hz at 1 ms with the output applied at once, and a pole
+    /// at z = -1 with one step of output delay: the 170 Hz chatter of the
+    /// thrusters in a Gauss-Seidel master and the period-2 one in a Jacobi
+    /// master. With the prediction exact, x3_hat = F whatever u does, and
+    /// x2_hat is the velocity at the end of the step.
+    ///
+    /// Per channel, with r = x1 - x1_hat - dt x2_hat - dt^2 (x3_hat + u) / 2
+    /// and z' the injections at e1':
+    ///
+    /// ```text
+    /// x1_hat' = x1_hat + dt x2_hat + dt^2 (x3_hat + u) / 2 + dt z1' + dt^2 z2' + dt^3 z3'
+    /// x2_hat' = x2_hat + dt (x3_hat + u) + dt z2' + 3/2 dt^2 z3'
+    /// x3_hat' = x3_hat + dt z3'
+    /// ```
+    ///
+    /// so e1' + dt k1 |e1'|^(2/3) sgn + dt^2 k2 |e1'|^(1/3) sgn + dt^3 k3 s = r,
     /// s in sgn(e1'). If |r| <= dt^3 k3 then e1' = 0 and s = r / (dt^3 k3);
     /// otherwise c = |e1'|^(1/3) is the unique positive root of
-    /// c^3 + dt k1 c^2 + dt^2 k2 c = |r| - dt^3 k3 (Newton from above).
+    /// c^3 + dt k1 c^2 + dt^2 k2 c = |r| - dt^3 k3 (Newton from above). The
+    /// weights of the injections are backward Euler's, except 3/2 dt^2 z3' in
+    /// x2_hat': it makes the estimation error of the sliding phase vanish in
+    /// two steps (both poles at 0); with dt^2 z3' they sit at |z| = 0.71,
+    /// 193 Hz, and with the weights of an exact hold of z3' (dt^3 / 6 in
+    /// x1_hat', dt^2 / 2 in x2_hat') one is at -3.7 (unstable).
     pub fn step_implicit(
         &mut self,
         x1: &SVector<f64, N>,
@@ -170,7 +200,8 @@ impl<const N: usize> SlidingModeObserver<N> {
         let mut active = [false; N];
         for i in 0..N {
             let u = known_accel[i];
-            r[i] = x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - dt * dt * (self.x3_hat[i] + u);
+            r[i] =
+                x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - 0.5 * dt * dt * (self.x3_hat[i] + u);
             let thr = dt * dt * dt * gains.k3[i];
             if r[i].abs() <= thr {
                 s[i] = if thr > 0.0 { r[i] / thr } else { 0.0 };
@@ -206,8 +237,9 @@ impl<const N: usize> SlidingModeObserver<N> {
             let (k1, k2, k3) = (gains.k1[i], gains.k2[i], gains.k3[i]);
             let c = c[i].max(0.0);
             let sr = sgn(r[i]);
-            self.x3_hat[i] += dt * k3 * s[i];
-            self.x2_hat[i] += dt * (self.x3_hat[i] + k2 * c * sr + known_accel[i]);
+            let x3 = self.x3_hat[i];
+            self.x2_hat[i] += dt * (x3 + known_accel[i] + k2 * c * sr) + 1.5 * dt * dt * k3 * s[i];
+            self.x3_hat[i] = x3 + dt * k3 * s[i];
             self.x1_hat[i] = x1[i] - sr * c * c * c;
             let se = if c > 0.0 { sr } else { 0.0 };
             z.z1[i] = k1 * c * c * se;
@@ -404,6 +436,67 @@ mod tests {
         assert!(obs.x3_hat[0].abs() < 1e-2, "x3 = {}", obs.x3_hat[0]);
     }
 
+    /// A double integrator x'' = u + F under a zero-order hold, with u
+    /// changing every step (what the control law does at rest).
+    fn held_input(k: usize) -> f64 {
+        let k = k as f64;
+        (0.7 * k).sin() + if k % 2.0 == 0.0 { 0.5 } else { -0.5 }
+    }
+
+    #[test]
+    fn implicit_step_keeps_the_known_input_out_of_x3() {
+        // Started exact, the implicit observer stays exact: x3_hat = F and
+        // x2_hat = the velocity at the sample, whatever the held input does.
+        // (Plain backward Euler predicted dt^2 u for the dt^2 u / 2 the plant
+        // moves and estimated x3_hat = F - (u_k - u_{k-1}) / 2: errors of
+        // order 1 here, and in the closed loop the 170 Hz thrust chatter.)
+        let gains = ObserverGains::<1>::from_l(&SVector::from([6.0]));
+        let (dt, f) = (1e-3, 0.3);
+        let (mut y, mut v) = (0.2, -0.1);
+        let mut obs = SlidingModeObserver::<1>::new(&SVector::from([y]));
+        obs.x2_hat[0] = v;
+        obs.x3_hat[0] = f;
+        let (mut e2, mut e3) = (0.0_f64, 0.0_f64);
+        for k in 0..5000 {
+            let u = held_input(k);
+            y += dt * v + 0.5 * dt * dt * (u + f);
+            v += dt * (u + f);
+            obs.step_implicit(&SVector::from([y]), &SVector::from([u]), &gains, dt);
+            e2 = e2.max((obs.x2_hat[0] - v).abs());
+            e3 = e3.max((obs.x3_hat[0] - f).abs());
+        }
+        // Rounding only: |v| ~ 1, |x3| ~ 0.3 over 5000 steps.
+        assert!(e2 < 1e-10 && e3 < 1e-7, "x2 error {e2:e}, x3 error {e3:e}");
+    }
+
+    #[test]
+    fn implicit_step_is_dead_beat_in_the_sliding_phase() {
+        // Small velocity and disturbance errors (|r| <= dt^3 k3: e1 stays 0)
+        // are gone after two steps, not rung down over a 193 Hz resonance.
+        let gains = ObserverGains::<1>::from_l(&SVector::from([6.0]));
+        let (dt, f) = (1e-3, 0.3);
+        let (mut y, mut v) = (0.2, -0.1);
+        let mut obs = SlidingModeObserver::<1>::new(&SVector::from([y]));
+        obs.x2_hat[0] = v + 1e-5;
+        obs.x3_hat[0] = f - 1e-2;
+        for k in 0..4 {
+            let u = held_input(k);
+            y += dt * v + 0.5 * dt * dt * (u + f);
+            v += dt * (u + f);
+            let z =
+                obs.step_implicit_injections(&SVector::from([y]), &SVector::from([u]), &gains, dt);
+            // Sliding: e1' = 0, no injection beyond the set-valued z3.
+            assert_eq!((z.z1[0], z.z2[0], z.z3[0]), (0.0, 0.0, 0.0), "step {k}");
+            if k >= 1 {
+                let (e2, e3) = (obs.x2_hat[0] - v, obs.x3_hat[0] - f);
+                assert!(
+                    e2.abs() < 1e-12 && e3.abs() < 1e-9,
+                    "step {k}: {e2:e} {e3:e}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn lock_step_implicit_step_is_the_channel_by_channel_one() {
         // The implicit step as first written, one channel and one Newton
@@ -418,7 +511,7 @@ mod tests {
             for i in 0..N {
                 let (k1, k2, k3) = (g.k1[i], g.k2[i], g.k3[i]);
                 let u = known[i];
-                let r = x1[i] - o.x1_hat[i] - dt * o.x2_hat[i] - dt * dt * (o.x3_hat[i] + u);
+                let r = x1[i] - o.x1_hat[i] - dt * o.x2_hat[i] - 0.5 * dt * dt * (o.x3_hat[i] + u);
                 let thr = dt * dt * dt * k3;
                 let (c, s) = if r.abs() <= thr {
                     (0.0, if thr > 0.0 { r / thr } else { 0.0 })
@@ -429,8 +522,9 @@ mod tests {
                     )
                 };
                 let sr = sgn(r);
-                o.x3_hat[i] += dt * k3 * s;
-                o.x2_hat[i] += dt * (o.x3_hat[i] + k2 * c * sr + u);
+                let x3 = o.x3_hat[i];
+                o.x2_hat[i] += dt * (x3 + u + k2 * c * sr) + 1.5 * dt * dt * k3 * s;
+                o.x3_hat[i] = x3 + dt * k3 * s;
                 o.x1_hat[i] = x1[i] - sr * c * c * c;
             }
         }

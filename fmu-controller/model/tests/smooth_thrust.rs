@@ -1,0 +1,277 @@
+//! Smooth thrust: over the last 5 s of the default scenario (the system
+//! files' scenario: bent start, end-effector set-point 0.27 m and 0.12 rad
+//! away, 20 s at 1 ms), with the settings the system files give the
+//! controller (measured forces, output delay detected), every thruster force
+//! must be steady in both master orderings: peak-to-peak at most 0.5 N and
+//! total variation (sum of |F_k+1 - F_k| over the window, per second) at most
+//! 20 N/s. The closed loop is the controller against the dynamics crate's
+//! plant integrator, exchanged every 1 ms, as in `closed_loop.rs`.
+
+use aiauv_controller_model::controller::{
+    Controller, ControllerSettings, ForceSource, MeasuredForces,
+};
+use aiauv_controller_model::reference::config_from_xi;
+use aiauv_controller_model::types::Vec14;
+use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
+use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
+use aiauv_dynamics::{Params, Robot, State};
+use nalgebra::{Isometry3, Translation3, Vector3};
+
+/// The default scenario of `aiauv_system::scenario::Scenario::default()`
+/// (system/src/scenario.rs), transcribed: this crate does not depend on the
+/// system crate. Returns xi0 and the end-effector set-point (initial pose plus
+/// the offsets, rounded to 1e-6 as the system files write it).
+fn default_scenario() -> (Vec14, Isometry3<f64>) {
+    let mut xi0 = Vec14::zeros();
+    let q = [0.35, -0.25, 0.3, 0.25, -0.3, -0.2, 0.25, 0.2];
+    xi0.fixed_rows_mut::<8>(6).copy_from_slice(&q);
+    let dp = [0.2, -0.15, 0.1];
+    let de = [0.05, -0.05, 0.1];
+    let robot = Robot::new(&Params::default()).unwrap();
+    let pose = robot.end_effector_pose(&config_from_xi(&xi0));
+    let p0 = pose.translation.vector;
+    let e0 = euler_from_quaternion(&pose.rotation, None);
+    let round = |x: f64| (x * 1e6).round() / 1e6;
+    let p = Vector3::from_fn(|i, _| round(p0[i] + dp[i]));
+    let e = Vector3::from_fn(|i, _| round(e0[i] + de[i]));
+    (
+        xi0,
+        Isometry3::from_parts(Translation3::from(p), quaternion_from_euler(&e)),
+    )
+}
+
+/// The system files' controller settings: the observer fed the plant's
+/// applied forces, the output delay detected from them.
+fn system_settings() -> ControllerSettings {
+    ControllerSettings {
+        force_source: ForceSource::Measured,
+        output_delay_steps: None,
+        ..ControllerSettings::default()
+    }
+}
+
+const H: f64 = 1e-3;
+const T_END: f64 = 20.0;
+const WINDOW: f64 = 5.0;
+
+/// One run, every step recorded.
+struct Trace {
+    /// Thrust applied to the plant over each step.
+    thrust: Vec<[f64; 7]>,
+    /// Largest |xi - xi_d| per element over the window.
+    max_err_window: Vec14,
+    /// Per step: the controller's internal signals after its step (only
+    /// when asked for).
+    signals: Vec<Signals>,
+}
+
+#[derive(Clone, Copy)]
+struct Signals {
+    xi: Vec14,
+    x2_hat: Vec14,
+    x3_hat: Vec14,
+    sigma: Vec14,
+    u_sta: Vec14,
+    v: Vec14,
+    tau: Vec14,
+    tau_thr: [f64; 7],
+}
+
+fn xi_of(s: &PlantState, euler: &mut Vector3<f64>) -> Vec14 {
+    *euler = euler_from_quaternion(&s.rigid.config.orientation, Some(euler));
+    let mut xi = Vec14::zeros();
+    xi.fixed_rows_mut::<3>(0).copy_from(&s.rigid.config.eta1);
+    xi.fixed_rows_mut::<3>(3).copy_from(euler);
+    xi.fixed_rows_mut::<8>(6).copy_from(&s.rigid.config.q);
+    xi
+}
+
+/// The default scenario's closed loop; `jacobi`: the plant gets the
+/// controller's previous output (a Jacobi master), else the one just
+/// computed (Gauss-Seidel, controller first).
+fn run(settings: ControllerSettings, jacobi: bool, record: bool) -> Trace {
+    let (xi0, sp) = default_scenario();
+    let robot = Robot::new(&Params::default()).unwrap();
+    let mut ctl = Controller::new(settings).unwrap();
+    let mut s = PlantState {
+        rigid: State::at_rest(config_from_xi(&xi0)),
+        thrust: nalgebra::zero(),
+    };
+    let mut euler = Vector3::zeros();
+    let mut inputs = PlantInputs::zero();
+    let n = (T_END / H).round() as usize;
+    let n_window = ((T_END - WINDOW) / H).round() as usize;
+    let mut trace = Trace {
+        thrust: Vec::with_capacity(n),
+        max_err_window: Vec14::zeros(),
+        signals: Vec::new(),
+    };
+    for k in 0..n {
+        let xi = xi_of(&s, &mut euler);
+        if k >= n_window {
+            let st = ctl.state().expect("started");
+            trace.max_err_window = trace.max_err_window.sup(&(xi - st.reference.xi_d).abs());
+        }
+        let previous = *ctl.output();
+        let measured = MeasuredForces {
+            thrust: plant::applied_thrust(&robot, &s, &inputs),
+            tau_q: inputs.tau_q,
+        };
+        let out = *ctl
+            .step_with(&xi, &sp, Some(&measured), H)
+            .unwrap_or_else(|e| panic!("step {k}: {e}"));
+        if record {
+            let st = ctl.state().unwrap();
+            trace.signals.push(Signals {
+                xi,
+                x2_hat: st.observer.x2_hat,
+                x3_hat: st.observer.x3_hat,
+                sigma: out.sigma,
+                u_sta: st.u_sta_sent,
+                v: st.sta.v,
+                tau: out.tau,
+                tau_thr: out.tau_thr.into(),
+            });
+        }
+        let applied = if jacobi { previous } else { out };
+        inputs.tau_thr = applied.tau_thr;
+        inputs.tau_q = applied.tau_q;
+        trace.thrust.push(applied.tau_thr.into());
+        plant::advance(&robot, &mut s, &inputs, H, H).unwrap_or_else(|e| panic!("plant: {e:?}"));
+    }
+    trace
+}
+
+/// (peak-to-peak, total variation per second) of `x` over its samples.
+fn pp_tv(x: impl Iterator<Item = f64> + Clone, seconds: f64) -> (f64, f64) {
+    let (lo, hi) = x
+        .clone()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    let mut tv = 0.0;
+    let mut prev = None;
+    for v in x {
+        if let Some(p) = prev {
+            tv += f64::abs(v - p);
+        }
+        prev = Some(v);
+    }
+    (hi - lo, tv / seconds)
+}
+
+/// (p-p, TV per second) of each thruster over the window.
+fn thruster_steadiness(t: &Trace) -> [(f64, f64); 7] {
+    let n0 = t.thrust.len() - (WINDOW / H).round() as usize;
+    std::array::from_fn(|i| pp_tv(t.thrust[n0..].iter().map(|f| f[i]), WINDOW))
+}
+
+/// The required steadiness (issue 10, item 2).
+const PP_MAX: f64 = 0.5;
+const TV_MAX: f64 = 20.0;
+
+#[test]
+fn thrusters_are_steady_after_settling_in_both_orderings() {
+    let mut failures = Vec::new();
+    for (name, jacobi) in [("Gauss-Seidel", false), ("Jacobi", true)] {
+        let t = run(system_settings(), jacobi, false);
+        let st = thruster_steadiness(&t);
+        for (i, &(pp, tv)) in st.iter().enumerate() {
+            eprintln!(
+                "{name}: thruster {}: p-p {pp:.4} N, TV {tv:.3} N/s over the last {WINDOW} s",
+                i + 1
+            );
+            if !(pp <= PP_MAX && tv <= TV_MAX) {
+                failures.push(format!(
+                    "{name} thruster {}: p-p {pp:.3} N, TV {tv:.1} N/s",
+                    i + 1
+                ));
+            }
+        }
+        eprintln!(
+            "{name}: max |xi - xi_d| over the window: {:.3e}",
+            t.max_err_window.transpose()
+        );
+    }
+    assert!(
+        failures.is_empty(),
+        "not steady (bounds p-p {PP_MAX} N, TV {TV_MAX} N/s): {failures:#?}"
+    );
+}
+
+/// Amplitude and frequency of the largest spectral line (above 2 Hz) of `x`
+/// sampled at 1/H, mean removed: a plain DFT at 1/WINDOW resolution.
+fn dominant_line(x: &[f64]) -> (f64, f64) {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let mut best = (0.0, 0.0);
+    for m in (2.0 * WINDOW) as usize..n / 2 {
+        let w = 2.0 * std::f64::consts::PI * m as f64 / n as f64;
+        let (mut re, mut im) = (0.0, 0.0);
+        for (k, &v) in x.iter().enumerate() {
+            let (s, c) = (w * k as f64).sin_cos();
+            re += (v - mean) * c;
+            im += (v - mean) * s;
+        }
+        let a = 2.0 * (re * re + im * im).sqrt() / n as f64;
+        if a > best.0 {
+            best = (a, m as f64 / (n as f64 * H));
+        }
+    }
+    best
+}
+
+/// Where the oscillation appears: p-p, TV and the dominant line of every
+/// signal of the loop over the window, per channel (run with
+/// `--ignored --nocapture`).
+#[test]
+#[ignore]
+fn where_the_oscillation_appears() {
+    for (name, jacobi) in [("Gauss-Seidel", false), ("Jacobi", true)] {
+        let t = run(system_settings(), jacobi, true);
+        let n0 = t.signals.len() - (WINDOW / H).round() as usize;
+        let w = &t.signals[n0..];
+        type Get = fn(&Signals) -> Vec14;
+        let sig: [(&str, Get); 7] = [
+            ("xi (measured)", |s| s.xi),
+            ("x2_hat", |s| s.x2_hat),
+            ("x3_hat", |s| s.x3_hat),
+            ("sigma", |s| s.sigma),
+            ("u_sta", |s| s.u_sta),
+            ("v", |s| s.v),
+            ("tau", |s| s.tau),
+        ];
+        eprintln!("== {name}");
+        for (label, get) in sig {
+            eprintln!("  {label}: channel: p-p, TV/s, dominant line (amplitude @ Hz)");
+            for c in 0..14 {
+                let x: Vec<f64> = w.iter().map(|s| get(s)[c]).collect();
+                let (pp, tv) = pp_tv(x.iter().copied(), WINDOW);
+                let (a, f) = if c < 14 && matches!(c, 0 | 3 | 6 | 9 | 13) {
+                    dominant_line(&x)
+                } else {
+                    (f64::NAN, f64::NAN)
+                };
+                eprintln!("    {:2}: {pp:.3e} {tv:.3e} {a:.2e} @ {f:.0}", c + 1);
+            }
+        }
+        for i in 0..7 {
+            let x: Vec<f64> = w.iter().map(|s| s.tau_thr[i]).collect();
+            let (pp, tv) = pp_tv(x.iter().copied(), WINDOW);
+            let (a, f) = dominant_line(&x);
+            eprintln!(
+                "  tau_thr {}: p-p {pp:.3} N, TV {tv:.1} N/s, line {a:.3} N @ {f:.0} Hz",
+                i + 1
+            );
+        }
+        // Sample-to-sample: a few steps of thruster 5 and of the inputs of
+        // the law at the end of the run.
+        eprintln!("  last 12 steps: tau_thr5, x3_hat[q5], x2_hat[q5], sigma[q5], u_sta[q5]");
+        for s in &w[w.len() - 12..] {
+            eprintln!(
+                "    {:+.4} {:+.6e} {:+.6e} {:+.6e} {:+.6e}",
+                s.tau_thr[4], s.x3_hat[10], s.x2_hat[10], s.sigma[10], s.u_sta[10]
+            );
+        }
+    }
+}
