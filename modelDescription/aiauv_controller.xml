@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{6703ea48-232c-8977-89bd-4cfcfd88928e}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{21624456-9f60-8d88-a869-18a34f8ffb84}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -176,28 +176,28 @@
     <ScalarVariable name="tau_thr[7]" valueReference="41" description="Commanded force of thruster 7: link 7, +z (down), within +-thrust_max (connect to the plant&apos;s tau_thr[7])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[1]" valueReference="42" description="Commanded torque of joint 1 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[1])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[1]" valueReference="42" description="Commanded torque of joint 1 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[1] (connect to the plant&apos;s tau_q[1])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[2]" valueReference="43" description="Commanded torque of joint 2 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[2])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[2]" valueReference="43" description="Commanded torque of joint 2 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[2] (connect to the plant&apos;s tau_q[2])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[3]" valueReference="44" description="Commanded torque of joint 3 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[3])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[3]" valueReference="44" description="Commanded torque of joint 3 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[3] (connect to the plant&apos;s tau_q[3])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[4]" valueReference="45" description="Commanded torque of joint 4 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[4])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[4]" valueReference="45" description="Commanded torque of joint 4 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[4] (connect to the plant&apos;s tau_q[4])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[5]" valueReference="46" description="Commanded torque of joint 5 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[5])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[5]" valueReference="46" description="Commanded torque of joint 5 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[5] (connect to the plant&apos;s tau_q[5])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[6]" valueReference="47" description="Commanded torque of joint 6 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[6])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[6]" valueReference="47" description="Commanded torque of joint 6 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[6] (connect to the plant&apos;s tau_q[6])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[7]" valueReference="48" description="Commanded torque of joint 7 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[7])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[7]" valueReference="48" description="Commanded torque of joint 7 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[7] (connect to the plant&apos;s tau_q[7])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[8]" valueReference="49" description="Commanded torque of joint 8 motor, cancelling the thrusters&apos; joint torques (connect to the plant&apos;s tau_q[8])" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tau_q[8]" valueReference="49" description="Commanded torque of joint 8 motor, cancelling the thrusters&apos; joint torques, within +-tau_q_max[8] (connect to the plant&apos;s tau_q[8])" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="xi_d[1]" valueReference="50" description="Reference configuration x1_d = xi_d (CLIK), x" causality="output" variability="discrete" initial="calculated">
@@ -932,10 +932,34 @@
     <ScalarVariable name="thrust_max" valueReference="293" description="Thrust limit the allocation respects (paper Section 4.3: 50 N)" causality="parameter" variability="fixed">
       <Real unit="N" start="50.0"/>
     </ScalarVariable>
+    <ScalarVariable name="tau_q_max[1]" valueReference="294" description="Torque limit of joint motor 1 the allocation respects (set it to the plant&apos;s tau_q_max[1])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[2]" valueReference="295" description="Torque limit of joint motor 2 the allocation respects (set it to the plant&apos;s tau_q_max[2])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[3]" valueReference="296" description="Torque limit of joint motor 3 the allocation respects (set it to the plant&apos;s tau_q_max[3])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[4]" valueReference="297" description="Torque limit of joint motor 4 the allocation respects (set it to the plant&apos;s tau_q_max[4])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[5]" valueReference="298" description="Torque limit of joint motor 5 the allocation respects (set it to the plant&apos;s tau_q_max[5])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[6]" valueReference="299" description="Torque limit of joint motor 6 the allocation respects (set it to the plant&apos;s tau_q_max[6])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[7]" valueReference="300" description="Torque limit of joint motor 7 the allocation respects (set it to the plant&apos;s tau_q_max[7])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[8]" valueReference="301" description="Torque limit of joint motor 8 the allocation respects (set it to the plant&apos;s tau_q_max[8])" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="discretization" valueReference="1" description="Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md&apos;s baseline, diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)" causality="parameter" variability="fixed">
+    <ScalarVariable name="discretization" valueReference="1" description="Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with set-valued sgn (default, no numerical chattering), 0 = forward Euler (the paper&apos;s equations sampled at the step; diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="output_delay_steps" valueReference="2" description="Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping the controller first (default), 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect it every step from which output the measured forces echo (needs observer_force_source = 1; the shipped system files use it)" causality="parameter" variability="fixed">

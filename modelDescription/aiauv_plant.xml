@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{63a0d971-b1f5-8a69-b627-10bdd72b334f}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{621c81f8-2d52-8762-84bf-6b54c9b9e393}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -35,11 +35,11 @@
     <Unit name="N.s/m2">
       <BaseUnit kg="1" m="-1" s="-1"/>
     </Unit>
-    <Unit name="N.m.s">
-      <BaseUnit kg="1" m="2" s="-1"/>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
     </Unit>
-    <Unit name="N.m.s2">
-      <BaseUnit kg="1" m="2"/>
+    <Unit name="N.s2">
+      <BaseUnit kg="1" m="1"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -77,28 +77,28 @@
     <ScalarVariable name="tau_thr[7]" valueReference="6" description="Commanded force of thruster 7: link 7, +z (down); saturated at thrust_max" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[1]" valueReference="7" description="Torque of the motor of joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[1]" valueReference="7" description="Commanded torque of the motor of joint 1; saturated at tau_q_max[1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[2]" valueReference="8" description="Torque of the motor of joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[2]" valueReference="8" description="Commanded torque of the motor of joint 2; saturated at tau_q_max[2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[3]" valueReference="9" description="Torque of the motor of joint 3" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[3]" valueReference="9" description="Commanded torque of the motor of joint 3; saturated at tau_q_max[3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[4]" valueReference="10" description="Torque of the motor of joint 4" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[4]" valueReference="10" description="Commanded torque of the motor of joint 4; saturated at tau_q_max[4]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[5]" valueReference="11" description="Torque of the motor of joint 5" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[5]" valueReference="11" description="Commanded torque of the motor of joint 5; saturated at tau_q_max[5]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[6]" valueReference="12" description="Torque of the motor of joint 6" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[6]" valueReference="12" description="Commanded torque of the motor of joint 6; saturated at tau_q_max[6]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[7]" valueReference="13" description="Torque of the motor of joint 7" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[7]" valueReference="13" description="Commanded torque of the motor of joint 7; saturated at tau_q_max[7]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q[8]" valueReference="14" description="Torque of the motor of joint 8" causality="input" variability="continuous">
+    <ScalarVariable name="tau_q[8]" valueReference="14" description="Commanded torque of the motor of joint 8; saturated at tau_q_max[8]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="current_ned[1]" valueReference="15" description="Ocean current velocity, north component (NED), constant and irrotational" causality="input" variability="continuous">
@@ -233,28 +233,28 @@
     <ScalarVariable name="thrust_applied[7]" valueReference="58" description="Force thruster 7: link 7, +z (down) applies now (after saturation and lag)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[1]" valueReference="59" description="Torque joint 1 motor applies now (= the input tau_q[1]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[1]" valueReference="59" description="Torque joint 1 motor applies now (the input tau_q[1] saturated at tau_q_max[1]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[2]" valueReference="60" description="Torque joint 2 motor applies now (= the input tau_q[2]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[2]" valueReference="60" description="Torque joint 2 motor applies now (the input tau_q[2] saturated at tau_q_max[2]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[3]" valueReference="61" description="Torque joint 3 motor applies now (= the input tau_q[3]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[3]" valueReference="61" description="Torque joint 3 motor applies now (the input tau_q[3] saturated at tau_q_max[3]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[4]" valueReference="62" description="Torque joint 4 motor applies now (= the input tau_q[4]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[4]" valueReference="62" description="Torque joint 4 motor applies now (the input tau_q[4] saturated at tau_q_max[4]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[5]" valueReference="63" description="Torque joint 5 motor applies now (= the input tau_q[5]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[5]" valueReference="63" description="Torque joint 5 motor applies now (the input tau_q[5] saturated at tau_q_max[5]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[6]" valueReference="64" description="Torque joint 6 motor applies now (= the input tau_q[6]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[6]" valueReference="64" description="Torque joint 6 motor applies now (the input tau_q[6] saturated at tau_q_max[6]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[7]" valueReference="65" description="Torque joint 7 motor applies now (= the input tau_q[7]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[7]" valueReference="65" description="Torque joint 7 motor applies now (the input tau_q[7] saturated at tau_q_max[7]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_q_applied[8]" valueReference="66" description="Torque joint 8 motor applies now (= the input tau_q[8]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_q_applied[8]" valueReference="66" description="Torque joint 8 motor applies now (the input tau_q[8] saturated at tau_q_max[8]; with thrust_applied, what a controller&apos;s observer needs whatever the master&apos;s ordering)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="energy" valueReference="67" description="Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy" causality="output" variability="continuous" initial="calculated">
@@ -431,11 +431,11 @@
     <ScalarVariable name="axial_form_cd" valueReference="124" description="Axial form-drag coefficient of the two end links" causality="parameter" variability="fixed">
       <Real start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_damping_quadratic" valueReference="125" description="Quadratic roll damping per metre of link" causality="parameter" variability="fixed">
-      <Real unit="N.m.s2" start="0.008"/>
+    <ScalarVariable name="roll_damping_quadratic" valueReference="125" description="Quadratic roll damping k per metre of link: roll moment -k L |p| p on a link of length L" causality="parameter" variability="fixed">
+      <Real unit="N.s2" start="0.008"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_damping_linear" valueReference="126" description="Linear roll damping per metre of link" causality="parameter" variability="fixed">
-      <Real unit="N.m.s" start="0.01"/>
+    <ScalarVariable name="roll_damping_linear" valueReference="126" description="Linear roll damping d per metre of link: roll moment -d L p on a link of length L" causality="parameter" variability="fixed">
+      <Real unit="N.s" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_max" valueReference="127" description="Saturation of every thruster force" causality="parameter" variability="fixed">
       <Real unit="N" start="50.0"/>
@@ -445,6 +445,33 @@
     </ScalarVariable>
     <ScalarVariable name="dt_internal" valueReference="129" description="Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-7" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy_relative" valueReference="130" description="Energy of the motion relative to the water: 1/2 nu_r^T M nu_r (rigid body + added mass, nu_r the velocity relative to the current of the last step, or the initial current_ned) plus the same potential energy as energy; constant without dissipation and inputs in a constant current (energy is not: it uses absolute velocities)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[1]" valueReference="131" description="Torque limit of the motor of joint 1: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[2]" valueReference="132" description="Torque limit of the motor of joint 2: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[3]" valueReference="133" description="Torque limit of the motor of joint 3: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[4]" valueReference="134" description="Torque limit of the motor of joint 4: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[5]" valueReference="135" description="Torque limit of the motor of joint 5: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[6]" valueReference="136" description="Torque limit of the motor of joint 6: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[7]" valueReference="137" description="Torque limit of the motor of joint 7: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_q_max[8]" valueReference="138" description="Torque limit of the motor of joint 8: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="quadrature_points" valueReference="0" description="Gauss-Legendre points per link for the cross-flow drag integral" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="4"/>
@@ -502,6 +529,7 @@
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
+      <Unknown index="131"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -554,6 +582,7 @@
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
+      <Unknown index="131"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -51,7 +51,7 @@ pub mod plant;
 mod robot;
 pub mod spatial;
 
-pub use params::{MAX_QUADRATURE_POINTS, ParamError, Params, ThrusterSpec};
+pub use params::{MAX_QUADRATURE_POINTS, ParamError, Params, TAU_Q_MAX_DEFAULT, ThrusterSpec};
 pub use robot::{Joint, Link, Robot, Thruster};
 
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector3};

@@ -3,10 +3,14 @@
 
 use std::fmt;
 
-use crate::{N_LINKS, N_THRUSTERS};
+use crate::{N_JOINTS, N_LINKS, N_THRUSTERS};
 
 /// Largest number of Gauss-Legendre points per link that [`Params::quadrature_points`] accepts.
 pub const MAX_QUADRATURE_POINTS: usize = 8;
+
+/// Default torque limit of every joint motor (N m), [`Params::tau_q_max`] (README.md,
+/// "Parameters": a compact electric joint module; 4x the default scenario's largest command).
+pub const TAU_Q_MAX_DEFAULT: f64 = 20.0;
 
 /// One thruster: a point force along `direction` at `position`, both in the frame of `link`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,11 +64,16 @@ pub struct Params {
     /// Cd (dimensionless): axial form-drag coefficient on the frontal area pi r^2 of each of the two end
     /// links (1 and 9), force -1/2 rho Cd (pi r^2) |u| u. Default 0.2.
     pub axial_form_cd: f64,
-    /// Quadratic roll damping per metre of link (N m s^2/m): moment per metre -k |p| p.
-    /// Default 0.008, about pi rho Cf r^3 (skin friction on the spinning surface).
+    /// Quadratic roll damping per metre of link (N s^2 = N m s^2 per metre): roll moment per
+    /// metre -k |p| p, so link i feels -k L_i |p| p. Default 0.008, an engineering choice about
+    /// 12 times the skin friction of the bare spinning cylinder, pi rho Cf r^4 = 6.7e-4 N s^2
+    /// (wall shear 1/2 rho Cf (p r)^2 on the circumference 2 pi r at the lever r); the rest
+    /// stands for the appendages (thrusters, joint flanges), whose pressure drag dominates roll
+    /// damping. README.md, "Parameters".
     pub roll_damping_quadratic: f64,
-    /// Linear roll damping per metre of link (N m s/m): moment per metre -k p.
-    /// Default 0.01 (engineering choice: small, so roll still decays at low rates).
+    /// Linear roll damping per metre of link (N s = N m s per metre): roll moment per metre
+    /// -d p, so link i feels -d L_i p. Default 0.01 (engineering choice: small, so roll still
+    /// decays at low rates).
     pub roll_damping_linear: f64,
     /// The seven thrusters. Default: the thruster table of README.md (paper's thruster layout).
     pub thrusters: [ThrusterSpec; N_THRUSTERS],
@@ -74,6 +83,10 @@ pub struct Params {
     /// Time constant of the first-order thruster lag (s); 0 = ideal (the applied force is the
     /// saturated command). Default 0.
     pub thruster_time_constant: f64,
+    /// Torque limit of each joint motor (N m), index 0 = joint 1: the applied torque saturates
+    /// at +-tau_q_max[j]. Default 20 for every joint (engineering choice for a compact electric
+    /// joint module, 4 times the largest torque of the default scenario; README.md).
+    pub tau_q_max: [f64; N_JOINTS],
     /// Gauss-Legendre points per link for the cross-flow drag integral, 1..=8 (dimensionless).
     /// Default 4 (see the crate README for the quadrature error).
     pub quadrature_points: usize,
@@ -117,6 +130,7 @@ impl Default for Params {
             ],
             thrust_max: 50.0,
             thruster_time_constant: 0.0,
+            tau_q_max: [TAU_Q_MAX_DEFAULT; N_JOINTS],
             quadrature_points: 4,
         }
     }
@@ -239,6 +253,9 @@ impl Params {
         }
         positive("thrust_max", self.thrust_max)?;
         non_negative("thruster_time_constant", self.thruster_time_constant)?;
+        for (j, &m) in self.tau_q_max.iter().enumerate() {
+            positive(&format!("tau_q_max[{j}]"), m)?;
+        }
         check(
             (1..=MAX_QUADRATURE_POINTS).contains(&self.quadrature_points),
             "quadrature_points".to_string(),
@@ -299,6 +316,7 @@ mod tests {
         assert_eq!(p.thrusters[2].direction, [1.0, 0.0, 0.0]);
         assert_eq!(p.thrusters[2].position, [0.278, -0.1, 0.0]);
         assert_eq!(p.thrust_max, 50.0);
+        assert_eq!(p.tau_q_max, [20.0; 8]);
         assert!(p.validate().is_ok());
     }
 
@@ -452,6 +470,16 @@ mod tests {
             e.to_string(),
             "invalid parameter thrusters[1].direction: expected a non-zero vector, got 0"
         );
+        for (j, bad) in [(0, 0.0), (3, -1.0), (7, f64::NAN), (5, f64::INFINITY)] {
+            let mut p = Params::default();
+            p.tau_q_max[j] = bad;
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.parameter, format!("tau_q_max[{j}]"));
+            assert_eq!(
+                e.to_string(),
+                format!("invalid parameter tau_q_max[{j}]: expected a finite value > 0, got {bad}")
+            );
+        }
         let mut p = Params::default();
         p.thrusters[6].position[2] = f64::NAN;
         assert_eq!(

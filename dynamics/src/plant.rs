@@ -4,7 +4,8 @@
 //!
 //! Kinematics (eq. 5 with a quaternion instead of Euler angles, so the plant has no
 //! singularity): eta1_dot = R v, quat_dot = 1/2 quat * (0, omega), q_dot = zeta[6..].
-//! Dynamics: eq. (1) with tau = T(q) tau_thr + [0; tau_q] (erratum 2), solved by the ABA.
+//! Dynamics: eq. (1) with tau = T(q) tau_thr + [0; tau_q] (erratum 2), solved by the ABA, with
+//! the thrust saturated at +-thrust_max and each joint torque at +-tau_q_max[j].
 //!
 //! The thruster lag x_dot = (sat(u) - x) / T_thr has the exact solution
 //! x(t) = sat(u) + (x0 - sat(u)) exp(-t / T_thr) over a step with u held, which RK4 samples at
@@ -35,7 +36,8 @@ pub struct PlantState {
 pub struct PlantInputs {
     /// Commanded thruster forces tau_thr (N).
     pub tau_thr: Thrusts,
-    /// Joint torques tau_q (N m).
+    /// Commanded joint torques tau_q (N m); the motors apply them saturated at +-tau_q_max
+    /// ([`applied_joint_torque`]).
     pub tau_q: Joints,
     /// Ocean current in NED (m/s) (constant, irrotational).
     pub current_ned: Vector3<f64>,
@@ -110,11 +112,19 @@ pub fn applied_thrust(robot: &Robot, s: &PlantState, u: &PlantInputs) -> Thrusts
     }
 }
 
-/// The rigid-body part of the derivative for a given applied thrust.
+/// The torque each joint motor applies: the command saturated at +-tau_q_max[j] (a command
+/// within the limit is applied bit for bit; NaN stays NaN).
+pub fn applied_joint_torque(robot: &Robot, u: &PlantInputs) -> Joints {
+    let m = &robot.params().tau_q_max;
+    Joints::from_fn(|j, _| u.tau_q[j].clamp(-m[j], m[j]))
+}
+
+/// The rigid-body part of the derivative for a given applied thrust and applied joint torque.
 fn rigid_derivative(
     robot: &Robot,
     s: &State,
     thrust: &Thrusts,
+    tau_q: &Joints,
     u: &PlantInputs,
 ) -> (Vector3<f64>, Quaternion<f64>, Vec14) {
     let z = &s.zeta;
@@ -122,14 +132,16 @@ fn rigid_derivative(
     let v = Vector3::new(z[0], z[1], z[2]);
     let eta1_dot = quat * v;
     let orientation_dot = quat.into_inner() * Quaternion::new(0.0, z[3], z[4], z[5]) * 0.5;
-    let zeta_dot = robot.forward_dynamics_thrusters(s, thrust, &u.tau_q, &u.current_ned);
+    let zeta_dot = robot.forward_dynamics_thrusters(s, thrust, tau_q, &u.current_ned);
     (eta1_dot, orientation_dot, zeta_dot)
 }
 
 /// The time derivative of the plant state with inputs `u`.
 pub fn derivative(robot: &Robot, s: &PlantState, u: &PlantInputs) -> Derivative {
     let thrust = applied_thrust(robot, s, u);
-    let (eta1_dot, orientation_dot, zeta_dot) = rigid_derivative(robot, &s.rigid, &thrust, u);
+    let tau_q = applied_joint_torque(robot, u);
+    let (eta1_dot, orientation_dot, zeta_dot) =
+        rigid_derivative(robot, &s.rigid, &thrust, &tau_q, u);
     let t_thr = robot.params().thruster_time_constant;
     let thrust_dot = if t_thr > 0.0 {
         (saturated(robot, &u.tau_thr) - s.thrust) / t_thr
@@ -186,9 +198,15 @@ impl Flat {
     }
 }
 
-fn flat_derivative(robot: &Robot, x: &Flat, thrust: &Thrusts, u: &PlantInputs) -> Flat {
+fn flat_derivative(
+    robot: &Robot,
+    x: &Flat,
+    thrust: &Thrusts,
+    tau_q: &Joints,
+    u: &PlantInputs,
+) -> Flat {
     let s = x.state();
-    let (eta1_dot, orientation_dot, zeta_dot) = rigid_derivative(robot, &s, thrust, u);
+    let (eta1_dot, orientation_dot, zeta_dot) = rigid_derivative(robot, &s, thrust, tau_q, u);
     Flat {
         eta1: eta1_dot,
         quat: orientation_dot.coords,
@@ -211,11 +229,12 @@ pub fn rk4_step(robot: &Robot, s: &mut PlantState, u: &PlantInputs, dt: f64) {
         }
     };
     let (th0, th_half, th1) = (thrust_at(0.0), thrust_at(0.5 * dt), thrust_at(dt));
+    let tq = applied_joint_torque(robot, u);
     let x0 = Flat::of(&s.rigid);
-    let k1 = flat_derivative(robot, &x0, &th0, u);
-    let k2 = flat_derivative(robot, &x0.plus(0.5 * dt, &k1), &th_half, u);
-    let k3 = flat_derivative(robot, &x0.plus(0.5 * dt, &k2), &th_half, u);
-    let k4 = flat_derivative(robot, &x0.plus(dt, &k3), &th1, u);
+    let k1 = flat_derivative(robot, &x0, &th0, &tq, u);
+    let k2 = flat_derivative(robot, &x0.plus(0.5 * dt, &k1), &th_half, &tq, u);
+    let k3 = flat_derivative(robot, &x0.plus(0.5 * dt, &k2), &th_half, &tq, u);
+    let k4 = flat_derivative(robot, &x0.plus(dt, &k3), &th1, &tq, u);
     let sixth = dt / 6.0;
     let x1 = x0
         .plus(sixth, &k1)

@@ -624,17 +624,36 @@ impl Robot {
 
     /// Kinetic energy 1/2 sum nu_i^T (M_RB,i + A_i) nu_i (= 1/2 zeta^T M zeta) plus the potential
     /// of gravity and buoyancy, sum (-W_i z_CG,i + B_i z_CB,i) with z positive down (NED).
+    ///
+    /// With absolute velocities: in a current this is not conserved even without dissipation
+    /// (the added mass exchanges momentum with the moving water); see [`Robot::energy_relative`].
     pub fn energy(&self, s: &State) -> f64 {
-        let x_up = self.x_up(&s.config.q);
-        let nu = self.link_twists(
-            &x_up,
-            Motion(s.zeta.fixed_rows::<6>(0).into_owned()),
-            &s.zeta.as_slice()[6..],
-        );
-        let kinetic: f64 = (0..N_LINKS)
+        let nu0 = Motion(s.zeta.fixed_rows::<6>(0).into_owned());
+        self.kinetic_energy(&s.config.q, nu0, &s.zeta.as_slice()[6..])
+            + self.potential_energy(&s.config)
+    }
+
+    /// The energy of the motion relative to the water: 1/2 sum nu_r,i^T (M_RB,i + A_i) nu_r,i
+    /// (= 1/2 nu_r^T M nu_r, nu_r = zeta - [R^T c; 0]) plus the same potential as
+    /// [`Robot::energy`]. With every dissipative coefficient 0, no input and a constant
+    /// current it is constant: the motion is then the still-water motion carried along with
+    /// the water, whose energy this is (the potential term is the still-water one as long as
+    /// the vertical current does not move a robot of net buoyancy B - W != 0 through the
+    /// field, i.e. for c_z = 0 or a neutrally buoyant robot, the default). Equals
+    /// [`Robot::energy`] without current.
+    pub fn energy_relative(&self, s: &State, current_ned: &Vector3<f64>) -> f64 {
+        let (nu_r0, _, _) = self.base_terms(s, current_ned);
+        self.kinetic_energy(&s.config.q, nu_r0, &s.zeta.as_slice()[6..])
+            + self.potential_energy(&s.config)
+    }
+
+    /// 1/2 sum nu_i^T (M_RB,i + A_i) nu_i for the base twist `nu0` and joint rates `qd`.
+    fn kinetic_energy(&self, q: &Joints, nu0: Motion, qd: &[f64]) -> f64 {
+        let x_up = self.x_up(q);
+        let nu = self.link_twists(&x_up, nu0, qd);
+        (0..N_LINKS)
             .map(|i| 0.5 * nu[i].dot(&self.links[i].inertia.mul_motion(&nu[i])))
-            .sum();
-        kinetic + self.potential_energy(&s.config)
+            .sum()
     }
 
     /// Potential energy of gravity and buoyancy (J) (zero when every centre is at z = 0).

@@ -47,6 +47,57 @@ fn energy_is_conserved_without_dissipation() {
 }
 
 #[test]
+fn energy_relative_to_the_water_is_conserved_in_a_current() {
+    // Params::conservative() (neutrally buoyant, CG 0.015 m below CB), no input, a constant
+    // current with all three components, 20 s at the default step. The motion is then the
+    // still-water motion carried along with the water (Galilean invariance, tested in
+    // dynamics.rs), so 1/2 nu_r^T M nu_r + potential is constant up to the integrator's error,
+    // as the still-water energy is (test above: 8.5e-8). `energy` with absolute velocities is
+    // not: it must drift by orders of magnitude more in the same run (it checks that the
+    // test can tell the two apart).
+    let robot = Robot::new(&Params::conservative()).unwrap();
+    let current = nalgebra::Vector3::new(0.4, -0.3, 0.2);
+    let mut rng = Rng::new(34);
+    let s0 = start(&mut rng, 0.8);
+    let e0 = robot.energy_relative(&s0, &current);
+    let a0 = robot.energy(&s0);
+    let mut s = PlantState {
+        rigid: s0,
+        thrust: Thrusts::zeros(),
+    };
+    let u = PlantInputs {
+        current_ned: current,
+        ..PlantInputs::zero()
+    };
+    let (mut dev, mut dev_abs): (f64, f64) = (0.0, 0.0);
+    for _ in 0..20_000 {
+        advance(&robot, &mut s, &u, 1e-3, DEFAULT_DT_INTERNAL).unwrap();
+        dev = dev.max((robot.energy_relative(&s.rigid, &current) - e0).abs());
+        dev_abs = dev_abs.max((robot.energy(&s.rigid) - a0).abs());
+    }
+    let rel = dev / e0.abs();
+    let rel_abs = dev_abs / a0.abs();
+    println!(
+        "energy_relative {e0:.6} J: relative drift {rel:e}; energy {a0:.6} J: relative drift {rel_abs:e}"
+    );
+    assert!(
+        (s.rigid.config.q - s0.config.q).amax() > 0.1,
+        "the shape must change"
+    );
+    // Same bound as the still-water energy test: integration error only.
+    assert!(rel <= 1e-6, "relative drift of energy_relative {rel:e}");
+    assert!(
+        rel_abs > 1e3 * rel,
+        "energy (absolute velocities) drifts only {rel_abs:e}: the current does not matter?"
+    );
+    // Without current the two are the same number.
+    assert_eq!(
+        robot.energy_relative(&s.rigid, &nalgebra::Vector3::zeros()),
+        robot.energy(&s.rigid)
+    );
+}
+
+#[test]
 fn energy_change_equals_joint_work() {
     // Torques held over each 1 ms step do the work tau . (q(t+h) - q(t)) exactly in that step,
     // so sum of tau_k . dq_k is the joint work, independent of the integrator. Energy change

@@ -1,9 +1,11 @@
-//! The plant's integration layer: sub-stepping, error handling, thruster saturation and lag.
+//! The plant's integration layer: sub-stepping, error handling, thruster and joint-torque
+//! saturation, thruster lag.
 
 mod common;
 
 use aiauv_dynamics::plant::{
-    DEFAULT_DT_INTERNAL, PlantInputs, PlantState, advance, applied_thrust, derivative, rk4_step,
+    DEFAULT_DT_INTERNAL, PlantInputs, PlantState, advance, applied_joint_torque, applied_thrust,
+    derivative, rk4_step,
 };
 use aiauv_dynamics::{Joints, Params, Robot, Thrusts};
 use common::Rng;
@@ -123,6 +125,47 @@ fn thrust_saturates_at_thrust_max() {
         derivative(&robot, &s, &u).zeta_dot,
         derivative(&robot, &s, &clamped).zeta_dot
     );
+}
+
+#[test]
+fn joint_torques_saturate_at_tau_q_max() {
+    // Per-joint limits (different on purpose), commands beyond them on some joints only.
+    let limits = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
+    let (robot, mut s, mut u) = setup(
+        &Params {
+            tau_q_max: limits,
+            ..Params::default()
+        },
+        47,
+    );
+    u.tau_q = Joints::from_column_slice(&[-1.5, 1.9, 9.0, -4.0, -50.0, 0.25, 7.5, -8.0]);
+    let applied = applied_joint_torque(&robot, &u);
+    assert_eq!(
+        applied.as_slice(),
+        &[-1.0, 1.9, 3.0, -4.0, -5.0, 0.25, 7.0, -8.0],
+        "clamped where beyond the limit, the command itself (bit for bit) at or within it"
+    );
+    // The applied torque is what drives the dynamics, in the derivative and in the integrator.
+    let clamped = PlantInputs {
+        tau_q: applied,
+        ..u
+    };
+    assert_eq!(
+        derivative(&robot, &s, &u).zeta_dot,
+        derivative(&robot, &s, &clamped).zeta_dot
+    );
+    assert_ne!(
+        derivative(&robot, &s, &u).zeta_dot,
+        derivative(&Robot::new(&Params::default()).unwrap(), &s, &u).zeta_dot,
+        "the limits of 1..8 N m must change something"
+    );
+    let mut s_clamped = s;
+    advance(&robot, &mut s, &u, 0.01, DEFAULT_DT_INTERNAL).unwrap();
+    advance(&robot, &mut s_clamped, &clamped, 0.01, DEFAULT_DT_INTERNAL).unwrap();
+    assert_eq!(s, s_clamped);
+    // A non-finite command stays non-finite (and is then reported by the integrator).
+    u.tau_q[2] = f64::NAN;
+    assert!(applied_joint_torque(&robot, &u)[2].is_nan());
 }
 
 #[test]

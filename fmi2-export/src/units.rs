@@ -38,6 +38,8 @@ pub const CATALOGUE: &[Unit] = &[
     si("N", 1, 1, -2, 0),
     si("N.m", 1, 2, -2, 0),
     si("N.s/m2", 1, -1, -1, 0),
+    si("N.s", 1, 1, -1, 0),
+    si("N.s2", 1, 1, 0, 0),
     si("N.m.s", 1, 2, -1, 0),
     si("N.m.s2", 1, 2, 0, 0),
     si("J", 1, 2, -2, 0),
@@ -96,6 +98,9 @@ mod tests {
         assert_eq!(e(&get("J")), e(&get("N.m")));
         assert_eq!(e(&get("N.m.s")), mul(&get("N.m"), &get("s")));
         assert_eq!(e(&get("N.m.s2")), mul(&get("N.m.s"), &get("s")));
+        // N.s = N * s, N.s2 = N.s * s (moments per metre of a rate and a squared rate).
+        assert_eq!(e(&get("N.s")), mul(&get("N"), &get("s")));
+        assert_eq!(e(&get("N.s2")), mul(&get("N.s"), &get("s")));
         // N.s/m2 = N * s / m^2.
         let n = get("N");
         assert_eq!(e(&get("N.s/m2")), (n.kg, n.m - 2, n.s + 1, 0));

@@ -35,6 +35,7 @@ ADDED_MASS_AXIAL = 0.1  # alpha
 SKIN_FRICTION_CF = 0.004
 AXIAL_FORM_CD = 0.2
 THRUST_MAX = 50.0
+TAU_Q_MAX = 20.0  # joint motor limit, every joint (dynamics/README.md, "Joint torque limit")
 M_TOTAL = RHO * sum(LINK_VOLUME)  # neutrally buoyant modules, ~83.3 kg
 M_AXIAL_ADDED = ADDED_MASS_AXIAL * RHO * math.pi * RADIUS**2 * sum(LINK_LENGTH)  # ~7.7 kg
 
@@ -69,12 +70,12 @@ def test_interface_matches_the_contract(plant):
     expected = {
         "input": vec("tau_thr", 7) + vec("tau_q", 8) + vec("current_ned", 3),
         "output": XI + ZETA + vec("ee_position", 3) + vec("ee_euler", 3)
-        + vec("thrust_applied", 7) + ["energy"],
+        + vec("thrust_applied", 7) + vec("tau_q_applied", 8) + ["energy", "energy_relative"],
         "parameter": vec("xi0", 14) + vec("zeta0", 14) + vec("link_length", 9)
         + vec("link_volume", 9)
         + ["rho", "gravity", "radius", "buoyancy_ratio", "cg_below_cb", "added_mass_axial",
            "added_mass_ca", *DISSIPATIVE, "thrust_max", "thruster_time_constant",
-           "dt_internal", "quadrature_points"],
+           "dt_internal", "quadrature_points"] + vec("tau_q_max", 8),
     }  # fmt: skip
     for causality, names in expected.items():
         for name in names:
@@ -98,7 +99,7 @@ def test_default_parameters_are_documented(plant):
         ("rho", RHO), ("gravity", GRAVITY), ("radius", RADIUS), ("buoyancy_ratio", 1.0),
         ("added_mass_axial", ADDED_MASS_AXIAL), ("skin_friction_cf", SKIN_FRICTION_CF),
         ("axial_form_cd", AXIAL_FORM_CD), ("thrust_max", THRUST_MAX),
-        ("thruster_time_constant", 0.0),
+        ("thruster_time_constant", 0.0), *zip(vec("tau_q_max", 8), [TAU_Q_MAX] * 8),
     ]:  # fmt: skip
         assert plant.start(name) == pytest.approx(value, rel=1e-12), name
 
@@ -292,6 +293,25 @@ def test_thrust_beyond_limit_is_saturated(plant):
     np.testing.assert_allclose(y[-1], np.clip(cmd, -20.0, 20.0), atol=1e-12)
 
 
+def test_joint_torque_beyond_limit_is_saturated(plant):
+    """tau_q_applied is the command clamped at +-tau_q_max[j], per joint, and the clamped
+    torque is what moves the robot."""
+    cmd = [25.0, -25.0, 3.0, 0.0, -19.5, 20.0, -1e6, 1.0]
+    names = vec("tau_q", 8)
+    _, y = plant.run({}, 0.01, 0.01, vec("tau_q_applied", 8), dict(zip(names, cmd)))
+    np.testing.assert_array_equal(y[-1], np.clip(cmd, -TAU_Q_MAX, TAU_Q_MAX))
+    limits = dict(zip(vec("tau_q_max", 8), [1.0, 2.0, 2.5, 4.0, 5.0, 6.0, 7.0, 0.5]))
+    _, y = plant.run(limits, 0.01, 0.01, vec("tau_q_applied", 8), dict(zip(names, cmd)))
+    lim = np.array(list(limits.values()))
+    np.testing.assert_array_equal(y[-1], np.clip(cmd, -lim, lim))
+    runs = {}
+    for f in (30.0, 20.0, 19.0):
+        _, y = plant.run({}, 0.01, 0.5, XI + ZETA, {"tau_q[4]": f})
+        runs[f] = y[-1]
+    assert np.abs(runs[30.0] - runs[20.0]).max() <= 1e-12
+    assert np.abs(runs[20.0] - runs[19.0]).max() > 1e-4
+
+
 def test_saturation_acts_on_the_physics(plant):
     """80 N on thruster 1 must move the robot exactly like 50 N, and unlike 49 N."""
     runs = {}
@@ -317,6 +337,28 @@ def test_energy_is_conserved_without_dissipation(plant):
     drift = np.abs(e - e[0]).max() / abs(e[0])
     assert drift <= 1e-6, f"relative energy drift {drift:.3e}"
     assert np.ptp(y[:, 2]) > 0.05, "the joints did not move: a weak test"
+
+
+def test_energy_relative_is_conserved_in_a_current(plant):
+    """The same conservative run in a constant current (all three components): the energy of
+    the motion relative to the water stays constant within 1e-6 relative over 20 s (RK4 at
+    1 ms: integration error only, measured 3e-8 in dynamics/tests/conservation.rs), while
+    `energy`, with absolute velocities, drifts by orders of magnitude more."""
+    current = {"current_ned[1]": 0.4, "current_ned[2]": -0.3, "current_ned[3]": 0.2}
+    p = {**state_params(XI0_BENT, ZETA0), **{k: 0.0 for k in DISSIPATIVE}}
+    # The current as an initial input (set before initialisation), so y[0] already sees it.
+    _, y = plant.run({**p, **current}, 0.01, 20.0, ["energy_relative", "energy", "xi[7]"])
+    e, a = y[:, 0], y[:, 1]
+    assert abs(e[0]) > 1.0, "energy_relative output is (nearly) zero"
+    drift = np.abs(e - e[0]).max() / abs(e[0])
+    drift_abs = np.abs(a - a[0]).max() / abs(a[0])
+    print(f"energy_relative drift {drift:.3e}, energy drift {drift_abs:.3e}")
+    assert drift <= 1e-6, f"relative drift of energy_relative {drift:.3e}"
+    assert drift_abs > 1e3 * drift, f"energy drifts only {drift_abs:.3e}"
+    assert np.ptp(y[:, 2]) > 0.05, "the joints did not move: a weak test"
+    # Without current the two outputs are the same number.
+    _, y0 = plant.run(p, 0.01, 0.1, ["energy_relative", "energy"])
+    np.testing.assert_array_equal(y0[:, 0], y0[:, 1])
 
 
 def test_energy_decreases_with_drag(plant):

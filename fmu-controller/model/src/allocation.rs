@@ -17,7 +17,10 @@
 //!    never exceeds the limit; saturation is reported through
 //!    [`AllocationStatus::saturated`] and the controller's anti-windup;
 //! 3. `tau_q = tau_joint - T_j(q) tau_thr`, so the joint motors cancel the
-//!    thrusters' joint torques and the joint rows are always realised exactly.
+//!    thrusters' joint torques and the joint rows are realised exactly, unless a
+//!    motor would exceed its limit +-tau_q_max[j]: then that torque is clamped
+//!    (reported through [`AllocationStatus::joint_saturated`]; the controller's
+//!    anti-windup treats it as it treats thrust saturation).
 //!
 //! The realised generalized force is returned too: the observer must be fed
 //! what the plant will actually receive, not the demand.
@@ -33,6 +36,8 @@ type Mat6x7 = SMatrix<f64, 6, 7>;
 pub struct AllocationSettings {
     /// Thrust limit f_max [N] (paper Section 4.3: 50 N).
     pub thrust_max: f64,
+    /// Torque limit of each joint motor [N m] (the plant's `tau_q_max`).
+    pub tau_q_max: Joints,
     /// Squared-singular-value threshold [N^0... dimensionless^2] of T_b T_b^T below
     /// which damping starts. T_b has entries of O(1) (forces) and O(1 m) (moments).
     pub singular_threshold: f64,
@@ -44,6 +49,7 @@ impl Default for AllocationSettings {
     fn default() -> Self {
         Self {
             thrust_max: 50.0,
+            tau_q_max: Joints::repeat(aiauv_dynamics::TAU_Q_MAX_DEFAULT),
             // sigma_min(T_b) below ~3 mm (a 3 mm lever arm per newton) counts
             // as singular. The bent Eelume has sigma_min ~ 0.02 (roll is
             // produced through lever arms of a few cm): damping above that
@@ -64,6 +70,8 @@ pub struct AllocationStatus {
     pub damping: f64,
     /// At least one thruster was at its limit.
     pub saturated: bool,
+    /// At least one joint torque was clamped at its limit.
+    pub joint_saturated: bool,
 }
 
 /// Allocation with its warm-started eigenvector estimate (the only state).
@@ -178,7 +186,11 @@ impl Allocator {
         // Step 3: joint motors take the joint rows, cancelling the thrusters'.
         let tau_joint = tau.fixed_rows::<8>(6).into_owned();
         let t_joint = t.fixed_rows::<8>(6);
-        let tau_q: Joints = tau_joint - t_joint * tau_thr;
+        let unclamped: Joints = tau_joint - t_joint * tau_thr;
+        // A torque within its limit passes bit for bit.
+        let m = &settings.tau_q_max;
+        let tau_q = Joints::from_fn(|j, _| unclamped[j].clamp(-m[j], m[j]));
+        let joint_saturated = tau_q != unclamped;
         let mut tau_realised = Vec14::zeros();
         tau_realised
             .fixed_rows_mut::<6>(0)
@@ -195,6 +207,7 @@ impl Allocator {
                 s2_min,
                 damping: mu2,
                 saturated,
+                joint_saturated,
             },
         }
     }
@@ -298,7 +311,13 @@ mod tests {
     fn saturated_demand_respects_limits_and_redistributes() {
         let t = bent_t();
         let mut alloc = Allocator::default();
-        let settings = AllocationSettings::default();
+        // Thrust saturation only: this demand's joint rows (19 N m each, plus
+        // the thrusters' joint torques to cancel) exceed the default joint
+        // limit of 20 N m, whose clamp is tested below.
+        let settings = AllocationSettings {
+            tau_q_max: Joints::repeat(1e300),
+            ..AllocationSettings::default()
+        };
         // Scale a demand until the unconstrained thrust needs ~2x the limit.
         let dir = Vec14::from_fn(|i, _| if i < 6 { i as f64 - 2.5 } else { 1.0 });
         let unsat = alloc.allocate(&t, &dir, &settings);
@@ -325,6 +344,50 @@ mod tests {
         let huge = alloc.allocate(&t, &(dir * 1e9), &settings);
         check_limits(&huge, 50.0);
         assert!(huge.tau_q.iter().all(|x| x.is_finite()));
+    }
+
+    #[test]
+    fn joint_torques_are_clamped_at_tau_q_max() {
+        let t = bent_t();
+        let mut alloc = Allocator::default();
+        let mut settings = AllocationSettings::default();
+        settings.tau_q_max[2] = 1.0;
+        // Base demand small (no thruster saturates), joint 3 asks for 4 N m, joint 5 for
+        // 30 N m (beyond the default 20), the others for 0.5 N m.
+        let mut tau = Vec14::from_fn(|i, _| if i < 6 { 1.0 } else { 0.5 });
+        tau[6 + 2] = 4.0;
+        tau[6 + 4] = -30.0;
+        let a = alloc.allocate(&t, &tau, &settings);
+        assert!(!a.status.saturated, "no thruster at its limit");
+        assert!(a.status.joint_saturated);
+        let wanted = tau.fixed_rows::<8>(6) - t.fixed_rows::<8>(6) * a.tau_thr;
+        for j in 0..8 {
+            let m = settings.tau_q_max[j];
+            assert!(
+                a.tau_q[j].abs() <= m,
+                "joint {j}: {} beyond {m}",
+                a.tau_q[j]
+            );
+            if wanted[j].abs() <= m {
+                assert_eq!(
+                    a.tau_q[j], wanted[j],
+                    "joint {j} within its limit is untouched"
+                );
+            }
+        }
+        assert_eq!((a.tau_q[2], a.tau_q[4]), (1.0, -20.0));
+        // The realised force is what the clamped motors give (the observer is fed this).
+        let joints = t.fixed_rows::<8>(6) * a.tau_thr + a.tau_q;
+        assert_eq!(a.tau_realised.fixed_rows::<8>(6).into_owned(), joints);
+        assert!((a.tau_realised[6 + 2] - 4.0).abs() > 1.0);
+        // Within every limit: not saturated, and the same numbers as without the clamp.
+        let calm = Vec14::from_fn(|i, _| if i < 6 { 1.0 } else { 0.5 });
+        let b = alloc.allocate(&t, &calm, &settings);
+        assert!(!b.status.joint_saturated);
+        assert_eq!(
+            b.tau_q,
+            calm.fixed_rows::<8>(6) - t.fixed_rows::<8>(6) * b.tau_thr
+        );
     }
 
     #[test]

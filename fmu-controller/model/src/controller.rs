@@ -145,6 +145,7 @@ impl Default for ControllerSettings {
             reference: ReferenceSettings::default(),
             allocation: AllocationSettings {
                 thrust_max: params.thrust_max,
+                tau_q_max: Joints::from(params.tau_q_max),
                 ..AllocationSettings::default()
             },
             params,
@@ -226,6 +227,14 @@ impl ControllerSettings {
                 "thrust_max = {}, expected a finite value > 0",
                 a.thrust_max
             ));
+        }
+        for (j, &m) in a.tau_q_max.iter().enumerate() {
+            if !(m.is_finite() && m > 0.0) {
+                return Err(format!(
+                    "tau_q_max[{}] = {m}, expected a finite value > 0",
+                    j + 1
+                ));
+            }
         }
         Ok(())
     }
@@ -687,8 +696,11 @@ impl Controller {
         st.tau_applied_previous = st.tau_applied;
         st.tau_applied = tau_realised;
         st.sent = [stack(&tau_thr, &tau_q), st.sent[0]];
-        if status.saturated && s.anti_windup {
-            // Anti-windup. What sigma_hat will feel is u_sta plus the
+        if (status.saturated || status.joint_saturated) && s.anti_windup {
+            // Anti-windup, on thrust and on joint-torque saturation alike (a
+            // clamped joint torque leaves a deficit in the joint rows of
+            // tau_realised - tau, as a clamped thruster does in the base rows).
+            // What sigma_hat will feel is u_sta plus the
             // acceleration deficit J M^-1 (tau_realised - tau) (the observer is
             // fed the realised force). Back-calculation: v takes the deficit,
             // so the integrator holds the achievable value instead of winding

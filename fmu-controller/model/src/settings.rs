@@ -6,7 +6,7 @@
 use crate::allocation::AllocationSettings;
 use crate::controller::{Controller, ControllerSettings, Discretization, ForceSource};
 use crate::sta::StaGains;
-use crate::types::Vec14;
+use crate::types::{Joints, Vec14};
 use crate::variables::vr;
 use aiauv_dynamics::Params;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
@@ -202,8 +202,12 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     for (k, (_, _, _, field)) in MODEL_PARAMS.iter().enumerate() {
         *field(&mut s.params) = r[vr::MODEL + k];
     }
+    s.params
+        .tau_q_max
+        .copy_from_slice(&r[vr::TAU_Q_MAX..vr::TAU_Q_MAX + 8]);
     s.allocation = AllocationSettings {
         thrust_max: s.params.thrust_max,
+        tau_q_max: Joints::from(s.params.tau_q_max),
         ..s.allocation
     };
     // A negative integer maps to 0, which validation rejects with its value.

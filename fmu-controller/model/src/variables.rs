@@ -45,7 +45,9 @@ pub mod vr {
     pub const LINK_VOLUME: usize = LINK_LENGTH + 9;
     /// First of [`crate::settings::MODEL_PARAMS`].
     pub const MODEL: usize = LINK_VOLUME + 9;
-    pub const N_REAL: usize = MODEL + crate::settings::MODEL_PARAMS.len();
+    /// `tau_q_max[1..8]`, added at the end so that no earlier value reference moves.
+    pub const TAU_Q_MAX: usize = MODEL + crate::settings::MODEL_PARAMS.len();
+    pub const N_REAL: usize = TAU_Q_MAX + 8;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -202,7 +204,9 @@ pub(crate) fn build_info() -> ModelInfo {
         b.real(
             format!("tau_q[{}]", i + 1),
             format!(
-                "Commanded torque of joint {} motor, cancelling the thrusters' joint torques (connect to the plant's tau_q[{}])",
+                "Commanded torque of joint {} motor, cancelling the thrusters' joint torques, within +-tau_q_max[{}] \
+                 (connect to the plant's tau_q[{}])",
+                i + 1,
                 i + 1,
                 i + 1
             ),
@@ -416,6 +420,21 @@ pub(crate) fn build_info() -> ModelInfo {
             *unit,
         );
     }
+    b.expect_real_at(vr::TAU_Q_MAX, "tau_q_max");
+    for (i, m) in d.params.tau_q_max.iter().enumerate() {
+        b.real(
+            format!("tau_q_max[{}]", i + 1),
+            format!(
+                "Torque limit of joint motor {} the allocation respects (set it to the plant's tau_q_max[{}])",
+                i + 1,
+                i + 1
+            ),
+            Parameter,
+            Fixed,
+            Some(*m),
+            Some("N.m"),
+        );
+    }
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     // Every Integer is a fixed parameter with a start value and a range.
@@ -454,8 +473,8 @@ pub(crate) fn build_info() -> ModelInfo {
         vr::DISCRETIZATION,
         "discretization",
         "Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with \
-         set-valued sgn (default, no numerical chattering), 0 = forward Euler (controller.md's baseline, \
-         diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)",
+         set-valued sgn (default, no numerical chattering), 0 = forward Euler (the paper's equations sampled at \
+         the step; diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)",
         1,
         0,
         1,

@@ -9,9 +9,11 @@
 //!
 //! Interface: inputs `tau_thr[1..7]`, `tau_q[1..8]`, `current_ned[1..3]`;
 //! outputs `xi[1..14]`, `zeta[1..14]`, `ee_position[1..3]`, `ee_euler[1..3]`,
-//! `thrust_applied[1..7]`, `energy`; parameters `xi0`, `zeta0`, every
-//! coefficient of the model and `dt_internal`.
+//! `thrust_applied[1..7]`, `tau_q_applied[1..8]`, `energy`, `energy_relative`;
+//! parameters `xi0`, `zeta0`, every coefficient of the model (the actuator
+//! limits `thrust_max` and `tau_q_max[1..8]` included) and `dt_internal`.
 
 pub mod model;
+pub mod variables;
 
 pub use model::{DOCUMENTATION_HTML, PlantModel};

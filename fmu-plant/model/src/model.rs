@@ -1,397 +1,17 @@
-//! The plant model behind the FMU: the variable table (one source of truth for
-//! get/set, modelDescription.xml and the GUID) and the mapping between FMI
-//! values and the dynamics library's state, parameters and integrator.
+//! The plant model behind the FMU: the mapping between FMI values (the table
+//! of [`crate::variables`]) and the dynamics library's state, parameters and
+//! integrator.
 
 use std::sync::OnceLock;
 
 use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
-use aiauv_dynamics::names::{self, Coordinate};
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
 use aiauv_dynamics::{Config, Joints, Params, Robot, State, Thrusts, Vec14};
-use fmi2_export::{
-    Capabilities, Causality, DefaultExperiment, Log, Model, ModelError, ModelInfo, Severity,
-    TableBuilder, Unit, Values, VarType, Variability,
-};
+use fmi2_export::{Log, Model, ModelError, ModelInfo, Severity, Values};
 use nalgebra::{UnitQuaternion, Vector3};
 
-/// Value references of the Real variables, in table order. The table built in
-/// [`build_info`] pushes the variables in exactly this order and checks each
-/// offset as it goes, so these constants cannot drift from the XML.
-pub mod vr {
-    pub const TAU_THR: usize = 0;
-    pub const TAU_Q: usize = TAU_THR + 7;
-    pub const CURRENT: usize = TAU_Q + 8;
-    pub const XI: usize = CURRENT + 3;
-    pub const ZETA: usize = XI + 14;
-    pub const EE_POSITION: usize = ZETA + 14;
-    pub const EE_EULER: usize = EE_POSITION + 3;
-    pub const THRUST_APPLIED: usize = EE_EULER + 3;
-    pub const TAU_Q_APPLIED: usize = THRUST_APPLIED + 7;
-    pub const ENERGY: usize = TAU_Q_APPLIED + 8;
-    pub const XI0: usize = ENERGY + 1;
-    pub const ZETA0: usize = XI0 + 14;
-    pub const LINK_LENGTH: usize = ZETA0 + 14;
-    pub const LINK_VOLUME: usize = LINK_LENGTH + 9;
-    /// First of the scalar physical parameters of [`super::SCALAR_PARAMS`].
-    pub const SCALARS: usize = LINK_VOLUME + 9;
-    pub const DT_INTERNAL: usize = SCALARS + super::SCALAR_PARAMS.len();
-    pub const N_REAL: usize = DT_INTERNAL + 1;
-
-    /// Integer value references.
-    pub const QUADRATURE_POINTS: usize = 0;
-    pub const N_INTEGER: usize = 1;
-}
-
-type ParamField = fn(&mut Params) -> &mut f64;
-
-/// Scalar physical parameters: (name, unit, description, field of `Params`).
-/// The start value of each is the dynamics library's default.
-pub const SCALAR_PARAMS: &[(&str, Option<&str>, &str, ParamField)] = &[
-    ("rho", Some("kg/m3"), "Water density", |p| &mut p.rho),
-    (
-        "gravity",
-        Some("m/s2"),
-        "Acceleration of gravity (+z in NED)",
-        |p| &mut p.gravity,
-    ),
-    (
-        "radius",
-        Some("m"),
-        "Radius of every module (cylinder)",
-        |p| &mut p.radius,
-    ),
-    (
-        "buoyancy_ratio",
-        None,
-        "Buoyancy over weight of every module: 1 = neutrally buoyant, 0 = no buoyancy",
-        |p| &mut p.buoyancy_ratio,
-    ),
-    (
-        "cg_below_cb",
-        Some("m"),
-        "Distance of each link's centre of gravity below its centre of buoyancy (link z axis)",
-        |p| &mut p.cg_below_cb,
-    ),
-    (
-        "added_mass_axial",
-        None,
-        "Axial added-mass coefficient alpha: A11 = alpha*rho*pi*r^2*L",
-        |p| &mut p.added_mass_axial,
-    ),
-    (
-        "added_mass_ca",
-        None,
-        "Transverse added-mass coefficient Ca of the cylinder (sway, heave, pitch, yaw)",
-        |p| &mut p.added_mass_ca,
-    ),
-    (
-        "drag_cross_cd",
-        None,
-        "Quadratic cross-flow drag coefficient Cd (force per metre 1/2 rho 2r Cd |v_perp| v_perp)",
-        |p| &mut p.drag_cross_cd,
-    ),
-    (
-        "drag_cross_linear",
-        Some("N.s/m2"),
-        "Linear cross-flow damping per metre of link",
-        |p| &mut p.drag_cross_linear,
-    ),
-    (
-        "skin_friction_cf",
-        None,
-        "Axial skin-friction coefficient on the wetted surface of every link",
-        |p| &mut p.skin_friction_cf,
-    ),
-    (
-        "axial_form_cd",
-        None,
-        "Axial form-drag coefficient of the two end links",
-        |p| &mut p.axial_form_cd,
-    ),
-    (
-        "roll_damping_quadratic",
-        Some("N.m.s2"),
-        "Quadratic roll damping per metre of link",
-        |p| &mut p.roll_damping_quadratic,
-    ),
-    (
-        "roll_damping_linear",
-        Some("N.m.s"),
-        "Linear roll damping per metre of link",
-        |p| &mut p.roll_damping_linear,
-    ),
-    (
-        "thrust_max",
-        Some("N"),
-        "Saturation of every thruster force",
-        |p| &mut p.thrust_max,
-    ),
-    (
-        "thruster_time_constant",
-        Some("s"),
-        "First-order thruster lag time constant (0 = ideal thrusters)",
-        |p| &mut p.thruster_time_constant,
-    ),
-];
-
-/// The description of an element of xi or zeta: its symbol, then what it is
-/// (`"x, base position north (NED)"`).
-fn describe(c: &Coordinate) -> String {
-    format!("{}, {}", c.symbol, c.meaning)
-}
-
-/// The HTML body of documentation/index.html (the generated variables table
-/// is appended by the packaging tool).
-pub const DOCUMENTATION_HTML: &str = include_str!("../doc/body.html");
-
-fn units() -> Vec<Unit> {
-    // Exponents from the one catalogue both FMUs use; this order is the XML's.
-    fmi2_export::units::units(&[
-        "m", "m/s", "m/s2", "m3", "rad", "rad/s", "s", "kg/m3", "N", "N.m", "N.s/m2", "N.m.s",
-        "N.m.s2", "J",
-    ])
-}
-
-fn build_info() -> ModelInfo {
-    let defaults = Params::default();
-    let mut b = TableBuilder::new();
-    use Causality::*;
-    use Variability::*;
-
-    b.expect_real_at(vr::TAU_THR, "tau_thr");
-    for (j, name) in names::THRUSTERS.iter().enumerate() {
-        b.real(
-            format!("tau_thr[{}]", j + 1),
-            format!("Commanded force of {name}; saturated at thrust_max"),
-            Input,
-            Continuous,
-            Some(0.0),
-            Some("N"),
-        );
-    }
-    b.expect_real_at(vr::TAU_Q, "tau_q");
-    for i in 0..8 {
-        b.real(
-            format!("tau_q[{}]", i + 1),
-            format!("Torque of the motor of joint {}", i + 1),
-            Input,
-            Continuous,
-            Some(0.0),
-            Some("N.m"),
-        );
-    }
-    b.expect_real_at(vr::CURRENT, "current_ned");
-    for (k, axis) in ["north", "east", "down"].iter().enumerate() {
-        b.real(
-            format!("current_ned[{}]", k + 1),
-            format!("Ocean current velocity, {axis} component (NED), constant and irrotational"),
-            Input,
-            Continuous,
-            Some(0.0),
-            Some("m/s"),
-        );
-    }
-    b.expect_real_at(vr::XI, "xi");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.real(
-            format!("xi[{}]", i + 1),
-            describe(c),
-            Output,
-            Continuous,
-            None,
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::ZETA, "zeta");
-    for (i, c) in names::ZETA.iter().enumerate() {
-        b.real(
-            format!("zeta[{}]", i + 1),
-            describe(c),
-            Output,
-            Continuous,
-            None,
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::EE_POSITION, "ee_position");
-    for (k, axis) in ["north", "east", "down"].iter().enumerate() {
-        b.real(
-            format!("ee_position[{}]", k + 1),
-            format!("End-effector (head tip) position, {axis} (NED)"),
-            Output,
-            Continuous,
-            None,
-            Some("m"),
-        );
-    }
-    b.expect_real_at(vr::EE_EULER, "ee_euler");
-    for (k, angle) in ["roll phi", "pitch theta", "yaw psi (continuous)"]
-        .iter()
-        .enumerate()
-    {
-        b.real(
-            format!("ee_euler[{}]", k + 1),
-            format!("End-effector orientation, {angle}"),
-            Output,
-            Continuous,
-            None,
-            Some("rad"),
-        );
-    }
-    b.expect_real_at(vr::THRUST_APPLIED, "thrust_applied");
-    for (j, name) in names::THRUSTERS.iter().enumerate() {
-        b.real(
-            format!("thrust_applied[{}]", j + 1),
-            format!("Force {name} applies now (after saturation and lag)"),
-            Output,
-            Continuous,
-            None,
-            Some("N"),
-        );
-    }
-    b.expect_real_at(vr::TAU_Q_APPLIED, "tau_q_applied");
-    for i in 0..8 {
-        b.real(
-            format!("tau_q_applied[{}]", i + 1),
-            format!(
-                "Torque joint {} motor applies now (= the input tau_q[{}]; with thrust_applied, what a \
-                 controller's observer needs whatever the master's ordering)",
-                i + 1,
-                i + 1
-            ),
-            Output,
-            Continuous,
-            None,
-            Some("N.m"),
-        );
-    }
-    b.expect_real_at(vr::ENERGY, "energy");
-    b.real(
-        "energy",
-        "Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy",
-        Output,
-        Continuous,
-        None,
-        Some("J"),
-    );
-    b.expect_real_at(vr::XI0, "xi0");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.real(
-            format!("xi0[{}]", i + 1),
-            format!("Initial value of {}", describe(c)),
-            Parameter,
-            Fixed,
-            Some(0.0),
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::ZETA0, "zeta0");
-    for (i, c) in names::ZETA.iter().enumerate() {
-        b.real(
-            format!("zeta0[{}]", i + 1),
-            format!("Initial value of {}", describe(c)),
-            Parameter,
-            Fixed,
-            Some(0.0),
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::LINK_LENGTH, "link_length");
-    for (i, l) in defaults.link_length.iter().enumerate() {
-        b.real(
-            format!("link_length[{}]", i + 1),
-            format!("Length of link {} (paper Table 1)", i + 1),
-            Parameter,
-            Fixed,
-            Some(*l),
-            Some("m"),
-        );
-    }
-    b.expect_real_at(vr::LINK_VOLUME, "link_volume");
-    for (i, v) in defaults.link_volume.iter().enumerate() {
-        b.real(
-            format!("link_volume[{}]", i + 1),
-            format!(
-                "Displaced volume of link {} (paper Table 1 corrected: its volumes are 10x too large)",
-                i + 1
-            ),
-            Parameter,
-            Fixed,
-            Some(*v),
-            Some("m3"),
-        );
-    }
-    b.expect_real_at(vr::SCALARS, "scalar parameters");
-    for (name, unit, desc, field) in SCALAR_PARAMS {
-        let mut p = defaults.clone();
-        let start = *field(&mut p);
-        b.real(
-            name.to_string(),
-            desc.to_string(),
-            Parameter,
-            Fixed,
-            Some(start),
-            *unit,
-        );
-    }
-    b.expect_real_at(vr::DT_INTERNAL, "dt_internal");
-    b.push(
-        "dt_internal",
-        "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this",
-        Parameter,
-        Fixed,
-        VarType::Real {
-            start: Some(plant::DEFAULT_DT_INTERNAL),
-            unit: Some("s"),
-            min: Some(DT_INTERNAL_MIN),
-            max: None,
-        },
-    );
-    b.expect_real_at(vr::N_REAL, "end of Real variables");
-
-    b.expect_integer_at(vr::QUADRATURE_POINTS, "quadrature_points");
-    b.push(
-        "quadrature_points",
-        "Gauss-Legendre points per link for the cross-flow drag integral",
-        Parameter,
-        Fixed,
-        VarType::Integer {
-            start: Some(defaults.quadrature_points as i32),
-            min: Some(1),
-            max: Some(aiauv_dynamics::MAX_QUADRATURE_POINTS as i32),
-        },
-    );
-    b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
-
-    ModelInfo {
-        model_name: "aiauv_plant",
-        model_identifier: "aiauv_plant",
-        description: "Eelume-class articulated intervention AUV: 9-link floating-base chain \
-                      (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, \
-                      gravity and buoyancy, ocean current and 7 thrusters \
-                      (Borlaug, Pettersen, Gravdahl)",
-        author: "AIAUV co-simulation team",
-        version: env!("CARGO_PKG_VERSION"),
-        copyright: "AIAUV co-simulation team",
-        license: "MIT OR Apache-2.0",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 20.0,
-            step_size: 1e-3,
-        },
-        units: units(),
-        log_categories: vec![(
-            "logPlant",
-            "Plant model messages (parameters, numerical faults)",
-        )],
-        capabilities: Capabilities {
-            can_handle_variable_communication_step_size: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-        },
-        variables: b.finish(),
-    }
-}
+use crate::variables::build_info;
+pub use crate::variables::{DOCUMENTATION_HTML, DT_INTERNAL_MIN, SCALAR_PARAMS, vr};
 
 /// The plant FMU's model: the dynamics library's robot and plant state, plus
 /// what is needed to keep the Euler-angle outputs continuous.
@@ -403,6 +23,12 @@ pub struct PlantModel {
     /// Euler angles last reported, so that phi and psi are unwrapped against them.
     euler: Vector3<f64>,
     dt_internal: f64,
+    /// Which joints' saturation has been reported (see [`PlantModel::report_saturation`]).
+    joint_saturated: [bool; 8],
+    /// The current the state was last advanced with (the initial `current_ned` at
+    /// initialization): `energy_relative` is relative to it, so that a newly set input,
+    /// refused at the next step if it is not finite, never makes an output NaN.
+    current: Vector3<f64>,
 }
 
 fn params_from(values: &Values) -> Params {
@@ -414,6 +40,8 @@ fn params_from(values: &Values) -> Params {
     for (k, (_, _, _, field)) in SCALAR_PARAMS.iter().enumerate() {
         *field(&mut p) = values.real[vr::SCALARS + k];
     }
+    p.tau_q_max
+        .copy_from_slice(&values.real[vr::TAU_Q_MAX..vr::TAU_Q_MAX + 8]);
     p.quadrature_points = values.integer[vr::QUADRATURE_POINTS].max(0) as usize;
     p
 }
@@ -459,8 +87,11 @@ fn first_non_finite(values: &Values, range: std::ops::Range<usize>) -> Option<(&
 
 /// Inputs: the thrust, torque and current inputs.
 const INPUTS: std::ops::Range<usize> = vr::TAU_THR..vr::XI;
-/// Outputs: everything from `xi[1]` to `energy`.
-const OUTPUTS: std::ops::Range<usize> = vr::XI..vr::XI0;
+/// Outputs: everything from `xi[1]` to `energy`, and `energy_relative`.
+const OUTPUTS: [std::ops::Range<usize>; 2] = [
+    vr::XI..vr::XI0,
+    vr::ENERGY_RELATIVE..vr::ENERGY_RELATIVE + 1,
+];
 /// The initial state parameters `xi0`, `zeta0`.
 const INITIAL_STATE: std::ops::Range<usize> = vr::XI0..vr::LINK_LENGTH;
 
@@ -469,13 +100,21 @@ const INITIAL_STATE: std::ops::Range<usize> = vr::XI0..vr::LINK_LENGTH;
 /// hanging the master. 1e6 RK4 steps take a few seconds.
 pub const MAX_SUBSTEPS: f64 = 1e6;
 
-/// Smallest accepted `dt_internal` [s].
-pub const DT_INTERNAL_MIN: f64 = 1e-7;
-
 fn check_inputs(values: &Values) -> Result<(), ModelError> {
     match first_non_finite(values, INPUTS) {
         Some((name, x)) => Err(ModelError::Error(format!(
             "input {name} is {x}, expected a finite number"
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The initial current: `energy_relative` is computed with it from initialization on.
+fn check_initial_current(values: &Values) -> Result<(), ModelError> {
+    match first_non_finite(values, vr::CURRENT..vr::CURRENT + 3) {
+        Some((name, x)) => Err(ModelError::Error(format!(
+            "input {name} is {x} at initialization, expected a finite number (energy_relative is \
+             computed with it)"
         ))),
         None => Ok(()),
     }
@@ -505,7 +144,10 @@ fn check_initial_state(values: &Values) -> Result<(), ModelError> {
 
 /// A model whose outputs are not finite must not report fmi2OK.
 fn check_outputs(values: &Values, when: std::fmt::Arguments<'_>) -> Result<(), ModelError> {
-    match first_non_finite(values, OUTPUTS) {
+    match OUTPUTS
+        .iter()
+        .find_map(|range| first_non_finite(values, range.clone()))
+    {
         Some((name, x)) => Err(ModelError::Error(format!(
             "output {name} became {x} {when}; the state is kept as it was before"
         ))),
@@ -516,6 +158,8 @@ fn check_outputs(values: &Values, when: std::fmt::Arguments<'_>) -> Result<(), M
 impl PlantModel {
     /// Writes every output from the current state; no allocation.
     fn write_outputs(&mut self, robot: &Robot, values: &mut Values) {
+        // Outputs depend on the state, the parameters, the commands (saturated) and the current
+        // of the state, never on a current_ned set since the last step.
         let inputs = inputs_from(values);
         let s = &self.state.rigid;
         self.euler = euler_from_quaternion(&s.config.orientation, Some(&self.euler));
@@ -534,8 +178,10 @@ impl PlantModel {
         r[vr::EE_EULER..vr::EE_EULER + 3].copy_from_slice(ee_euler.as_slice());
         let applied = plant::applied_thrust(robot, &self.state, &inputs);
         r[vr::THRUST_APPLIED..vr::THRUST_APPLIED + 7].copy_from_slice(applied.as_slice());
-        r[vr::TAU_Q_APPLIED..vr::TAU_Q_APPLIED + 8].copy_from_slice(inputs.tau_q.as_slice());
+        let tau_q = plant::applied_joint_torque(robot, &inputs);
+        r[vr::TAU_Q_APPLIED..vr::TAU_Q_APPLIED + 8].copy_from_slice(tau_q.as_slice());
         r[vr::ENERGY] = robot.energy(s);
+        r[vr::ENERGY_RELATIVE] = robot.energy_relative(s, &self.current);
     }
 }
 
@@ -561,6 +207,8 @@ impl Model for PlantModel {
             },
             euler: Vector3::zeros(),
             dt_internal: plant::DEFAULT_DT_INTERNAL,
+            joint_saturated: [false; 8],
+            current: Vector3::zeros(),
         }
     }
 
@@ -578,14 +226,17 @@ impl Model for PlantModel {
             )));
         }
         check_initial_state(values)?;
+        check_initial_current(values)?;
         let (state, eta2) = initial_state(values);
         self.state = state;
+        self.current = inputs_from(values).current_ned;
         // Ideal thrusters apply the (saturated) command from t = 0; lagged ones start at rest.
         if robot.params().thruster_time_constant == 0.0 {
             self.state.thrust = plant::applied_thrust(&robot, &self.state, &inputs_from(values));
         }
         self.euler = eta2;
         self.dt_internal = dt;
+        self.joint_saturated = [false; 8];
         log.log(
             Severity::Info,
             "logPlant",
@@ -615,8 +266,10 @@ impl Model for PlantModel {
                 let robot = Robot::new(&params_from(values))
                     .map_err(|e| ModelError::Error(format!("invalid plant parameter: {e}")))?;
                 check_initial_state(values)?;
+                check_initial_current(values)?;
                 let (state, eta2) = initial_state(values);
                 self.state = state;
+                self.current = inputs_from(values).current_ned;
                 self.euler = eta2;
                 self.write_outputs(&robot, values);
                 check_outputs(values, format_args!("in initialization mode"))
@@ -629,7 +282,7 @@ impl Model for PlantModel {
         values: &mut Values,
         t: f64,
         h: f64,
-        _log: &mut dyn Log,
+        log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         check_inputs(values)?;
         let substeps = (h / self.dt_internal).ceil();
@@ -647,6 +300,8 @@ impl Model for PlantModel {
         let result = plant::advance(&robot, &mut self.state, &inputs, h, self.dt_internal);
         let outcome = match result {
             Ok(()) => {
+                self.current = inputs.current_ned;
+                self.report_saturation(&robot, &inputs, t, log);
                 self.write_outputs(&robot, values);
                 check_outputs(
                     values,
@@ -673,11 +328,13 @@ impl Model for PlantModel {
         out.extend_from_slice(s.thrust.as_slice());
         out.extend_from_slice(self.euler.as_slice());
         out.push(self.dt_internal);
+        out.extend(self.joint_saturated.map(f64::from));
+        out.extend_from_slice(self.current.as_slice());
         out.push(if self.robot.is_some() { 1.0 } else { 0.0 });
     }
 
     fn deserialize_state(&mut self, data: &[f64], values: &Values) -> Result<(), ModelError> {
-        const LEN: usize = 3 + 4 + 8 + 14 + 7 + 3 + 1 + 1;
+        const LEN: usize = 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1;
         if data.len() != LEN {
             return Err(ModelError::Error(format!(
                 "plant state has {} numbers, expected {LEN}",
@@ -719,37 +376,65 @@ impl Model for PlantModel {
         };
         self.euler = Vector3::from_column_slice(&data[36..39]);
         self.dt_internal = data[39];
+        self.joint_saturated = std::array::from_fn(|j| data[40 + j] == 1.0);
+        self.current = Vector3::from_column_slice(&data[48..51]);
         self.robot = robot;
         Ok(())
     }
 }
 
 impl PlantModel {
+    /// Joint-torque saturation, logged as the controller logs its thrust saturation
+    /// (`status.rs` of aiauv-controller-model): once when it starts, with the joint, the
+    /// commanded and applied torques and the time, and once when that joint is back within
+    /// its limit, not every step. Called after a successful step from `t` over which
+    /// `inputs` were applied.
+    fn report_saturation(
+        &mut self,
+        robot: &Robot,
+        inputs: &PlantInputs,
+        t: f64,
+        log: &mut dyn Log,
+    ) {
+        let applied = plant::applied_joint_torque(robot, inputs);
+        for j in 0..8 {
+            let sat = applied[j] != inputs.tau_q[j];
+            if sat == self.joint_saturated[j] {
+                continue;
+            }
+            if sat {
+                log.log(
+                    Severity::Warning,
+                    "logPlant",
+                    format_args!(
+                        "joint {} torque saturated from t = {t} s: commanded tau_q[{}] = {} N.m, applied {} N.m \
+                         (tau_q_max[{}] = {} N.m)",
+                        j + 1,
+                        j + 1,
+                        inputs.tau_q[j],
+                        applied[j],
+                        j + 1,
+                        robot.params().tau_q_max[j]
+                    ),
+                );
+            } else {
+                log.log(
+                    Severity::Info,
+                    "logPlant",
+                    format_args!(
+                        "joint {} torque back within tau_q_max[{}] at t = {t} s",
+                        j + 1,
+                        j + 1
+                    ),
+                );
+            }
+            self.joint_saturated[j] = sat;
+        }
+    }
+
     fn write_outputs_initialized(&mut self, values: &mut Values) {
         let robot = self.robot.take().expect("called when initialised");
         self.write_outputs(&robot, values);
         self.robot = Some(robot);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_layout_matches_value_reference_constants() {
-        let info = PlantModel::info();
-        let reals = info
-            .variables
-            .iter()
-            .filter(|v| matches!(v.var_type, VarType::Real { .. }));
-        assert_eq!(reals.count(), vr::N_REAL);
-        let by_name = |n: &str| info.variable(n).unwrap().value_reference as usize;
-        assert_eq!(by_name("tau_thr[1]"), vr::TAU_THR);
-        assert_eq!(by_name("xi[1]"), vr::XI);
-        assert_eq!(by_name("zeta[14]"), vr::ZETA + 13);
-        assert_eq!(by_name("energy"), vr::ENERGY);
-        assert_eq!(by_name("rho"), vr::SCALARS);
-        assert_eq!(by_name("dt_internal"), vr::DT_INTERNAL);
     }
 }

@@ -151,28 +151,54 @@ fn plant_huge_joint_torques_end_in_a_clean_error() {
         })
         .collect();
     let inputs: Vec<(&str, f64)> = torques.iter().map(|(n, x)| (n.as_str(), *x)).collect();
-    let (ok_steps, message) = stress(fmu, "tau_q = +-1e300", &[], &inputs, 20).unwrap();
+    // The motors' saturation moved out of the way, as thrust_max is above.
+    let limits: Vec<(String, f64)> = (1..=8)
+        .map(|j| (format!("tau_q_max[{j}]"), 1e300))
+        .collect();
+    let params: Vec<(&str, f64)> = limits.iter().map(|(n, x)| (n.as_str(), *x)).collect();
+    let (ok_steps, message) = stress(
+        fmu,
+        "tau_q_max = 1e300, tau_q = +-1e300",
+        &params,
+        &inputs,
+        20,
+    )
+    .unwrap();
     let message = message
         .unwrap_or_else(|| panic!("1e300 N.m joint torques ran {ok_steps} steps without a fault"));
     eprintln!("plant, 1e300 N.m torques: failed after {ok_steps} good steps: {message}");
 }
 
 /// Every input of each FMU at magnitudes 1e0 .. 1e300 (and both signs), with
-/// the plant's thrust saturation moved to 1e300: each case runs cleanly or
-/// fails cleanly, never lies.
+/// the plant's thrust and joint-torque saturation moved to 1e300: each case
+/// runs cleanly or fails cleanly, never lies.
 #[test]
 fn magnitude_sweep_never_reports_non_finite_outputs_with_ok() {
     let steps = aiauv_conformance::budget::count(10, 3);
     let mut failed = 0;
     let mut cases = 0;
     let mut lies = Vec::new();
+    const LIMITS: [&str; 9] = [
+        "thrust_max",
+        "tau_q_max[1]",
+        "tau_q_max[2]",
+        "tau_q_max[3]",
+        "tau_q_max[4]",
+        "tau_q_max[5]",
+        "tau_q_max[6]",
+        "tau_q_max[7]",
+        "tau_q_max[8]",
+    ];
     each_fmu(|fmu| {
-        let params: Vec<(&str, f64)> =
-            if fmu.md.variables.iter().any(|v| v.name == "thrust_max") && fmu.id == "aiauv_plant" {
-                vec![("thrust_max", 1e300)]
-            } else {
-                vec![]
-            };
+        let params: Vec<(&str, f64)> = if fmu.id == "aiauv_plant" {
+            LIMITS
+                .iter()
+                .filter(|n| fmu.md.variables.iter().any(|v| v.name == **n))
+                .map(|n| (*n, 1e300))
+                .collect()
+        } else {
+            vec![]
+        };
         for v in fmu.md.reals("input") {
             for e in (0..=300).step_by(aiauv_conformance::budget::count(20, 100)) {
                 for sign in [1.0, -1.0] {
