@@ -724,9 +724,12 @@ def test_bad_inputs_exit_cleanly(master_bin, ssp, tmp_path):
 
 
 def test_a_failing_fmu_keeps_partial_results(master_bin, ssp, tmp_path):
-    # Pitched up by 1.5 rad at 1 rad/s: the Euler singularity of eq. (5) is reached mid-run.
+    # Pitched up by 1.5 rad at 1 rad/s with the joint motors' limits lifted (with them, 20 N m,
+    # the loop stays bounded): the demanded joint torques make the plant's state non-finite
+    # within a few steps, and the plant refuses the step.
     out = tmp_path / "failed"
     sets = ["plant.xi0[5]=1.5", "plant.zeta0[5]=1.0", "controller.xi[5]=1.5"]
+    sets += [f"{c}.tau_q_max[{j}]=1e300" for j in range(1, 9) for c in ("plant", "controller")]
     args = [a for s in sets for a in ("--set", s)]
     proc = run_rust(master_bin, ssp, out, "--stop", "1", "--no-plots", *args)
     assert proc.returncode == 1, proc.stderr

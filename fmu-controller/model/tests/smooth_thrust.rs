@@ -67,13 +67,10 @@ struct Trace {
 
 #[derive(Clone, Copy)]
 struct Signals {
-    xi: Vec14,
-    x2_hat: Vec14,
     x3_hat: Vec14,
     sigma: Vec14,
     u_sta: Vec14,
     v: Vec14,
-    tau: Vec14,
     tau_thr: [f64; 7],
 }
 
@@ -123,13 +120,10 @@ fn run(settings: ControllerSettings, jacobi: bool, record: bool) -> Trace {
         if record {
             let st = ctl.state().unwrap();
             trace.signals.push(Signals {
-                xi,
-                x2_hat: st.observer.x2_hat,
                 x3_hat: st.observer.x3_hat,
                 sigma: out.sigma,
                 u_sta: st.u_sta_sent,
                 v: st.sta.v,
-                tau: out.tau,
                 tau_thr: out.tau_thr.into(),
             });
         }
@@ -169,6 +163,13 @@ fn thruster_steadiness(t: &Trace) -> [(f64, f64); 7] {
 /// The required steadiness (issue 10, item 2).
 const PP_MAX: f64 = 0.5;
 const TV_MAX: f64 = 20.0;
+/// Bounds of the_loop_signals_are_steady_after_settling [unit per second]:
+/// 10x the measured worst channel of either ordering (x3_hat 7.68e-5 in
+/// both, the slow drift of the disturbance estimate; sigma 1.88e-10 and
+/// u_sta, v 1.88e-7 in Jacobi, 1.35e-10 and 1.35e-7 in Gauss-Seidel).
+const BOUND_X3: f64 = 7.7e-4;
+const BOUND_SIGMA: f64 = 1.9e-9;
+const BOUND_U: f64 = 1.9e-6;
 
 #[test]
 fn thrusters_are_steady_after_settling_in_both_orderings() {
@@ -221,57 +222,37 @@ fn dominant_line(x: &[f64]) -> (f64, f64) {
     best
 }
 
-/// Where the oscillation appears: p-p, TV and the dominant line of every
-/// signal of the loop over the window, per channel (run with
-/// `--ignored --nocapture`).
+/// The loop's inner signals are steady too, in both orderings: the largest
+/// total variation per second over the last 5 s, over the 14 channels, of
+/// x3_hat, sigma, u_sta and v. The chattering loop had x3_hat at 4.5 /s and
+/// u_sta switching every step (v's total variation was beta per second: 5.0
+/// on the joints); the bounds are 10x the values measured with the exact
+/// hold prediction (printed by the test).
 #[test]
-#[ignore]
-fn where_the_oscillation_appears() {
+fn the_loop_signals_are_steady_after_settling() {
+    type Get = fn(&Signals) -> Vec14;
+    let sig: [(&str, Get, f64); 4] = [
+        ("x3_hat", |s| s.x3_hat, BOUND_X3),
+        ("sigma", |s| s.sigma, BOUND_SIGMA),
+        ("u_sta", |s| s.u_sta, BOUND_U),
+        ("v", |s| s.v, BOUND_U),
+    ];
+    let mut failures = Vec::new();
     for (name, jacobi) in [("Gauss-Seidel", false), ("Jacobi", true)] {
         let t = run(system_settings(), jacobi, true);
         let n0 = t.signals.len() - (WINDOW / H).round() as usize;
         let w = &t.signals[n0..];
-        type Get = fn(&Signals) -> Vec14;
-        let sig: [(&str, Get); 7] = [
-            ("xi (measured)", |s| s.xi),
-            ("x2_hat", |s| s.x2_hat),
-            ("x3_hat", |s| s.x3_hat),
-            ("sigma", |s| s.sigma),
-            ("u_sta", |s| s.u_sta),
-            ("v", |s| s.v),
-            ("tau", |s| s.tau),
-        ];
-        eprintln!("== {name}");
-        for (label, get) in sig {
-            eprintln!("  {label}: channel: p-p, TV/s, dominant line (amplitude @ Hz)");
-            for c in 0..14 {
-                let x: Vec<f64> = w.iter().map(|s| get(s)[c]).collect();
-                let (pp, tv) = pp_tv(x.iter().copied(), WINDOW);
-                let (a, f) = if c < 14 && matches!(c, 0 | 3 | 6 | 9 | 13) {
-                    dominant_line(&x)
-                } else {
-                    (f64::NAN, f64::NAN)
-                };
-                eprintln!("    {:2}: {pp:.3e} {tv:.3e} {a:.2e} @ {f:.0}", c + 1);
+        for (label, get, bound) in sig {
+            let worst = (0..14)
+                .map(|c| pp_tv(w.iter().map(|s| get(s)[c]), WINDOW).1)
+                .fold(0.0, f64::max);
+            eprintln!("{name}: {label}: largest TV {worst:.3e} /s (bound {bound:e})");
+            if worst.is_nan() || worst > bound {
+                failures.push(format!("{name} {label}: TV {worst:e} /s > {bound:e}"));
             }
         }
-        for i in 0..7 {
-            let x: Vec<f64> = w.iter().map(|s| s.tau_thr[i]).collect();
-            let (pp, tv) = pp_tv(x.iter().copied(), WINDOW);
-            let (a, f) = dominant_line(&x);
-            eprintln!(
-                "  tau_thr {}: p-p {pp:.3} N, TV {tv:.1} N/s, line {a:.3} N @ {f:.0} Hz",
-                i + 1
-            );
-        }
-        // Sample-to-sample: a few steps of thruster 5 and of the inputs of
-        // the law at the end of the run.
-        eprintln!("  last 12 steps: tau_thr5, x3_hat[q5], x2_hat[q5], sigma[q5], u_sta[q5]");
-        for s in &w[w.len() - 12..] {
-            eprintln!(
-                "    {:+.4} {:+.6e} {:+.6e} {:+.6e} {:+.6e}",
-                s.tau_thr[4], s.x3_hat[10], s.x2_hat[10], s.sigma[10], s.u_sta[10]
-            );
-        }
+        let (a, f) = dominant_line(&w.iter().map(|s| s.tau_thr[4]).collect::<Vec<_>>());
+        eprintln!("{name}: thruster 5's largest spectral line {a:.2e} N at {f:.0} Hz");
     }
+    assert!(failures.is_empty(), "{failures:#?}");
 }
