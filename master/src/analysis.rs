@@ -257,7 +257,11 @@ pub fn analyse(o: &RunOutcome, criterion: SettleCriterion) -> Result<Analysis, S
             let row = o.row(r);
             let p = Vector3::new(row[ee_p[0]], row[ee_p[1]], row[ee_p[2]]);
             let rot = rotation([row[ee_e[0]], row[ee_e[1]], row[ee_e[2]]]);
-            ee_error.push((row[0], (p_sp - p).norm(), (r_sp * rot.inverse()).angle()));
+            ee_error.push((
+                row[0],
+                (p_sp - p).norm(),
+                rotation_angle(&(r_sp * rot.inverse())),
+            ));
         }
     }
 
@@ -351,4 +355,35 @@ pub fn analyse(o: &RunOutcome, criterion: SettleCriterion) -> Result<Analysis, S
         thrusters,
         ee_error,
     })
+}
+
+/// The angle of a rotation [rad], 0..pi. nalgebra's `angle()` is
+/// acos((trace - 1) / 2), which is NaN when rounding puts the argument a few
+/// ulps above 1 at (near) zero error; clamped here, so a settled end-effector
+/// reads 1e-9 rad rather than NaN (found with a 0.5 m/s current).
+fn rotation_angle(r: &nalgebra::Rotation3<f64>) -> f64 {
+    ((r.matrix().trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Matrix3, Rotation3, Vector3};
+
+    use super::rotation_angle;
+
+    /// Rounding can put the trace of a product of two equal rotations above 3:
+    /// the angle is then 0, not NaN; elsewhere it is the rotation's angle.
+    #[test]
+    fn rotation_angle_is_finite_at_zero_error() {
+        let r = Rotation3::from_matrix_unchecked(Matrix3::from_diagonal_element(1.0_f64 + 2e-16));
+        assert!(
+            r.angle().is_nan(),
+            "nalgebra's acos of a trace just above 3"
+        );
+        assert_eq!(rotation_angle(&r), 0.0);
+        let r = Rotation3::from_axis_angle(&Vector3::z_axis(), 0.3);
+        assert!((rotation_angle(&r) - 0.3).abs() < 1e-15);
+        let r = Rotation3::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+        assert!((rotation_angle(&r) - std::f64::consts::PI).abs() < 1e-7);
+    }
 }
