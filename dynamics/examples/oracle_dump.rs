@@ -25,37 +25,11 @@
 use std::fmt::Write as _;
 
 use aiauv_dynamics::{Config, Joints, N_DOF, Params, Robot, State, Vec14};
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
-/// SplitMix64 (Steele, Lea and Flood 2014): a tiny seeded generator, enough for test states.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [-a, a).
-    fn sym(&mut self, a: f64) -> f64 {
-        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        a * (2.0 * unit - 1.0)
-    }
-
-    /// Uniformly distributed rotation: a normalised 4-vector drawn uniformly in the unit ball.
-    fn orientation(&mut self) -> UnitQuaternion<f64> {
-        loop {
-            let (w, x, y, z) = (self.sym(1.0), self.sym(1.0), self.sym(1.0), self.sym(1.0));
-            let n2 = w * w + x * x + y * y + z * z;
-            if n2 > 1e-4 && n2 <= 1.0 {
-                return UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z));
-            }
-        }
-    }
-}
+// The seeded generator of the integration tests (SplitMix64), one copy for both.
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn vec_json(v: &[f64]) -> String {
     let items: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
@@ -131,7 +105,7 @@ fn main() {
         params.gravity,
     );
 
-    let mut rng = SplitMix64(seed);
+    let mut rng = common::Rng::new(seed);
     for n in 0..n_states {
         let eta1 = Vector3::new(rng.sym(5.0), rng.sym(5.0), rng.sym(5.0));
         let orientation = rng.orientation();
