@@ -267,6 +267,9 @@ fn stale_or_broken_fmus_are_refused_before_any_call() {
 /// an FMU fails mid-run. The master keeps the rows it reached.
 #[test]
 fn fmu_failing_mid_run_keeps_partial_results() {
+    // Pitched up by 1.5 rad at 1 rad/s with the joint motors' limits lifted
+    // (with them, 20 N m, the loop stays bounded): the demanded joint torques
+    // make the plant's state non-finite within a few steps.
     let mut o = opts(1.0);
     for (c, v, x) in [
         ("plant", "xi0[5]", 1.5),
@@ -274,6 +277,12 @@ fn fmu_failing_mid_run_keeps_partial_results() {
         ("controller", "xi[5]", 1.5),
     ] {
         o.overrides.push((c.into(), v.into(), ParamValue::Real(x)));
+    }
+    for j in 1..=8 {
+        for c in ["plant", "controller"] {
+            o.overrides
+                .push((c.into(), format!("tau_q_max[{j}]"), ParamValue::Real(1e300)));
+        }
     }
     let out = run(&o).expect("starts");
     let Some(MasterError::FmiCall {
