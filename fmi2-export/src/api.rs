@@ -248,12 +248,12 @@ pub unsafe fn instantiate<M: Model>(
             info,
             logging_on != 0,
         );
-        let Some(name) = name else {
+        if name.is_none() {
             log.error(format_args!(
                 "fmi2Instantiate: instanceName is NULL or not UTF-8, expected a name"
             ));
             return std::ptr::null_mut();
-        };
+        }
         if fmu_type != fmi2CoSimulation {
             let what = if fmu_type == fmi2ModelExchange {
                 "fmi2ModelExchange"
@@ -294,23 +294,21 @@ pub unsafe fn instantiate<M: Model>(
                 return std::ptr::null_mut();
             }
         }
+        // The models read no resources, so the location is only checked: a
+        // master that sends an unusable one is told, and instantiation goes on.
         // SAFETY: NUL-terminated string or null.
-        let resource_location = match unsafe { c_str(fmu_resource_location) } {
-            None => None,
-            Some(uri) => {
-                let p = parse_resource_location(uri);
-                if p.is_none() {
-                    log.emit(
-                        fmi2Status::fmi2Warning,
-                        "logStatusWarning",
-                        format_args!("fmi2Instantiate: fmuResourceLocation `{uri}` is not a local file URI; ignored"),
-                    );
-                }
-                p
-            }
-        };
-        let _ = name;
-        let inst = Box::new(Instance::<M>::new(log, guid, resource_location));
+        if let Some(uri) = unsafe { c_str(fmu_resource_location) }
+            && parse_resource_location(uri).is_none()
+        {
+            log.emit(
+                fmi2Status::fmi2Warning,
+                "logStatusWarning",
+                format_args!(
+                    "fmi2Instantiate: fmuResourceLocation `{uri}` is not a local file URI; ignored"
+                ),
+            );
+        }
+        let inst = Box::new(Instance::<M>::new(log, guid));
         Box::into_raw(inst).cast::<c_void>()
     }));
     result.unwrap_or(std::ptr::null_mut())

@@ -4,7 +4,6 @@
 //! return `Outcome` and log their own error messages.
 
 use std::any::TypeId;
-use std::path::PathBuf;
 
 use crate::logging::Logger;
 use crate::model::{
@@ -164,9 +163,6 @@ pub struct Instance<M: Model> {
     pub(crate) log: Logger,
     pub(crate) info: &'static ModelInfo,
     pub(crate) guid: String,
-    /// fmuResourceLocation as a path (`None` when the master gave none or a
-    /// non-file URI).
-    pub(crate) resource_location: Option<PathBuf>,
     /// Table index of each variable, by value reference, per base type.
     real_vars: Vec<usize>,
     integer_vars: Vec<usize>,
@@ -176,11 +172,7 @@ pub struct Instance<M: Model> {
 impl<M: Model> Instance<M> {
     /// `info` must have passed [`crate::validate::validate`] (value references
     /// contiguous per type), which fmi2Instantiate checks first.
-    pub(crate) fn new(
-        log: Logger,
-        guid: String,
-        resource_location: Option<PathBuf>,
-    ) -> Instance<M> {
+    pub(crate) fn new(log: Logger, guid: String) -> Instance<M> {
         let info = M::info();
         let start = start_values(info);
         let mut real_vars = Vec::new();
@@ -204,16 +196,10 @@ impl<M: Model> Instance<M> {
             log,
             info,
             guid,
-            resource_location,
             real_vars,
             integer_vars,
             boolean_vars,
         }
-    }
-
-    /// The model's resource folder, from fmuResourceLocation.
-    pub fn resource_location(&self) -> Option<&std::path::Path> {
-        self.resource_location.as_deref()
     }
 
     pub(crate) fn fail(
