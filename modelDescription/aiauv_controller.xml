@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{21624456-9f60-8d88-a869-18a34f8ffb84}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{869a80c1-d9c0-81ff-a885-54388fd42c86}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -69,46 +69,46 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="xi[7]" valueReference="6" description="Measured configuration q1 (connect from the plant&apos;s xi[7])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.35"/>
     </ScalarVariable>
     <ScalarVariable name="xi[8]" valueReference="7" description="Measured configuration q2 (connect from the plant&apos;s xi[8])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.25"/>
     </ScalarVariable>
     <ScalarVariable name="xi[9]" valueReference="8" description="Measured configuration q3 (connect from the plant&apos;s xi[9])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="xi[10]" valueReference="9" description="Measured configuration q4 (connect from the plant&apos;s xi[10])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="xi[11]" valueReference="10" description="Measured configuration q5 (connect from the plant&apos;s xi[11])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.3"/>
     </ScalarVariable>
     <ScalarVariable name="xi[12]" valueReference="11" description="Measured configuration q6 (connect from the plant&apos;s xi[12])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.2"/>
     </ScalarVariable>
     <ScalarVariable name="xi[13]" valueReference="12" description="Measured configuration q7 (connect from the plant&apos;s xi[13])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="xi[14]" valueReference="13" description="Measured configuration q8 (connect from the plant&apos;s xi[14])" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="ee_setpoint_position[1]" valueReference="14" description="End-effector set-point position, north (NED)" causality="input" variability="continuous">
-      <Real unit="m" start="3.29"/>
+      <Real unit="m" start="2.826711"/>
     </ScalarVariable>
     <ScalarVariable name="ee_setpoint_position[2]" valueReference="15" description="End-effector set-point position, east (NED)" causality="input" variability="continuous">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" start="1.072058"/>
     </ScalarVariable>
     <ScalarVariable name="ee_setpoint_position[3]" valueReference="16" description="End-effector set-point position, down (NED)" causality="input" variability="continuous">
-      <Real unit="m" start="0.2"/>
+      <Real unit="m" start="0.399203"/>
     </ScalarVariable>
     <ScalarVariable name="ee_setpoint_euler[1]" valueReference="17" description="End-effector set-point orientation, roll phi (R = Rz(psi) Ry(theta) Rx(phi), to NED)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.072836"/>
     </ScalarVariable>
     <ScalarVariable name="ee_setpoint_euler[2]" valueReference="18" description="End-effector set-point orientation, pitch theta (R = Rz(psi) Ry(theta) Rx(phi), to NED)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.037298"/>
     </ScalarVariable>
     <ScalarVariable name="ee_setpoint_euler[3]" valueReference="19" description="End-effector set-point orientation, yaw psi (R = Rz(psi) Ry(theta) Rx(phi), to NED)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.2"/>
+      <Real unit="rad" start="0.685034"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_measured[1]" valueReference="20" description="Force thruster 1: link 3, +z (down) applied over the last communication step, as the plant reports it (connect from the plant&apos;s thrust_applied[1]; used when observer_force_source = 1)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
@@ -962,11 +962,11 @@
     <ScalarVariable name="discretization" valueReference="1" description="Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with set-valued sgn (default, no numerical chattering), 0 = forward Euler (the paper&apos;s equations sampled at the step; diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output_delay_steps" valueReference="2" description="Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping the controller first (default), 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect it every step from which output the measured forces echo (needs observer_force_source = 1; the shipped system files use it)" causality="parameter" variability="fixed">
-      <Integer min="-1" max="1" start="0"/>
+    <ScalarVariable name="output_delay_steps" valueReference="2" description="Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping the controller first, 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect it every step from which output the measured forces echo (default; needs observer_force_source = 1; with the measured-force inputs not connected it falls back to 0)" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_force_source" valueReference="3" description="Force the observer&apos;s J M^-1 tau of (10) is computed from: 0 = the controller&apos;s own outputs, delayed by output_delay_steps (default; needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured (connect them from the plant&apos;s thrust_applied and tau_q_applied: right in any master ordering, Jacobi or Gauss-Seidel, and with thruster lag; the shipped system files do this)" causality="parameter" variability="fixed">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="observer_force_source" valueReference="3" description="Force the observer&apos;s J M^-1 tau of (10) is computed from: 0 = the controller&apos;s own outputs, delayed by output_delay_steps (needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured (default: connect them from the plant&apos;s thrust_applied and tau_q_applied: right in any master ordering, Jacobi or Gauss-Seidel, and with thruster lag; while they stay exactly 0 as the controller commands non-zero forces, i.e. not connected, the controller uses its own outputs and says so once)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="measurement_gate_samples" valueReference="4" description="Consecutive samples the measurement gate may replace; the next one restarts the observer and the reference at the measurement, with a warning" causality="parameter" variability="fixed">
       <Integer min="0" max="1000" start="3"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{621c81f8-2d52-8762-84bf-6b54c9b9e393}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{5baf07c6-f6d6-85a8-8baf-ef0890fa68e6}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -279,28 +279,28 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[7]" valueReference="74" description="Initial value of q1, joint 1 (z axis of link 1)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.35"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[8]" valueReference="75" description="Initial value of q2, joint 2 (y axis of link 2)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.25"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[9]" valueReference="76" description="Initial value of q3, joint 3 (z axis of link 3)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[10]" valueReference="77" description="Initial value of q4, joint 4 (y axis of link 4)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[11]" valueReference="78" description="Initial value of q5, joint 5 (z axis of link 5)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.3"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[12]" valueReference="79" description="Initial value of q6, joint 6 (y axis of link 6)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="-0.2"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[13]" valueReference="80" description="Initial value of q7, joint 7 (z axis of link 7)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="xi0[14]" valueReference="81" description="Initial value of q8, joint 8 (y axis of link 8)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="zeta0[1]" valueReference="82" description="Initial value of u, base surge velocity (body frame)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0"/>

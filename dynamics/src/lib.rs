@@ -40,6 +40,8 @@
 //!   momentum.
 //! - [`kinematics`]: Euler angles, quaternions, J(eta2).
 //! - [`plant`]: the plant state and its RK4 integration (no heap allocation).
+//! - [`scenario`]: the paper's tracking scenario (bent start, set-point offsets), the FMUs'
+//!   defaults and the system files' scenario.
 //! - [`names`]: names and units of the elements of xi, zeta and the thrusters, for the FMUs'
 //!   variable descriptions.
 #![forbid(unsafe_code)]
@@ -49,6 +51,7 @@ pub mod names;
 mod params;
 pub mod plant;
 mod robot;
+pub mod scenario;
 pub mod spatial;
 
 pub use params::{MAX_QUADRATURE_POINTS, ParamError, Params, TAU_Q_MAX_DEFAULT, ThrusterSpec};

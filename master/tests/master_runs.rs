@@ -309,3 +309,56 @@ fn fmu_failing_mid_run_keeps_partial_results() {
     );
     assert_eq!(out.failure.as_ref().unwrap().exit_code(), 1);
 }
+
+/// The packaged FMUs with nothing but the connections (a system file with no
+/// start value bound): their own defaults are the scenario's, so both
+/// orderings settle (the end-effector within 1 mm and 1 mrad of the
+/// scenario's set-point over the last 5 s) with the thrusters below 50 N.
+#[test]
+fn the_fmus_defaults_run_the_scenario_in_both_orderings() {
+    let mut sys = tracking_system(&Scenario::default());
+    for c in &mut sys.components {
+        c.parameters.clear();
+    }
+    let path = common::loose_ssd("defaults-only", &ssd_xml(&sys));
+    let (p_sp, e_sp) = Scenario::default().ee_setpoint();
+    let q_sp = aiauv_dynamics::kinematics::quaternion_from_euler(&e_sp.into());
+    for ordering in [
+        aiauv_master::cosim::Ordering::GaussSeidel,
+        aiauv_master::cosim::Ordering::Jacobi,
+    ] {
+        let mut o = RunOptions::new(path.clone());
+        o.ordering = ordering;
+        let out = run(&o).expect("runs");
+        assert!(out.failure.is_none(), "{ordering:?}: {:?}", out.failure);
+        assert_eq!(out.steps_done, 20_000);
+        let col = |n: &str| out.column(n).unwrap_or_else(|| panic!("no column {n}"));
+        let (mut dp_max, mut da_max, mut thrust) = (0.0f64, 0.0f64, 0.0f64);
+        for r in 0..out.rows() {
+            let row = out.row(r);
+            assert!(row.iter().all(|x| x.is_finite()), "{ordering:?}: row {r}");
+            for j in 1..=7 {
+                thrust = thrust.max(row[col(&format!("tau_thr[{j}]"))].abs());
+            }
+            if row[0] < 15.0 {
+                continue;
+            }
+            let p: [f64; 3] = std::array::from_fn(|k| row[col(&format!("ee_position[{}]", k + 1))]);
+            let e: [f64; 3] = std::array::from_fn(|k| row[col(&format!("ee_euler[{}]", k + 1))]);
+            let dp = (0..3).map(|k| (p_sp[k] - p[k]).powi(2)).sum::<f64>().sqrt();
+            let da = q_sp.angle_to(&aiauv_dynamics::kinematics::quaternion_from_euler(
+                &e.into(),
+            ));
+            dp_max = dp_max.max(dp);
+            da_max = da_max.max(da);
+        }
+        eprintln!(
+            "{ordering:?}, FMU defaults only: last 5 s ee error {dp_max:.3e} m, {da_max:.3e} rad; max thrust {thrust:.2} N"
+        );
+        assert!(
+            dp_max < 1e-3 && da_max < 1e-3,
+            "{ordering:?}: {dp_max} m, {da_max} rad"
+        );
+        assert!(thrust < 50.0, "{ordering:?}: {thrust} N");
+    }
+}

@@ -4,9 +4,7 @@
 
 use std::fmt::Write as _;
 
-use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
-use aiauv_dynamics::{Config, Joints, Params, Robot};
-use nalgebra::Vector3;
+use aiauv_dynamics::scenario;
 
 /// The default scenario: end-effector set-point regulation as in Section 4.2
 /// of the paper (see master/README.md for why these numbers).
@@ -28,52 +26,33 @@ pub struct Scenario {
 }
 
 impl Default for Scenario {
+    /// The scenario of `aiauv_dynamics::scenario`, the one source of the
+    /// numbers: the FMUs' own defaults (the plant's `xi0`, the controller's
+    /// `xi` and set-point) are the same, so a master that sets nothing but
+    /// the connections runs this scenario too.
     fn default() -> Self {
         Scenario {
-            xi0: [
-                0.0, 0.0, 0.0, // base at the origin
-                0.0, 0.0, 0.0, // level, heading north
-                0.35, -0.25, 0.3, 0.25, -0.3, -0.2, 0.25, 0.2, // bent: 11..20 deg per joint
-            ],
-            ee_position_offset: [0.2, -0.15, 0.1],
-            ee_euler_offset: [0.05, -0.05, 0.1],
+            xi0: scenario::XI0,
+            ee_position_offset: scenario::EE_POSITION_OFFSET,
+            ee_euler_offset: scenario::EE_EULER_OFFSET,
             stop_time: 20.0,
             step_size: 1e-3,
         }
     }
 }
 
-/// Rounds to 1e-6 (m or rad): the set-point written into the system files
-/// is then short and stable against last-bit changes of the kinematics code.
-fn round_micro(x: f64) -> f64 {
-    let r = (x * 1e6).round() / 1e6;
-    if r == 0.0 { 0.0 } else { r }
-}
-
 impl Scenario {
     /// End-effector pose of xi0 with the plant's nominal geometry:
     /// (position NED [m], Euler angles [rad]).
     pub fn initial_ee_pose(&self) -> ([f64; 3], [f64; 3]) {
-        let robot = Robot::new(&Params::default()).expect("the nominal parameters are valid");
-        let x = &self.xi0;
-        let c = Config {
-            eta1: Vector3::new(x[0], x[1], x[2]),
-            orientation: quaternion_from_euler(&Vector3::new(x[3], x[4], x[5])),
-            q: Joints::from_column_slice(&x[6..14]),
-        };
-        let pose = robot.end_effector_pose(&c);
-        let p = pose.translation.vector;
-        let e = euler_from_quaternion(&pose.rotation, None);
-        ([p.x, p.y, p.z], [e.x, e.y, e.z])
+        scenario::initial_ee_pose(&self.xi0)
     }
 
     /// The end-effector set-point: initial pose plus the offsets, rounded to
-    /// 1e-6. (position NED [m], Euler angles [rad]).
+    /// 1e-6 (position NED [m], Euler angles [rad]). The same function gives
+    /// the controller FMU's default set-point.
     pub fn ee_setpoint(&self) -> ([f64; 3], [f64; 3]) {
-        let (p0, e0) = self.initial_ee_pose();
-        let p = std::array::from_fn(|i| round_micro(p0[i] + self.ee_position_offset[i]));
-        let e = std::array::from_fn(|i| round_micro(e0[i] + self.ee_euler_offset[i]));
-        (p, e)
+        scenario::ee_setpoint(&self.xi0, &self.ee_position_offset, &self.ee_euler_offset)
     }
 }
 

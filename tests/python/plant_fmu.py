@@ -23,6 +23,11 @@ def vec(name: str, n: int) -> list[str]:
     return [f"{name}[{i}]" for i in range(1, n + 1)]
 
 
+# The plant's cases start straight and level at the origin unless a test gives xi0: the
+# FMU's own default xi0 is the tracking scenario's bent start (aiauv_dynamics::scenario).
+STRAIGHT = {name: 0.0 for name in vec("xi0", 14)}
+
+
 @dataclass
 class PlantFmu:
     """One extracted FMU: its model description and name -> variable lookup."""
@@ -62,10 +67,11 @@ class PlantFmu:
             fmu.setInteger(self.vr(list(ints)), [int(v) for v in ints.values()])
 
     def start_instance(self, parameters: Mapping[str, float] = {}, t0: float = 0.0) -> FMU2Slave:
-        """Instantiate, set parameters and initial inputs, initialise: ready for doStep."""
+        """Instantiate, set parameters and initial inputs, initialise: ready for doStep.
+        Starts straight (STRAIGHT) unless `parameters` give xi0."""
         fmu = self.instantiate()
         fmu.setupExperiment(startTime=t0)
-        self.set_values(fmu, parameters)
+        self.set_values(fmu, {**STRAIGHT, **parameters})
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
         return fmu

@@ -21,7 +21,7 @@ import pinocchio as pin
 import pytest
 
 import aiauv_pinocchio as ap
-from plant_fmu import MODEL_IDENTIFIER, vec
+from plant_fmu import MODEL_IDENTIFIER, STRAIGHT, vec
 
 HERE = Path(__file__).resolve().parent
 
@@ -145,8 +145,8 @@ def test_simulate_fmu_agrees_with_the_hand_written_loop(plant, plant_fmu_path):
     start = {"dt_internal": 0.001, "tau_thr[3]": 20.0, "tau_thr[4]": 20.0, "tau_q[3]": 0.5}
     result = fmpy.simulate_fmu(
         str(plant_fmu_path), fmi_type="CoSimulation", start_time=0.0, stop_time=1.0,
-        output_interval=0.01, start_values=start, output=["xi[1]", "zeta[1]", "xi[9]"],
-    )  # fmt: skip
+        output_interval=0.01, start_values={**STRAIGHT, **start}, output=["xi[1]", "zeta[1]", "xi[9]"],
+    )  # fmt: skip  (plant.run starts straight too)
     assert len(result) == 101
     np.testing.assert_allclose(result["time"], np.linspace(0.0, 1.0, 101), atol=1e-12)
     _, y = plant.run({"dt_internal": 0.001}, 0.01, 1.0, ["xi[1]", "zeta[1]", "xi[9]"],

@@ -533,6 +533,62 @@ def test_fmpy_simulate_ssp_runs_the_shipped_ssp(ssp, libcosim_ssp_runs, capsys):
     assert np.all(d_tau <= 1e-5), f"tau_thr: fmpy.ssp vs libcosim {d_tau.max():.3e} N"
 
 
+def test_fmpy_simulate_ssp_tracks_with_the_fmus_own_defaults(ssp, capsys, tmp_path):
+    """simulate_ssp as a user calls it, with no parameter set: fmpy 0.3.32 never applies the
+    .ssd's bindings, so it runs on the FMUs' own start values and the connections alone. Those
+    defaults are the scenario's (the plant's xi0, the controller's xi and set-point, measured
+    forces with the delay detected), so the full 20 s scenario must settle: the end-effector
+    within 1 mm and 1 mrad of the set-point over the last 5 s, every thruster below 50 N, every
+    recorded value finite."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    # The bindings only restate the FMUs' defaults (the Rust test system/tests/defaults.rs
+    # checks them exactly); the set-point checked against is the .ssd's.
+    bound = ssd_start_values(ssp)
+    sp = bound["controller"]
+    for comp, fmu in [("plant", "aiauv_plant.fmu"), ("controller", "aiauv_controller.fmu")]:
+        with zipfile.ZipFile(ssp) as z:
+            z.extract(f"resources/{fmu}", tmp_path)
+        md = read_model_description(str(tmp_path / "resources" / fmu))
+        starts = {v.name: v.start for v in md.modelVariables}
+        for name, (typ, value) in bound[comp].items():
+            default = {"Real": float, "Integer": int}[typ](starts[name])
+            assert default == value, f"{comp}.{name}: FMU default {default}, .ssd binds {value}"
+    stop = 20.0
+    capsys.readouterr()
+    res = simulate_ssp(str(ssp), stop_time=stop, step_size=H)
+    log = capsys.readouterr().out
+    n = int(round(stop / H))
+    assert len(res) in (n, n + 1)
+    names = [c for c in res.dtype.names if c != "time"]
+    assert all(np.all(np.isfinite(res[c])) for c in names), "a recorded value is not finite"
+    # Only the first step's placeholder xi = 0 is reported (the gate), nothing about the
+    # measured forces.
+    warnings = [line for line in log.splitlines() if line.startswith("[WARNING]")]
+    assert all("step at t = 0 s:" in w for w in warnings), warnings
+    assert not any("look unconnected" in w for w in warnings), warnings
+    run = {"time": res["time"]}
+    for c in vec("ee_position", 3) + vec("ee_euler", 3):
+        run[c] = res[f"plant.{c}"]
+    p_sp = np.array([sp[f"ee_setpoint_position[{k}]"][1] for k in (1, 2, 3)])
+    e_sp = np.array([[sp[f"ee_setpoint_euler[{k}]"][1] for k in (1, 2, 3)]])
+    p = np.column_stack([run[f"ee_position[{k}]"] for k in (1, 2, 3)])
+    e = np.column_stack([run[f"ee_euler[{k}]"] for k in (1, 2, 3)])
+    pos = np.linalg.norm(p_sp - p, axis=1)
+    tr = np.einsum("ij,nij->n", _euler_rotation(e_sp)[0], _euler_rotation(e))
+    ang = np.arccos(np.clip((tr - 1) / 2, -1, 1))
+    last = res["time"] >= stop - 5.0
+    thrust = max(np.max(np.abs(res[f"{c}"])) for c in
+                 [f"controller.tau_thr[{j}]" for j in range(1, 8)] + [f"plant.thrust_applied[{j}]" for j in range(1, 8)])
+    t_s = settling_time(run, sp)
+    print(f"simulate_ssp, FMU defaults: t_s = {t_s} s, last 5 s ee error {pos[last].max():.3e} m, "
+          f"{ang[last].max():.3e} rad, max thrust {thrust:.2f} N")
+    assert pos[last].max() <= SETTLE_POSITION, f"end-effector {pos[last].max():.3e} m from the set-point"
+    assert ang[last].max() <= SETTLE_ORIENTATION, f"end-effector {ang[last].max():.3e} rad from the set-point"
+    assert thrust < THRUST_LIMIT, f"thrust {thrust:.3f} N"
+    assert t_s is not None and t_s < stop - 5.0, t_s
+
+
 # ---------------------------------------------------------------------------------------
 # The paper comparison on the full default scenario: the Rust master at the default 1 ms
 # and at 0.5 ms, libcosim at 1 ms

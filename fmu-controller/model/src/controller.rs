@@ -333,6 +333,17 @@ pub fn detect_delay(measured: &Vec15, sent: &[Vec15; 2]) -> Option<usize> {
     }
 }
 
+/// Whether the measured forces look unconnected: every element exactly 0
+/// while neither of the last two outputs was all 0. A connected plant
+/// reports one of them (or, with thruster lag, a force on its way to one),
+/// never exactly 0 after two non-zero commands; a master leaves an
+/// unconnected input at its start value, 0. The first step (nothing sent)
+/// and the second (one output sent, the Jacobi plant applying 0) cannot
+/// tell and say no.
+pub fn measured_forces_unconnected(measured: &Vec15, sent: &[Vec15; 2]) -> bool {
+    measured.iter().all(|&x| x == 0.0) && sent.iter().all(|o| o.iter().any(|&x| x != 0.0))
+}
+
 /// Outputs and diagnostics of a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControllerOutput {
@@ -345,6 +356,10 @@ pub struct ControllerOutput {
     pub allocation_status: AllocationStatus,
     /// What the measurement gate did on this step.
     pub measurement: MeasurementStatus,
+    /// The measured forces looked unconnected on this step
+    /// ([`measured_forces_unconnected`]): the observer was fed the
+    /// controller's own output, with the configured delay (0 when detected).
+    pub measured_forces_unconnected: bool,
 }
 
 /// What the measurement gate did with a step's sample.
@@ -372,6 +387,7 @@ impl ControllerOutput {
             reference_status: ReferenceStatus::default(),
             allocation_status: AllocationStatus::default(),
             measurement: MeasurementStatus::Accepted,
+            measured_forces_unconnected: false,
         }
     }
 }
@@ -589,11 +605,19 @@ impl Controller {
         let s = &self.settings;
         let t = self.robot.thruster_matrix(&q);
         let measured = measured.filter(|_| s.force_source == ForceSource::Measured);
+        // Measured forces that are not connected (exactly 0 while the
+        // controller commands forces) are no measurement: the observer takes
+        // the controller's own output, applied at once unless configured
+        // otherwise (a Gauss-Seidel master stepping the controller first).
+        let unconnected = measured
+            .is_some_and(|f| measured_forces_unconnected(&stack(&f.thrust, &f.tau_q), &st.sent));
+        let measured = measured.filter(|_| !unconnected);
         st.delay = match (s.output_delay_steps, measured) {
             (Some(d), _) => d,
             (None, Some(f)) => {
                 detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent).unwrap_or(st.delay)
             }
+            (None, None) if unconnected => 0,
             (None, None) => st.delay,
         };
         let applied = match measured {
@@ -721,6 +745,7 @@ impl Controller {
             reference_status,
             allocation_status: status,
             measurement,
+            measured_forces_unconnected: unconnected,
         };
         Ok(&self.output)
     }
@@ -746,6 +771,21 @@ mod tests {
         assert_eq!(detect_delay(&near, &[a, b]), Some(0));
         let coarse = a.map(|x| x * (1.0 + 1e-7));
         assert_eq!(detect_delay(&coarse, &[a, b]), None);
+    }
+
+    #[test]
+    fn measured_forces_look_unconnected_only_when_all_zero_after_two_outputs() {
+        let a = Vec15::from_fn(|i, _| i as f64 - 3.0);
+        let z = Vec15::zeros();
+        assert!(measured_forces_unconnected(&z, &[a, a]));
+        // First steps: nothing or one output sent (a Jacobi plant applies 0).
+        assert!(!measured_forces_unconnected(&z, &[z, z]));
+        assert!(!measured_forces_unconnected(&z, &[a, z]));
+        // Anything non-zero is a measurement, however small.
+        let mut tiny = z;
+        tiny[14] = 1e-300;
+        assert!(!measured_forces_unconnected(&tiny, &[a, a]));
+        assert!(!measured_forces_unconnected(&a, &[a, a]));
     }
 
     #[test]

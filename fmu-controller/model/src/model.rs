@@ -15,7 +15,7 @@ use fmi2_export::{Log, Model, ModelError, ModelInfo, Severity, Values};
 use nalgebra::Isometry3;
 
 pub use crate::settings::{MODEL_PARAMS, SETTINGS};
-pub use crate::variables::{EE_SETPOINT_EULER_DEFAULT, EE_SETPOINT_POSITION_DEFAULT, vr};
+pub use crate::variables::{ee_setpoint_default, vr};
 
 /// The HTML body of documentation/index.html (the packaging tool appends the
 /// generated variables table).
@@ -27,6 +27,9 @@ pub struct ControllerModel {
     /// Built from the parameters at exitInitializationMode.
     controller: Option<Controller>,
     reported: Reported,
+    /// The measured forces were reported unconnected (once per
+    /// initialisation; not part of the FMU state, which only logging reads).
+    unconnected_reported: bool,
 }
 
 impl ControllerModel {
@@ -101,6 +104,7 @@ impl Model for ControllerModel {
         ControllerModel {
             controller: None,
             reported: Reported::default(),
+            unconnected_reported: false,
         }
     }
 
@@ -129,6 +133,7 @@ impl Model for ControllerModel {
         Self::write_outputs(&c, values);
         self.controller = Some(c);
         self.reported = Reported::default();
+        self.unconnected_reported = false;
         Ok(())
     }
 
@@ -207,6 +212,24 @@ impl Model for ControllerModel {
                     c.settings.measurement_gate_samples
                 ),
             ),
+        }
+        if out.measured_forces_unconnected && !self.unconnected_reported {
+            let (delay, when) = match c.settings.output_delay_steps {
+                Some(1) => (1, "one step later"),
+                _ => (0, "at once"),
+            };
+            log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "step at t = {t} s: thrust_measured and tau_q_measured are all exactly 0 while the controller \
+                     commands non-zero forces, so they look unconnected (connect them from the plant's \
+                     thrust_applied and tau_q_applied): the observer uses the controller's own output as applied \
+                     {when} (output_delay_steps = {delay}; 0 suits a Gauss-Seidel master that steps the controller \
+                     first, 1 a Jacobi master)"
+                ),
+            );
+            self.unconnected_reported = true;
         }
         Self::write_outputs_for(c, values, &xi, &sp);
         self.reported.report(&out, log);

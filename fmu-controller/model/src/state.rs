@@ -196,6 +196,7 @@ impl Started {
                 reference_status: ReferenceStatus::default(),
                 allocation_status: AllocationStatus::default(),
                 measurement: MeasurementStatus::Accepted,
+                measured_forces_unconnected: false,
             },
         }
     }

@@ -9,7 +9,7 @@ use crate::controller::{
 };
 use crate::settings::{MODEL_PARAMS, SETTINGS};
 use crate::types::{N_DOF, Vec14};
-use aiauv_dynamics::names;
+use aiauv_dynamics::{names, scenario};
 use fmi2_export::{
     Capabilities, Causality, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType, Variability,
 };
@@ -62,13 +62,15 @@ pub mod vr {
     pub const N_BOOLEAN: usize = 1;
 }
 
-/// Default end-effector set-point of the default scenario (the plant starts
-/// straight and level at the origin, head tip at x = 2.99 m): move the head
-/// tip 0.3 m forward, 0.3 m to starboard and 0.2 m down and turn it 0.2 rad
-/// to starboard, which bends the body (the straight shape cannot roll with
-/// its thrusters) and moves the base a little, as in the paper's Fig. 2-3.
-pub const EE_SETPOINT_POSITION_DEFAULT: [f64; 3] = [3.29, 0.3, 0.2];
-pub const EE_SETPOINT_EULER_DEFAULT: [f64; 3] = [0.0, 0.0, 0.2];
+/// Default end-effector set-point (position NED [m], Euler angles [rad]):
+/// the paper's scenario, the end-effector pose of the plant's default `xi0`
+/// (`aiauv_dynamics::scenario::XI0`, the bent start) plus the scenario's
+/// offsets, rounded to 1e-6, by the function the system files' scenario uses
+/// (`aiauv_system::Scenario::ee_setpoint`), so the FMUs with nothing but
+/// their connections run the scenario the system files bind.
+pub fn ee_setpoint_default() -> ([f64; 3], [f64; 3]) {
+    scenario::default_ee_setpoint()
+}
 
 /// Unit of d/dt xi and d^2/dt^2 xi per element.
 const XI_RATE_UNITS: [&str; 14] = [
@@ -113,6 +115,7 @@ fn gains(
 /// [`crate::ControllerModel`]'s `info()`).
 pub(crate) fn build_info() -> ModelInfo {
     let d = ControllerSettings::default();
+    let (sp_position, sp_euler) = ee_setpoint_default();
     let mut b = TableBuilder::new();
     use Causality::*;
     use Variability::*;
@@ -128,7 +131,9 @@ pub(crate) fn build_info() -> ModelInfo {
             ),
             Input,
             Continuous,
-            Some(0.0),
+            // The plant's default xi0: the controller starts consistently
+            // in a master that does not propagate outputs in initialisation.
+            Some(scenario::XI0[i]),
             Some(c.unit),
         );
     }
@@ -139,7 +144,7 @@ pub(crate) fn build_info() -> ModelInfo {
             format!("End-effector set-point position, {axis} (NED)"),
             Input,
             Continuous,
-            Some(EE_SETPOINT_POSITION_DEFAULT[k]),
+            Some(sp_position[k]),
             Some("m"),
         );
     }
@@ -150,7 +155,7 @@ pub(crate) fn build_info() -> ModelInfo {
             format!("End-effector set-point orientation, {angle} (R = Rz(psi) Ry(theta) Rx(phi), to NED)"),
             Input,
             Continuous,
-            Some(EE_SETPOINT_EULER_DEFAULT[k]),
+            Some(sp_euler[k]),
             Some("rad"),
         );
     }
@@ -484,11 +489,11 @@ pub(crate) fn build_info() -> ModelInfo {
         vr::OUTPUT_DELAY_STEPS,
         "output_delay_steps",
         "Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping \
-         the controller first (default), 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by \
-         (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect \
-         it every step from which output the measured forces echo (needs observer_force_source = 1; the shipped \
-         system files use it)",
-        0,
+         the controller first, 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by (22), and, \
+         with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect it every \
+         step from which output the measured forces echo (default; needs observer_force_source = 1; with the \
+         measured-force inputs not connected it falls back to 0)",
+        -1,
         -1,
         1,
     );
@@ -497,10 +502,11 @@ pub(crate) fn build_info() -> ModelInfo {
         vr::OBSERVER_FORCE_SOURCE,
         "observer_force_source",
         "Force the observer's J M^-1 tau of (10) is computed from: 0 = the controller's own outputs, delayed by \
-         output_delay_steps (default; needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured \
-         (connect them from the plant's thrust_applied and tau_q_applied: right in any master ordering, Jacobi or \
-         Gauss-Seidel, and with thruster lag; the shipped system files do this)",
-        0,
+         output_delay_steps (needs only xi connected); 1 = the inputs thrust_measured and tau_q_measured (default: \
+         connect them from the plant's thrust_applied and tau_q_applied: right in any master ordering, Jacobi or \
+         Gauss-Seidel, and with thruster lag; while they stay exactly 0 as the controller commands non-zero \
+         forces, i.e. not connected, the controller uses its own outputs and says so once)",
+        1,
         0,
         1,
     );

@@ -256,10 +256,12 @@ fn print(name: &str, r: &Report) {
     );
 }
 
-fn default_scenario() -> (Vec14, Isometry3<f64>) {
-    use aiauv_controller_model::model::{EE_SETPOINT_EULER_DEFAULT, EE_SETPOINT_POSITION_DEFAULT};
-    let p = EE_SETPOINT_POSITION_DEFAULT;
-    let e = EE_SETPOINT_EULER_DEFAULT;
+/// The straight start (level at the origin, head tip at x = 2.99 m) and a
+/// set-point 0.3 m forward, 0.3 m to starboard, 0.2 m down and 0.2 rad to
+/// starboard (the FMUs' defaults before they became the bent scenario's).
+fn straight_case() -> (Vec14, Isometry3<f64>) {
+    let p = [3.29, 0.3, 0.2];
+    let e = [0.0, 0.0, 0.2];
     let sp = Isometry3::from_parts(
         Translation3::new(p[0], p[1], p[2]),
         quaternion_from_euler(&Vector3::new(e[0], e[1], e[2])),
@@ -416,12 +418,11 @@ fn gauss_seidel_with_measured_forces_detects_no_delay() {
 }
 
 #[test]
-fn default_scenario_from_the_straight_start() {
-    // The plant's default start (straight, level, at the origin) and the
-    // controller's default set-point. Straight, the thrusters cannot roll:
-    // roll is tracked only as the IK bends the body (damped allocation at
-    // first), so the roll error is the largest one.
-    let (xi0, sp) = default_scenario();
+fn tracking_from_the_straight_start() {
+    // Straight, level, at the origin (`straight_case`). Straight, the
+    // thrusters cannot roll: roll is tracked only as the IK bends the body
+    // (damped allocation at first), so the roll error is the largest one.
+    let (xi0, sp) = straight_case();
     let r = run(
         &xi0,
         &sp,
@@ -430,7 +431,7 @@ fn default_scenario_from_the_straight_start() {
         RUN_1MS,
         false,
     );
-    print("default scenario (straight start)", &r);
+    print("straight start", &r);
     // Measured: roll 6.4e-3 rad, everything else < 6e-4 over the last 5 s;
     // the head tip 6e-3 from the set-point at 20 s (still converging).
     assert!(r.max_err_settled.amax() < 2e-2);

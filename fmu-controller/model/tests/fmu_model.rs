@@ -14,6 +14,11 @@ fn bent(values: &mut fmi2_export::Values) {
     values.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
 }
 
+/// The straight start (xi = 0; the default is the scenario's bent xi0).
+fn straight(values: &mut fmi2_export::Values) {
+    values.real[vr::XI..vr::XI + 14].fill(0.0);
+}
+
 #[test]
 fn table_is_valid_and_matches_the_value_reference_constants() {
     let info = ControllerModel::info();
@@ -308,9 +313,10 @@ fn invalid_parameters_are_rejected_by_name() {
 
 #[test]
 fn straight_robot_warns_about_the_singular_allocation() {
-    // The default start (straight): the thrusters cannot roll, T_base T_base^T
-    // is singular. Damping, a warning once, and finite forces.
+    // Straight: the thrusters cannot roll, T_base T_base^T is singular.
+    // Damping, a warning once, and finite forces.
     let mut v = start_values::<ControllerModel>();
+    straight(&mut v);
     let mut m = ControllerModel::new();
     let mut log = Recorder::default();
     m.exit_initialization(&mut v, &mut log).unwrap();
@@ -337,6 +343,7 @@ fn ik_singularity_warns() {
     // Base weights so large that the arm alone must do the task, straight
     // robot: J W^-1 J^T is singular.
     let mut v = start_values::<ControllerModel>();
+    straight(&mut v);
     let info = ControllerModel::info();
     for name in ["ik_weight_base_linear", "ik_weight_base_angular"] {
         let i = info
@@ -396,4 +403,65 @@ fn fmu_state_round_trip_reproduces_the_run() {
     let mut d0 = Vec::new();
     ControllerModel::new().serialize_state(&mut d0);
     assert_eq!(d0.len(), data.len());
+}
+
+#[test]
+fn the_defaults_are_the_scenario_and_detect_the_ordering() {
+    // With nothing but the connections a master runs the paper's scenario:
+    // xi starts at the plant's default xi0, the set-point is the scenario's
+    // (system crate: `Scenario::ee_setpoint`, the same function; the system
+    // crate's tests compare the two exactly), and the observer takes the
+    // measured forces with the delay detected from them.
+    let v = start_values::<ControllerModel>();
+    assert_eq!(
+        &v.real[vr::XI..vr::XI + 14],
+        &aiauv_dynamics::scenario::XI0[..]
+    );
+    let (p, e) = aiauv_dynamics::scenario::default_ee_setpoint();
+    assert_eq!(&v.real[vr::EE_SP_POSITION..vr::EE_SP_POSITION + 3], &p[..]);
+    assert_eq!(&v.real[vr::EE_SP_EULER..vr::EE_SP_EULER + 3], &e[..]);
+    assert_eq!(v.integer[vr::OBSERVER_FORCE_SOURCE], 1);
+    assert_eq!(v.integer[vr::OUTPUT_DELAY_STEPS], -1);
+}
+
+/// 50 steps of the defaults, open loop (xi held at xi0), with the measured
+/// forces either left at their start values (not connected) or echoing the
+/// last output (a Gauss-Seidel master, controller first): the warnings that
+/// say the measured forces look unconnected.
+fn unconnected_warnings(connected: bool) -> Vec<String> {
+    let mut v = start_values::<ControllerModel>();
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    for k in 0..50 {
+        m.do_step(&mut v, k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+        let out = v.real[vr::TAU_THR..vr::TAU_Q + 8].to_vec();
+        assert!(out.iter().all(|x| x.is_finite()));
+        assert!(
+            out.iter().any(|&x| x != 0.0),
+            "step {k}: no force commanded"
+        );
+        if connected {
+            v.real[vr::THRUST_MEASURED..vr::TAU_Q_MEASURED + 8].copy_from_slice(&out);
+        }
+    }
+    log.messages
+        .into_iter()
+        .filter(|(s, m)| *s == Severity::Warning && m.contains("look unconnected"))
+        .map(|(_, m)| m)
+        .collect()
+}
+
+#[test]
+fn unconnected_measured_forces_fall_back_to_the_own_output_with_one_warning() {
+    // Once, at the third step (t = 2 ms): the first two cannot tell an
+    // unconnected input from a Jacobi plant that has not applied anything
+    // yet. (The closed loops of the system crate's and the master's tests
+    // show that the fallback tracks.)
+    let said = unconnected_warnings(false);
+    assert_eq!(said.len(), 1, "{said:?}");
+    assert!(said[0].starts_with("step at t = 0.002 s:"), "{}", said[0]);
+    assert!(said[0].contains("output_delay_steps = 0"), "{}", said[0]);
+    // Connected, the same defaults say nothing.
+    assert_eq!(unconnected_warnings(true), Vec::<String>::new());
 }

@@ -3,7 +3,7 @@
 //! modelDescription.xml and the GUID).
 
 use aiauv_dynamics::names::{self, Coordinate};
-use aiauv_dynamics::{Params, plant};
+use aiauv_dynamics::{Params, plant, scenario};
 use fmi2_export::{
     Capabilities, Causality, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType, Variability,
 };
@@ -281,6 +281,9 @@ pub(crate) fn build_info() -> ModelInfo {
         None,
         Some("J"),
     );
+    // Default: the paper's scenario (aiauv_dynamics::scenario::XI0, the bent
+    // start the system files bind too), so that the FMUs with nothing but
+    // their connections run it.
     b.expect_real_at(vr::XI0, "xi0");
     for (i, c) in names::XI.iter().enumerate() {
         b.real(
@@ -288,7 +291,7 @@ pub(crate) fn build_info() -> ModelInfo {
             format!("Initial value of {}", describe(c)),
             Parameter,
             Fixed,
-            Some(0.0),
+            Some(scenario::XI0[i]),
             Some(c.unit),
         );
     }
