@@ -3,45 +3,17 @@
 //! dynamics crate's plant with a first-order thruster lag, 30 s at 1 ms, in
 //! both master orderings.
 
-use aiauv_controller_model::controller::{
-    Controller, ControllerSettings, ForceSource, MeasuredForces,
-};
+use aiauv_controller_model::controller::{Controller, ControllerSettings, MeasuredForces};
 use aiauv_controller_model::reference::config_from_xi;
 use aiauv_controller_model::types::Vec14;
-use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
+use aiauv_dynamics::kinematics::euler_from_quaternion;
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
 use aiauv_dynamics::{Params, Robot, State};
-use nalgebra::{Isometry3, Translation3, Vector3};
+use nalgebra::Vector3;
 
-/// The default scenario of `aiauv_system::scenario::Scenario::default()`,
-/// transcribed as in `smooth_thrust.rs`.
-fn default_scenario() -> (Vec14, Isometry3<f64>) {
-    let mut xi0 = Vec14::zeros();
-    let q = [0.35, -0.25, 0.3, 0.25, -0.3, -0.2, 0.25, 0.2];
-    xi0.fixed_rows_mut::<8>(6).copy_from_slice(&q);
-    let dp = [0.2, -0.15, 0.1];
-    let de = [0.05, -0.05, 0.1];
-    let robot = Robot::new(&Params::default()).unwrap();
-    let pose = robot.end_effector_pose(&config_from_xi(&xi0));
-    let p0 = pose.translation.vector;
-    let e0 = euler_from_quaternion(&pose.rotation, None);
-    let round = |x: f64| (x * 1e6).round() / 1e6;
-    let p = Vector3::from_fn(|i, _| round(p0[i] + dp[i]));
-    let e = Vector3::from_fn(|i, _| round(e0[i] + de[i]));
-    (
-        xi0,
-        Isometry3::from_parts(Translation3::from(p), quaternion_from_euler(&e)),
-    )
-}
+mod common;
 
-/// The system files' controller settings (measured forces, delay detected).
-fn settings() -> ControllerSettings {
-    ControllerSettings {
-        force_source: ForceSource::Measured,
-        output_delay_steps: None,
-        ..ControllerSettings::default()
-    }
-}
+use common::{default_scenario, system_settings};
 
 const H: f64 = 1e-3;
 const T_END: f64 = 30.0;
@@ -194,7 +166,9 @@ fn thruster_lag_envelope() {
     let handles: Vec<_> = cases
         .into_iter()
         .flat_map(|tp| [(tp, false), (tp, true)])
-        .map(|(tp, jacobi)| std::thread::spawn(move || (tp, jacobi, run(settings(), tp, jacobi))))
+        .map(|(tp, jacobi)| {
+            std::thread::spawn(move || (tp, jacobi, run(system_settings(), tp, jacobi)))
+        })
         .collect();
     for h in handles {
         let (tp, jacobi, o) = h.join().unwrap();

@@ -1,5 +1,6 @@
-//! Shared helpers of the FMU-level tests: start values from the variable table
-//! and a Log that records what the model reports.
+//! Shared helpers of the tests: start values from the variable table, a Log
+//! that records what the model reports, and the default scenario with the
+//! settings the system files give the controller.
 #![allow(dead_code)]
 
 use fmi2_export::{Log, Model, Severity, Values};
@@ -26,3 +27,32 @@ impl Log for Recorder {
     reason = "not every test crate that includes this module logs silently"
 )]
 pub use fmi2_export::logging::Silent;
+
+/// The default scenario (`aiauv_dynamics::scenario`, the one the system
+/// files and the FMUs' defaults use): xi0 and the end-effector set-point.
+pub fn default_scenario() -> (
+    aiauv_controller_model::types::Vec14,
+    nalgebra::Isometry3<f64>,
+) {
+    use aiauv_dynamics::kinematics::quaternion_from_euler;
+    use aiauv_dynamics::scenario::{XI0, default_ee_setpoint};
+    let (p, e) = default_ee_setpoint();
+    (
+        aiauv_controller_model::types::Vec14::from_row_slice(&XI0),
+        nalgebra::Isometry3::from_parts(
+            nalgebra::Translation3::new(p[0], p[1], p[2]),
+            quaternion_from_euler(&nalgebra::Vector3::new(e[0], e[1], e[2])),
+        ),
+    )
+}
+
+/// The system files' controller settings: the observer fed the plant's
+/// applied forces, the output delay detected from them.
+pub fn system_settings() -> aiauv_controller_model::controller::ControllerSettings {
+    use aiauv_controller_model::controller::{ControllerSettings, ForceSource};
+    ControllerSettings {
+        force_source: ForceSource::Measured,
+        output_delay_steps: None,
+        ..ControllerSettings::default()
+    }
+}
