@@ -362,3 +362,82 @@ fn the_fmus_defaults_run_the_scenario_in_both_orderings() {
         assert!(thrust < 50.0, "{ordering:?}: {thrust} N");
     }
 }
+
+/// Disturbances through the packaged FMUs, both orderings at 1 ms (issue
+/// "The controller for the real robot", a representative case of each group;
+/// the Rust loop over the dynamics crate covers more): a 0.3 m/s current
+/// from the worst horizontal direction of the survey (315 deg: the largest
+/// force, 42.1 N Gauss-Seidel, 44.5 N Jacobi), a 2 % heavy plant
+/// (buoyancy_ratio 0.98: 48.0 N in both), and a set-point 0.3 rad in roll
+/// from the start pose (40.1 N; 0.2 rad used to diverge). Measured: every
+/// case settles (1 mm / 1 mrad) by 9.45 s, all outputs finite. Bounds:
+/// settled by 10 s; forces strictly below 50 N (at the limit the demand was
+/// clipped, which the measured runs never are).
+#[test]
+fn disturbances_settle_through_the_packaged_fmus() {
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::Ordering;
+    let (p0, e0) = Scenario::default().initial_ee_pose();
+    // (component, variable, start value) of each case.
+    type Sets = Vec<(&'static str, String, f64)>;
+    let mut roll: Sets = Vec::new();
+    for k in 0..3 {
+        let extra = if k == 0 { 0.3 } else { 0.0 };
+        roll.push((
+            "controller",
+            format!("ee_setpoint_position[{}]", k + 1),
+            p0[k],
+        ));
+        roll.push((
+            "controller",
+            format!("ee_setpoint_euler[{}]", k + 1),
+            e0[k] + extra,
+        ));
+    }
+    let a = 315f64.to_radians();
+    let cases: [(&str, Sets); 3] = [
+        (
+            "current 0.3 m/s at 315 deg",
+            vec![
+                ("plant", "current_ned[1]".into(), 0.3 * a.cos()),
+                ("plant", "current_ned[2]".into(), 0.3 * a.sin()),
+            ],
+        ),
+        (
+            "buoyancy_ratio 0.98",
+            vec![("plant", "buoyancy_ratio".into(), 0.98)],
+        ),
+        ("roll set-point +0.3 rad from the start pose", roll),
+    ];
+    for (name, sets) in &cases {
+        for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+            let mut o = opts(20.0);
+            o.ordering = ordering;
+            for (c, v, x) in sets {
+                o.overrides
+                    .push((c.to_string(), v.clone(), ParamValue::Real(*x)));
+            }
+            let out = run(&o).expect("starts");
+            assert!(
+                out.failure.is_none(),
+                "{name} {ordering:?}: {:?}",
+                out.failure
+            );
+            assert!(
+                out.data.iter().all(|x| x.is_finite()),
+                "{name} {ordering:?}"
+            );
+            let an = analyse(&out, SettleCriterion::default()).unwrap();
+            let t_s = an.settling.as_ref().and_then(|s| s.t_s);
+            assert!(
+                t_s.is_some_and(|t| t < 10.0),
+                "{name} {ordering:?}: t_s {t_s:?}"
+            );
+            assert!(
+                an.max_thrust() < 50.0,
+                "{name} {ordering:?}: {} N",
+                an.max_thrust()
+            );
+        }
+    }
+}
