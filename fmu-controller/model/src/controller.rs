@@ -268,11 +268,19 @@ impl std::fmt::Display for StepError {
                     index + 1
                 )
             }
-            StepError::EulerSingularity { what, theta } => write!(
-                f,
-                "{what} pitch theta = {theta} rad is at the Euler-angle singularity (|theta| = 90 deg): \
-                 J(eta2) of eq (5) cannot be inverted (paper, Remark 1)"
-            ),
+            StepError::EulerSingularity { what, theta } => {
+                // Named as the FMI variable it is (or is the estimate of).
+                let name = if *what == "reference" {
+                    "xi_d[5]"
+                } else {
+                    "xi[5]"
+                };
+                write!(
+                    f,
+                    "{what} pitch theta ({name}) = {theta} rad is at the Euler-angle singularity \
+                     (|theta| = 90 deg): J(eta2) of eq (5) cannot be inverted (paper, Remark 1)"
+                )
+            }
             StepError::MassMatrix => {
                 write!(
                     f,
