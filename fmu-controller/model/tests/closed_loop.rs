@@ -17,6 +17,10 @@ use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
 use aiauv_dynamics::{Params, Robot, State};
 use nalgebra::{Isometry3, Translation3, Vector3};
 
+mod common;
+
+use common::xi_of;
+
 pub struct Report {
     /// max |xi - xi_d| per element over the last `settled` seconds.
     pub max_err_settled: Vec14,
@@ -73,15 +77,6 @@ fn stack(m: &MeasuredForces) -> Vec15 {
     v.fixed_rows_mut::<7>(0).copy_from(&m.thrust);
     v.fixed_rows_mut::<8>(7).copy_from(&m.tau_q);
     v
-}
-
-fn xi_of(s: &PlantState, euler: &mut Vector3<f64>) -> Vec14 {
-    *euler = euler_from_quaternion(&s.rigid.config.orientation, Some(euler));
-    let mut xi = Vec14::zeros();
-    xi.fixed_rows_mut::<3>(0).copy_from(&s.rigid.config.eta1);
-    xi.fixed_rows_mut::<3>(3).copy_from(euler);
-    xi.fixed_rows_mut::<8>(6).copy_from(&s.rigid.config.q);
-    xi
 }
 
 /// The time grid of a run: `t_end` seconds with communication step `h`, the

@@ -10,14 +10,13 @@
 use aiauv_controller_model::controller::{Controller, ControllerSettings, MeasuredForces};
 use aiauv_controller_model::reference::config_from_xi;
 use aiauv_controller_model::types::Vec14;
-use aiauv_dynamics::kinematics::euler_from_quaternion;
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
 use aiauv_dynamics::{Params, Robot, State};
 use nalgebra::Vector3;
 
 mod common;
 
-use common::{default_scenario, system_settings};
+use common::{default_scenario, system_settings, xi_of};
 
 const H: f64 = 1e-3;
 const T_END: f64 = 20.0;
@@ -41,15 +40,6 @@ struct Signals {
     u_sta: Vec14,
     v: Vec14,
     tau_thr: [f64; 7],
-}
-
-fn xi_of(s: &PlantState, euler: &mut Vector3<f64>) -> Vec14 {
-    *euler = euler_from_quaternion(&s.rigid.config.orientation, Some(euler));
-    let mut xi = Vec14::zeros();
-    xi.fixed_rows_mut::<3>(0).copy_from(&s.rigid.config.eta1);
-    xi.fixed_rows_mut::<3>(3).copy_from(euler);
-    xi.fixed_rows_mut::<8>(6).copy_from(&s.rigid.config.q);
-    xi
 }
 
 /// The default scenario's closed loop; `jacobi`: the plant gets the

@@ -6,14 +6,13 @@
 use aiauv_controller_model::controller::{Controller, ControllerSettings, MeasuredForces};
 use aiauv_controller_model::reference::config_from_xi;
 use aiauv_controller_model::types::Vec14;
-use aiauv_dynamics::kinematics::euler_from_quaternion;
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
 use aiauv_dynamics::{Params, Robot, State};
 use nalgebra::Vector3;
 
 mod common;
 
-use common::{default_scenario, system_settings};
+use common::{default_scenario, system_settings, xi_of};
 
 const H: f64 = 1e-3;
 const T_END: f64 = 30.0;
@@ -38,15 +37,6 @@ struct Outcome {
     /// Largest |xi - xi_d| per element over the last 5 s.
     err_last5: Vec14,
     failed: Option<String>,
-}
-
-fn xi_of(s: &PlantState, euler: &mut Vector3<f64>) -> Vec14 {
-    *euler = euler_from_quaternion(&s.rigid.config.orientation, Some(euler));
-    let mut xi = Vec14::zeros();
-    xi.fixed_rows_mut::<3>(0).copy_from(&s.rigid.config.eta1);
-    xi.fixed_rows_mut::<3>(3).copy_from(euler);
-    xi.fixed_rows_mut::<8>(6).copy_from(&s.rigid.config.q);
-    xi
 }
 
 /// The default scenario's closed loop with the plant's lag `t_plant` [s];

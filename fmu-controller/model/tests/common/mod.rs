@@ -56,3 +56,18 @@ pub fn system_settings() -> aiauv_controller_model::controller::ControllerSettin
         ..ControllerSettings::default()
     }
 }
+
+/// xi = [eta1; eta2; q] of a plant state, the Euler angles unwrapped
+/// against the previous ones in `euler` (updated), as the plant FMU reports it.
+pub fn xi_of(
+    s: &aiauv_dynamics::plant::PlantState,
+    euler: &mut nalgebra::Vector3<f64>,
+) -> aiauv_controller_model::types::Vec14 {
+    *euler =
+        aiauv_dynamics::kinematics::euler_from_quaternion(&s.rigid.config.orientation, Some(euler));
+    let mut xi = aiauv_controller_model::types::Vec14::zeros();
+    xi.fixed_rows_mut::<3>(0).copy_from(&s.rigid.config.eta1);
+    xi.fixed_rows_mut::<3>(3).copy_from(euler);
+    xi.fixed_rows_mut::<8>(6).copy_from(&s.rigid.config.q);
+    xi
+}
