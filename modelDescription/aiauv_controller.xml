@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{869a80c1-d9c0-81ff-a885-54388fd42c86}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{a389a80b-2dbd-804a-9659-36a852d9f03c}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -37,6 +37,9 @@
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -956,6 +959,90 @@
     <ScalarVariable name="tau_q_max[8]" valueReference="301" description="Torque limit of joint motor 8 the allocation respects (set it to the plant&apos;s tau_q_max[8])" causality="parameter" variability="fixed">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
+    <ScalarVariable name="pd_kp[1]" valueReference="302" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 1 (x)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[2]" valueReference="303" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 2 (y)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[3]" valueReference="304" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 3 (z)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[4]" valueReference="305" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 4 (phi)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[5]" valueReference="306" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 5 (theta)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[6]" valueReference="307" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 6 (psi)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[7]" valueReference="308" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 7 (q1)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[8]" valueReference="309" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 8 (q2)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[9]" valueReference="310" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 9 (q3)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[10]" valueReference="311" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 10 (q4)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[11]" valueReference="312" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 11 (q5)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[12]" valueReference="313" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 12 (q6)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[13]" valueReference="314" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 13 (q7)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kp[14]" valueReference="315" description="PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot, channel 14 (q8)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="16.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[1]" valueReference="316" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 1 (x)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[2]" valueReference="317" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 2 (y)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[3]" valueReference="318" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 3 (z)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[4]" valueReference="319" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 4 (phi)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[5]" valueReference="320" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 5 (theta)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[6]" valueReference="321" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 6 (psi)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[7]" valueReference="322" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 7 (q1)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[8]" valueReference="323" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 8 (q2)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[9]" valueReference="324" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 9 (q3)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[10]" valueReference="325" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 10 (q4)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[11]" valueReference="326" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 11 (q5)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[12]" valueReference="327" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 12 (q6)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[13]" valueReference="328" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 13 (q7)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_kd[14]" valueReference="329" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 14 (q8)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
@@ -970,6 +1057,9 @@
     </ScalarVariable>
     <ScalarVariable name="measurement_gate_samples" valueReference="4" description="Consecutive samples the measurement gate may replace; the next one restarts the observer and the reference at the measurement, with a warning" causality="parameter" variability="fixed">
       <Integer min="0" max="1000" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="control_law" valueReference="5" description="Law on the observer&apos;s tracking error inside (21): 0 = the paper&apos;s adaptive super-twisting algorithm (default), 1 = the baseline computed-torque PD (gains pd_kp, pd_kd) with the same reference, observer, model terms and allocation" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_start_from_model" valueReference="0" description="Start the observer&apos;s x3_hat at the controller model&apos;s acceleration at rest, -J M^-1 g(xi) (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 it needs ~50 ms to learn the bent shape&apos;s roll acceleration while the thrusters saturate. The paper gives no initial estimate" causality="parameter" variability="fixed">
       <Boolean start="true"/>

@@ -441,3 +441,42 @@ fn disturbances_settle_through_the_packaged_fmus() {
         }
     }
 }
+
+/// The PD baseline switched on through the controller FMU's `control_law`
+/// (issue "Robustness study", PD baseline): the packaged FMUs settle the
+/// default scenario with it in both orderings, like the super-twisting law
+/// (both at 9.339 s in the Rust loop over the dynamics crate), and the run
+/// is not the super-twisting run (the switch reaches the law).
+#[test]
+fn pd_baseline_settles_through_the_packaged_fmus() {
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::Ordering;
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        let mut o = opts(12.0);
+        o.ordering = ordering;
+        let sta = run(&o).expect("starts");
+        o.overrides.push((
+            "controller".into(),
+            "control_law".into(),
+            ParamValue::Integer(1),
+        ));
+        let pd = run(&o).expect("starts");
+        assert!(pd.failure.is_none(), "{ordering:?}: {:?}", pd.failure);
+        assert!(pd.data.iter().all(|x| x.is_finite()), "{ordering:?}");
+        assert_ne!(
+            pd.data, sta.data,
+            "{ordering:?}: control_law changed nothing"
+        );
+        let an = analyse(&pd, SettleCriterion::default()).unwrap();
+        let t_s = an.settling.as_ref().and_then(|s| s.t_s);
+        assert!(
+            t_s.is_some_and(|t| (t - 9.339).abs() < 0.1),
+            "{ordering:?}: t_s {t_s:?}"
+        );
+        assert!(
+            an.max_thrust() < 30.0,
+            "{ordering:?}: {} N",
+            an.max_thrust()
+        );
+    }
+}

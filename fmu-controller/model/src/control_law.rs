@@ -30,6 +30,19 @@ pub fn commanded_acceleration(
     -x2_hat - z1 + x1_d_dot - x3_hat - z2 + x2_d_dot + u_sta
 }
 
+/// The PD baseline's replacement of u_sta in the bracket of (21), for the
+/// estimate's errors e1 = x1_hat - x1_d, e2 = x2_hat - x2_d.
+///
+/// With (21) the estimate obeys e1_dot = e2 + z1 and e2_dot = -e2 - z1 + u
+/// (the bracket's -x2_hat + x1_d_dot term is a unit velocity feedback
+/// already). u = -Kp e1 - (Kd - 1) e2 therefore gives, with the observer
+/// converged (z1 = 0), the computed-torque PD e1_ddot = -Kp e1 - Kd e1_dot:
+/// linear, no switching, no adaptation, the same model terms and the same
+/// disturbance estimate x3_hat as the super-twisting law.
+pub fn pd_term(e1: &Vec14, e2: &Vec14, kp: &Vec14, kd: &Vec14) -> Vec14 {
+    Vec14::from_fn(|i, _| -kp[i] * e1[i] - (kd[i] - 1.0) * e2[i])
+}
+
 /// tau = M(q) J(eta2)^-1 w.
 pub fn generalized_force(m: &Mat14, eta2: &Vector3<f64>, w: &Vec14) -> Vec14 {
     m * apply_j_inverse(eta2, w)

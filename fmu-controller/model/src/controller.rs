@@ -14,7 +14,7 @@
 //! and Gauss-Seidel masters see the same controller.
 
 use crate::allocation::{Allocation, AllocationSettings, AllocationStatus, Allocator};
-use crate::control_law::{commanded_acceleration, generalized_force_with};
+use crate::control_law::{commanded_acceleration, generalized_force_with, pd_term};
 use crate::linalg::CholeskyFactor;
 use crate::observer::{ObserverGains, SlidingModeObserver};
 use crate::reference::{ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi};
@@ -49,9 +49,27 @@ pub enum ForceSource {
     Measured,
 }
 
+/// The law acting on the observer's tracking error, inside the bracket of
+/// eq (21): everything else (reference, observer, the model terms of (21),
+/// allocation, anti-windup of the thrust limit) is the same for both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControlLaw {
+    /// The paper's adaptive super-twisting algorithm (16)-(19) on sigma (15).
+    SuperTwisting,
+    /// The baseline: a linear computed-torque PD on the same estimate,
+    /// e1_ddot = -Kp e1 - Kd e1_dot ([`crate::control_law::pd_term`]).
+    Pd,
+}
+
 /// Every setting of the controller.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerSettings {
+    /// Super-twisting (the paper's) or the PD baseline.
+    pub control_law: ControlLaw,
+    /// PD baseline: stiffness Kp [1/s^2] and damping Kd [1/s] per element
+    /// of xi (used only with [`ControlLaw::Pd`]).
+    pub pd_kp: Vec14,
+    pub pd_kd: Vec14,
     /// Discretisation of (10) and (16).
     pub discretization: Discretization,
     /// Source of the applied force the observer is fed.
@@ -112,6 +130,13 @@ pub fn paper_sta_gains() -> StaGains<N_DOF> {
     }
 }
 
+/// PD baseline defaults: critically damped, natural frequency 4 rad/s
+/// (Kp = wn^2, Kd = 2 wn): the default scenario settles at the super-twisting
+/// law's time with after-settling errors below 10x Table 3 in both orderings
+/// (fmu-controller/README.md, "PD baseline", gives the sweep).
+pub const PD_KP_DEFAULT: f64 = 16.0;
+pub const PD_KD_DEFAULT: f64 = 8.0;
+
 /// Default initial alpha: chosen (the paper gives none) so that the
 /// |sigma|^(1/2) term already dominates the O(alpha_m) boundary layer at the
 /// start; adaptation then raises it where needed.
@@ -132,6 +157,9 @@ impl Default for ControllerSettings {
     fn default() -> Self {
         let params = Params::default();
         Self {
+            control_law: ControlLaw::SuperTwisting,
+            pd_kp: Vec14::repeat(PD_KP_DEFAULT),
+            pd_kd: Vec14::repeat(PD_KD_DEFAULT),
             discretization: Discretization::Implicit,
             force_source: ForceSource::OwnOutput,
             output_delay_steps: Some(0),
@@ -157,7 +185,9 @@ impl Default for ControllerSettings {
 impl ControllerSettings {
     /// Names the first invalid setting.
     pub fn validate(&self) -> Result<(), String> {
-        let vectors: [(&str, &Vec14, bool); 7] = [
+        let vectors: [(&str, &Vec14, bool); 9] = [
+            ("pd_kp", &self.pd_kp, false),
+            ("pd_kd", &self.pd_kd, false),
             ("L", &self.observer_l, true),
             ("epsilon", &self.sta.epsilon, false),
             ("lambda", &self.sta.lambda, false),
@@ -699,9 +729,22 @@ impl Controller {
             sigma += st.u_sta_sent * h;
         }
         let sta_before = st.sta;
-        let u_sta = match s.discretization {
-            Discretization::Explicit => st.sta.step(&sigma, &s.sta, h),
-            Discretization::Implicit => st.sta.step_implicit(&sigma, &s.sta, h),
+        let u_sta = match s.control_law {
+            ControlLaw::SuperTwisting => match s.discretization {
+                Discretization::Explicit => st.sta.step(&sigma, &s.sta, h),
+                Discretization::Implicit => st.sta.step_implicit(&sigma, &s.sta, h),
+            },
+            ControlLaw::Pd => {
+                // The same estimate and the same one-step prediction with a
+                // delay of 1: e1 moves with e2, e2 with (22)'s -e2 + u.
+                let mut e1 = obs.x1_hat - r_now.x1_d;
+                let mut e2 = obs.x2_hat - r_now.x2_d;
+                if st.delay == 1 {
+                    e1 += e2 * h;
+                    e2 += (st.u_sta_sent - e2) * h;
+                }
+                pd_term(&e1, &e2, &s.pd_kp, &s.pd_kd)
+            }
         };
         let w = commanded_acceleration(
             &obs.x2_hat,
@@ -728,7 +771,10 @@ impl Controller {
         st.tau_applied_previous = st.tau_applied;
         st.tau_applied = tau_realised;
         st.sent = [stack(&tau_thr, &tau_q), st.sent[0]];
-        if (status.saturated || status.joint_saturated) && s.anti_windup {
+        if (status.saturated || status.joint_saturated)
+            && s.anti_windup
+            && s.control_law == ControlLaw::SuperTwisting
+        {
             // Anti-windup, on thrust and on joint-torque saturation alike (a
             // clamped joint torque leaves a deficit in the joint rows of
             // tau_realised - tau, as a clamped thruster does in the base rows).

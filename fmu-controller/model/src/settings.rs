@@ -4,7 +4,7 @@
 //! (measurement, set-point) with their finiteness check.
 
 use crate::allocation::AllocationSettings;
-use crate::controller::{Controller, ControllerSettings, Discretization, ForceSource};
+use crate::controller::{ControlLaw, Controller, ControllerSettings, Discretization, ForceSource};
 use crate::sta::StaGains;
 use crate::types::{Joints, Vec14};
 use crate::variables::vr;
@@ -230,6 +230,12 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     s.measurement_gate_samples =
         values.integer[vr::MEASUREMENT_GATE_SAMPLES].clamp(0, 1001) as usize;
     s.observer_start_from_model = values.boolean[vr::OBSERVER_START_FROM_MODEL];
+    s.control_law = match values.integer[vr::CONTROL_LAW] {
+        0 => ControlLaw::SuperTwisting,
+        _ => ControlLaw::Pd,
+    };
+    s.pd_kp = v14(vr::PD_KP);
+    s.pd_kd = v14(vr::PD_KD);
     s
 }
 
@@ -280,4 +286,31 @@ pub(crate) fn setpoint(values: &Values) -> Isometry3<f64> {
         r[vr::EE_SP_EULER + 2],
     );
     Isometry3::from_parts(Translation3::from(p), quaternion_from_euler(&e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ControllerModel;
+    use fmi2_export::Model;
+
+    #[test]
+    fn control_law_and_pd_gains_come_from_their_variables() {
+        let mut v = fmi2_export::instance::start_values(ControllerModel::info());
+        let s = settings_from(&v);
+        assert_eq!(s.control_law, ControlLaw::SuperTwisting);
+        assert_eq!(s.pd_kp, ControllerSettings::default().pd_kp);
+        assert_eq!(s.pd_kd, ControllerSettings::default().pd_kd);
+        v.integer[vr::CONTROL_LAW] = 1;
+        v.real[vr::PD_KP + 2] = 9.0;
+        v.real[vr::PD_KD + 13] = 0.5;
+        let s = settings_from(&v);
+        assert_eq!(s.control_law, ControlLaw::Pd);
+        assert_eq!(s.pd_kp[2], 9.0);
+        assert_eq!(s.pd_kd[13], 0.5);
+        // A negative gain is named by validation.
+        v.real[vr::PD_KD] = -1.0;
+        let e = settings_from(&v).validate().unwrap_err();
+        assert!(e.contains("pd_kd[1] = -1"), "{e}");
+    }
 }

@@ -47,7 +47,10 @@ pub mod vr {
     pub const MODEL: usize = LINK_VOLUME + 9;
     /// `tau_q_max[1..8]`, added at the end so that no earlier value reference moves.
     pub const TAU_Q_MAX: usize = MODEL + crate::settings::MODEL_PARAMS.len();
-    pub const N_REAL: usize = TAU_Q_MAX + 8;
+    /// PD baseline gains `pd_kp[1..14]`, `pd_kd[1..14]`.
+    pub const PD_KP: usize = TAU_Q_MAX + 8;
+    pub const PD_KD: usize = PD_KP + 14;
+    pub const N_REAL: usize = PD_KD + 14;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -55,7 +58,8 @@ pub mod vr {
     pub const OUTPUT_DELAY_STEPS: usize = 2;
     pub const OBSERVER_FORCE_SOURCE: usize = 3;
     pub const MEASUREMENT_GATE_SAMPLES: usize = 4;
-    pub const N_INTEGER: usize = 5;
+    pub const CONTROL_LAW: usize = 5;
+    pub const N_INTEGER: usize = 6;
 
     /// Boolean value references.
     pub const OBSERVER_START_FROM_MODEL: usize = 0;
@@ -85,7 +89,7 @@ const XI_ACC_UNITS: [&str; 14] = [
 fn units() -> Vec<Unit> {
     // Exponents from the one catalogue both FMUs use; this order is the XML's.
     fmi2_export::units::units(&[
-        "m", "m/s", "m/s2", "m3", "rad", "rad/s", "rad/s2", "s", "1/s", "kg/m3", "N", "N.m",
+        "m", "m/s", "m/s2", "m3", "rad", "rad/s", "rad/s2", "s", "1/s", "kg/m3", "N", "N.m", "1/s2",
     ])
 }
 
@@ -440,6 +444,22 @@ pub(crate) fn build_info() -> ModelInfo {
             Some("N.m"),
         );
     }
+    gains(
+        &mut b,
+        vr::PD_KP,
+        "pd_kp",
+        "PD baseline (control_law = 1): stiffness Kp of e_ddot = -Kp e - Kd e_dot",
+        &d.pd_kp,
+        Some("1/s2"),
+    );
+    gains(
+        &mut b,
+        vr::PD_KD,
+        "pd_kd",
+        "PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot",
+        &d.pd_kd,
+        Some("1/s"),
+    );
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     // Every Integer is a fixed parameter with a start value and a range.
@@ -519,6 +539,17 @@ pub(crate) fn build_info() -> ModelInfo {
         MEASUREMENT_GATE_SAMPLES_DEFAULT as i32,
         0,
         1000,
+    );
+    int(
+        &mut b,
+        vr::CONTROL_LAW,
+        "control_law",
+        "Law on the observer's tracking error inside (21): 0 = the paper's adaptive super-twisting algorithm \
+         (default), 1 = the baseline computed-torque PD (gains pd_kp, pd_kd) with the same reference, observer, \
+         model terms and allocation",
+        0,
+        0,
+        1,
     );
     b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
 

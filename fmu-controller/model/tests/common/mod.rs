@@ -71,3 +71,5 @@ pub fn xi_of(
     xi.fixed_rows_mut::<8>(6).copy_from(&s.rigid.config.q);
     xi
 }
+
+pub mod episode;

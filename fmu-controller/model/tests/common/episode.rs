@@ -1,0 +1,149 @@
+//! One closed-loop episode of the default scenario against the dynamics
+//! crate's plant (RK4 at the communication step), as a master exchanging
+//! every `h` seconds would run it, with the figures the criteria
+//! name: the end-effector settling time (1 mm / 1 mrad, staying there to the
+//! end), the after-settling tracking error per DOF, the largest forces and
+//! the at-rest thrust variation.
+
+use aiauv_controller_model::controller::{Controller, ControllerSettings, MeasuredForces};
+use aiauv_controller_model::reference::config_from_xi;
+use aiauv_controller_model::types::{Thrusts, Vec14};
+use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
+use aiauv_dynamics::{Params, Robot, State};
+use nalgebra::{Isometry3, Vector3};
+
+/// Paper Table 3, after settling (x y z phi theta psi q1..q8).
+pub const TABLE3_AFTER: [f64; 14] = [
+    4.2240e-4, 3.3649e-4, 0.0023, 0.0043, 0.0023, 2.5682e-7, 1.8732e-7, 1.7646e-7, 3.0269e-7,
+    1.3706e-7, 2.3196e-7, 1.1751e-7, 2.1077e-7, 1.4460e-7,
+];
+
+#[derive(Debug)]
+pub struct Episode {
+    /// First time from which the end-effector stays within 1 mm and 1 mrad
+    /// of the set-point to the end (None: never, or the run failed).
+    pub t_s: Option<f64>,
+    /// Largest after-settling |xi - xi_d| per element.
+    pub err_after: Option<Vec14>,
+    /// Largest |thrust applied| [N] and |joint torque applied| [N.m].
+    pub max_thrust: f64,
+    pub max_joint_torque: f64,
+    /// Per thruster, over the last 5 s: peak-to-peak [N] and total variation [N/s].
+    pub p2p_last5: Thrusts,
+    pub tv_last5: Thrusts,
+    /// The reference xi_d at the end (to compare laws on the same reference).
+    pub xi_d_end: Vec14,
+    pub failed: Option<String>,
+}
+
+impl Episode {
+    /// Worst after-settling error over Table 3's, across the 14 DOFs.
+    pub fn worst_table3_ratio(&self) -> Option<f64> {
+        self.err_after
+            .map(|e| (0..14).map(|i| e[i] / TABLE3_AFTER[i]).fold(0.0, f64::max))
+    }
+}
+
+/// Runs `t_end` seconds at step `h` from `xi0` towards `sp` with the
+/// controller `settings` and the plant `params`; `jacobi`: the plant gets
+/// the controller's previous output (a Jacobi master), otherwise the one of
+/// the same step (Gauss-Seidel, controller first).
+pub fn run(
+    xi0: &Vec14,
+    sp: &Isometry3<f64>,
+    settings: ControllerSettings,
+    params: &Params,
+    h: f64,
+    t_end: f64,
+    jacobi: bool,
+) -> Episode {
+    let robot = Robot::new(params).unwrap();
+    let mut ctl = Controller::new(settings).unwrap();
+    let mut s = PlantState {
+        rigid: State::at_rest(config_from_xi(xi0)),
+        thrust: nalgebra::zero(),
+    };
+    let mut euler = Vector3::zeros();
+    let mut inputs = PlantInputs::zero();
+    let n = (t_end / h).round() as usize;
+    let n5 = n.saturating_sub((5.0 / h).round() as usize);
+    // Per step: time, ee inside the band, |xi - xi_d|.
+    let mut rows: Vec<(f64, bool, Vec14)> = Vec::with_capacity(n);
+    let mut ep = Episode {
+        t_s: None,
+        err_after: None,
+        max_thrust: 0.0,
+        max_joint_torque: 0.0,
+        p2p_last5: Thrusts::zeros(),
+        tv_last5: Thrusts::zeros(),
+        xi_d_end: Vec14::zeros(),
+        failed: None,
+    };
+    let (mut lo, mut hi) = (
+        Thrusts::repeat(f64::INFINITY),
+        Thrusts::repeat(f64::NEG_INFINITY),
+    );
+    let mut last: Option<Thrusts> = None;
+    for k in 0..n {
+        let xi = super::xi_of(&s, &mut euler);
+        let ee = robot.end_effector_pose(&s.rigid.config);
+        let dp = (sp.translation.vector - ee.translation.vector).norm();
+        let da = (sp.rotation * ee.rotation.inverse()).angle();
+        let previous = *ctl.output();
+        let measured = MeasuredForces {
+            thrust: plant::applied_thrust(&robot, &s, &inputs),
+            tau_q: plant::applied_joint_torque(&robot, &inputs),
+        };
+        ep.max_thrust = ep.max_thrust.max(measured.thrust.amax());
+        ep.max_joint_torque = ep.max_joint_torque.max(measured.tau_q.amax());
+        if k >= n5 {
+            lo = lo.inf(&measured.thrust);
+            hi = hi.sup(&measured.thrust);
+            if let Some(l) = last {
+                ep.tv_last5 += (measured.thrust - l).abs();
+            }
+            last = Some(measured.thrust);
+        }
+        let out = match ctl.step_with(&xi, sp, Some(&measured), h) {
+            Ok(o) => *o,
+            Err(e) => {
+                ep.failed = Some(format!("controller at step {k}: {e}"));
+                break;
+            }
+        };
+        let st = ctl.state().expect("started");
+        let err = (xi - st.reference.xi_d).abs();
+        if !err.iter().all(|e| e.is_finite()) || err.amax() > 1.0 {
+            ep.failed = Some(format!(
+                "diverged at step {k}: |xi - xi_d| = {}",
+                err.amax()
+            ));
+            break;
+        }
+        rows.push((k as f64 * h, dp <= 1e-3 && da <= 1e-3, err));
+        let applied = if jacobi { previous } else { out };
+        inputs.tau_thr = applied.tau_thr;
+        inputs.tau_q = applied.tau_q;
+        if let Err(e) = plant::advance(&robot, &mut s, &inputs, h, h) {
+            ep.failed = Some(format!("plant at step {k}: {e:?}"));
+            break;
+        }
+    }
+    ep.xi_d_end = ctl.state().map(|st| st.reference.xi_d).unwrap_or_default();
+    if ep.failed.is_some() {
+        return ep;
+    }
+    ep.p2p_last5 = hi - lo;
+    ep.tv_last5 /= 5.0;
+    ep.t_s = match rows.iter().rposition(|r| !r.1) {
+        None => Some(0.0),
+        Some(i) if i + 1 < rows.len() => Some(rows[i + 1].0),
+        _ => None,
+    };
+    ep.err_after = ep.t_s.map(|ts| {
+        rows.iter()
+            .filter(|r| r.0 >= ts)
+            .fold(Vec14::zeros(), |a, r| a.sup(&r.2))
+    });
+    ep
+}
