@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{a389a80b-2dbd-804a-9659-36a852d9f03c}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{35ac20b8-c0f5-8673-9e13-10bbc5bbf731}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1042,6 +1042,36 @@
     </ScalarVariable>
     <ScalarVariable name="pd_kd[14]" valueReference="329" description="PD baseline (control_law = 1): damping Kd of e_ddot = -Kp e - Kd e_dot, channel 14 (q8)" causality="parameter" variability="fixed">
       <Real unit="1/s" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_gain" valueReference="330" description="Gain of the IK null-space bend barrier: while the reference&apos;s bend |q_d| (norm over the 8 joints) is below ik_bend_min, the joints bend out along their present shape at k (ik_bend_min - |q_d|) and the base keeps the end effector on its task. Straight, the thrusters cannot hold the base roll (0 = off)" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_min" valueReference="331" description="Smallest bend |q_d| (norm over the 8 joints) the IK bend barrier keeps (the scenario&apos;s bent start: 0.755)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[1]" valueReference="332" description="Joint 1 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[2]" valueReference="333" description="Joint 2 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[3]" valueReference="334" description="Joint 3 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[4]" valueReference="335" description="Joint 4 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[5]" valueReference="336" description="Joint 5 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[6]" valueReference="337" description="Joint 6 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[7]" valueReference="338" description="Joint 7 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_bend_shape[8]" valueReference="339" description="Joint 8 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>

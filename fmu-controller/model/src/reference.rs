@@ -10,7 +10,7 @@
 //! ```text
 //! e      = [R_ee^T (p_sp - p_ee); 2 sgn(w) vec(q_ee^-1 q_sp)]       pose error, ee frame
 //! zeta_ik = W^-1 J^T (J W^-1 J^T + mu^2 I)^-1 K e  +  (I - J# J) z0   damped least squares
-//! z0_i   = -k_ns W^-1 dH/dq_i                                          joint-limit null-space term
+//! z0_i   = -k_ns W^-1 dH/dq_i + k_b max(0, b_min - |q_d|) d_i           joint limits, bend barrier
 //! zeta_d_ddot = (zeta_ik - zeta_d) / T_f^2 - 2 zeta_d_dot / T_f          critically damped filter
 //! xi_d_dot = J(eta2_d) zeta_d                                           eq (5)
 //! ```
@@ -124,7 +124,26 @@ pub struct ReferenceSettings {
     pub joint_limit_activation: f64,
     /// Null-space gain k_ns pushing joints away from their limits [1/s].
     pub nullspace_gain: f64,
+    /// Gain k_b [1/s] of the null-space bend barrier (0 = off): while the
+    /// reference's bend |q_d| (norm over the 8 joints) is below `bend_min`,
+    /// the joints bend out along their present shape. Straight, the
+    /// thrusters lose their authority over the base roll (the tunnel
+    /// thrusters' lines of action pass through the roll axis).
+    pub bend_gain: f64,
+    /// Smallest bend b_min [rad] the barrier keeps.
+    pub bend_min: f64,
+    /// Shape the barrier bends a straight body into (its direction only).
+    pub bend_shape: Joints,
 }
+
+/// Largest bending rate of the barrier [rad/s, norm over the joints]: from
+/// the straight shape the body bends out over ~5 s, slowly enough for the
+/// thrusters to hold the base meanwhile (at k_b b_min = 2 rad/s they saturate).
+const BEND_RATE_MAX: f64 = 0.5;
+
+/// Bend [rad] of `bend_shape` mixed into the direction of the present shape:
+/// defines the direction at the straight shape, negligible once bent.
+const BEND_DIRECTION_BLEND: f64 = 1e-3;
 
 impl Default for ReferenceSettings {
     fn default() -> Self {
@@ -142,9 +161,18 @@ impl Default for ReferenceSettings {
             joint_limit: 65f64.to_radians(),
             joint_limit_activation: 0.7,
             nullspace_gain: 0.5,
+            bend_gain: BEND_GAIN_DEFAULT,
+            bend_min: BEND_MIN_DEFAULT,
+            bend_shape: Joints::from_column_slice(&aiauv_dynamics::scenario::XI0[6..14]),
         }
     }
 }
+
+/// Default gain [1/s] and smallest bend [rad] of the bend barrier
+/// (fmu-controller/README.md, "Large set-points": the scenario's bent start
+/// has |q| = 0.755 rad, so the barrier is off in the default scenario).
+pub const BEND_GAIN_DEFAULT: f64 = 1.0;
+pub const BEND_MIN_DEFAULT: f64 = 0.5;
 
 impl ReferenceSettings {
     /// Names the first invalid setting.
@@ -169,6 +197,8 @@ impl ReferenceSettings {
             ("ik_gain_position", self.gain_position),
             ("ik_gain_orientation", self.gain_orientation),
             ("ik_nullspace_gain", self.nullspace_gain),
+            ("ik_bend_gain", self.bend_gain),
+            ("ik_bend_min", self.bend_min),
         ];
         for (n, x) in nonneg {
             if !(x.is_finite() && x >= 0.0) {
@@ -179,6 +209,12 @@ impl ReferenceSettings {
             return Err(format!(
                 "joint_limit_activation = {}, expected a value in [0, 1)",
                 self.joint_limit_activation
+            ));
+        }
+        if !(self.bend_shape.iter().all(|q| q.is_finite()) && self.bend_shape.norm() > 0.0) {
+            return Err(format!(
+                "ik_bend_shape = {:?}, expected finite angles, not all 0",
+                self.bend_shape.as_slice()
             ));
         }
         if self.joint_limit >= std::f64::consts::PI {
@@ -345,7 +381,24 @@ impl ReferenceState {
         let zeta_task = jw.transpose() * chol.solve(&task);
         // Secondary: z0 = -k_ns W^-1 g, projected on the (W-weighted) null space
         // of the task: z0 - W^-1 J^T A^-1 J z0.
-        let z0 = grad.component_mul(&w_inv) * (-s.nullspace_gain);
+        let mut z0 = grad.component_mul(&w_inv) * (-s.nullspace_gain);
+        // Bend barrier: H = k_b (b_min - |q_d|)^2 / 2 while |q_d| < b_min,
+        // descended radially at a limited rate,
+        // z0_q = min(k_b (b_min - |q_d|), BEND_RATE_MAX) d with d the
+        // direction of the present shape (of `bend_shape` when straight):
+        // the body bends out to |q| = b_min in its own shape, without
+        // reconfiguring, and the base, in the null space, keeps the end
+        // effector on its task.
+        let q_d = self.xi_d.fixed_rows::<8>(6).into_owned();
+        let deficit = s.bend_min - q_d.norm();
+        if s.bend_gain > 0.0 && deficit > 0.0 {
+            let d = q_d + s.bend_shape * (BEND_DIRECTION_BLEND / s.bend_shape.norm());
+            let d = d / d.norm();
+            let rate = (s.bend_gain * deficit).min(BEND_RATE_MAX);
+            for i in 0..8 {
+                z0[6 + i] += rate * d[i];
+            }
+        }
         // Zero (every joint below its activation angle, the usual case): so
         // is its projection, up to the sign of zero.
         let zeta_ns = if z0.iter().all(|&x| x == 0.0) {

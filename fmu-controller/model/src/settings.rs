@@ -236,6 +236,10 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     };
     s.pd_kp = v14(vr::PD_KP);
     s.pd_kd = v14(vr::PD_KD);
+    s.reference.bend_gain = r[vr::IK_BEND_GAIN];
+    s.reference.bend_min = r[vr::IK_BEND_MIN];
+    s.reference.bend_shape =
+        Joints::from_column_slice(&r[vr::IK_BEND_SHAPE..vr::IK_BEND_SHAPE + 8]);
     s
 }
 

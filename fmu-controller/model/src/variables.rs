@@ -50,7 +50,11 @@ pub mod vr {
     /// PD baseline gains `pd_kp[1..14]`, `pd_kd[1..14]`.
     pub const PD_KP: usize = TAU_Q_MAX + 8;
     pub const PD_KD: usize = PD_KP + 14;
-    pub const N_REAL: usize = PD_KD + 14;
+    /// Reference bend barrier: `ik_bend_gain`, `ik_bend_min`, `ik_bend_shape[1..8]`.
+    pub const IK_BEND_GAIN: usize = PD_KD + 14;
+    pub const IK_BEND_MIN: usize = IK_BEND_GAIN + 1;
+    pub const IK_BEND_SHAPE: usize = IK_BEND_MIN + 1;
+    pub const N_REAL: usize = IK_BEND_SHAPE + 8;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -460,6 +464,43 @@ pub(crate) fn build_info() -> ModelInfo {
         &d.pd_kd,
         Some("1/s"),
     );
+    b.expect_real_at(vr::IK_BEND_GAIN, "ik_bend_gain");
+    b.real(
+        "ik_bend_gain".to_string(),
+        "Gain of the IK null-space bend barrier: while the reference's bend |q_d| (norm over the 8 joints) is \
+         below ik_bend_min, the joints bend out along their present shape at k (ik_bend_min - |q_d|) and the \
+         base keeps the end effector on its task. Straight, the thrusters cannot hold the base roll (0 = off)"
+            .to_string(),
+        Parameter,
+        Fixed,
+        Some(d.reference.bend_gain),
+        Some("1/s"),
+    );
+    b.expect_real_at(vr::IK_BEND_MIN, "ik_bend_min");
+    b.real(
+        "ik_bend_min".to_string(),
+        "Smallest bend |q_d| (norm over the 8 joints) the IK bend barrier keeps (the scenario's bent start: 0.755)"
+            .to_string(),
+        Parameter,
+        Fixed,
+        Some(d.reference.bend_min),
+        Some("rad"),
+    );
+    b.expect_real_at(vr::IK_BEND_SHAPE, "ik_bend_shape");
+    for (i, q) in d.reference.bend_shape.iter().enumerate() {
+        b.real(
+            format!("ik_bend_shape[{}]", i + 1),
+            format!(
+                "Joint {} of the shape (its direction only) the bend barrier bends a straight body into \
+                 (default: the scenario's bent start)",
+                i + 1
+            ),
+            Parameter,
+            Fixed,
+            Some(*q),
+            Some("rad"),
+        );
+    }
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     // Every Integer is a fixed parameter with a start value and a range.

@@ -107,6 +107,14 @@ pub fn run(
     jacobi: bool,
 ) -> Report {
     let Schedule { h, t_end, settled } = schedule;
+    // These tests study the chain observer -> STA -> allocation from this
+    // file's bent start, whose bend |q| = 0.485 rad is just below the IK bend
+    // barrier's default ik_bend_min = 0.5: with the barrier on, the base
+    // would also carry out a small null-space bending motion. The barrier is
+    // off here so the numbers (and the README's step study) isolate the
+    // chain; large_setpoints.rs covers the barrier.
+    let mut settings = settings;
+    settings.reference.bend_gain = 0.0;
     let robot = Robot::new(plant_params).unwrap();
     let mut ctl = Controller::new(settings).unwrap();
     let mut s = PlantState {

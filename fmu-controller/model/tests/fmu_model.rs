@@ -37,7 +37,10 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
     assert_eq!(by_name("tau_q_max[1]"), vr::TAU_Q_MAX);
     assert_eq!(by_name("tau_q_max[8]"), vr::PD_KP - 1);
     assert_eq!(by_name("pd_kp[1]"), vr::PD_KP);
-    assert_eq!(by_name("pd_kd[14]"), vr::N_REAL - 1);
+    assert_eq!(by_name("pd_kd[14]"), vr::IK_BEND_GAIN - 1);
+    assert_eq!(by_name("ik_bend_gain"), vr::IK_BEND_GAIN);
+    assert_eq!(by_name("ik_bend_min"), vr::IK_BEND_MIN);
+    assert_eq!(by_name("ik_bend_shape[8]"), vr::N_REAL - 1);
     assert_eq!(by_name("control_law"), vr::CONTROL_LAW);
     assert_eq!(by_name("observer_substeps"), vr::OBSERVER_SUBSTEPS);
     assert_eq!(by_name("output_delay_steps"), vr::OUTPUT_DELAY_STEPS);

@@ -28,6 +28,8 @@ pub struct Episode {
     /// Largest |thrust applied| [N] and |joint torque applied| [N.m].
     pub max_thrust: f64,
     pub max_joint_torque: f64,
+    /// Largest |q_i| of the plant [rad].
+    pub max_joint_angle: f64,
     /// Per thruster, over the last 5 s: peak-to-peak [N] and total variation [N/s].
     pub p2p_last5: Thrusts,
     pub tv_last5: Thrusts,
@@ -74,6 +76,7 @@ pub fn run(
         err_after: None,
         max_thrust: 0.0,
         max_joint_torque: 0.0,
+        max_joint_angle: 0.0,
         p2p_last5: Thrusts::zeros(),
         tv_last5: Thrusts::zeros(),
         xi_d_end: Vec14::zeros(),
@@ -96,6 +99,7 @@ pub fn run(
         };
         ep.max_thrust = ep.max_thrust.max(measured.thrust.amax());
         ep.max_joint_torque = ep.max_joint_torque.max(measured.tau_q.amax());
+        ep.max_joint_angle = ep.max_joint_angle.max(s.rigid.config.q.amax());
         if k >= n5 {
             lo = lo.inf(&measured.thrust);
             hi = hi.sup(&measured.thrust);

@@ -73,3 +73,25 @@ pub fn xi_of(
 }
 
 pub mod episode;
+
+/// The end-effector set-point offset from the pose of `xi0`: position + `dp`
+/// (NED), Euler angles + `de` (roll, pitch, yaw), as the study runner's
+/// `--ee-offset` and the master tests give it.
+pub fn setpoint_offset(
+    xi0: &aiauv_controller_model::types::Vec14,
+    dp: [f64; 3],
+    de: [f64; 3],
+) -> nalgebra::Isometry3<f64> {
+    use aiauv_dynamics::kinematics::quaternion_from_euler;
+    let mut x = [0.0; 14];
+    x.copy_from_slice(xi0.as_slice());
+    let (p, e) = aiauv_dynamics::scenario::initial_ee_pose(&x);
+    nalgebra::Isometry3::from_parts(
+        nalgebra::Translation3::new(p[0] + dp[0], p[1] + dp[1], p[2] + dp[2]),
+        quaternion_from_euler(&nalgebra::Vector3::new(
+            e[0] + de[0],
+            e[1] + de[1],
+            e[2] + de[2],
+        )),
+    )
+}
