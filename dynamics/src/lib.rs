@@ -40,6 +40,8 @@
 //!   momentum.
 //! - [`kinematics`]: Euler angles, quaternions, J(eta2).
 //! - [`plant`]: the plant state and its RK4 integration (no heap allocation).
+//! - [`rng`]: the seeded SplitMix64 generator (uniform and normal draws) of the plant's sensor
+//!   noise and of the tests.
 //! - [`scenario`]: the paper's tracking scenario (bent start, set-point offsets), the FMUs'
 //!   defaults and the system files' scenario.
 //! - [`names`]: names and units of the elements of xi, zeta and the thrusters, for the FMUs'
@@ -50,6 +52,7 @@ pub mod kinematics;
 pub mod names;
 mod params;
 pub mod plant;
+pub mod rng;
 mod robot;
 pub mod scenario;
 pub mod spatial;

@@ -1,26 +1,24 @@
 //! Helpers shared by the integration tests: a small seeded PRNG and random states.
 #![allow(dead_code)]
 
+use aiauv_dynamics::rng::SplitMix64;
 use aiauv_dynamics::{Config, Joints, State, Vec14};
 use nalgebra::{UnitQuaternion, Vector3, Vector4};
 
-/// SplitMix64 (Steele, Lea, Flood 2014): a tiny, well-mixed seeded generator for test data.
-pub struct Rng(u64);
+/// The dynamics crate's seeded generator ([`aiauv_dynamics::rng::SplitMix64`]) with the
+/// helpers that draw test data.
+pub struct Rng(SplitMix64);
 
 impl Rng {
     pub fn new(seed: u64) -> Rng {
-        Rng(seed)
+        Rng(SplitMix64::new(seed))
     }
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     /// Uniform in [0, 1).
     pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+        self.0.uniform()
     }
     /// Uniform in [-a, a).
     pub fn sym(&mut self, a: f64) -> f64 {
