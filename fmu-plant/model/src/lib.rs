@@ -9,11 +9,16 @@
 //!
 //! Interface: inputs `tau_thr[1..7]`, `tau_q[1..8]`, `current_ned[1..3]`;
 //! outputs `xi[1..14]`, `zeta[1..14]`, `ee_position[1..3]`, `ee_euler[1..3]`,
-//! `thrust_applied[1..7]`, `tau_q_applied[1..8]`, `energy`, `energy_relative`;
+//! `thrust_applied[1..7]`, `tau_q_applied[1..8]`, `energy`, `energy_relative`,
+//! `xi_measured[1..14]` (xi through the sensor model of [`sensor`]);
 //! parameters `xi0`, `zeta0`, every coefficient of the model (the actuator
-//! limits `thrust_max` and `tau_q_max[1..8]` included) and `dt_internal`.
+//! limits `thrust_max` and `tau_q_max[1..8]` included), `dt_internal`, the
+//! sensor's `xi_noise_std`, `xi_bias`, `xi_quantum`, `xi_dropout_probability`,
+//! `noise_seed`, and the thruster failure `thruster_failure_index`,
+//! `thruster_failure_time`, `thruster_failure_factor`.
 
 pub mod model;
+pub mod sensor;
 pub mod variables;
 
 pub use model::{DOCUMENTATION_HTML, PlantModel};

@@ -6,10 +6,11 @@ use std::sync::OnceLock;
 
 use aiauv_dynamics::kinematics::{euler_from_quaternion, quaternion_from_euler};
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
-use aiauv_dynamics::{Config, Joints, Params, Robot, State, Thrusts, Vec14};
+use aiauv_dynamics::{Config, Joints, Params, Robot, State, Thrusts, Vec14, names};
 use fmi2_export::{Log, Model, ModelError, ModelInfo, Severity, Values};
 use nalgebra::{UnitQuaternion, Vector3};
 
+use crate::sensor::{Sensor, SensorParams};
 use crate::variables::build_info;
 pub use crate::variables::{DOCUMENTATION_HTML, DT_INTERNAL_MIN, SCALAR_PARAMS, vr};
 
@@ -29,6 +30,51 @@ pub struct PlantModel {
     /// initialization): `energy_relative` is relative to it, so that a newly set input,
     /// refused at the next step if it is not finite, never makes an output NaN.
     current: Vector3<f64>,
+    /// The sensor behind `xi_measured`: its generator and last sample.
+    sensor: Sensor,
+    /// Whether the thruster failure has begun (`thruster_failure_index` > 0 and
+    /// `thruster_failure_time` reached).
+    failed: bool,
+}
+
+/// The thruster failure the parameters describe, if any.
+#[derive(Clone, Copy, Debug)]
+struct Failure {
+    /// 0-based thruster index.
+    thruster: usize,
+    time: f64,
+    factor: f64,
+}
+
+fn failure_from(values: &Values) -> Option<Failure> {
+    let k = values.integer[vr::THRUSTER_FAILURE_INDEX];
+    (1..=aiauv_dynamics::N_THRUSTERS as i32)
+        .contains(&k)
+        .then(|| Failure {
+            thruster: (k - 1) as usize,
+            time: values.real[vr::THRUSTER_FAILURE_TIME],
+            factor: values.real[vr::THRUSTER_FAILURE_FACTOR],
+        })
+}
+
+/// The start of the failure within the step [t, t + h], as the part of the step before it
+/// (0: from the start of the step, h: at its end), or `None` if it begins after the step.
+/// Times within 1e-9 (relative, as the export layer compares communication points) of the
+/// step's ends count as those ends, so that a master's t += h never leaves a sliver step.
+fn failure_onset(failure: &Failure, t: f64, h: f64) -> Option<f64> {
+    let end = t + h;
+    let tol = 1e-9 * end.abs().max(1.0);
+    if failure.time > end + tol {
+        return None;
+    }
+    let before = failure.time - t;
+    Some(if before <= tol {
+        0.0
+    } else if before >= h - tol {
+        h
+    } else {
+        before
+    })
 }
 
 fn params_from(values: &Values) -> Params {
@@ -87,10 +133,11 @@ fn first_non_finite(values: &Values, range: std::ops::Range<usize>) -> Option<(&
 
 /// Inputs: the thrust, torque and current inputs.
 const INPUTS: std::ops::Range<usize> = vr::TAU_THR..vr::XI;
-/// Outputs: everything from `xi[1]` to `energy`, and `energy_relative`.
-const OUTPUTS: [std::ops::Range<usize>; 2] = [
+/// Outputs: everything from `xi[1]` to `energy`, `energy_relative` and `xi_measured`.
+const OUTPUTS: [std::ops::Range<usize>; 3] = [
     vr::XI..vr::XI0,
     vr::ENERGY_RELATIVE..vr::ENERGY_RELATIVE + 1,
+    vr::XI_MEASURED..vr::XI_MEASURED + 14,
 ];
 /// The initial state parameters `xi0`, `zeta0`.
 const INITIAL_STATE: std::ops::Range<usize> = vr::XI0..vr::LINK_LENGTH;
@@ -155,12 +202,52 @@ fn check_outputs(values: &Values, when: std::fmt::Arguments<'_>) -> Result<(), M
     }
 }
 
+/// Layout version of the plant's model state words (the first word): 2 added the version word
+/// itself, the sensor and the failure flag. The export layer's GUID check already refuses a
+/// state of an FMU with another variable table; this names a layout change that keeps it.
+const STATE_LAYOUT_VERSION: f64 = 2.0;
+
 impl PlantModel {
+    /// The inputs as the plant applies them: a failed thruster's command is replaced by
+    /// `thruster_failure_factor` x its saturated value (within +-thrust_max, so the dynamics'
+    /// own saturation keeps it bit for bit, and the lag, being linear, then delivers factor x
+    /// the intact thruster's lagged force).
+    fn effective_inputs(&self, robot: &Robot, values: &Values) -> PlantInputs {
+        let mut u = inputs_from(values);
+        if self.failed
+            && let Some(f) = failure_from(values)
+        {
+            let m = robot.params().thrust_max;
+            let k = f.thruster;
+            u.tau_thr[k] = f.factor * u.tau_thr[k].clamp(-m, m);
+        }
+        u
+    }
+
+    /// The failure begins: the failed thruster's lag state (the force it applies now) drops to
+    /// factor x its value, and from now on its command is scaled too ([`Self::effective_inputs`]).
+    fn begin_failure(&mut self, failure: &Failure) {
+        self.failed = true;
+        self.state.thrust[failure.thruster] *= failure.factor;
+    }
+
+    /// Writes the sensor's last sample to `xi_measured`.
+    fn write_measured(&self, values: &mut Values) {
+        values.real[vr::XI_MEASURED..vr::XI_MEASURED + 14].copy_from_slice(self.sensor.measured());
+    }
+
+    /// The first sample of the sensor, from the start state (xi as just written).
+    fn start_sensor(&mut self, values: &mut Values) {
+        let p = SensorParams::from_values(values);
+        self.sensor = Sensor::start(&values.real[vr::XI..vr::XI + 14], &p);
+        self.write_measured(values);
+    }
+
     /// Writes every output from the current state; no allocation.
     fn write_outputs(&mut self, robot: &Robot, values: &mut Values) {
         // Outputs depend on the state, the parameters, the commands (saturated) and the current
         // of the state, never on a current_ned set since the last step.
-        let inputs = inputs_from(values);
+        let inputs = self.effective_inputs(robot, values);
         let s = &self.state.rigid;
         self.euler = euler_from_quaternion(&s.config.orientation, Some(&self.euler));
         let r = &mut values.real;
@@ -182,6 +269,7 @@ impl PlantModel {
         r[vr::TAU_Q_APPLIED..vr::TAU_Q_APPLIED + 8].copy_from_slice(tau_q.as_slice());
         r[vr::ENERGY] = robot.energy(s);
         r[vr::ENERGY_RELATIVE] = robot.energy_relative(s, &self.current);
+        self.write_measured(values);
     }
 }
 
@@ -209,6 +297,8 @@ impl Model for PlantModel {
             dt_internal: plant::DEFAULT_DT_INTERNAL,
             joint_saturated: [false; 8],
             current: Vector3::zeros(),
+            sensor: Sensor::start(&[0.0; 14], &SensorParams::none()),
+            failed: false,
         }
     }
 
@@ -227,9 +317,11 @@ impl Model for PlantModel {
         }
         check_initial_state(values)?;
         check_initial_current(values)?;
+        SensorParams::from_values(values).check()?;
         let (state, eta2) = initial_state(values);
         self.state = state;
         self.current = inputs_from(values).current_ned;
+        self.failed = false;
         // Ideal thrusters apply the (saturated) command from t = 0; lagged ones start at rest.
         if robot.params().thruster_time_constant == 0.0 {
             self.state.thrust = plant::applied_thrust(&robot, &self.state, &inputs_from(values));
@@ -247,6 +339,7 @@ impl Model for PlantModel {
         );
         self.robot = Some(robot);
         self.write_outputs_initialized(values);
+        self.start_sensor(values);
         check_outputs(values, format_args!("at initialization (t = start time)"))
     }
 
@@ -267,11 +360,15 @@ impl Model for PlantModel {
                     .map_err(|e| ModelError::Error(format!("invalid plant parameter: {e}")))?;
                 check_initial_state(values)?;
                 check_initial_current(values)?;
+                SensorParams::from_values(values).check()?;
                 let (state, eta2) = initial_state(values);
                 self.state = state;
                 self.current = inputs_from(values).current_ned;
                 self.euler = eta2;
+                self.failed = false;
                 self.write_outputs(&robot, values);
+                // The sample exit-initialisation will take (index 0 of the seed's sequence).
+                self.start_sensor(values);
                 check_outputs(values, format_args!("in initialization mode"))
             }
         }
@@ -297,12 +394,36 @@ impl Model for PlantModel {
         let robot = self.robot.take().ok_or_else(|| {
             ModelError::Error("doStep before the plant was initialised".to_string())
         })?;
-        let result = plant::advance(&robot, &mut self.state, &inputs, h, self.dt_internal);
+        let failure = failure_from(values).filter(|_| !self.failed);
+        let onset = failure.and_then(|f| failure_onset(&f, t, h).map(|before| (f, before)));
+        let result = match onset {
+            None => {
+                let u = self.effective_inputs(&robot, values);
+                plant::advance(&robot, &mut self.state, &u, h, self.dt_internal)
+            }
+            // The step is split where the failure begins: intact before, failed after.
+            Some((f, before)) => {
+                plant::advance(&robot, &mut self.state, &inputs, before, self.dt_internal).and_then(
+                    |()| {
+                        self.begin_failure(&f);
+                        let u = self.effective_inputs(&robot, values);
+                        plant::advance(&robot, &mut self.state, &u, h - before, self.dt_internal)
+                    },
+                )
+            }
+        };
         let outcome = match result {
             Ok(()) => {
                 self.current = inputs.current_ned;
+                if let Some((f, before)) = onset {
+                    self.report_failure(&f, t + before, log);
+                }
                 self.report_saturation(&robot, &inputs, t, log);
                 self.write_outputs(&robot, values);
+                let p = SensorParams::from_values(values);
+                self.sensor
+                    .sample(&values.real[vr::XI..vr::XI + 14], &p, false);
+                self.write_measured(values);
                 check_outputs(
                     values,
                     format_args!("in the step from t = {t} s to t = {} s", t + h),
@@ -319,8 +440,14 @@ impl Model for PlantModel {
         outcome
     }
 
+    /// Layout (f64 words): the layout version, eta1 (3), the orientation quaternion (4, i j k w),
+    /// q (8), zeta (14), the thrust lag state (7), the last Euler angles (3), dt_internal,
+    /// the joints' saturation flags (8), the current (3), initialised (0/1), the sensor
+    /// ([`Sensor::serialize`]: generator state in two 32-bit halves, last sample (14)), and
+    /// whether the thruster failure has begun (0/1).
     fn serialize_state(&self, out: &mut Vec<f64>) {
         let s = &self.state;
+        out.push(STATE_LAYOUT_VERSION);
         out.extend_from_slice(s.rigid.config.eta1.as_slice());
         out.extend_from_slice(s.rigid.config.orientation.as_ref().coords.as_slice());
         out.extend_from_slice(s.rigid.config.q.as_slice());
@@ -331,10 +458,19 @@ impl Model for PlantModel {
         out.extend(self.joint_saturated.map(f64::from));
         out.extend_from_slice(self.current.as_slice());
         out.push(if self.robot.is_some() { 1.0 } else { 0.0 });
+        self.sensor.serialize(out);
+        out.push(f64::from(u8::from(self.failed)));
     }
 
     fn deserialize_state(&mut self, data: &[f64], values: &Values) -> Result<(), ModelError> {
-        const LEN: usize = 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1;
+        const LEN: usize = 1 + 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1 + Sensor::WORDS + 1;
+        if data.first() != Some(&STATE_LAYOUT_VERSION) {
+            return Err(ModelError::Error(format!(
+                "plant state layout version {:?}, this FMU reads version {STATE_LAYOUT_VERSION} \
+                 (a state of an older build of the plant cannot be restored)",
+                data.first()
+            )));
+        }
         if data.len() != LEN {
             return Err(ModelError::Error(format!(
                 "plant state has {} numbers, expected {LEN}",
@@ -347,7 +483,18 @@ impl Model for PlantModel {
                 data[k]
             )));
         }
-        let initialized = data[LEN - 1] == 1.0;
+        let flag = |k: usize, what: &str| match data[k] {
+            0.0 => Ok(false),
+            1.0 => Ok(true),
+            x => Err(ModelError::Error(format!(
+                "plant state word {k} ({what}) is {x}, expected 0 or 1"
+            ))),
+        };
+        // Word 0 is the version; the rest as before it was added.
+        let d = &data[1..];
+        let initialized = flag(1 + 51, "initialised")?;
+        let failed = flag(LEN - 1, "thruster failure begun")?;
+        let sensor = Sensor::deserialize(&d[52..52 + Sensor::WORDS])?;
         let robot = if initialized {
             Some(
                 Robot::new(&params_from(values))
@@ -356,7 +503,7 @@ impl Model for PlantModel {
         } else {
             None
         };
-        let quat = nalgebra::Quaternion::new(data[6], data[3], data[4], data[5]);
+        let quat = nalgebra::Quaternion::new(d[6], d[3], d[4], d[5]);
         if !(quat.norm() - 1.0).abs().lt(&1e-6) {
             return Err(ModelError::Error(format!(
                 "plant state orientation quaternion has norm {}, expected 1",
@@ -366,19 +513,21 @@ impl Model for PlantModel {
         self.state = PlantState {
             rigid: State {
                 config: Config {
-                    eta1: Vector3::from_column_slice(&data[0..3]),
+                    eta1: Vector3::from_column_slice(&d[0..3]),
                     orientation: UnitQuaternion::new_unchecked(quat),
-                    q: Joints::from_column_slice(&data[7..15]),
+                    q: Joints::from_column_slice(&d[7..15]),
                 },
-                zeta: Vec14::from_column_slice(&data[15..29]),
+                zeta: Vec14::from_column_slice(&d[15..29]),
             },
-            thrust: Thrusts::from_column_slice(&data[29..36]),
+            thrust: Thrusts::from_column_slice(&d[29..36]),
         };
-        self.euler = Vector3::from_column_slice(&data[36..39]);
-        self.dt_internal = data[39];
-        self.joint_saturated = std::array::from_fn(|j| data[40 + j] == 1.0);
-        self.current = Vector3::from_column_slice(&data[48..51]);
+        self.euler = Vector3::from_column_slice(&d[36..39]);
+        self.dt_internal = d[39];
+        self.joint_saturated = std::array::from_fn(|j| d[40 + j] == 1.0);
+        self.current = Vector3::from_column_slice(&d[48..51]);
         self.robot = robot;
+        self.sensor = sensor;
+        self.failed = failed;
         Ok(())
     }
 }
@@ -430,6 +579,23 @@ impl PlantModel {
             }
             self.joint_saturated[j] = sat;
         }
+    }
+
+    /// The thruster failure began at `t` (logged once, as a warning).
+    fn report_failure(&self, f: &Failure, t: f64, log: &mut dyn Log) {
+        log.log(
+            Severity::Warning,
+            "logPlant",
+            format_args!(
+                "thruster {} ({}) failed at t = {t} s (thruster_failure_time = {} s): it delivers \
+                 {} x its force from then on (thruster_failure_factor); thrust_applied[{}] shows it",
+                f.thruster + 1,
+                names::THRUSTERS[f.thruster],
+                f.time,
+                f.factor,
+                f.thruster + 1
+            ),
+        );
     }
 
     fn write_outputs_initialized(&mut self, values: &mut Values) {

@@ -34,11 +34,31 @@ pub mod vr {
     pub const ENERGY_RELATIVE: usize = DT_INTERNAL + 1;
     /// Parameters `tau_q_max[1..8]`.
     pub const TAU_Q_MAX: usize = ENERGY_RELATIVE + 1;
-    pub const N_REAL: usize = TAU_Q_MAX + 8;
+    /// Output `xi_measured[1..14]`: xi as a sensor reports it (noise, bias, quantisation,
+    /// dropout; see [`crate::sensor`]).
+    pub const XI_MEASURED: usize = TAU_Q_MAX + 8;
+    /// Parameters `xi_noise_std[1..14]`.
+    pub const XI_NOISE_STD: usize = XI_MEASURED + 14;
+    /// Parameters `xi_bias[1..14]`.
+    pub const XI_BIAS: usize = XI_NOISE_STD + 14;
+    /// Parameters `xi_quantum[1..14]`.
+    pub const XI_QUANTUM: usize = XI_BIAS + 14;
+    /// Parameter `xi_dropout_probability`.
+    pub const XI_DROPOUT_PROBABILITY: usize = XI_QUANTUM + 14;
+    /// Parameter `thruster_failure_time`.
+    pub const THRUSTER_FAILURE_TIME: usize = XI_DROPOUT_PROBABILITY + 1;
+    /// Parameter `thruster_failure_factor`.
+    pub const THRUSTER_FAILURE_FACTOR: usize = THRUSTER_FAILURE_TIME + 1;
+    pub const N_REAL: usize = THRUSTER_FAILURE_FACTOR + 1;
 
     /// Integer value references.
     pub const QUADRATURE_POINTS: usize = 0;
-    pub const N_INTEGER: usize = 1;
+    // Added after the first release, at the end.
+    /// Parameter `noise_seed`.
+    pub const NOISE_SEED: usize = QUADRATURE_POINTS + 1;
+    /// Parameter `thruster_failure_index`.
+    pub const THRUSTER_FAILURE_INDEX: usize = NOISE_SEED + 1;
+    pub const N_INTEGER: usize = THRUSTER_FAILURE_INDEX + 1;
 }
 
 type ParamField = fn(&mut Params) -> &mut f64;
@@ -383,6 +403,7 @@ pub(crate) fn build_info() -> ModelInfo {
             Some("N.m"),
         );
     }
+    sensor_and_failure_reals(&mut b);
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     b.expect_integer_at(vr::QUADRATURE_POINTS, "quadrature_points");
@@ -395,6 +416,31 @@ pub(crate) fn build_info() -> ModelInfo {
             start: Some(defaults.quadrature_points as i32),
             min: Some(1),
             max: Some(aiauv_dynamics::MAX_QUADRATURE_POINTS as i32),
+        },
+    );
+    b.expect_integer_at(vr::NOISE_SEED, "noise_seed");
+    b.push(
+        "noise_seed",
+        "Seed of the sensor-noise generator (SplitMix64 started at the seed's 32 bits): the same seed \
+         gives the same xi_measured sequence",
+        Parameter,
+        Fixed,
+        VarType::Integer {
+            start: Some(0),
+            min: None,
+            max: None,
+        },
+    );
+    b.expect_integer_at(vr::THRUSTER_FAILURE_INDEX, "thruster_failure_index");
+    b.push(
+        "thruster_failure_index",
+        "Thruster that fails at thruster_failure_time (1..7, the order of tau_thr); 0 = none",
+        Parameter,
+        Fixed,
+        VarType::Integer {
+            start: Some(0),
+            min: Some(0),
+            max: Some(aiauv_dynamics::N_THRUSTERS as i32),
         },
     );
     b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
@@ -429,6 +475,110 @@ pub(crate) fn build_info() -> ModelInfo {
     }
 }
 
+/// The Reals added with the sensor model and the thruster failure (value references
+/// [`vr::XI_MEASURED`] .. [`vr::N_REAL`]).
+fn sensor_and_failure_reals(b: &mut TableBuilder) {
+    use Causality::*;
+    use Variability::*;
+    let bounded = |start: f64, unit: Option<&'static str>, min: Option<f64>, max: Option<f64>| {
+        VarType::Real {
+            start: Some(start),
+            unit,
+            min,
+            max,
+        }
+    };
+    b.expect_real_at(vr::XI_MEASURED, "xi_measured");
+    for (i, c) in names::XI.iter().enumerate() {
+        b.real(
+            format!("xi_measured[{}]", i + 1),
+            format!(
+                "Measured {}: xi[{}] + xi_bias[{}] + white noise of std xi_noise_std[{}], rounded to \
+                 xi_quantum[{}], sampled once per step (a dropped sample holds the last value); \
+                 equal to xi[{}] with the default (zero) noise parameters",
+                describe(c),
+                i + 1,
+                i + 1,
+                i + 1,
+                i + 1,
+                i + 1
+            ),
+            Output,
+            Continuous,
+            None,
+            Some(c.unit),
+        );
+    }
+    b.expect_real_at(vr::XI_NOISE_STD, "xi_noise_std");
+    for (i, c) in names::XI.iter().enumerate() {
+        b.push(
+            format!("xi_noise_std[{}]", i + 1),
+            format!(
+                "Standard deviation of the white Gaussian noise on xi_measured[{}] ({})",
+                i + 1,
+                c.symbol
+            ),
+            Parameter,
+            Fixed,
+            bounded(0.0, Some(c.unit), Some(0.0), None),
+        );
+    }
+    b.expect_real_at(vr::XI_BIAS, "xi_bias");
+    for (i, c) in names::XI.iter().enumerate() {
+        b.real(
+            format!("xi_bias[{}]", i + 1),
+            format!("Constant bias of xi_measured[{}] ({})", i + 1, c.symbol),
+            Parameter,
+            Fixed,
+            Some(0.0),
+            Some(c.unit),
+        );
+    }
+    b.expect_real_at(vr::XI_QUANTUM, "xi_quantum");
+    for (i, c) in names::XI.iter().enumerate() {
+        b.push(
+            format!("xi_quantum[{}]", i + 1),
+            format!(
+                "Quantisation step of xi_measured[{}] ({}): the value is rounded to the nearest \
+                 multiple; 0 = none",
+                i + 1,
+                c.symbol
+            ),
+            Parameter,
+            Fixed,
+            bounded(0.0, Some(c.unit), Some(0.0), None),
+        );
+    }
+    b.expect_real_at(vr::XI_DROPOUT_PROBABILITY, "xi_dropout_probability");
+    b.push(
+        "xi_dropout_probability",
+        "Probability that a sample of xi_measured is dropped: every element then holds the last \
+         measured value (the initial sample is never dropped)",
+        Parameter,
+        Fixed,
+        bounded(0.0, None, Some(0.0), Some(1.0)),
+    );
+    b.expect_real_at(vr::THRUSTER_FAILURE_TIME, "thruster_failure_time");
+    b.real(
+        "thruster_failure_time",
+        "Time from which thruster thruster_failure_index delivers only thruster_failure_factor x its \
+         force (a step that contains it is split there)",
+        Parameter,
+        Fixed,
+        Some(0.0),
+        Some("s"),
+    );
+    b.expect_real_at(vr::THRUSTER_FAILURE_FACTOR, "thruster_failure_factor");
+    b.push(
+        "thruster_failure_factor",
+        "Fraction of its (saturated, lagged) force the failed thruster delivers: 0 = stuck at zero \
+         force, 0.5 = half; thrust_applied shows it, the controller is not told",
+        Parameter,
+        Fixed,
+        bounded(0.0, None, Some(0.0), Some(1.0)),
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -453,6 +603,11 @@ mod tests {
         assert_eq!(by_name("dt_internal"), vr::DT_INTERNAL);
         assert_eq!(by_name("energy_relative"), vr::ENERGY_RELATIVE);
         assert_eq!(by_name("tau_q_max[1]"), vr::TAU_Q_MAX);
-        assert_eq!(by_name("tau_q_max[8]"), vr::N_REAL - 1);
+        assert_eq!(by_name("tau_q_max[8]"), vr::XI_MEASURED - 1);
+        assert_eq!(by_name("xi_measured[1]"), vr::XI_MEASURED);
+        assert_eq!(by_name("xi_quantum[14]"), vr::XI_DROPOUT_PROBABILITY - 1);
+        assert_eq!(by_name("thruster_failure_factor"), vr::N_REAL - 1);
+        assert_eq!(by_name("noise_seed"), vr::NOISE_SEED);
+        assert_eq!(by_name("thruster_failure_index"), vr::N_INTEGER - 1);
     }
 }
