@@ -2,36 +2,12 @@
 //! export layer calls it: joint-torque saturation (applied torques, the
 //! physics, the log) and the relative energy output.
 
+mod common;
+
 use aiauv_plant_model::PlantModel;
 use aiauv_plant_model::model::vr;
-use fmi2_export::{Log, Model, Severity, Values};
-use std::fmt;
-
-fn start_values() -> Values {
-    fmi2_export::instance::start_values(PlantModel::info())
-}
-
-#[derive(Default)]
-struct Recorder {
-    messages: Vec<(Severity, String)>,
-}
-
-impl Log for Recorder {
-    fn log(&mut self, severity: Severity, _category: &'static str, message: fmt::Arguments<'_>) {
-        self.messages.push((severity, message.to_string()));
-    }
-}
-
-fn real(name: &str) -> usize {
-    PlantModel::info().variable(name).unwrap().value_reference as usize
-}
-
-fn initialised(values: &mut Values) -> PlantModel {
-    let mut m = PlantModel::new();
-    m.exit_initialization(values, &mut Recorder::default())
-        .unwrap();
-    m
-}
+use common::{Recorder, initialised, real, start_values};
+use fmi2_export::{Model, Severity};
 
 #[test]
 fn joint_torques_saturate_at_tau_q_max_and_the_applied_values_are_reported() {
