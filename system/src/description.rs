@@ -3,7 +3,7 @@
 //! from the tables and a scenario.
 
 use crate::scenario::Scenario;
-use crate::table::{COMPONENTS, CONNECTIONS, OBSERVED, array_names};
+use crate::table::{self, COMPONENTS, Measurement, array_names, observed};
 use crate::{CONTROLLER, PLANT, SYSTEM_NAME};
 
 /// Kind of an SSD connector; for FMI 2.0 it equals the variable's causality.
@@ -97,8 +97,25 @@ impl SystemDescription {
 }
 
 /// Builds the tracking system from the connection table, the observed
-/// outputs and `scenario`.
+/// outputs and `scenario`: the default system, whose controller measures the
+/// true xi ([`Measurement::True`]).
 pub fn tracking_system(scenario: &Scenario) -> SystemDescription {
+    tracking_system_with(scenario, Measurement::True)
+}
+
+/// The name of the system (SSD `name`) with measurement `m`: `aiauv_tracking`,
+/// `aiauv_tracking_sensed`.
+pub fn system_name(m: Measurement) -> String {
+    match m {
+        Measurement::True => SYSTEM_NAME.to_string(),
+        Measurement::Sensed => format!("{SYSTEM_NAME}_sensed"),
+    }
+}
+
+/// [`tracking_system`] with the controller's measurement `xi` taken from the
+/// plant output of `m` (the same table, scenario and parameter values
+/// otherwise).
+pub fn tracking_system_with(scenario: &Scenario, m: Measurement) -> SystemDescription {
     let mut components: Vec<Component> = COMPONENTS
         .iter()
         .map(|(name, id)| Component {
@@ -115,7 +132,7 @@ pub fn tracking_system(scenario: &Scenario) -> SystemDescription {
             .expect("element of the tables is a component")
     };
 
-    for (from, out, to, inp, n) in CONNECTIONS {
+    for (from, out, to, inp, n) in table::connections(m) {
         let (i_from, i_to) = (find(&mut components, from), find(&mut components, to));
         for (o, i) in array_names(out, n).into_iter().zip(array_names(inp, n)) {
             components[i_from].connectors.push(Connector {
@@ -134,7 +151,7 @@ pub fn tracking_system(scenario: &Scenario) -> SystemDescription {
             });
         }
     }
-    for (element, out, n) in OBSERVED {
+    for (element, out, n) in observed(m) {
         let i = find(&mut components, element);
         for o in array_names(out, n) {
             components[i].connectors.push(Connector {
@@ -177,7 +194,7 @@ pub fn tracking_system(scenario: &Scenario) -> SystemDescription {
         .push(("output_delay_steps".to_string(), ParamValue::Integer(-1)));
 
     SystemDescription {
-        name: SYSTEM_NAME.to_string(),
+        name: system_name(m),
         components,
         connections,
         start_time: 0.0,

@@ -10,7 +10,10 @@
 //! Nothing here is kept by hand: [`tracking_system`] builds a
 //! [`SystemDescription`] from [`CONNECTIONS`], [`OBSERVED`] and
 //! [`Scenario::default`], and [`ssd_xml`] / [`osp_xml`] render it with
-//! quick-xml. The Rust master (crate `aiauv-master`) reads the connections back
+//! quick-xml. One variant parameter, [`Measurement`], chooses what the
+//! controller measures: the true `plant.xi` (the default system,
+//! `aiauv_tracking.ssp`) or the plant's sensor output `plant.xi_measured`
+//! (`aiauv_tracking_sensed.ssp`, [`tracking_system_with`]). The Rust master (crate `aiauv-master`) reads the connections back
 //! from the `.ssd` ([`parse_ssd`]), so the file every master uses is the one
 //! the Rust master is tested with.
 //!
@@ -48,7 +51,7 @@ mod xml;
 
 pub use description::{
     Component, Connection, Connector, ConnectorKind, ParamValue, SystemDescription,
-    source_file_name, tracking_system, xml_real,
+    source_file_name, system_name, tracking_system, tracking_system_with, xml_real,
 };
 pub use osp::{NS_OSP_SYSTEM, osp_xml};
 pub use parse::{SsdError, parse_ssd};
@@ -57,7 +60,9 @@ pub use ssd::{NS_OSP_SSP, OSP_ANNOTATION_TYPE, ssd_xml};
 pub use ssp::{
     SystemFilesError, ssp_bytes, ssp_is_current, write_system_files, write_system_files_for,
 };
-pub use table::{COMPONENTS, CONNECTIONS, OBSERVED, array_names};
+pub use table::{
+    COMPONENTS, CONNECTIONS, Measurement, OBSERVED, array_names, connections, observed,
+};
 
 /// Instance name of the plant FMU in the system files.
 pub const PLANT: &str = "plant";
@@ -74,3 +79,19 @@ pub const SSP_FILE: &str = "aiauv_tracking.ssp";
 pub const OSP_FILE: &str = "OspSystemStructure.xml";
 /// Name of the system (SSD `name`, and the SSP's system element).
 pub const SYSTEM_NAME: &str = "aiauv_tracking";
+/// Name of the SSP archive of the sensed variant ([`Measurement::Sensed`]: the controller
+/// measures `plant.xi_measured`), written beside the default one.
+pub const SSP_SENSED_FILE: &str = "aiauv_tracking_sensed.ssp";
+/// libcosim's system file of the sensed variant (load it by its path: libcosim reads any
+/// file name, and resolves the FMU sources against its folder).
+pub const OSP_SENSED_FILE: &str = "OspSystemStructure_sensed.xml";
+
+impl Measurement {
+    /// The SSP archive and libcosim file names of this variant.
+    pub fn file_names(self) -> (&'static str, &'static str) {
+        match self {
+            Measurement::True => (SSP_FILE, OSP_FILE),
+            Measurement::Sensed => (SSP_SENSED_FILE, OSP_SENSED_FILE),
+        }
+    }
+}

@@ -5,11 +5,13 @@
 use std::io::{self, Write as _};
 use std::path::{Path, PathBuf};
 
-use crate::description::{SystemDescription, source_file_name, tracking_system};
+use crate::description::{
+    SystemDescription, source_file_name, tracking_system, tracking_system_with,
+};
 use crate::osp::osp_xml;
 use crate::scenario::Scenario;
 use crate::ssd::ssd_xml;
-use crate::table::COMPONENTS;
+use crate::table::{COMPONENTS, Measurement};
 use crate::{OSP_FILE, SSP_FILE};
 
 /// Why the system files could not be written.
@@ -76,20 +78,39 @@ pub fn ssp_bytes(sys: &SystemDescription, fmu_dir: &Path) -> Result<Vec<u8>, Sys
 
 /// Writes `aiauv_tracking.ssp` and `OspSystemStructure.xml` of the default
 /// scenario into `fmu_dir`, beside `aiauv_plant.fmu` and
-/// `aiauv_controller.fmu`, which must exist. Returns the written paths.
-/// Called by `cargo xtask package-fmu` after the FMUs are packaged.
+/// `aiauv_controller.fmu`, which must exist, then the sensed variant
+/// (`aiauv_tracking_sensed.ssp`, `OspSystemStructure_sensed.xml`: the
+/// controller measures `plant.xi_measured`). Returns the written paths, the
+/// default system's two first. Called by `cargo xtask package-fmu` after the
+/// FMUs are packaged.
 pub fn write_system_files(fmu_dir: &Path) -> Result<Vec<PathBuf>, SystemFilesError> {
-    write_system_files_for(&tracking_system(&Scenario::default()), fmu_dir)
+    let mut written = Vec::new();
+    for m in Measurement::ALL {
+        let (ssp, osp) = m.file_names();
+        let sys = tracking_system_with(&Scenario::default(), m);
+        written.extend(write_named(&sys, fmu_dir, ssp, osp)?);
+    }
+    Ok(written)
 }
 
-/// [`write_system_files`] for any system description.
+/// [`write_system_files`] for any system description, under the default
+/// system's names (`aiauv_tracking.ssp`, `OspSystemStructure.xml`).
 pub fn write_system_files_for(
     sys: &SystemDescription,
     fmu_dir: &Path,
 ) -> Result<Vec<PathBuf>, SystemFilesError> {
+    write_named(sys, fmu_dir, SSP_FILE, OSP_FILE)
+}
+
+fn write_named(
+    sys: &SystemDescription,
+    fmu_dir: &Path,
+    ssp_name: &str,
+    osp_name: &str,
+) -> Result<Vec<PathBuf>, SystemFilesError> {
     let ssp = ssp_bytes(sys, fmu_dir)?;
-    let ssp_path = fmu_dir.join(SSP_FILE);
-    let osp_path = fmu_dir.join(OSP_FILE);
+    let ssp_path = fmu_dir.join(ssp_name);
+    let osp_path = fmu_dir.join(osp_name);
     write_atomically(&ssp_path, &ssp)?;
     write_atomically(&osp_path, osp_xml(sys).as_bytes())?;
     Ok(vec![ssp_path, osp_path])

@@ -29,6 +29,59 @@ pub const CONNECTIONS: [(&str, &str, &str, &str, usize); 5] = [
     (CONTROLLER, "tau_q", PLANT, "tau_q", 8),
 ];
 
+/// Which plant output drives the controller's measurement input `xi`: the one variant
+/// parameter of [`CONNECTIONS`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Measurement {
+    /// `plant.xi[i] -> controller.xi[i]`: the true configuration (the default system,
+    /// `aiauv_tracking.ssp`).
+    True,
+    /// `plant.xi_measured[i] -> controller.xi[i]`: xi through the plant's sensor model
+    /// (noise, bias, quantisation, dropout; all off by default, when it equals xi bit for
+    /// bit), `aiauv_tracking_sensed.ssp`.
+    Sensed,
+}
+
+impl Measurement {
+    pub const ALL: [Measurement; 2] = [Measurement::True, Measurement::Sensed];
+
+    /// The plant output (array) connected to `controller.xi`.
+    pub fn plant_output(self) -> &'static str {
+        match self {
+            Measurement::True => "xi",
+            Measurement::Sensed => "xi_measured",
+        }
+    }
+}
+
+/// [`CONNECTIONS`] with the controller's measurement `xi` driven by `m`'s plant output: the
+/// same table, one start array swapped.
+pub fn connections(
+    m: Measurement,
+) -> [(
+    &'static str,
+    &'static str,
+    &'static str,
+    &'static str,
+    usize,
+); 5] {
+    CONNECTIONS.map(|c| match c {
+        (PLANT, "xi", CONTROLLER, "xi", n) => (PLANT, m.plant_output(), CONTROLLER, "xi", n),
+        other => other,
+    })
+}
+
+/// [`OBSERVED`] for `m`: with the sensed measurement the true `plant.xi` is no longer
+/// connected, so it is declared here, for every master to record it beside what the
+/// controller saw.
+pub fn observed(m: Measurement) -> Vec<(&'static str, &'static str, usize)> {
+    let mut o = OBSERVED.to_vec();
+    if m == Measurement::Sensed {
+        o.insert(0, (PLANT, "xi", 14));
+    }
+    o
+}
+
 /// Outputs declared as connectors (beyond the connected ones) so that every
 /// master can record them: (element, array, length, with the index range).
 pub const OBSERVED: [(&str, &str, usize); 8] = [

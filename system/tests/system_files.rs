@@ -6,8 +6,8 @@ use std::collections::HashMap;
 
 use aiauv_system::parse_ssd;
 use aiauv_system::{
-    CONNECTIONS, CONTROLLER, ConnectorKind, OBSERVED, PLANT, ParamValue, Scenario,
-    SystemDescription, osp_xml, ssd_xml, tracking_system,
+    CONNECTIONS, CONTROLLER, ConnectorKind, Measurement, OBSERVED, PLANT, ParamValue, Scenario,
+    SystemDescription, osp_xml, ssd_xml, tracking_system, tracking_system_with,
 };
 use fmi2_export::{Causality, Model, ModelInfo};
 use quick_xml::Reader;
@@ -31,10 +31,71 @@ fn variables(component: &str) -> HashMap<&'static str, Causality> {
 
 #[test]
 fn ssd_parses_back_to_the_same_system() {
-    let sys = tracking_system(&Scenario::default());
-    let back = parse_ssd(&ssd_xml(&sys)).expect("the generated .ssd parses");
-    // Bit-identical: reals are written in shortest round-trip form.
-    assert_eq!(back, sys);
+    for m in Measurement::ALL {
+        let sys = tracking_system_with(&Scenario::default(), m);
+        let back = parse_ssd(&ssd_xml(&sys)).expect("the generated .ssd parses");
+        // Bit-identical: reals are written in shortest round-trip form.
+        assert_eq!(back, sys, "{m:?}");
+    }
+}
+
+/// The sensed variant is the default system with the 14 measurement connections starting
+/// at `plant.xi_measured[i]` instead of `plant.xi[i]`, the true xi still declared (observed),
+/// and its own name; everything else (the other connections, parameters, experiment) is
+/// the same. The default system is the one `tracking_system` always gave: its .ssd is the
+/// committed `system/generated/SystemStructure.ssd`, byte for byte.
+#[test]
+fn the_sensed_variant_swaps_only_the_measurement() {
+    let s = Scenario::default();
+    let default = tracking_system(&s);
+    assert_eq!(tracking_system_with(&s, Measurement::True), default);
+    let committed = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/SystemStructure.ssd"),
+    )
+    .unwrap();
+    assert_eq!(ssd_xml(&default), committed);
+    let sensed = tracking_system_with(&s, Measurement::Sensed);
+    assert_eq!(sensed.name, "aiauv_tracking_sensed");
+    assert_eq!(default.name, "aiauv_tracking");
+    assert_eq!(sensed.connections.len(), default.connections.len());
+    let mut swapped = 0;
+    for (a, b) in default.connections.iter().zip(&sensed.connections) {
+        if a.end_element == CONTROLLER && a.end_connector.starts_with("xi[") {
+            let i = &a.end_connector["xi".len()..];
+            assert_eq!(a.start_connector, format!("xi{i}"));
+            assert_eq!(b.start_connector, format!("xi_measured{i}"));
+            assert_eq!(
+                (&b.start_element, &b.end_element, &b.end_connector),
+                (&a.start_element, &a.end_element, &a.end_connector)
+            );
+            swapped += 1;
+        } else {
+            assert_eq!(a, b);
+        }
+    }
+    assert_eq!(swapped, 14);
+    let plant = sensed.component(PLANT).unwrap();
+    for i in 1..=14 {
+        for name in [format!("xi[{i}]"), format!("xi_measured[{i}]")] {
+            assert!(
+                plant
+                    .connectors
+                    .iter()
+                    .any(|k| k.name == name && k.kind == ConnectorKind::Output),
+                "plant.{name} is declared"
+            );
+        }
+    }
+    for name in [PLANT, CONTROLLER] {
+        assert_eq!(
+            sensed.component(name).unwrap().parameters,
+            default.component(name).unwrap().parameters
+        );
+    }
+    assert_eq!(
+        (sensed.start_time, sensed.stop_time, sensed.step_size),
+        (default.start_time, default.stop_time, default.step_size)
+    );
 }
 
 #[test]
@@ -64,7 +125,12 @@ fn every_table_connection_is_in_the_ssd() {
 /// the causality its connector kind (or parameter binding) needs.
 #[test]
 fn every_name_exists_in_both_fmus() {
-    let sys = tracking_system(&Scenario::default());
+    for m in Measurement::ALL {
+        every_name_exists_in_both_fmus_of(&tracking_system_with(&Scenario::default(), m));
+    }
+}
+
+fn every_name_exists_in_both_fmus_of(sys: &SystemDescription) {
     assert_eq!(sys.components.len(), 2);
     for c in &sys.components {
         let vars = variables(&c.name);
@@ -116,7 +182,12 @@ fn every_name_exists_in_both_fmus() {
 /// step (0.0 if unconnected): only connected inputs may be declared.
 #[test]
 fn only_connected_inputs_are_declared() {
-    let sys = tracking_system(&Scenario::default());
+    for m in Measurement::ALL {
+        only_connected_inputs_are_declared_in(&tracking_system_with(&Scenario::default(), m));
+    }
+}
+
+fn only_connected_inputs_are_declared_in(sys: &SystemDescription) {
     for c in &sys.components {
         for k in c
             .connectors
@@ -308,6 +379,24 @@ fn ssp_archive_is_byte_stable_and_complete() {
     let written = aiauv_system::write_system_files(&dir).unwrap();
     assert_eq!(std::fs::read(&written[0]).unwrap(), a);
     assert_eq!(std::fs::read_to_string(&written[1]).unwrap(), osp_xml(&sys));
+    // Then the sensed variant, under its own names.
+    let sensed = tracking_system_with(&Scenario::default(), Measurement::Sensed);
+    assert_eq!(
+        written[2..],
+        [
+            dir.join("aiauv_tracking_sensed.ssp"),
+            dir.join("OspSystemStructure_sensed.xml")
+        ]
+    );
+    assert_eq!(
+        std::fs::read(&written[2]).unwrap(),
+        aiauv_system::ssp_bytes(&sensed, &dir).unwrap()
+    );
+    assert_eq!(
+        std::fs::read_to_string(&written[3]).unwrap(),
+        osp_xml(&sensed)
+    );
+    assert!(osp_xml(&sensed).contains("name=\"xi_measured[14]\""));
     let mut zip = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
     let names: Vec<String> = zip.file_names().map(|n| n.unwrap().into_owned()).collect();
     assert_eq!(names[0], "SystemStructure.ssd");
