@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{5baf07c6-f6d6-85a8-8baf-ef0890fa68e6}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{98c457a1-ecfa-8f4f-a793-dacbfd42fb0e}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -473,8 +473,191 @@
     <ScalarVariable name="tau_q_max[8]" valueReference="138" description="Torque limit of the motor of joint 8: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
+    <ScalarVariable name="xi_measured[1]" valueReference="139" description="Measured x, base position north (NED): xi[1] + xi_bias[1] + white noise of std xi_noise_std[1], rounded to xi_quantum[1], sampled once per step (a dropped sample holds the last value); equal to xi[1] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[2]" valueReference="140" description="Measured y, base position east (NED): xi[2] + xi_bias[2] + white noise of std xi_noise_std[2], rounded to xi_quantum[2], sampled once per step (a dropped sample holds the last value); equal to xi[2] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[3]" valueReference="141" description="Measured z, base position down (NED): xi[3] + xi_bias[3] + white noise of std xi_noise_std[3], rounded to xi_quantum[3], sampled once per step (a dropped sample holds the last value); equal to xi[3] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[4]" valueReference="142" description="Measured phi, base roll (R = Rz(psi) Ry(theta) Rx(phi)): xi[4] + xi_bias[4] + white noise of std xi_noise_std[4], rounded to xi_quantum[4], sampled once per step (a dropped sample holds the last value); equal to xi[4] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[5]" valueReference="143" description="Measured theta, base pitch: xi[5] + xi_bias[5] + white noise of std xi_noise_std[5], rounded to xi_quantum[5], sampled once per step (a dropped sample holds the last value); equal to xi[5] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[6]" valueReference="144" description="Measured psi, base yaw, continuous (no +-pi jumps): xi[6] + xi_bias[6] + white noise of std xi_noise_std[6], rounded to xi_quantum[6], sampled once per step (a dropped sample holds the last value); equal to xi[6] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[7]" valueReference="145" description="Measured q1, joint 1 (z axis of link 1): xi[7] + xi_bias[7] + white noise of std xi_noise_std[7], rounded to xi_quantum[7], sampled once per step (a dropped sample holds the last value); equal to xi[7] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[8]" valueReference="146" description="Measured q2, joint 2 (y axis of link 2): xi[8] + xi_bias[8] + white noise of std xi_noise_std[8], rounded to xi_quantum[8], sampled once per step (a dropped sample holds the last value); equal to xi[8] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[9]" valueReference="147" description="Measured q3, joint 3 (z axis of link 3): xi[9] + xi_bias[9] + white noise of std xi_noise_std[9], rounded to xi_quantum[9], sampled once per step (a dropped sample holds the last value); equal to xi[9] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[10]" valueReference="148" description="Measured q4, joint 4 (y axis of link 4): xi[10] + xi_bias[10] + white noise of std xi_noise_std[10], rounded to xi_quantum[10], sampled once per step (a dropped sample holds the last value); equal to xi[10] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[11]" valueReference="149" description="Measured q5, joint 5 (z axis of link 5): xi[11] + xi_bias[11] + white noise of std xi_noise_std[11], rounded to xi_quantum[11], sampled once per step (a dropped sample holds the last value); equal to xi[11] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[12]" valueReference="150" description="Measured q6, joint 6 (y axis of link 6): xi[12] + xi_bias[12] + white noise of std xi_noise_std[12], rounded to xi_quantum[12], sampled once per step (a dropped sample holds the last value); equal to xi[12] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[13]" valueReference="151" description="Measured q7, joint 7 (z axis of link 7): xi[13] + xi_bias[13] + white noise of std xi_noise_std[13], rounded to xi_quantum[13], sampled once per step (a dropped sample holds the last value); equal to xi[13] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_measured[14]" valueReference="152" description="Measured q8, joint 8 (y axis of link 8): xi[14] + xi_bias[14] + white noise of std xi_noise_std[14], rounded to xi_quantum[14], sampled once per step (a dropped sample holds the last value); equal to xi[14] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[1]" valueReference="153" description="Standard deviation of the white Gaussian noise on xi_measured[1] (x)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[2]" valueReference="154" description="Standard deviation of the white Gaussian noise on xi_measured[2] (y)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[3]" valueReference="155" description="Standard deviation of the white Gaussian noise on xi_measured[3] (z)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[4]" valueReference="156" description="Standard deviation of the white Gaussian noise on xi_measured[4] (phi)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[5]" valueReference="157" description="Standard deviation of the white Gaussian noise on xi_measured[5] (theta)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[6]" valueReference="158" description="Standard deviation of the white Gaussian noise on xi_measured[6] (psi)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[7]" valueReference="159" description="Standard deviation of the white Gaussian noise on xi_measured[7] (q1)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[8]" valueReference="160" description="Standard deviation of the white Gaussian noise on xi_measured[8] (q2)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[9]" valueReference="161" description="Standard deviation of the white Gaussian noise on xi_measured[9] (q3)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[10]" valueReference="162" description="Standard deviation of the white Gaussian noise on xi_measured[10] (q4)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[11]" valueReference="163" description="Standard deviation of the white Gaussian noise on xi_measured[11] (q5)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[12]" valueReference="164" description="Standard deviation of the white Gaussian noise on xi_measured[12] (q6)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[13]" valueReference="165" description="Standard deviation of the white Gaussian noise on xi_measured[13] (q7)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_noise_std[14]" valueReference="166" description="Standard deviation of the white Gaussian noise on xi_measured[14] (q8)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[1]" valueReference="167" description="Constant bias of xi_measured[1] (x)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[2]" valueReference="168" description="Constant bias of xi_measured[2] (y)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[3]" valueReference="169" description="Constant bias of xi_measured[3] (z)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[4]" valueReference="170" description="Constant bias of xi_measured[4] (phi)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[5]" valueReference="171" description="Constant bias of xi_measured[5] (theta)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[6]" valueReference="172" description="Constant bias of xi_measured[6] (psi)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[7]" valueReference="173" description="Constant bias of xi_measured[7] (q1)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[8]" valueReference="174" description="Constant bias of xi_measured[8] (q2)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[9]" valueReference="175" description="Constant bias of xi_measured[9] (q3)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[10]" valueReference="176" description="Constant bias of xi_measured[10] (q4)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[11]" valueReference="177" description="Constant bias of xi_measured[11] (q5)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[12]" valueReference="178" description="Constant bias of xi_measured[12] (q6)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[13]" valueReference="179" description="Constant bias of xi_measured[13] (q7)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_bias[14]" valueReference="180" description="Constant bias of xi_measured[14] (q8)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[1]" valueReference="181" description="Quantisation step of xi_measured[1] (x): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[2]" valueReference="182" description="Quantisation step of xi_measured[2] (y): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[3]" valueReference="183" description="Quantisation step of xi_measured[3] (z): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[4]" valueReference="184" description="Quantisation step of xi_measured[4] (phi): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[5]" valueReference="185" description="Quantisation step of xi_measured[5] (theta): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[6]" valueReference="186" description="Quantisation step of xi_measured[6] (psi): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[7]" valueReference="187" description="Quantisation step of xi_measured[7] (q1): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[8]" valueReference="188" description="Quantisation step of xi_measured[8] (q2): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[9]" valueReference="189" description="Quantisation step of xi_measured[9] (q3): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[10]" valueReference="190" description="Quantisation step of xi_measured[10] (q4): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[11]" valueReference="191" description="Quantisation step of xi_measured[11] (q5): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[12]" valueReference="192" description="Quantisation step of xi_measured[12] (q6): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[13]" valueReference="193" description="Quantisation step of xi_measured[13] (q7): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_quantum[14]" valueReference="194" description="Quantisation step of xi_measured[14] (q8): the value is rounded to the nearest multiple; 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_dropout_probability" valueReference="195" description="Probability that a sample of xi_measured is dropped: every element then holds the last measured value (the initial sample is never dropped)" causality="parameter" variability="fixed">
+      <Real min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_failure_time" valueReference="196" description="Time from which thruster thruster_failure_index delivers only thruster_failure_factor x its force (a step that contains it is split there)" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_failure_factor" valueReference="197" description="Fraction of its (saturated, lagged) force the failed thruster delivers: 0 = stuck at zero force, 0.5 = half; thrust_applied shows it, the controller is not told" causality="parameter" variability="fixed">
+      <Real min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="quadrature_points" valueReference="0" description="Gauss-Legendre points per link for the cross-flow drag integral" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="1" description="Seed of the sensor-noise generator (SplitMix64 started at the seed&apos;s 32 bits): the same seed gives the same xi_measured sequence" causality="parameter" variability="fixed">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_failure_index" valueReference="2" description="Thruster that fails at thruster_failure_time (1..7, the order of tau_thr); 0 = none" causality="parameter" variability="fixed">
+      <Integer min="0" max="7" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -530,6 +713,20 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="131"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -583,6 +780,20 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="131"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
