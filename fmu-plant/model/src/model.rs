@@ -337,10 +337,18 @@ impl Model for PlantModel {
                 robot.params().link_volume.iter().sum::<f64>() * robot.params().rho
             ),
         );
+        // A failed exit leaves the values as they were: getters in `error` read them as they
+        // are (no recomputation), so no non-finite output may stay behind.
+        let before = values.real.clone();
         self.robot = Some(robot);
         self.write_outputs_initialized(values);
         self.start_sensor(values);
-        check_outputs(values, format_args!("at initialization (t = start time)"))
+        let checked = check_outputs(values, format_args!("at initialization (t = start time)"));
+        if checked.is_err() {
+            values.real.copy_from_slice(&before);
+            self.robot = None;
+        }
+        checked
     }
 
     fn calculate_values(
@@ -351,7 +359,8 @@ impl Model for PlantModel {
         match &self.robot {
             Some(_) => {
                 self.write_outputs_initialized(values);
-                Ok(())
+                // Outputs must be finite whenever a getter reports fmi2OK.
+                check_outputs(values, format_args!("after a change of the inputs"))
             }
             None => {
                 // Initialization mode: outputs follow the current xi0/zeta0 and

@@ -178,3 +178,24 @@ fn energy_relative_is_energy_without_current_and_constant_in_one() {
         .unwrap_err();
     assert!(format!("{e:?}").contains("current_ned[3] is NaN"), "{e:?}");
 }
+
+/// Parameters that pass the dynamics' checks but give non-finite outputs fail
+/// fmi2ExitInitializationMode and leave the values as they were: the getters of the `error`
+/// state read the values without recomputing them, and must not read a NaN with fmi2OK
+/// (found by the conformance fuzzer: link 9 1.8e308 m long).
+#[test]
+fn a_failed_initialisation_leaves_no_non_finite_output() {
+    let mut v = start_values();
+    v.real[real("link_length[9]")] = f64::MAX;
+    let before = v.clone();
+    let mut m = PlantModel::new();
+    let e = m
+        .exit_initialization(&mut v, &mut Recorder::default())
+        .unwrap_err();
+    assert!(format!("{e:?}").contains("at initialization"), "{e:?}");
+    assert_eq!(v, before);
+    assert!(
+        m.calculate_values(&mut v, &mut Recorder::default())
+            .is_err()
+    );
+}
