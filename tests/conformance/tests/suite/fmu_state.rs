@@ -183,6 +183,93 @@ fn serialized_state_continues_bit_identically_in_another_instance() {
     });
 }
 
+/// The plant's seeded sensor noise (with dropout and quantisation) and its thruster
+/// failure are internal state too: with them on, a rollback and a serialized state continue
+/// bit for bit, and the failure that begins inside the continued steps begins again in each
+/// continuation. Parameters found by name in modelDescription.xml (a plant without them
+/// skips this), set in initialization mode as a master sets them.
+#[test]
+fn plant_noise_and_thruster_failure_continue_bit_identically() {
+    each_fmu(|fmu| {
+        let names = |v: &str| fmu.md.variables.iter().any(|x| x.name == v);
+        if !(names("xi_noise_std[1]") && names("thruster_failure_index")) {
+            return;
+        }
+        let drive = Drive::new(fmu);
+        let h = h(fmu);
+        let set = |inst: &Instance| {
+            for v in fmu.md.variables.iter() {
+                let x = if v.name.starts_with("xi_noise_std[") {
+                    1e-3
+                } else if v.name.starts_with("xi_quantum[") {
+                    2e-4
+                } else {
+                    continue;
+                };
+                assert_eq!(inst.set_reals(&[v.value_reference], &[x]), OK, "{}", v.name);
+            }
+            assert_eq!(inst.set_real("xi_dropout_probability", 0.3), OK);
+            // Inside step K + 5 of the continuation.
+            assert_eq!(
+                inst.set_real("thruster_failure_time", (K as f64 + 5.5) * h),
+                OK
+            );
+            assert_eq!(inst.set_real("thruster_failure_factor", 0.4), OK);
+            for (name, x) in [("noise_seed", 123_456_789), ("thruster_failure_index", 3)] {
+                let vr = fmu.md.by_name(name).value_reference;
+                assert_eq!(inst.set_integers(&[vr], &[x]), OK, "{name}");
+            }
+        };
+        let a = Instance::new(fmu);
+        a.init_with(None, set);
+        run(&a, &drive, 1.0, 0, K, h);
+        let s = a.get_state();
+        let bytes = a.serialize(s);
+        let first = run(&a, &drive, 1.0, K, M, h);
+        let failures = |inst: &Instance| {
+            inst.log
+                .texts()
+                .iter()
+                .filter(|t| t.contains("thruster 3 (") && t.contains("failed at"))
+                .count()
+        };
+        assert_eq!(failures(&a), 1, "{:?}", a.log.texts());
+        assert_eq!(a.set_state(s), OK);
+        assert_same_bits(
+            fmu,
+            &first,
+            &run(&a, &drive, 1.0, K, M, h),
+            "noisy rollback",
+        );
+        assert_eq!(failures(&a), 2, "the rollback fails again, and says so");
+        a.free_state(s);
+        let b = Instance::new(fmu);
+        let (st, restored) = b.deserialize(&bytes);
+        assert_eq!(st, OK, "{:?}", b.log.texts());
+        assert_eq!(
+            b.serialize(restored),
+            bytes,
+            "serialize(deserialize(x)) != x"
+        );
+        assert_eq!(b.set_state(restored), OK);
+        b.free_state(restored);
+        assert_same_bits(
+            fmu,
+            &first,
+            &run(&b, &drive, 1.0, K, M, h),
+            "noisy continuation in another instance",
+        );
+        assert_eq!(failures(&b), 1, "{:?}", b.log.texts());
+        // The noise is on: xi_measured is not xi.
+        let (_, xi) = b.get_real("xi[1]");
+        let (_, measured) = b.get_real("xi_measured[1]");
+        assert!(
+            xi != measured && (xi - measured).abs() < 0.01,
+            "{xi} {measured}"
+        );
+    });
+}
+
 #[test]
 fn serialize_size_and_buffer_arguments_are_checked() {
     each_fmu(|fmu| {
