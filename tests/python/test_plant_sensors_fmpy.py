@@ -1,0 +1,163 @@
+"""The plant's measured configuration `xi_measured` and the sensed system variant, in fmpy.
+
+- The packaged plant FMU alone (a hand-written FMU2Slave loop, plant_fmu.PlantFmu): with the
+  default parameters `xi_measured == xi` bit for bit; with noise on, `xi_measured - xi` has
+  the configured mean (the bias) and standard deviation in every DOF.
+- The shipped `aiauv_tracking_sensed.ssp` (controller.xi <- plant.xi_measured) in
+  `fmpy.ssp.simulate_ssp`: without noise it is the default system's run bit for bit; with
+  0.5 mm / 0.5 mrad of noise on every element of xi it stays finite and close to the
+  noise-free run over a short horizon (bounds from the measured run, see the test).
+"""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from plant_fmu import vec
+
+XI, XI_MEASURED = vec("xi", 14), vec("xi_measured", 14)
+DOFS = ["x", "y", "z", "phi", "theta", "psi"] + [f"q{j}" for j in range(1, 9)]
+
+
+def test_default_measurement_is_xi_bit_for_bit(plant):
+    """The default noise parameters (all 0) leave xi exactly as it is."""
+    u = {name: 3.0 for name in vec("tau_thr", 7)} | {name: 0.5 for name in vec("tau_q", 8)}
+    _, y = plant.run({}, 0.01, 1.0, XI + XI_MEASURED, u)
+    xi, measured = y[:, :14], y[:, 14:]
+    assert np.array_equal(xi.view(np.uint64), measured.view(np.uint64))
+    assert np.ptp(xi, axis=0).max() > 1e-3, "xi moves"
+
+
+def test_measured_xi_has_the_configured_noise_statistics(plant):
+    """N = 20000 samples (1 ms steps, the start sample included) of e = xi_measured - xi
+    with per-DOF standard deviations s_i (0.5 .. 4 mm / mrad) and biases b_i. For Gaussian
+    noise the sample mean has standard error s_i / sqrt(N) and the sample standard deviation
+    s_i / sqrt(2 (N - 1)); each is asserted within 5 of its standard errors (a correct
+    generator exceeds that with probability 5.7e-7 per check). The seed is fixed, so the
+    test is deterministic; a second run with the same seed gives the same samples."""
+    n_steps = 19_999
+    std = np.array([1, 2, 3, 1, 2, 3, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]) * 1e-3
+    bias = np.array([0.01 * i if i % 3 else 0.0 for i in range(14)])
+    p = {f"xi_noise_std[{i + 1}]": std[i] for i in range(14)}
+    p |= {f"xi_bias[{i + 1}]": bias[i] for i in range(14)}
+    p["noise_seed"] = 20261217
+    u = {name: 2.0 for name in vec("tau_thr", 7)}
+    _, y = plant.run(p, 0.001, n_steps * 0.001, XI + XI_MEASURED, u)
+    e = y[:, 14:] - y[:, :14]
+    n = e.shape[0]
+    assert n == n_steps + 1
+    mean, s = e.mean(axis=0), e.std(axis=0, ddof=1)
+    se_mean, se_std = std / np.sqrt(n), std / np.sqrt(2 * (n - 1))
+    for i in range(14):
+        print(f"{DOFS[i]}: mean - bias {(mean[i] - bias[i]) / se_mean[i]:+.2f} SE, "
+              f"std {s[i]:.4e} vs {std[i]:.1e} ({(s[i] - std[i]) / se_std[i]:+.2f} SE)")
+    assert np.all(np.abs(mean - bias) <= 5 * se_mean), (mean - bias) / se_mean
+    assert np.all(np.abs(s - std) <= 5 * se_std), (s - std) / se_std
+    # Same seed, same samples (a shorter run is a prefix of the longer one).
+    _, y2 = plant.run(p, 0.001, 0.2, XI + XI_MEASURED, u)
+    assert np.array_equal(y2, y[: y2.shape[0]])
+
+
+# ---------------------------------------------------------------------------------------
+# The sensed system variant in fmpy.ssp.simulate_ssp
+
+SSP_STOP = 2.0
+H = 1e-3
+NOISE = 5e-4  # 0.5 mm on x, y, z; 0.5 mrad on the angles and joints
+
+
+def _ssd_parameter_set(ssp: Path, extra: dict[str, tuple[str, str]]):
+    """fmpy's ParameterSet of the .ssd's own bindings (simulate_ssp applies only the set it
+    is given, names prefixed by the component) plus `extra` {"plant.name": (type, text)}."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+    ssd = read_ssd(str(ssp))
+    ps = ParameterSet(name="scenario")
+    for c in ssd.system.elements:
+        for b in c.parameterBindings:
+            for values in b.parameterValues:
+                for p in values.parameters:
+                    ps.parameters.append(Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value))
+    for name, (typ, value) in extra.items():
+        ps.parameters.append(Parameter(name=name, type=typ, value=value))
+    return ps
+
+
+@pytest.fixture(scope="module")
+def sensed_ssp(plant_fmu_path) -> Path:
+    d = plant_fmu_path.parent
+    ssp = d / "aiauv_tracking_sensed.ssp"
+    if not ssp.exists():
+        pytest.fail(f"{ssp} is missing: cargo xtask package-fmu writes it beside the FMUs")
+    # It embeds the FMUs packaged beside it.
+    with zipfile.ZipFile(ssp) as z:
+        for fmu in ["aiauv_plant.fmu", "aiauv_controller.fmu"]:
+            assert z.read(f"resources/{fmu}") == (d / fmu).read_bytes(), f"{ssp} holds a stale {fmu}"
+    return ssp
+
+
+def _simulate(ssp: Path, stop: float, extra: dict[str, tuple[str, str]] = {}):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    res = simulate_ssp(str(ssp), stop_time=stop, step_size=H, parameter_set=_ssd_parameter_set(ssp, extra))
+    n = int(round(stop / H))
+    assert len(res) in (n, n + 1)  # it accumulates t += h
+    return res[:n]
+
+
+def test_sensed_ssp_without_noise_is_the_default_system(sensed_ssp):
+    """xi_measured == xi bit for bit with the default noise parameters, so the sensed loop
+    is the default loop exactly."""
+    default = sensed_ssp.parent / "aiauv_tracking.ssp"
+    a = _simulate(default, 0.3)
+    b = _simulate(sensed_ssp, 0.3)
+    for name in [f"plant.{c}" for c in XI + vec("ee_position", 3)] + [f"controller.{c}" for c in vec("tau_thr", 7)]:
+        assert np.array_equal(a[name], b[name]), name
+    assert np.array_equal(b["plant.xi_measured[3]"], b["plant.xi[3]"])
+
+
+def test_sensed_ssp_with_small_noise_stays_finite_and_bounded(sensed_ssp, capsys):
+    """The closed loop with 0.5 mm / 0.5 mrad of white noise on every element of the
+    measurement (seed 7), 2 s at 1 ms in simulate_ssp (Jacobi), against the same loop without
+    noise. The controller as it is does not track with this noise: its observer's
+    injections have an unbounded slope at zero error, and the loop leaves the set-point after
+    about 0.25 s (system/tests/sensed_loop.rs maps it: exact and 1e-10 track, 1e-8 and more do
+    not). What is asserted is what was measured, so it says the failure is clean and bounded
+    over this horizon, not that it tracks:
+    - every recorded value finite; the measurement noise as configured (its standard
+      deviation over the 14 x 2000 samples within 5 standard errors, NOISE / sqrt(2 (n - 1)));
+    - the applied thrust within thrust_max = 50 N (the plant saturates it) and the commanded
+      thrust within it too (the allocation clamps it);
+    - the true xi within 3x the deviation from the noise-free run measured with this seed and
+      binary (the run is deterministic): base position 0.0652 m, base angles 0.230 rad,
+      joints 1.515 rad (q7), measured; bounds 0.2 m, 0.7 rad, 4.5 rad."""
+    extra = {f"plant.xi_noise_std[{i}]": ("Real", repr(NOISE)) for i in range(1, 15)}
+    extra["plant.noise_seed"] = ("Integer", "7")
+    capsys.readouterr()
+    noisy = _simulate(sensed_ssp, SSP_STOP, extra)
+    clean = _simulate(sensed_ssp, SSP_STOP)
+    capsys.readouterr()
+    names = [c for c in noisy.dtype.names if c != "time"]
+    assert all(np.all(np.isfinite(noisy[c])) for c in names), "a recorded value is not finite"
+    e = np.column_stack([noisy[f"plant.xi_measured[{i}]"] - noisy[f"plant.xi[{i}]"] for i in range(1, 15)])
+    n = e.size
+    s = e.std(ddof=1)
+    assert abs(s - NOISE) <= 5 * NOISE / np.sqrt(2 * (n - 1)), s
+    thrust = np.column_stack([noisy[f"plant.thrust_applied[{j}]"] for j in range(1, 8)])
+    command = np.column_stack([noisy[f"controller.tau_thr[{j}]"] for j in range(1, 8)])
+    assert np.abs(thrust).max() <= 50.0 and np.abs(command).max() <= 50.0
+    dev = np.array([np.abs(noisy[f"plant.xi[{i}]"] - clean[f"plant.xi[{i}]"]).max() for i in range(1, 15)])
+    away = np.array([np.abs(noisy[f"plant.xi[{i}]"] - clean[f"plant.xi[{i}]"]) for i in range(1, 15)]).max(axis=0)
+    first = np.argmax(away > 0.05) if np.any(away > 0.05) else None
+    with capsys.disabled():
+        print(f"\nsensed loop, {NOISE} noise, {SSP_STOP} s: |xi - xi_clean| max per DOF "
+              f"{np.array2string(dev, precision=3)}; first 5 cm / 50 mrad away at "
+              f"t = {None if first is None else noisy['time'][first]} s; max |tau_thr| {np.abs(command).max():.2f} N")
+    for group, sl, bound in [("base position", slice(0, 3), 0.2), ("base angles", slice(3, 6), 0.7),
+                             ("joints", slice(6, 14), 4.5)]:  # fmt: skip
+        worst = sl.start + int(np.argmax(dev[sl]))
+        assert dev[sl].max() <= bound, f"{group}: {DOFS[worst]} {dev[worst]:.3e} > {bound}"
