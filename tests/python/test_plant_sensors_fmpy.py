@@ -125,9 +125,10 @@ def test_sensed_ssp_with_small_noise_stays_finite_and_bounded(sensed_ssp, capsys
     measurement (seed 7), 2 s at 1 ms in simulate_ssp (Jacobi), against the same loop without
     noise. The controller as it is does not track with this noise: its observer's
     injections have an unbounded slope at zero error, and the loop leaves the set-point after
-    about 0.25 s (system/tests/sensed_loop.rs maps it: exact and 1e-10 track, 1e-8 and more do
-    not). What is asserted is what was measured, so it says the failure is clean and bounded
-    over this horizon, not that it tracks:
+    about 0.2 s (5 cm / 50 mrad from the noise-free run at t = 0.18 s here;
+    system/tests/sensed_loop.rs maps it: exact and 1e-10 track, 1e-8 and more do not). What
+    is asserted is what was measured, so it says the failure is clean and bounded over this
+    horizon, not that it tracks:
     - every recorded value finite; the measurement noise as configured (its standard
       deviation over the 14 x 2000 samples within 5 standard errors, NOISE / sqrt(2 (n - 1)));
     - the applied thrust within thrust_max = 50 N (the plant saturates it) and the commanded
