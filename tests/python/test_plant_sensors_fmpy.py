@@ -7,6 +7,8 @@
   `fmpy.ssp.simulate_ssp`: without noise it is the default system's run bit for bit; with
   0.5 mm / 0.5 mrad of noise on every element of xi it stays finite and close to the
   noise-free run over a short horizon (bounds from the measured run, see the test).
+- libcosim (libcosimpy) loads `OspSystemStructure_sensed.xml` by its path and the sensed
+  .ssp; without noise both run like the default OspSystemStructure.xml, bit for bit.
 """
 
 from __future__ import annotations
@@ -162,3 +164,37 @@ def test_sensed_ssp_with_small_noise_stays_finite_and_bounded(sensed_ssp, capsys
                              ("joints", slice(6, 14), 4.5)]:  # fmt: skip
         worst = sl.start + int(np.argmax(dev[sl]))
         assert dev[sl].max() <= bound, f"{group}: {DOFS[worst]} {dev[worst]:.3e} > {bound}"
+
+
+def _libcosim_xi(system_file: Path, from_ssp: bool, steps: int) -> np.ndarray:
+    """libcosim's plant xi after each of `steps` 1 ms steps."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    if from_ssp:
+        ex = CosimExecution.from_ssp_file(str(system_file), step_size=int(round(H * 1e9)))
+    else:
+        ex = CosimExecution.from_osp_config_file(str(system_file))
+    obs = CosimObserver.create_last_value()
+    assert ex.add_observer(obs)
+    idx = ex.slave_index_from_instance_name("plant")
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
+    xi_refs = [refs[n] for n in XI]
+    rows = []
+    for _ in range(steps):
+        assert ex.step()
+        rows.append(obs.last_real_values(idx, xi_refs))
+    return np.array(rows)
+
+
+def test_libcosim_loads_the_sensed_files_by_their_paths(sensed_ssp):
+    """libcosim reads OspSystemStructure_sensed.xml (a file name other than its default) and
+    the sensed .ssp, and without noise both run like the default OspSystemStructure.xml, bit
+    for bit, over 0.2 s."""
+    d = sensed_ssp.parent
+    default = _libcosim_xi(d / "OspSystemStructure.xml", False, 200)
+    osp = _libcosim_xi(d / "OspSystemStructure_sensed.xml", False, 200)
+    ssp = _libcosim_xi(sensed_ssp, True, 200)
+    assert np.ptp(default, axis=0).max() > 1e-4, "the robot moves"
+    assert np.array_equal(osp, default)
+    assert np.array_equal(ssp, default)
