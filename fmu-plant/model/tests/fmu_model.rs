@@ -2,36 +2,12 @@
 //! export layer calls it: joint-torque saturation (applied torques, the
 //! physics, the log) and the relative energy output.
 
+mod common;
+
 use aiauv_plant_model::PlantModel;
 use aiauv_plant_model::model::vr;
-use fmi2_export::{Log, Model, Severity, Values};
-use std::fmt;
-
-fn start_values() -> Values {
-    fmi2_export::instance::start_values(PlantModel::info())
-}
-
-#[derive(Default)]
-struct Recorder {
-    messages: Vec<(Severity, String)>,
-}
-
-impl Log for Recorder {
-    fn log(&mut self, severity: Severity, _category: &'static str, message: fmt::Arguments<'_>) {
-        self.messages.push((severity, message.to_string()));
-    }
-}
-
-fn real(name: &str) -> usize {
-    PlantModel::info().variable(name).unwrap().value_reference as usize
-}
-
-fn initialised(values: &mut Values) -> PlantModel {
-    let mut m = PlantModel::new();
-    m.exit_initialization(values, &mut Recorder::default())
-        .unwrap();
-    m
-}
+use common::{Recorder, initialised, real, start_values};
+use fmi2_export::{Model, Severity};
 
 #[test]
 fn joint_torques_saturate_at_tau_q_max_and_the_applied_values_are_reported() {
@@ -201,4 +177,25 @@ fn energy_relative_is_energy_without_current_and_constant_in_one() {
         .exit_initialization(&mut w, &mut Recorder::default())
         .unwrap_err();
     assert!(format!("{e:?}").contains("current_ned[3] is NaN"), "{e:?}");
+}
+
+/// Parameters that pass the dynamics' checks but give non-finite outputs fail
+/// fmi2ExitInitializationMode and leave the values as they were: the getters of the `error`
+/// state read the values without recomputing them, and must not read a NaN with fmi2OK
+/// (found by the conformance fuzzer: link 9 1.8e308 m long).
+#[test]
+fn a_failed_initialisation_leaves_no_non_finite_output() {
+    let mut v = start_values();
+    v.real[real("link_length[9]")] = f64::MAX;
+    let before = v.clone();
+    let mut m = PlantModel::new();
+    let e = m
+        .exit_initialization(&mut v, &mut Recorder::default())
+        .unwrap_err();
+    assert!(format!("{e:?}").contains("at initialization"), "{e:?}");
+    assert_eq!(v, before);
+    assert!(
+        m.calculate_values(&mut v, &mut Recorder::default())
+            .is_err()
+    );
 }
