@@ -47,7 +47,7 @@ use aiauv_system::{CONTROLLER_ID, PLANT_ID, ParamValue, SystemDescription};
 
 use crate::error::MasterError;
 pub use crate::files::{SystemFiles, read_system_files};
-use crate::fmu::{Fmu, Slave, SlaveTiming, install_logger};
+use crate::fmu::{Causality, Fmu, Slave, SlaveTiming, install_logger};
 use crate::progress::Progress;
 use crate::wiring::{self, Recording, StartValues, Transfer, apply_transfers_into, record};
 
@@ -71,6 +71,14 @@ pub struct RunOptions {
     pub overrides: Vec<(String, String, ParamValue)>,
     /// How outputs reach inputs within a step.
     pub ordering: Ordering,
+    /// The controller's end-effector set-point as an offset (dx, dy, dz [m],
+    /// droll, dpitch, dyaw [rad]) from the plant's end-effector pose after
+    /// initialisation: `ee_setpoint_position` = `ee_position`(t0) + (dx, dy, dz),
+    /// `ee_setpoint_euler` = `ee_euler`(t0) + (droll, dpitch, dyaw), set before
+    /// the first step (it replaces any set-point start value).
+    pub ee_offset: Option<[f64; 6]>,
+    /// Print the set-up warnings on stderr (they are in the outcome either way).
+    pub print_warnings: bool,
 }
 
 /// The master's stepping order.
@@ -95,6 +103,8 @@ impl RunOptions {
             check_fresh: true,
             overrides: Vec::new(),
             ordering: Ordering::GaussSeidel,
+            ee_offset: None,
+            print_warnings: true,
         }
     }
 }
@@ -146,6 +156,9 @@ pub struct RunOutcome {
     pub failure: Option<MasterError>,
     /// What the user should know about the run's set-up (printed and reported).
     pub warnings: Vec<String>,
+    /// With [`RunOptions::ee_offset`]: the plant's end-effector pose after
+    /// initialisation (position, Euler angles) the offset was added to.
+    pub ee_start: Option<[f64; 6]>,
 }
 
 impl RunOutcome {
@@ -395,6 +408,73 @@ fn step_all(
     })
 }
 
+/// Value references of an end-effector offset set-point: the plant's pose
+/// outputs and the controller's set-point inputs.
+struct OffsetSetpoint {
+    plant: usize,
+    controller: usize,
+    pose: Vec<u32>,
+    setpoint: Vec<u32>,
+    offset: [f64; 6],
+}
+
+impl OffsetSetpoint {
+    /// Resolves the names before any FMU code runs.
+    fn resolve(fmus: &[Fmu], offset: [f64; 6]) -> Result<OffsetSetpoint, MasterError> {
+        let find = |id: &str| {
+            fmus.iter().position(|f| f.model_identifier == id).ok_or_else(|| {
+                MasterError::Usage(format!(
+                    "--ee-offset needs the components of {PLANT_ID} and {CONTROLLER_ID}; the system has no {id}"
+                ))
+            })
+        };
+        let (plant, controller) = (find(PLANT_ID)?, find(CONTROLLER_ID)?);
+        let names = |a: &str, b: &str| -> Vec<String> {
+            (1..=3)
+                .map(|k| format!("{a}[{k}]"))
+                .chain((1..=3).map(|k| format!("{b}[{k}]")))
+                .collect()
+        };
+        let pose = names("ee_position", "ee_euler")
+            .iter()
+            .map(|n| {
+                Ok(fmus[plant]
+                    .var(n, "end-effector pose for --ee-offset", &[Causality::Output])?
+                    .vr)
+            })
+            .collect::<Result<Vec<u32>, MasterError>>()?;
+        let setpoint = names("ee_setpoint_position", "ee_setpoint_euler")
+            .iter()
+            .map(|n| {
+                Ok(fmus[controller]
+                    .var(
+                        n,
+                        "set-point for --ee-offset",
+                        &[Causality::Input, Causality::Parameter],
+                    )?
+                    .vr)
+            })
+            .collect::<Result<Vec<u32>, MasterError>>()?;
+        Ok(OffsetSetpoint {
+            plant,
+            controller,
+            pose,
+            setpoint,
+            offset,
+        })
+    }
+
+    /// Reads the plant's pose, sets the controller's set-point; returns the
+    /// pose read and the set-point set.
+    fn apply(&self, slaves: &mut [Slave], t: f64) -> Result<([f64; 6], [f64; 6]), MasterError> {
+        let mut pose = [0.0; 6];
+        slaves[self.plant].get_real(&self.pose, &mut pose, t)?;
+        let sp: [f64; 6] = std::array::from_fn(|i| pose[i] + self.offset[i]);
+        slaves[self.controller].set_real(&self.setpoint, &sp, t)?;
+        Ok((pose, sp))
+    }
+}
+
 /// Runs the system; a failure before the loop is an `Err`, a failure during
 /// the loop is an `Ok` outcome with `failure` set and the rows reached.
 pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
@@ -409,13 +489,37 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
     let (columns, recording) = wiring::recording(&sys, &fmus)?;
     let (mut start_values, warnings) = wiring::merged_start_values(&sys, &opts.overrides)?;
     let settable = wiring::start_values(&sys, &fmus, &mut start_values)?;
-    for w in &warnings {
-        eprintln!("aiauv-master: warning: {w}");
+    let offset = opts
+        .ee_offset
+        .map(|o| OffsetSetpoint::resolve(&fmus, o))
+        .transpose()?;
+    if opts.print_warnings {
+        for w in &warnings {
+            eprintln!("aiauv-master: warning: {w}");
+        }
     }
     let load = t_load.elapsed();
 
     let t_init = Instant::now();
     let mut slaves = initialise(fmus, &settable, &mut transfers, span, opts.fmu_logging)?;
+    let mut ee_start = None;
+    if let Some(off) = &offset {
+        let (pose, sp) = off.apply(&mut slaves, span.start)?;
+        ee_start = Some(pose);
+        // The set-point as set, where the analysis and the report look for it.
+        let list = start_values
+            .get_mut(&sys.components[off.controller].name)
+            .expect("every component has a list");
+        list.retain(|(n, _)| !n.starts_with("ee_setpoint_"));
+        for (i, x) in sp.iter().enumerate() {
+            let name = if i < 3 {
+                format!("ee_setpoint_position[{}]", i + 1)
+            } else {
+                format!("ee_setpoint_euler[{}]", i - 2)
+            };
+            list.push((name, ParamValue::Real(*x)));
+        }
+    }
     let init = t_init.elapsed();
 
     // Stepping and recording.
@@ -454,5 +558,6 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
         start_values,
         failure: stepped.failure,
         warnings,
+        ee_start,
     })
 }

@@ -19,10 +19,11 @@
 //!   thruster forces against the 50 N limit, wall time and real-time factor,
 //!   and PNG figures like the paper's Figures 2-4.
 //!
-//! The binary `aiauv-master` is the command line (`scenario`, `step-study`,
-//! `system`); see master/README.md.
+//! The binary `aiauv-master` is the command line (`scenario`, `case`,
+//! `step-study`, `system`); see master/README.md.
 
 pub mod analysis;
+pub mod case;
 pub mod cosim;
 pub mod error;
 pub mod files;

@@ -28,6 +28,12 @@ struct Cli {
 enum Command {
     /// Run the tracking scenario; write timeseries.csv, report.md and plots.
     Scenario(ScenarioCmd),
+    /// Run one closed-loop case (no CSV, no figures); print its metrics as JSON.
+    ///
+    /// Exit status: 0 the case ran to the stop time (settled or not); 1 an FMU
+    /// failed (the JSON, with "failed": true, the FMU's message and the time,
+    /// holds the metrics up to there); 2 bad input (no JSON).
+    Case(CaseCmd),
     /// Run the scenario for several communication steps; write step_study.md.
     StepStudy(StepStudyCmd),
     /// Write aiauv_tracking.ssp and OspSystemStructure.xml beside the packaged FMUs.
@@ -87,6 +93,36 @@ struct ScenarioCmd {
     quiet: bool,
 }
 
+/// Start shape of `case`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum StartShape {
+    /// The system file's start (the scenario's bent xi0).
+    Bent,
+    /// Straight and level at the origin: plant.xi0[*] = 0 and controller.xi[*] = 0.
+    Straight,
+}
+
+#[derive(Args)]
+struct CaseCmd {
+    /// Communication step [s] [default: the system file's, 0.001].
+    #[arg(long, value_name = "H", value_parser = number)]
+    step: Option<f64>,
+    #[command(flatten)]
+    run: RunArgs,
+    /// End-effector set-point as an offset from the plant's end-effector pose
+    /// at the start: dx,dy,dz [m],droll,dpitch,dyaw [rad] added to ee_position
+    /// and ee_euler after initialisation, set as the controller's
+    /// ee_setpoint_position/ee_setpoint_euler before the first step.
+    #[arg(long, value_name = "DX,DY,DZ,DROLL,DPITCH,DYAW", value_parser = parse_offset, allow_hyphen_values = true)]
+    ee_offset: Option<[f64; 6]>,
+    /// Start shape (applied before the --set values).
+    #[arg(long, value_enum, default_value_t = StartShape::Bent)]
+    start: StartShape,
+    /// Write the JSON to FILE instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+}
+
 #[derive(Args)]
 struct StepStudyCmd {
     /// Comma-separated communication steps [s].
@@ -124,6 +160,20 @@ fn parse_set(s: &str) -> Result<(String, String, ParamValue), String> {
         },
     };
     Ok((comp.to_string(), var.to_string(), v))
+}
+
+fn parse_offset(v: &str) -> Result<[f64; 6], String> {
+    let bad =
+        || format!("'{v}': expected six numbers dx,dy,dz,droll,dpitch,dyaw, e.g. 0.2,0,0,0,0,0.1");
+    let parts: Vec<f64> = v
+        .split(',')
+        .map(|p| p.trim().parse::<f64>().map_err(|_| bad()))
+        .collect::<Result<_, _>>()?;
+    let arr: [f64; 6] = parts.try_into().map_err(|_| bad())?;
+    if arr.iter().any(|x| !x.is_finite()) {
+        return Err(bad());
+    }
+    Ok(arr)
 }
 
 fn parse_settle(v: &str) -> Result<SettleCriterion, String> {
@@ -288,6 +338,79 @@ fn cmd_scenario(a: ScenarioCmd, command: String) -> Result<(), MasterError> {
     }
 }
 
+/// `case`: exit 0 ran to the end, 1 an FMU failed (JSON written), 2 bad input.
+fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
+    let t0 = std::time::Instant::now();
+    let straight = a.start == StartShape::Straight;
+    let mut run_args = a.run;
+    if straight {
+        let mut shape: Vec<(String, String, ParamValue)> = Vec::new();
+        for i in 1..=14 {
+            shape.push(("plant".into(), format!("xi0[{i}]"), ParamValue::Real(0.0)));
+            shape.push((
+                "controller".into(),
+                format!("xi[{i}]"),
+                ParamValue::Real(0.0),
+            ));
+        }
+        shape.append(&mut run_args.set);
+        run_args.set = shape;
+    }
+    let (mut run, settle) = run_args.options()?;
+    run.step = a.step;
+    run.progress = false;
+    run.ee_offset = a.ee_offset;
+    // Into the JSON instead (the start shape's own are dropped below).
+    run.print_warnings = false;
+    let (outcome, error) = match aiauv_master::cosim::run(&run) {
+        Ok(o) => (Some(o), None),
+        // The FMUs refused something before the first step (a start value
+        // out of their range): a failed case, not bad input.
+        Err(e @ MasterError::FmiCall { .. }) => (None, Some(e)),
+        Err(e) => return Err(e),
+    };
+    let mut outcome = outcome;
+    if straight && let Some(o) = outcome.as_mut() {
+        // The start shape sets the controller's connected xi inputs on purpose.
+        o.warnings
+            .retain(|w| !(w.starts_with("--set controller.xi[") && w.contains("connected")));
+    }
+    let analysis = outcome
+        .as_ref()
+        .and_then(|o| aiauv_master::analysis::analyse(o, settle).ok());
+    let wall = aiauv_master::case::CaseWall {
+        total: t0.elapsed().as_secs_f64(),
+    };
+    let text =
+        aiauv_master::case::case_json(outcome.as_ref(), analysis.as_ref(), error.as_ref(), wall);
+    match &a.json {
+        Some(path) => std::fs::write(path, &text).map_err(|error| MasterError::Io {
+            path: path.clone(),
+            error,
+        })?,
+        None => {
+            use std::io::Write as _;
+            let mut out = std::io::stdout().lock();
+            out.write_all(text.as_bytes())
+                .and_then(|()| out.flush())
+                .map_err(|error| MasterError::Io {
+                    path: "<stdout>".into(),
+                    error,
+                })?;
+        }
+    }
+    let failure = error
+        .as_ref()
+        .or(outcome.as_ref().and_then(|o| o.failure.as_ref()));
+    Ok(match failure {
+        Some(e) => {
+            eprintln!("aiauv-master: the case failed: {e}");
+            1
+        }
+        None => 0,
+    })
+}
+
 fn cmd_step_study(a: StepStudyCmd) -> Result<(), MasterError> {
     let (mut run, settle) = a.run.options()?;
     run.progress = false;
@@ -322,6 +445,10 @@ fn main() -> ExitCode {
     // wrong token (exit 2) itself.
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Case(a) => match cmd_case(a) {
+            Ok(code) => return ExitCode::from(code),
+            Err(e) => Err(e),
+        },
         Command::Scenario(a) => cmd_scenario(a, command),
         Command::StepStudy(a) => cmd_step_study(a),
         Command::System { fmu_dir } => cmd_system(fmu_dir),

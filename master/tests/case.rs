@@ -1,0 +1,191 @@
+//! `aiauv-master case`: one closed-loop case as JSON metrics (the unit of
+//! work of the robustness-study runner in study/).
+
+mod common;
+
+use std::process::{Command, Output};
+
+fn case(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_aiauv-master"))
+        .args(["case", "--system"])
+        .arg(common::ssp())
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The JSON text of a value `"key": value` on its own line (the writer puts
+/// one key per line).
+fn field<'a>(json: &'a str, key: &str) -> &'a str {
+    let tag = format!("\n  \"{key}\": ");
+    let start = json
+        .find(&tag)
+        .unwrap_or_else(|| panic!("no {key} in {json}"))
+        + tag.len();
+    let rest = &json[start..];
+    let end = rest.find(",\n").or_else(|| rest.find("\n}")).unwrap();
+    &rest[..end]
+}
+
+fn numbers(list: &str) -> Vec<f64> {
+    list.trim_matches(|c| c == '[' || c == ']')
+        .split(',')
+        .map(|x| x.trim().parse().unwrap())
+        .collect()
+}
+
+/// Every line but the wall times.
+fn without_wall(json: &str) -> String {
+    json.lines()
+        .filter(|l| !l.contains("\"wall_time\"") && !l.contains("\"loop_time\""))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_case_prints_its_metrics_and_is_deterministic() {
+    let a = case(&["--stop", "0.5"]);
+    assert!(a.status.success(), "{}", String::from_utf8_lossy(&a.stderr));
+    let json = String::from_utf8(a.stdout).unwrap();
+    assert!(json.starts_with('{') && json.trim_end().ends_with('}'));
+    for key in [
+        "failed",
+        "failure_message",
+        "failure_time",
+        "settled",
+        "t_s",
+        "steps",
+        "after_max",
+        "after_ratio",
+        "rms_error",
+        "final_ee_position_error",
+        "final_ee_orientation_error",
+        "max_thrust",
+        "max_joint_torque",
+        "thrust_tv_run",
+        "thrust_tv_last5",
+        "thrust_p2p_last5",
+        "thrust_energy",
+        "wall_time",
+    ] {
+        field(&json, key);
+    }
+    assert_eq!(field(&json, "failed"), "false");
+    assert_eq!(field(&json, "steps"), "500");
+    // 0.5 s is too short to settle: no after-settling numbers.
+    assert_eq!(field(&json, "settled"), "false");
+    assert_eq!(field(&json, "t_s"), "null");
+    assert!(field(&json, "after_max").contains("\"q8\": null"));
+    // 14 DOF in the paper's order, each with a finite RMS.
+    let rms = field(&json, "rms_error");
+    assert_eq!(rms.matches(": ").count(), 14, "{rms}");
+    assert!(
+        rms.starts_with("{\"x\": ") && !rms.contains("null"),
+        "{rms}"
+    );
+    let thrust: f64 = field(&json, "max_thrust").parse().unwrap();
+    assert!(thrust > 1.0 && thrust < 50.0, "{thrust}");
+    let energy: f64 = field(&json, "thrust_energy").parse().unwrap();
+    assert!(energy > 0.0 && energy < 0.5 * 7.0 * 50.0, "{energy}");
+    // Run again: bit-identical but for the wall times.
+    let b = case(&["--stop", "0.5"]);
+    assert_eq!(
+        without_wall(&json),
+        without_wall(&String::from_utf8(b.stdout).unwrap())
+    );
+}
+
+#[test]
+fn a_case_settles_and_compares_with_table_3() {
+    let dir = common::temp_dir("case-json");
+    let path = dir.join("case.json");
+    let p = case(&["--stop", "12", "--json", path.to_str().unwrap()]);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    assert!(p.stdout.is_empty(), "--json writes the file, not stdout");
+    let json = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(field(&json, "settled"), "true");
+    let t_s: f64 = field(&json, "t_s").parse().unwrap();
+    assert!((9.2..9.5).contains(&t_s), "{t_s}");
+    let ratio = field(&json, "after_ratio");
+    assert!(!ratio.contains("null"), "{ratio}");
+    // At rest after settling the thrusters barely move (no chattering).
+    let p2p: f64 = field(&json, "thrust_p2p_last5").parse().unwrap();
+    assert!(p2p < 1.0, "{p2p}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_ee_offset_is_added_to_the_start_pose() {
+    let p = case(&[
+        "--stop",
+        "0.05",
+        "--start",
+        "straight",
+        "--ee-offset",
+        "0.5,-0.25,0,0,0,0.3",
+    ]);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let json = String::from_utf8(p.stdout).unwrap();
+    let start = numbers(field(&json, "ee_start"));
+    let sp = numbers(field(&json, "ee_setpoint"));
+    let off = [0.5, -0.25, 0.0, 0.0, 0.0, 0.3];
+    for i in 0..6 {
+        assert_eq!(sp[i], start[i] + off[i], "component {i}");
+    }
+    // Straight and level at the origin: the end-effector ahead of the base on x.
+    assert!(start[0] > 2.0 && start[1].abs() < 1e-12 && start[5].abs() < 1e-12);
+    assert_eq!(field(&json, "warnings"), "[]");
+    let initial: f64 = field(&json, "initial_ee_position_error").parse().unwrap();
+    assert!((initial - (0.5f64.powi(2) + 0.25f64.powi(2)).sqrt()).abs() < 1e-12);
+}
+
+#[test]
+fn a_failing_fmu_is_recorded_with_its_message_and_time() {
+    // The recipe of master_runs' failing-FMU test: pitched up at the Euler
+    // singularity with the joint motors' limits lifted.
+    let mut args: Vec<String> = [
+        "--stop",
+        "1",
+        "--set",
+        "plant.xi0[5]=1.5",
+        "--set",
+        "plant.zeta0[5]=1.0",
+        "--set",
+        "controller.xi[5]=1.5",
+    ]
+    .map(String::from)
+    .to_vec();
+    for j in 1..=8 {
+        for c in ["plant", "controller"] {
+            args.push("--set".into());
+            args.push(format!("{c}.tau_q_max[{j}]=1e300"));
+        }
+    }
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let p = case(&args);
+    assert_eq!(p.status.code(), Some(1));
+    let json = String::from_utf8(p.stdout).unwrap();
+    assert_eq!(field(&json, "failed"), "true");
+    assert_eq!(field(&json, "settled"), "false");
+    let msg = field(&json, "failure_message");
+    assert!(
+        msg.contains("fmi2DoStep") && msg.contains("non-finite"),
+        "{msg}"
+    );
+    let steps: u64 = field(&json, "steps").parse().unwrap();
+    let t: f64 = field(&json, "failure_time").parse().unwrap();
+    assert!(steps > 0 && steps < 1000);
+    assert_eq!(t, steps as f64 * 0.001);
+    assert!(field(&json, "max_thrust").parse::<f64>().unwrap() > 0.0);
+}
+
+#[test]
+fn bad_input_exits_2_without_json() {
+    let p = case(&["--set", "plant.no_such_variable=1"]);
+    assert_eq!(p.status.code(), Some(2));
+    assert!(p.stdout.is_empty());
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert!(stderr.contains("no_such_variable"), "{stderr}");
+    let p = case(&["--ee-offset", "1,2,3"]);
+    assert_eq!(p.status.code(), Some(2));
+}
