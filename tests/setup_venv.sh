@@ -60,7 +60,7 @@ rm -f "$stamp"
 "$venv/bin/python" -m pip install --disable-pip-version-check --no-input -q -r "$req"
 # A pinned closure must be self-consistent: fail now rather than at test time.
 "$venv/bin/python" -m pip check --disable-pip-version-check
-"$venv/bin/python" -c 'import pinocchio, fmpy, numpy, pytest, libcosimpy' \
+"$venv/bin/python" -c 'import pinocchio, fmpy, numpy, pytest, libcosimpy, dask.distributed, pyarrow.parquet, matplotlib' \
     || { echo "setup_venv.sh: installed packages do not import" >&2; exit 1; }
 echo "$want" >"$stamp"
 echo "setup_venv.sh: $venv ready"
