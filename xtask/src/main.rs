@@ -15,6 +15,7 @@ mod package;
 mod paths;
 mod scenario;
 mod setup;
+mod study;
 
 use std::process::ExitCode;
 
@@ -53,6 +54,24 @@ enum Task {
         )]
         args: Vec<String>,
     },
+    /// A robustness study on Dask: setup, package-fmu, the master, the Python
+    /// environment (.venv), then `python -m aiauv_study STUDY_FILE` (study/README.md).
+    Study {
+        /// The study file (TOML), e.g. studies/quick.toml.
+        file: std::path::PathBuf,
+        /// An existing Dask scheduler, e.g. tcp://10.0.0.5:8786 [default: a local cluster].
+        #[arg(long, value_name = "ADDRESS")]
+        scheduler: Option<String>,
+        /// Worker processes of the local cluster [default: one per core].
+        #[arg(long, value_name = "N")]
+        workers: Option<u32>,
+        /// Results folder [default: out/study/<study name>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<std::path::PathBuf>,
+        /// Further options of `python -m aiauv_study` (--no-dashboard, --batch N, --timeout S, --check).
+        #[arg(last = true, value_name = "STUDY OPTIONS")]
+        extra: Vec<String>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -65,6 +84,21 @@ fn main() -> ExitCode {
         Task::Scenario { args } => setup::run()
             .and_then(|()| package::run())
             .and_then(|()| scenario::run(&args)),
+        Task::Study {
+            file,
+            scheduler,
+            workers,
+            out,
+            extra,
+        } => setup::run().and_then(|()| package::run()).and_then(|()| {
+            study::run(&study::StudyArgs {
+                file,
+                scheduler,
+                workers,
+                out,
+                extra,
+            })
+        }),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

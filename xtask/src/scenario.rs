@@ -6,7 +6,8 @@ use std::process::Command;
 
 use crate::paths::{cargo, target_dir, workspace_root};
 
-pub fn run(args: &[String]) -> Result<(), String> {
+/// `cargo build --release -p aiauv-master --bin aiauv-master`.
+pub fn build_master() -> Result<(), String> {
     // Built with the same profile and package selection as `package-fmu`
     // plus the master, so a second run reuses every artefact.
     let status = Command::new(cargo())
@@ -24,6 +25,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if !status.success() {
         return Err(format!("building the master failed ({status})"));
     }
+    Ok(())
+}
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    build_master()?;
     let master = target_dir().join("release/aiauv-master");
     let status = Command::new(&master)
         .current_dir(workspace_root())
