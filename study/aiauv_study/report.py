@@ -103,7 +103,7 @@ def _plot_metrics(rows, key, path: Path, title: str) -> bool:
             bad = [r[col] for r in rs if r["failed"]]
             if bad:
                 ax.plot(bad, [0] * len(bad), "rx", ms=6)
-        if m == "worst_after_ratio":
+        if m == "worst_after_ratio" and any((r[m] or 0) > 0 for r in pts):
             ax.set_yscale("log")
         ax.set_xlabel(key)
         ax.set_ylabel(ylabel)

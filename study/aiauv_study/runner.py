@@ -73,6 +73,19 @@ class Progress:
                   f"elapsed {_fmt_time(el)}, ETA {_fmt_time(eta)}", file=sys.stderr, flush=True)  # fmt: skip
 
 
+def _task():
+    """The task function, sent by value: a local function cannot be pickled by
+    reference, so Dask falls back to cloudpickle, which (worker registered by value)
+    carries worker.run_case's code with it. Scheduler and workers then need no
+    aiauv_study installed."""
+    run_case = worker.run_case
+
+    def aiauv_case(case: dict, assets: dict, timeout: float | None = None) -> dict:
+        return run_case(case, assets, timeout)
+
+    return aiauv_case
+
+
 def _connect(scheduler: str | None, workers: int | None, dashboard: bool, connect_timeout: float):
     from dask.distributed import Client, LocalCluster
 
@@ -144,7 +157,7 @@ def run_study(path, scheduler: str | None = None, workers: int | None = None, ou
                       file=sys.stderr, flush=True)  # fmt: skip
             afut = client.scatter([assets], broadcast=True)[0]
             payload = [{"case_id": c.case_id, "args": c.master_args()} for c in todo]
-            futures = client.map(worker.run_case, payload, assets=afut, timeout=timeout, pure=False,
+            futures = client.map(_task(), payload, assets=afut, timeout=timeout, pure=False,
                                  key=[f"aiauv-case-{c.case_id}-{os.getpid()}-{int(t0)}" for c in todo])  # fmt: skip
             prog = Progress(len(todo), summary["reused"], progress)
             last_flush = time.monotonic()

@@ -359,7 +359,8 @@ def load_study(path: Path | str, variables: dict[str, dict[str, Variable]]) -> S
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         m = re.search(r"line (\d+)", str(e))
-        raise StudyError(path, int(m.group(1)) if m else None, f"not valid TOML: {e}") from None
+        line = int(m.group(1)) if m else (len(text.splitlines()) if "end of document" in str(e) else None)
+        raise StudyError(path, line, f"not valid TOML: {e}") from None
     v = Validator(path, text, variables)
     for k in doc:
         if k not in ("study", "group"):

@@ -1,0 +1,345 @@
+"""The robustness-study runner (study/aiauv_study) on real Dask clusters.
+
+- studies/quick.toml on a LocalCluster of 2 worker processes, and on a scheduler and 2
+  workers started here as separate processes (`dask scheduler`, `dask worker`, bound to
+  127.0.0.1, stopped by their process ids): both give the same metrics, bit for bit
+  (every column but the wall times and the worker's name), as the same cases run one by
+  one without Dask (worker.run_case in this process).
+- A worker killed (SIGKILL) while the study runs: the study still completes every case.
+- Resume: a study interrupted (SIGINT) after some cases computes only the missing ones
+  when run again.
+- Bad input: every kind of error in a study file names the file, the line and what was
+  expected; a scheduler that does not answer is an error within seconds.
+The machinery tests use 1-3 s stop times; only the quick study runs 10 s cases.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "study"))
+
+from aiauv_study import RunError, StudyError, load_assets, load_study, run_study  # noqa: E402
+from aiauv_study import worker  # noqa: E402
+from aiauv_study.fmu import read_components  # noqa: E402
+from aiauv_study.results import flatten  # noqa: E402
+
+QUICK = REPO / "studies" / "quick.toml"
+#: columns that may differ between two runs of the same case
+VARYING = {"wall_time", "loop_time", "process_wall", "worker"}
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(scope="module")
+def fmu_dir(plant_fmu_path) -> Path:
+    # plant_fmu_path (conftest) packages both FMUs and the .ssp; the master binary:
+    p = subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "aiauv-master", "--bin", "aiauv-master"],
+                       cwd=REPO, capture_output=True, text=True, timeout=1800)  # fmt: skip
+    assert p.returncode == 0, p.stderr[-3000:]
+    return plant_fmu_path.parent
+
+
+@pytest.fixture(scope="module")
+def master(fmu_dir) -> Path:
+    return fmu_dir.parent / "release" / "aiauv-master"
+
+
+@pytest.fixture(scope="module")
+def variables(fmu_dir):
+    return read_components(fmu_dir)
+
+
+@pytest.fixture(scope="module")
+def serial(fmu_dir, master, variables):
+    """The quick study's cases run one by one, without Dask: case_id -> row."""
+    assets = load_assets(master, fmu_dir)
+    study = load_study(QUICK, variables)
+    rows = {}
+    for c in study.cases:
+        if c.case_id not in rows:
+            r = worker.run_case({"case_id": c.case_id, "args": c.master_args()}, assets)
+            rows[c.case_id] = flatten(r, assets["digest"])
+    return rows
+
+
+def same_metrics(table_rows: list[dict], serial: dict):
+    assert table_rows and len(table_rows) == 8
+    for r in table_rows:
+        s = serial[r["case_id"]]
+        for k, v in s.items():
+            if k in VARYING:
+                continue
+            w = r[k]
+            same = (v == w) or (isinstance(v, float) and isinstance(w, float) and math.isnan(v) and math.isnan(w))
+            assert same, f"{r['group']}[{r['index']}] {k}: Dask {w!r} vs serial {v!r}"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Cluster:
+    """A scheduler and n workers as separate processes, stopped by their pids."""
+
+    def __init__(self, tmp: Path, n: int):
+        self.port = free_port()
+        self.address = f"tcp://127.0.0.1:{self.port}"
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # no study package there
+        self.procs: list[subprocess.Popen] = []
+        log = open(tmp / "scheduler.log", "w")
+        self.procs.append(subprocess.Popen(
+            [str(BIN / "dask"), "scheduler", "--host", "127.0.0.1", "--port", str(self.port), "--no-dashboard"],
+            stdout=log, stderr=subprocess.STDOUT, cwd=tmp, env=env))  # fmt: skip
+        self.workers = []
+        for i in range(n):
+            d = tmp / f"worker{i}"
+            d.mkdir()
+            wlog = open(tmp / f"worker{i}.log", "w")
+            p = subprocess.Popen(
+                [str(BIN / "dask"), "worker", self.address, "--nworkers", "1", "--nthreads", "1", "--no-nanny",
+                 "--no-dashboard", "--host", "127.0.0.1", "--local-directory", str(d)],
+                stdout=wlog, stderr=subprocess.STDOUT, cwd=d, env=env)  # fmt: skip
+            self.procs.append(p)
+            self.workers.append(p)
+        from dask.distributed import Client
+
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                with Client(self.address, timeout=5) as c:
+                    c.wait_for_workers(n, timeout=max(1, deadline - time.monotonic()))
+                break
+            except (OSError, TimeoutError):
+                if time.monotonic() > deadline:
+                    self.stop()
+                    raise
+
+    def stop(self):
+        for p in reversed(self.procs):
+            if p.poll() is None:
+                p.terminate()
+        for p in self.procs:
+            try:
+                p.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait(timeout=5)
+
+
+def test_quick_on_a_local_cluster_equals_the_cases_one_by_one(fmu_dir, master, serial, tmp_path):
+    t0 = time.monotonic()
+    s = run_study(QUICK, workers=2, out=tmp_path, master=master, fmu_dir=fmu_dir, dashboard=False, progress=False)
+    assert s["computed"] == 8 and s["reused"] == 0 and s["failed"] == 0, s
+    assert time.monotonic() - t0 < 120
+    rows = pq.read_table(tmp_path / "results.parquet").to_pylist()
+    same_metrics(rows, serial)
+    assert {r["group"] for r in rows} == {"default", "current", "setpoint", "model-error"}
+    assert all(r["settled"] for r in rows)
+    # Every input is a column: the grid's ordering, the current, the offset, the model error.
+    by = {(r["group"], r["index"]): r for r in rows}
+    assert by[("default", 1)]["ordering"] == "jacobi"
+    assert by[("current", 0)]["plant.current_ned[2]"] == 0.3
+    assert by[("setpoint", 0)]["ee_dz"] == -0.1 and by[("default", 0)]["ee_dz"] is None
+    assert by[("model-error", 1)]["plant.added_mass_ca"] == 1.3
+    report = (tmp_path / "report.md").read_text()
+    assert "## Group `model-error`" in report and (tmp_path / "model_error_plant_added_mass_ca.png").is_file()
+    # Run again: nothing to compute, the same table.
+    s2 = run_study(QUICK, workers=2, out=tmp_path, master=master, fmu_dir=fmu_dir, dashboard=False,
+                   progress=False)  # fmt: skip
+    assert s2["computed"] == 0 and s2["reused"] == 8, s2
+
+
+def test_quick_on_a_separate_scheduler_and_workers(fmu_dir, master, serial, tmp_path):
+    cluster = Cluster(tmp_path, 2)
+    try:
+        out = tmp_path / "out"
+        s = run_study(QUICK, scheduler=cluster.address, out=out, master=master, fmu_dir=fmu_dir,
+                      progress=False)  # fmt: skip
+        assert s["computed"] == 8 and s["failed"] == 0, s
+        rows = pq.read_table(out / "results.parquet").to_pylist()
+        same_metrics(rows, serial)
+        assert len({r["worker"] for r in rows}) == 2, "both workers ran cases"
+    finally:
+        cluster.stop()
+    # The files came from the client: each worker's temp folder named by their hash.
+    assert all(p.poll() is not None for p in cluster.procs)
+
+
+def short_study(path: Path, n: int, stop: float) -> Path:
+    values = ", ".join(f"{0.05 * i:.2f}" for i in range(n))
+    path.write_text(f"""[study]
+name = "short"
+stop = {stop}
+
+[[group]]
+name = "current"
+[group.vary]
+"plant.current_ned[1]" = [{values}]
+""")
+    return path
+
+
+def test_a_killed_worker_loses_no_case(fmu_dir, master, tmp_path):
+    cluster = Cluster(tmp_path, 2)
+    try:
+        study = short_study(tmp_path / "short.toml", 12, 3.0)
+        out = tmp_path / "out"
+        result = {}
+
+        def go():
+            result["summary"] = run_study(study, scheduler=cluster.address, out=out, master=master,
+                                          fmu_dir=fmu_dir, progress=False, batch=1)  # fmt: skip
+
+        th = threading.Thread(target=go)
+        th.start()
+        deadline = time.monotonic() + 60
+        while not list((out / "parts").glob("part-*.parquet")) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        victim = cluster.workers[0]
+        victim.send_signal(signal.SIGKILL)  # mid-study, while it runs a case
+        victim.wait(timeout=10)
+        th.join(timeout=120)
+        assert not th.is_alive(), "the study did not finish"
+        s = result["summary"]
+        assert s["computed"] == 12 and s["failed"] == 0, s
+        rows = pq.read_table(out / "results.parquet").to_pylist()
+        assert len(rows) == 12 and all(r["steps"] == 3000 for r in rows)
+    finally:
+        cluster.stop()
+
+
+def test_an_interrupted_study_resumes_with_the_missing_cases(fmu_dir, master, tmp_path):
+    study = short_study(tmp_path / "short.toml", 16, 2.0)
+    out = tmp_path / "out"
+    env = dict(os.environ, PYTHONPATH=str(REPO / "study"))
+    cmd = [sys.executable, "-m", "aiauv_study", str(study), "--workers", "1", "--out", str(out), "--batch", "1",
+           "--no-dashboard", "--master", str(master), "--fmu-dir", str(fmu_dir), "--quiet"]  # fmt: skip
+    p = subprocess.Popen(cmd, env=env, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 90
+        while len(list((out / "parts").glob("part-*.parquet"))) < 3 and time.monotonic() < deadline:
+            time.sleep(0.02)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait(timeout=10)
+    assert p.returncode == 130, err
+    assert not (out / "results.parquet").exists()
+    done = sum(pq.read_table(f).num_rows for f in (out / "parts").glob("part-*.parquet"))
+    assert 3 <= done < 16, f"{done} cases done before the interruption"
+    s = run_study(study, workers=1, out=out, master=master, fmu_dir=fmu_dir, dashboard=False, progress=False)
+    assert s["reused"] == done and s["computed"] == 16 - done, s
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert len(rows) == 16 and not any(r["failed"] for r in rows)
+
+
+def test_a_failing_case_is_recorded_and_the_study_goes_on(fmu_dir, master, tmp_path):
+    study = tmp_path / "fail.toml"
+    limits = "\n".join(f'"plant.tau_q_max[{j}]" = 1e300\n"controller.tau_q_max[{j}]" = 1e300' for j in range(1, 9))
+    study.write_text(f"""[study]
+stop = 1.0
+
+[[group]]
+name = "singular"
+mode = "zip"
+[group.set]
+{limits}
+[group.vary]
+"plant.xi0[5]" = [0.0, 1.5]
+"plant.zeta0[5]" = [0.0, 1.0]
+"controller.xi[5]" = [0.0, 1.5]
+""")
+    s = run_study(study, workers=1, out=tmp_path / "out", master=master, fmu_dir=fmu_dir, dashboard=False,
+                  progress=False)  # fmt: skip
+    assert s["computed"] == 2 and s["failed"] == 1, s
+    rows = {r["index"]: r for r in pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()}
+    assert not rows[0]["failed"] and rows[0]["steps"] == 1000
+    assert rows[1]["failed"] and "fmi2DoStep" in rows[1]["failure_message"]
+    assert 0 < rows[1]["failure_time"] < 1.0 and rows[1]["exit"] == 1
+    assert "failed at t = " in (tmp_path / "out" / "report.md").read_text()
+
+
+BAD = [
+    ("unknown variable", '[group.vary]\n"plant.added_mass_cx" = [1.0]', 7,
+     "aiauv_plant.fmu has no variable 'added_mass_cx' (close: added_mass_ca"),
+    ("out of range", '[group.vary]\n"controller.discretization" = [0, 5]', 7,
+     "expected a value in the FMU's range [0.0, 1.0]"),
+    ("wrong type", '[group.set]\n"plant.added_mass_ca" = "big"', 7, "expected a finite number (Real)"),
+    ("integer expected", '[group.vary]\n"controller.observer_substeps" = [1.5]', 7, "expected an integer"),
+    ("empty grid", '[group.vary]\n"plant.added_mass_ca" = []', 7, "empty list: a grid axis needs at least one value"),
+    ("typo in a group key", '[group.vray]\n"plant.added_mass_ca" = [1.0]', 6, "unknown key 'vray' (did you mean 'vary'?)"),
+    ("unknown setting", '[group.vary]\nordring = ["jacobi"]', 7, "unknown setting 'ordring' (did you mean 'ordering'?)"),
+    ("bad ordering", '[group.vary]\nordering = ["jacoby"]', 7, 'expected "gauss-seidel" or "jacobi"'),
+    ("output variable", '[group.vary]\n"plant.xi[1]" = [0.0]', 7, "has causality output"),
+    ("bad index range", '[group.set]\n"plant.xi0[3:1]" = 0.0', 7, "index range [a:b] needs 1 <= a <= b"),
+    ("range past the end", '[group.set]\n"plant.xi0[10:15]" = 0.0', 7, "has no variable 'xi0[15]'"),
+    ("random without seed", 'mode = "random"\ndraws = 3\n[group.vary]\n"plant.added_mass_ca" = {relative = 0.5}', 4,
+     "needs seed = N"),
+    ("relative around 0", 'mode = "random"\ndraws = 3\nseed = 1\n[group.vary]\n"plant.current_ned[1]" = {relative = 0.5}',
+     10, "its default is 0"),
+    ("zip of unequal lists", 'mode = "zip"\n[group.vary]\n"plant.added_mass_ca" = [1.0, 1.1]\n"plant.drag_cross_cd" = [1.0]',
+     9, "needs lists of one length"),
+    ("step that does not divide", '[group.set]\nstep = 0.003', 4, "does not divide the stop time"),
+    ("not TOML", '[group.vary]\n"plant.added_mass_ca" = [1.0,', 7, "not valid TOML"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("what, body, line, message", BAD, ids=[b[0] for b in BAD])
+def test_bad_study_files_name_file_line_and_expectation(variables, tmp_path, what, body, line, message):
+    f = tmp_path / "bad.toml"
+    f.write_text(f'[study]\nstop = 1.0\n\n[[group]]\nname = "g"\n{body}\n')
+    with pytest.raises(StudyError) as e:
+        load_study(f, variables)
+    text = str(e.value)
+    assert text.startswith(f"{f}:{line}: "), text
+    assert message in text, text
+
+
+def test_the_shipped_studies_validate(variables):
+    for name in ("quick", "envelope", "model-error"):
+        s = load_study(REPO / "studies" / f"{name}.toml", variables)
+        assert s.cases
+    sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}
+    assert sizes == {"axes": 96, "combined": 80}
+    assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 200
+    # disturbances.toml names variables other engineers are adding: until they are in the
+    # FMUs, validation names the first one missing, with its line.
+    pending = ("control_law", "thruster_time_constant", "xi_noise_std", "noise_seed", "thruster_failure")
+    try:
+        load_study(REPO / "studies" / "disturbances.toml", variables)
+    except StudyError as e:
+        assert e.line and any(p in e.message for p in pending), str(e)
+
+
+def test_random_draws_are_seeded(variables):
+    a = load_study(REPO / "studies" / "envelope.toml", variables)
+    b = load_study(REPO / "studies" / "envelope.toml", variables)
+    assert [c.case_id for c in a.cases] == [c.case_id for c in b.cases]
+    for c in a.cases:
+        if c.group == "combined":
+            off = c.inputs["ee_offset"]
+            assert math.dist(off[:3], [0, 0, 0]) <= 1.0 and math.dist(off[3:], [0, 0, 0]) <= 0.5
+
+
+def test_a_scheduler_that_does_not_answer_is_an_error_within_seconds(fmu_dir, master, tmp_path):
+    t0 = time.monotonic()
+    with pytest.raises(RunError, match="no Dask scheduler answers at tcp://127.0.0.1:"):
+        run_study(QUICK, scheduler=f"tcp://127.0.0.1:{free_port()}", out=tmp_path, master=master,
+                  fmu_dir=fmu_dir, progress=False, connect_timeout=2.0)  # fmt: skip
+    assert time.monotonic() - t0 < 15
