@@ -186,7 +186,7 @@ def write_report(study, out: Path) -> Path:
                   (f"; t_s median {ts[len(ts) // 2]:.3f} s, max {ts[-1]:.3f} s" if ts else "") + ".", ""]  # fmt: skip
         keys = g["keys"]
         for k in keys:
-            if k in EE_KEYS:
+            if k in EE_KEYS or k == LAW:  # the laws are the lines, and compared below
                 continue
             if _plot_metrics(rs, k, out / f"{slug}_{_safe(k)}.png", f"{g['name']}: metrics vs {k}"):
                 lines += [f"![{g['name']}: metrics vs {k}]({slug}_{_safe(k)}.png)", ""]

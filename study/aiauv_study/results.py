@@ -4,7 +4,8 @@
 digest, the metrics, the worker); <out>/results.parquet, written at the end, one row per
 case of the study (group, index, every input, every metric). A rerun reads both and
 computes only the cases whose id (a hash of the inputs) is not there for the same
-assets (master binary, FMUs, .ssp).
+assets (master binary, FMUs, .ssp), and those that gave no answer (exit -1: the worker
+could not run it, or it timed out).
 """
 
 from __future__ import annotations
@@ -93,7 +94,9 @@ class Store:
             if not {"case_id", "assets"} <= names:
                 continue
             for r in t.to_pylist():
-                if r["assets"] == assets:
+                # exit -1: the case did not run to an answer (worker lost, timeout):
+                # it is tried again on a rerun.
+                if r["assets"] == assets and r.get("exit") != -1:
                     rows[r["case_id"]] = {k: r.get(k) for k in ["case_id", "assets"] + METRIC_NAMES}
         return rows
 

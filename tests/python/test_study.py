@@ -343,3 +343,38 @@ def test_a_scheduler_that_does_not_answer_is_an_error_within_seconds(fmu_dir, ma
         run_study(QUICK, scheduler=f"tcp://127.0.0.1:{free_port()}", out=tmp_path, master=master,
                   fmu_dir=fmu_dir, progress=False, connect_timeout=2.0)  # fmt: skip
     assert time.monotonic() - t0 < 15
+
+
+def test_the_report_compares_control_laws_case_by_case(tmp_path):
+    """controller.control_law is not in the FMUs yet: the report's law comparison and
+    its figures are checked on a made-up results table."""
+    import types
+
+    import pyarrow as pa
+
+    from aiauv_study.report import write_report
+    from aiauv_study.spec import Case
+
+    cases, rows = [], []
+    for i, (cur, law) in enumerate([(c, law) for c in (0.0, 0.3, 0.6) for law in (0, 1)]):
+        swept = {"plant.current_ned[1]": cur, "controller.control_law": law}
+        cases.append(Case(group="g", index=i, inputs={}, swept=swept))
+        settled = not (law == 1 and cur == 0.6)
+        rows.append({"group": "g", "index": i, "case_id": f"c{i}", "ordering": "gauss-seidel", "start": "bent",
+                     "plant.current_ned[1]": cur, "controller.control_law": law, "ee_dx": None,
+                     "settled": settled, "failed": False, "failure_message": None, "failure_time": None,
+                     "t_s": (9.0 + cur + law) if settled else None, "worst_after_ratio": 2.0 + law,
+                     "max_thrust": 20.0 + 10 * cur, "max_joint_torque": 4.0, "thrust_tv_last5": 1.0,
+                     "thrust_energy": 100.0, "final_ee_position_error": 1e-6 if settled else 0.01})  # fmt: skip
+    import pyarrow.parquet as pqw
+
+    pqw.write_table(pa.Table.from_pylist(rows), tmp_path / "results.parquet")
+    study = types.SimpleNamespace(name="laws", description="", path="laws.toml", cases=cases,
+                                  groups=[{"name": "g", "description": "", "mode": "grid",
+                                           "keys": ["plant.current_ned[1]", "controller.control_law"], "cases": 6}])  # fmt: skip
+    text = write_report(study, tmp_path).read_text()
+    assert "### Control laws case by case: super-twisting (controller.control_law = 0) vs PD" in text
+    assert "super-twisting wins 3, PD wins 0, 0 ties." in text, text
+    assert "| plant.current_ned[1] = 0.6 | 9.600 | - | 2 | 3 | super-twisting | only it settles |" in text, text
+    assert "t_s 1.000 s earlier" in text
+    assert (tmp_path / "g_plant_current_ned_1.png").is_file()
