@@ -46,11 +46,11 @@ pub fn run(a: &StudyArgs) -> Result<(), String> {
     let status = cmd
         .status()
         .map_err(|e| format!("running {}: {e}", python.display()))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!(
+    match status.code() {
+        Some(0) => Ok(()),
+        Some(2) => Err("nothing ran: fix what the message above names".into()),
+        _ => Err(format!(
             "the study did not complete ({status}); the cases done are kept, a rerun computes the rest"
-        ))
+        )),
     }
 }
