@@ -186,9 +186,12 @@ def write_report(study, out: Path) -> Path:
                   (f"; t_s median {ts[len(ts) // 2]:.3f} s, max {ts[-1]:.3f} s" if ts else "") + ".", ""]  # fmt: skip
         keys = g["keys"]
         for k in keys:
-            if k in EE_KEYS or k == LAW:  # the laws are the lines, and compared below
+            # the laws are the lines (and compared below); vector offsets go on the map
+            if k == LAW or len(EE_KEYS.get(k, ())) > 1:
                 continue
-            if _plot_metrics(rs, k, out / f"{slug}_{_safe(k)}.png", f"{g['name']}: metrics vs {k}"):
+            # the cases that sweep k (in mode "each" the others keep k at its default)
+            rk = [r for r in rs if k in getattr(case_of.get((g["name"], r["index"])), "swept", {})]
+            if _plot_metrics(rk, k, out / f"{slug}_{_safe(k)}.png", f"{g['name']}: metrics vs {k}"):
                 lines += [f"![{g['name']}: metrics vs {k}]({slug}_{_safe(k)}.png)", ""]
         if any(k in EE_KEYS for k in keys) and _plot_envelope(rs, out / f"{slug}_envelope.png",
                                                                f"{g['name']}: settled (colour: t_s) / not (x)"):
