@@ -147,6 +147,7 @@ def input_row(case) -> dict:
     used) and every FMU start value it sets."""
     i = case.inputs
     r = {"stop": i["stop"], "step": i["step"], "ordering": i["ordering"], "start": i["start"],
+         "system": i.get("system", "default"),
          "settle_position": i["settle"][0], "settle_orientation": i["settle"][1]}  # fmt: skip
     off = i["ee_offset"]
     for k, a in enumerate(("dx", "dy", "dz", "droll", "dpitch", "dyaw")):
@@ -157,7 +158,7 @@ def input_row(case) -> dict:
 
 def input_columns(study, variables) -> list[tuple[str, pa.DataType]]:
     cols = [("stop", pa.float64()), ("step", pa.float64()), ("ordering", pa.string()), ("start", pa.string()),
-            ("settle_position", pa.float64()), ("settle_orientation", pa.float64())]  # fmt: skip
+            ("system", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64())]  # fmt: skip
     cols += [(f"ee_{a}", pa.float64()) for a in ("dx", "dy", "dz", "droll", "dpitch", "dyaw")]
     names: dict[str, pa.DataType] = {}
     for c in study.cases:

@@ -36,7 +36,8 @@ def default_fmu_dir() -> Path:
 
 def load_assets(master: Path, fmu_dir: Path) -> dict:
     """{"digest", "files": {name: bytes}}: what a worker needs to run a case."""
-    paths = {worker.MASTER: master, worker.SSP: fmu_dir / worker.SSP}
+    paths = {worker.MASTER: master}
+    paths.update({f: fmu_dir / f for f in worker.SSPS.values()})
     paths.update({f: fmu_dir / f for f in COMPONENTS.values()})
     missing = [str(p) for p in paths.values() if not p.is_file()]
     if missing:
@@ -156,7 +157,8 @@ def run_study(path, scheduler: str | None = None, workers: int | None = None, ou
                 print(f"aiauv-study: {where}, {nworkers} workers" + (f"; dashboard {link}" if link else ""),
                       file=sys.stderr, flush=True)  # fmt: skip
             afut = client.scatter([assets], broadcast=True)[0]
-            payload = [{"case_id": c.case_id, "args": c.master_args()} for c in todo]
+            payload = [{"case_id": c.case_id, "args": c.master_args(),
+                        "system": c.inputs.get("system", "default")} for c in todo]  # fmt: skip
             futures = client.map(_task(), payload, assets=afut, timeout=timeout, pure=False,
                                  key=[f"aiauv-case-{c.case_id}-{os.getpid()}-{int(t0)}" for c in todo])  # fmt: skip
             prog = Progress(len(todo), summary["reused"], progress)

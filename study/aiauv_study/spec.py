@@ -22,10 +22,12 @@ from .fmu import COMPONENTS, Variable
 
 ORDERINGS = ("gauss-seidel", "jacobi")
 STARTS = ("bent", "straight")
+#: the system files a case can run: the plant's true xi, or its measured xi_measured, to the controller
+SYSTEMS = ("default", "sensed")
 EE_AXES = ("dx", "dy", "dz", "droll", "dpitch", "dyaw")
 #: settings that are not FMU variables
 SPECIAL = (
-    ["stop", "step", "ordering", "start", "settle", "ee_offset", "ee.position", "ee.orientation"]
+    ["stop", "step", "ordering", "start", "system", "settle", "ee_offset", "ee.position", "ee.orientation"]
     + [f"ee.{a}" for a in EE_AXES]
 )
 STUDY_KEYS = ("name", "description")
@@ -33,7 +35,7 @@ GROUP_KEYS = ("name", "description", "mode", "vary", "cross", "set", "draws", "s
 MODES = ("grid", "each", "zip", "random")
 SPEC_KEYS = ("uniform", "relative", "choice", "ball")
 DEFAULTS = {"stop": 20.0, "step": 0.001, "ordering": "gauss-seidel", "start": "bent",
-            "settle": [0.001, 0.001]}  # fmt: skip
+            "system": "default", "settle": [0.001, 0.001]}  # fmt: skip
 
 
 class StudyError(Exception):
@@ -243,6 +245,10 @@ class Validator:
             if value not in STARTS:
                 bad(" or ".join(f'"{o}"' for o in STARTS))
             return value
+        if key == "system":
+            if value not in SYSTEMS:
+                bad(" or ".join(f'"{o}"' for o in SYSTEMS))
+            return value
         if key == "settle":
             if not isinstance(value, list) or len(value) != 2:
                 bad("[position m, orientation rad], both > 0")
@@ -321,7 +327,7 @@ def _settings(inputs_flat: dict) -> dict:
     ee = None
     fmu = {}
     for k, v in inputs_flat.items():
-        if k in ("stop", "step", "ordering", "start", "settle"):
+        if k in ("stop", "step", "ordering", "start", "system", "settle"):
             s[k] = v
         elif k == "ee_offset":
             ee = list(v)
@@ -335,8 +341,12 @@ def _settings(inputs_flat: dict) -> dict:
                 ee[EE_AXES.index(k[3:])] = v
         else:
             fmu[k] = v
-    return {"stop": s["stop"], "step": s["step"], "ordering": s["ordering"], "start": s["start"],
-            "settle": s["settle"], "ee_offset": ee, "set": dict(sorted(fmu.items()))}  # fmt: skip
+    out = {"stop": s["stop"], "step": s["step"], "ordering": s["ordering"], "start": s["start"],
+           "settle": s["settle"], "ee_offset": ee, "set": dict(sorted(fmu.items()))}  # fmt: skip
+    # Only when not the default, so the default system's case ids stay what they were.
+    if s["system"] != "default":
+        out["system"] = s["system"]
+    return out
 
 
 @dataclass

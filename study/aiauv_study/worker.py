@@ -20,6 +20,8 @@ from pathlib import Path
 
 MASTER = "aiauv-master"
 SSP = "aiauv_tracking.ssp"
+#: system (the study key `system`) -> its .ssp beside the FMUs
+SSPS = {"default": SSP, "sensed": "aiauv_tracking_sensed.ssp"}
 
 _installed: dict[str, Path] = {}
 
@@ -64,10 +66,11 @@ def install(assets: dict) -> Path:
 
 
 def run_case(case: dict, assets: dict, timeout: float | None = None) -> dict:
-    """Runs `aiauv-master case` for case = {"case_id", "args"}; returns
+    """Runs `aiauv-master case` for case = {"case_id", "args", "system" (optional)}; returns
     {"case_id", "exit", "metrics" (the master's JSON or None), "error", "worker", "process_wall"}."""
     root = install(assets)
-    cmd = [str(root / MASTER), "case", "--system", str(root / SSP), *case["args"]]
+    ssp = SSPS[case.get("system", "default")]
+    cmd = [str(root / MASTER), "case", "--system", str(root / ssp), *case["args"]]
     t0 = time.perf_counter()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)

@@ -275,6 +275,32 @@ mode = "zip"
     assert "failed at t = " in (tmp_path / "out" / "report.md").read_text()
 
 
+def test_the_sensed_system_runs_the_measured_loop(fmu_dir, master, tmp_path):
+    # system = "sensed" runs aiauv_tracking_sensed.ssp (plant.xi_measured -> controller.xi):
+    # without noise the measured xi is the true one bit for bit, so every metric equals the
+    # default system's; with noise the run differs.
+    study = tmp_path / "sensed.toml"
+    study.write_text("""[study]
+stop = 1.0
+
+[[group]]
+name = "systems"
+mode = "zip"
+[group.vary]
+system = ["default", "sensed", "sensed"]
+"plant.xi_noise_std[1:3]" = [0.0, 0.0, 1e-4]
+""")
+    s = run_study(study, workers=1, out=tmp_path / "out", master=master, fmu_dir=fmu_dir, dashboard=False,
+                  progress=False)  # fmt: skip
+    assert s["computed"] == 3 and s["failed"] == 0, s
+    rows = {r["index"]: r for r in pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()}
+    assert [rows[i]["system"] for i in range(3)] == ["default", "sensed", "sensed"]
+    metrics = [k for k in rows[0] if k.startswith(("rms_", "max_", "ee_final")) and isinstance(rows[0][k], float)]
+    assert metrics, sorted(rows[0])
+    assert all(rows[0][k] == rows[1][k] for k in metrics), [(k, rows[0][k], rows[1][k]) for k in metrics]
+    assert any(rows[0][k] != rows[2][k] for k in metrics)
+
+
 BAD = [
     ("unknown variable", '[group.vary]\n"plant.added_mass_cx" = [1.0]', 7,
      "aiauv_plant.fmu has no variable 'added_mass_cx' (close: added_mass_ca"),
@@ -286,6 +312,7 @@ BAD = [
     ("typo in a group key", '[group.vray]\n"plant.added_mass_ca" = [1.0]', 6, "unknown key 'vray' (did you mean 'vary'?)"),
     ("unknown setting", '[group.vary]\nordring = ["jacobi"]', 7, "unknown setting 'ordring' (did you mean 'ordering'?)"),
     ("bad ordering", '[group.vary]\nordering = ["jacoby"]', 7, 'expected "gauss-seidel" or "jacobi"'),
+    ("bad system", '[group.set]\nsystem = "measured"', 7, 'expected "default" or "sensed"'),
     ("output variable", '[group.vary]\n"plant.xi[1]" = [0.0]', 7, "has causality output"),
     ("bad index range", '[group.set]\n"plant.xi0[3:1]" = 0.0', 7, "index range [a:b] needs 1 <= a <= b"),
     ("range past the end", '[group.set]\n"plant.xi0[10:15]" = 0.0', 7, "has no variable 'xi0[15]'"),
