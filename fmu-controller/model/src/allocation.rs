@@ -25,8 +25,8 @@
 //! The realised generalized force is returned too: the observer must be fed
 //! what the plant will actually receive, not the demand.
 
-use crate::linalg::{DampedFactor, damped_factor, gram};
-use crate::types::{Joints, Mat14x7, N_THRUSTERS, Thrusts, Vec14};
+use crate::linalg::{CholeskyFactor, DampedFactor, damped_factor, gram};
+use crate::types::{Joints, Mat14, Mat14x7, N_THRUSTERS, Thrusts, Vec14};
 use nalgebra::{Matrix6, SMatrix, Vector6};
 
 type Mat6x7 = SMatrix<f64, 6, 7>;
@@ -254,6 +254,35 @@ impl Allocator {
     }
 }
 
+/// Joint-motor torques for thrusters that lag (`thruster_time_constant` > 0;
+/// README, "Thruster lag"): given the thrust the plant will apply over the
+/// step (`thrust`, predicted from the measured one), the torques that give
+/// the joints the accelerations `nu_q` the law asks for, whatever the base
+/// gets. With M(q) = [A B; B^T C] (base, joints) and the base wrench
+/// tau_b = T_b thrust fixed, M nu = tau gives nu_b = A^-1 (tau_b - B nu_q), so
+/// the joint rows need tau_j = B^T nu_b + C nu_q, of which the thrusters
+/// supply T_j thrust. Step 3 of [`Allocator::allocate`] cancels T_j of the
+/// commanded thrust and takes the base acceleration as demanded, which is
+/// right only when the thrusters apply their command at once. Each torque is
+/// clamped at +-tau_q_max[j]; returns the torques and whether one was clamped.
+/// `None` when A is not positive definite (never for a valid M(q)).
+pub fn joint_torques_for_thrust(
+    m: &Mat14,
+    t: &Mat14x7,
+    nu_q: &Joints,
+    thrust: &Thrusts,
+    tau_q_max: &Joints,
+) -> Option<(Joints, bool)> {
+    let a: Matrix6<f64> = m.fixed_view::<6, 6>(0, 0).into_owned();
+    let b = m.fixed_view::<6, 8>(0, 6);
+    let c = m.fixed_view::<8, 8>(6, 6);
+    let tau_b: Vector6<f64> = t.fixed_rows::<6>(0) * thrust;
+    let nu_b = CholeskyFactor::new(&a)?.solve(&(tau_b - b * nu_q));
+    let unclamped: Joints = b.transpose() * nu_b + c * nu_q - t.fixed_rows::<8>(6) * thrust;
+    let tau_q = Joints::from_fn(|j, _| unclamped[j].clamp(-tau_q_max[j], tau_q_max[j]));
+    Some((tau_q, tau_q != unclamped))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -275,6 +304,30 @@ mod tests {
         for f in a.tau_thr.iter() {
             assert!(f.abs() <= f_max, "thrust {f} beyond {f_max}");
         }
+    }
+
+    #[test]
+    fn joint_torques_for_a_given_thrust_give_the_joints_their_acceleration() {
+        // An SPD "M(q)", the bent-like T(q), a thrust that is not the one the
+        // base would need: the joints still get nu_q exactly.
+        let r = Mat14::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 * 0.05);
+        let m = r * r.transpose() + Mat14::identity() * 5.0;
+        let t = bent_t();
+        let nu_q = Joints::from_fn(|j, _| 0.1 * j as f64 - 0.3);
+        let thrust = Thrusts::from_fn(|i, _| 3.0 - i as f64);
+        let big = Joints::repeat(1e300);
+        let (tau_q, clamped) = joint_torques_for_thrust(&m, &t, &nu_q, &thrust, &big).unwrap();
+        assert!(!clamped);
+        let mut tau = t * thrust;
+        for j in 0..8 {
+            tau[6 + j] += tau_q[j];
+        }
+        let nu = m.cholesky().unwrap().solve(&tau);
+        assert!((nu.fixed_rows::<8>(6) - nu_q).amax() < 1e-12);
+        // Clamped at the limit, and said so.
+        let (tau_q, clamped) =
+            joint_torques_for_thrust(&m, &t, &nu_q, &thrust, &Joints::repeat(1e-3)).unwrap();
+        assert!(clamped && tau_q.amax() <= 1e-3);
     }
 
     #[test]

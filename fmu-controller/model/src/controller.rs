@@ -13,7 +13,9 @@
 //! only through this state, so there is no direct feed-through and Jacobi
 //! and Gauss-Seidel masters see the same controller.
 
-use crate::allocation::{Allocation, AllocationSettings, AllocationStatus, Allocator};
+use crate::allocation::{
+    Allocation, AllocationSettings, AllocationStatus, Allocator, joint_torques_for_thrust,
+};
 use crate::control_law::{commanded_acceleration, generalized_force_with};
 use crate::linalg::CholeskyFactor;
 use crate::observer::{ObserverGains, SlidingModeObserver};
@@ -97,7 +99,22 @@ pub struct ControllerSettings {
     /// acceleration deficit, alpha is held). Default on; not an FMU
     /// variable: off only to show what it does (closed-loop test).
     pub anti_windup: bool,
+    /// First-order time constant T [s] the controller assumes for the
+    /// thrusters (README, "Thruster lag"); 0 (default): they apply their
+    /// command at once, the paper's controller. With T > 0 (needs
+    /// [`ForceSource::Measured`]): the base channels' STA is gain-limited to
+    /// the bandwidth [`LAG_BANDWIDTH`] / T, the joint torques are computed for
+    /// the thrust the plant will apply (predicted from the measured one), and
+    /// the output delay is detected from the joint torques.
+    pub thruster_time_constant: f64,
 }
+
+/// omega_c T: the bandwidth of the base channels' STA when the thrusters lag
+/// with the time constant T ([`ControllerSettings::thruster_time_constant`]).
+/// The base loop is then about an integrator, the lag and a PI of gain
+/// omega_c: closed-loop damping 1 / (2 (omega_c T)^(1/2)) = 0.5 with the
+/// assumed T, 0.35 with a plant twice as slow (README, "Thruster lag").
+pub const LAG_BANDWIDTH: f64 = 1.0;
 
 /// The paper's gains (Section 4.2).
 pub fn paper_sta_gains() -> StaGains<N_DOF> {
@@ -150,6 +167,7 @@ impl Default for ControllerSettings {
             },
             params,
             anti_windup: true,
+            thruster_time_constant: 0.0,
         }
     }
 }
@@ -193,6 +211,19 @@ impl ControllerSettings {
                 );
             }
             None => {}
+        }
+        let tc = self.thruster_time_constant;
+        if !(tc.is_finite() && (0.0..=10.0).contains(&tc)) {
+            return Err(format!(
+                "thruster_time_constant = {tc}, expected a value in 0..=10 s (0 = ideal thrusters)"
+            ));
+        }
+        if tc > 0.0 && self.force_source != ForceSource::Measured {
+            return Err(
+                "thruster_time_constant > 0 needs observer_force_source = 1: the joint torques are computed \
+                 for the measured thrust"
+                    .to_string(),
+            );
         }
         if !(self.measurement_gate.is_finite() && self.measurement_gate >= 0.0) {
             return Err(format!(
@@ -334,6 +365,19 @@ fn stack(thrust: &Thrusts, tau_q: &Joints) -> Vec15 {
 pub fn detect_delay(measured: &Vec15, sent: &[Vec15; 2]) -> Option<usize> {
     let tol = 1e-9 * measured.amax().max(1.0);
     let echoes = |o: &Vec15| (measured - o).amax() <= tol;
+    match (echoes(&sent[0]), echoes(&sent[1])) {
+        (true, false) => Some(0),
+        (false, true) => Some(1),
+        _ => None,
+    }
+}
+
+/// [`detect_delay`] on the joint torques alone (`tau_q`, the last 8 of the
+/// outputs): with thruster lag the thrusters never echo a command, the joint
+/// motors still apply theirs unchanged.
+pub fn detect_delay_joints(tau_q: &Joints, sent: &[Vec15; 2]) -> Option<usize> {
+    let tol = 1e-9 * tau_q.amax().max(1.0);
+    let echoes = |o: &Vec15| (tau_q - o.fixed_rows::<8>(7)).amax() <= tol;
     match (echoes(&sent[0]), echoes(&sent[1])) {
         (true, false) => Some(0),
         (false, true) => Some(1),
@@ -622,9 +666,15 @@ impl Controller {
         let measured = measured.filter(|_| !unconnected);
         st.delay = match (s.output_delay_steps, measured) {
             (Some(d), _) => d,
-            (None, Some(f)) => {
-                detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent).unwrap_or(st.delay)
-            }
+            (None, Some(f)) => detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent)
+                .or_else(|| {
+                    // Lagging thrusters never echo the command; the joint
+                    // motors still do.
+                    (s.thruster_time_constant > 0.0)
+                        .then(|| detect_delay_joints(&f.tau_q, &st.sent))
+                        .flatten()
+                })
+                .unwrap_or(st.delay),
             (None, None) if unconnected => 0,
             (None, None) => st.delay,
         };
@@ -699,10 +749,30 @@ impl Controller {
             sigma += st.u_sta_sent * h;
         }
         let sta_before = st.sta;
-        let u_sta = match s.discretization {
+        let mut u_sta = match s.discretization {
             Discretization::Explicit => st.sta.step(&sigma, &s.sta, h),
             Discretization::Implicit => st.sta.step_implicit(&sigma, &s.sta, h),
         };
+        let lag = s.thruster_time_constant;
+        if lag > 0.0 {
+            // The base channels act through the lagging thrusters: their STA
+            // is redone gain-limited from its state before the step (alpha
+            // held). The joint channels keep (16): their motors act at once,
+            // and the joint torques below account for the lagging thrust.
+            st.sta
+                .alpha
+                .fixed_rows_mut::<6>(0)
+                .copy_from(&sta_before.alpha.fixed_rows::<6>(0));
+            st.sta
+                .v
+                .fixed_rows_mut::<6>(0)
+                .copy_from(&sta_before.v.fixed_rows::<6>(0));
+            for i in 0..6 {
+                u_sta[i] = st
+                    .sta
+                    .step_gain_limited(i, sigma[i], &s.sta, h, LAG_BANDWIDTH / lag);
+            }
+        }
         let w = commanded_acceleration(
             &obs.x2_hat,
             &obs.x3_hat,
@@ -723,6 +793,38 @@ impl Controller {
             tau_realised,
             status,
         } = st.allocator.allocate(&t, &tau, &s.allocation);
+        let (tau_q, status) = match measured {
+            Some(f) if lag > 0.0 => {
+                // The thrust the plant applies over the step this output acts
+                // in: from the measured one (t_k) under the output on its way
+                // first when the delay is 1, then towards tau_thr, averaged
+                // over the step (x(t) = c + (x0 - c) exp(-t / T)).
+                let e = (-h / lag).exp();
+                let mean = lag / h * (1.0 - e);
+                let on_its_way: Thrusts = st.sent[0].fixed_rows::<7>(0).into_owned();
+                let x0 = if st.delay == 1 {
+                    on_its_way + (f.thrust - on_its_way) * e
+                } else {
+                    f.thrust
+                };
+                let thrust = tau_thr + (x0 - tau_thr) * mean;
+                let nu_q: Joints = j.apply_inverse(&w).fixed_rows::<8>(6).into_owned();
+                let (tau_q, clamped) =
+                    joint_torques_for_thrust(&m, &t, &nu_q, &thrust, &s.allocation.tau_q_max)
+                        .ok_or(StepError::MassMatrix)?;
+                (
+                    tau_q,
+                    AllocationStatus {
+                        joint_saturated: clamped,
+                        ..status
+                    },
+                )
+            }
+            _ => (tau_q, status),
+        };
+        // tau_realised stays the allocation's (the command realised as if
+        // applied at once): the anti-windup's deficit is the saturation's,
+        // and with lag the observer is fed the measured forces anyway.
         check_finite("tau_thr", tau_thr.as_slice()).map_err(|_| StepError::Internal("tau_thr"))?;
         check_finite("tau_q", tau_q.as_slice()).map_err(|_| StepError::Internal("tau_q"))?;
         st.tau_applied_previous = st.tau_applied;
@@ -779,6 +881,45 @@ mod tests {
         assert_eq!(detect_delay(&near, &[a, b]), Some(0));
         let coarse = a.map(|x| x * (1.0 + 1e-7));
         assert_eq!(detect_delay(&coarse, &[a, b]), None);
+    }
+
+    #[test]
+    fn with_thruster_lag_the_delay_is_read_from_the_joint_torques() {
+        let a = Vec15::from_fn(|i, _| i as f64 - 3.0);
+        let b = Vec15::from_fn(|i, _| 0.5 * i as f64);
+        let joints = |o: &Vec15| -> Joints { o.fixed_rows::<8>(7).into_owned() };
+        // The thrust lags (matches neither output), the joint torques echo.
+        assert_eq!(detect_delay(&(a * 0.9), &[a, b]), None);
+        assert_eq!(detect_delay_joints(&joints(&a), &[a, b]), Some(0));
+        assert_eq!(detect_delay_joints(&joints(&b), &[a, b]), Some(1));
+        assert_eq!(detect_delay_joints(&joints(&a), &[a, a]), None);
+        assert_eq!(detect_delay_joints(&(joints(&a) * 0.9), &[a, b]), None);
+    }
+
+    #[test]
+    fn a_thruster_time_constant_needs_measured_forces_and_a_sane_value() {
+        let measured = ControllerSettings {
+            force_source: ForceSource::Measured,
+            thruster_time_constant: 0.1,
+            ..ControllerSettings::default()
+        };
+        assert_eq!(measured.validate(), Ok(()));
+        let own = ControllerSettings {
+            force_source: ForceSource::OwnOutput,
+            ..measured.clone()
+        };
+        assert!(
+            own.validate()
+                .unwrap_err()
+                .contains("observer_force_source = 1")
+        );
+        for bad in [-1e-3, 11.0, f64::NAN] {
+            let s = ControllerSettings {
+                thruster_time_constant: bad,
+                ..measured.clone()
+            };
+            assert!(s.validate().unwrap_err().contains("thruster_time_constant"));
+        }
     }
 
     #[test]

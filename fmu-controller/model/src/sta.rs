@@ -119,6 +119,42 @@ impl<const N: usize> AdaptiveSuperTwisting<N> {
     }
 }
 
+impl<const N: usize> AdaptiveSuperTwisting<N> {
+    /// Channel `i` of the STA with its gain limited to `omega_c` [1/s], for a
+    /// loop whose actuator lags (`thruster_time_constant` > 0; README,
+    /// "Thruster lag"). Inside the boundary layer |sigma| < phi, with
+    /// phi = (alpha / omega_c)^2, |sigma|^(1/2) sgn(sigma) is replaced by its
+    /// secant sigma / phi^(1/2) and sgn(sigma) by sigma / phi; outside it the
+    /// algorithm is (16). Both replacements are continuous at phi. So near the
+    /// sliding surface u_sta = -k_p sigma + v, v_dot = -k_i sigma, a PI with
+    /// k_p = alpha / phi^(1/2) = omega_c and k_i = beta / phi =
+    /// beta omega_c^2 / alpha^2, instead of the unbounded gain
+    /// alpha / (2 |sigma|^(1/2)) of (16) near 0. alpha is held: raising the
+    /// gain until sigma slides is what a lagging actuator cannot follow.
+    /// v is advanced first (explicit Euler, k_p dt << 1) and u uses the new v,
+    /// as [`Self::step_implicit`] does.
+    pub fn step_gain_limited(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+        omega_c: f64,
+    ) -> f64 {
+        let a = self.alpha[i];
+        let eps = gains.epsilon[i];
+        let beta = 2.0 * eps * a + gains.lambda[i] + 4.0 * eps * eps;
+        let phi = (a / omega_c).powi(2);
+        let (psi, s) = if sigma.abs() >= phi {
+            (sigma.abs().sqrt() * sgn(sigma), sgn(sigma))
+        } else {
+            (sigma / phi.sqrt(), sigma / phi)
+        };
+        self.v[i] -= beta * s * dt;
+        self.v[i] - a * psi
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,6 +180,36 @@ mod tests {
             0.3 * (2.0 * t).sin() + 0.2 * (5.0 * t).cos() + 0.1,
             -0.4 * (1.3 * t).cos() + 0.1 * (3.0 * t).sin(),
         )
+    }
+
+    #[test]
+    fn the_gain_limited_sta_is_a_pi_inside_its_boundary_layer_and_16_outside() {
+        let g = paper_gains();
+        let omega_c = 5.0;
+        let alpha = 2.0;
+        let phi = (alpha / omega_c) * (alpha / omega_c);
+        let beta = 2.0 * 1e-4 * alpha + 0.1 + 4e-8;
+        let mut sta = AdaptiveSuperTwisting::new(&V2::repeat(alpha));
+        sta.v[0] = 0.3;
+        // Inside: u = v' - omega_c sigma, v' = v - beta sigma / phi dt.
+        let sigma = 0.25 * phi;
+        let u = sta.step_gain_limited(0, sigma, &g, 1e-3, omega_c);
+        let v1 = 0.3 - beta * sigma / phi * 1e-3;
+        assert!((sta.v[0] - v1).abs() < 1e-15);
+        assert!((u - (v1 - omega_c * sigma)).abs() < 1e-15);
+        // Outside: (16) with the new v.
+        let sigma = -4.0 * phi;
+        let u = sta.step_gain_limited(0, sigma, &g, 1e-3, omega_c);
+        let v2 = v1 + beta * 1e-3;
+        assert!((u - (v2 + alpha * (4.0 * phi).sqrt())).abs() < 1e-14);
+        // Continuous at the boundary, alpha held, the other channel untouched.
+        let mut a = AdaptiveSuperTwisting::new(&V2::repeat(alpha));
+        let mut b = a;
+        let ua = a.step_gain_limited(0, phi * (1.0 - 1e-12), &g, 1e-3, omega_c);
+        let ub = b.step_gain_limited(0, phi, &g, 1e-3, omega_c);
+        assert!((ua - ub).abs() < 1e-9);
+        assert_eq!(sta.alpha, V2::repeat(alpha));
+        assert_eq!(sta.v[1], 0.0);
     }
 
     #[test]

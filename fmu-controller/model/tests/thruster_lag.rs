@@ -1,7 +1,11 @@
 //! Thruster lag (issue 10, item 3): the default scenario (the system files'
 //! scenario and controller settings, as in `smooth_thrust.rs`) against the
 //! dynamics crate's plant with a first-order thruster lag, 30 s at 1 ms, in
-//! both master orderings.
+//! both master orderings: without the controller's lag model (the paper's
+//! controller, `thruster_time_constant` = 0) and with it, matched and 2x
+//! mismatched (fmu-controller/README.md, "Thruster lag").
+//! `cargo test --release -p aiauv-controller-model --test thruster_lag -- --nocapture`
+//! prints every case.
 
 use aiauv_controller_model::controller::{Controller, ControllerSettings, MeasuredForces};
 use aiauv_controller_model::reference::config_from_xi;
@@ -36,7 +40,14 @@ struct Outcome {
     worst_ratio: Option<f64>,
     /// Largest |xi - xi_d| per element over the last 5 s.
     err_last5: Vec14,
+    /// Largest end-effector position [m] and angle [rad] error after t_s.
+    ee_after: (f64, f64),
+    /// Largest peak-to-peak [N] and total variation [N/s] of a commanded
+    /// thrust over the last 5 s.
+    pp_tv_last5: (f64, f64),
     failed: Option<String>,
+    /// The output delay the controller ended with.
+    delay: usize,
 }
 
 /// The default scenario's closed loop with the plant's lag `t_plant` [s];
@@ -57,7 +68,8 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
     let mut inputs = PlantInputs::zero();
     let n = (T_END / H).round() as usize;
     // Per step: time, ee inside the band, |xi - xi_d|.
-    let mut rows: Vec<(f64, bool, Vec14)> = Vec::with_capacity(n);
+    let mut rows: Vec<(f64, bool, Vec14, f64, f64)> = Vec::with_capacity(n);
+    let mut thrust: Vec<[f64; 7]> = Vec::with_capacity(n);
     let (mut max_applied, mut max_commanded) = (0.0f64, 0.0f64);
     let mut failed = None;
     for k in 0..n {
@@ -83,9 +95,12 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
             k as f64 * H,
             dp <= 1e-3 && da <= 1e-3,
             (xi - st.reference.xi_d).abs(),
+            dp,
+            da,
         ));
         let applied = if jacobi { previous } else { out };
         max_commanded = max_commanded.max(applied.tau_thr.amax());
+        thrust.push(applied.tau_thr.into());
         inputs.tau_thr = applied.tau_thr;
         inputs.tau_q = applied.tau_q;
         if let Err(e) = plant::advance(&robot, &mut s, &inputs, H, H) {
@@ -108,7 +123,23 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
             .map(|i| after[i] / TABLE3_AFTER[i])
             .fold(0.0, f64::max)
     });
+    let ee_after = t_s.map_or((f64::NAN, f64::NAN), |ts| {
+        rows.iter()
+            .filter(|r| r.0 >= ts)
+            .fold((0.0, 0.0), |(p, a), r| (r.3.max(p), r.4.max(a)))
+    });
     let n5 = rows.len().saturating_sub((5.0 / H) as usize);
+    let mut pp_tv_last5 = (0.0f64, 0.0f64);
+    for i in 0..7 {
+        let w = &thrust[n5.min(thrust.len())..];
+        let (lo, hi) = w
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), f| {
+                (l.min(f[i]), h.max(f[i]))
+            });
+        let tv: f64 = w.windows(2).map(|p| (p[1][i] - p[0][i]).abs()).sum::<f64>() / 5.0;
+        pp_tv_last5 = (pp_tv_last5.0.max(hi - lo), pp_tv_last5.1.max(tv));
+    }
     let mut err_last5 = Vec14::zeros();
     for r in &rows[n5..] {
         err_last5 = err_last5.sup(&r.2);
@@ -119,19 +150,29 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
         max_commanded,
         worst_ratio,
         err_last5,
+        ee_after,
+        pp_tv_last5,
         failed,
+        delay: ctl.state().map_or(99, |st| st.delay),
     }
 }
 
 fn show(label: &str, o: &Outcome) {
     eprintln!(
         "{label}: t_s {:?} s, max applied {:.2} N, commanded {:.2} N, worst Table-3 ratio {:?}, \
-         last 5 s max err {:.2e}{}",
+         last 5 s max err {:.2e} (element {}), ee after t_s {:.2e} m {:.2e} rad, thrust last 5 s p-p {:.3e} N \
+         TV {:.3e} N/s, delay {}{}",
         o.t_s,
         o.max_applied,
         o.max_commanded,
         o.worst_ratio,
         o.err_last5.amax(),
+        o.err_last5.iamax() + 1,
+        o.ee_after.0,
+        o.ee_after.1,
+        o.pp_tv_last5.0,
+        o.pp_tv_last5.1,
+        o.delay,
         o.failed
             .as_deref()
             .map(|f| format!(" FAILED {f}"))
@@ -139,19 +180,17 @@ fn show(label: &str, o: &Outcome) {
     );
 }
 
-/// Where the controller stands against a first-order thruster lag in the
-/// plant (issue: "The controller for the real robot", thruster dynamics; the
-/// controller does not model the lag yet). Measured, both orderings, 30 s:
-/// no lag settles at 9.339 s with 24.6 N; 2 ms still settles (9.32-9.36 s)
-/// with commands up to 37.4 N; from 5 ms on the loop does not settle and the
-/// commands sit at the 50 N limit (README, Caveats). What this test pins:
-/// the cases that settle keep settling within 0.1 s of those times, and the
-/// cases that do not stay safe: no failure, every force finite and within
-/// thrust_max, the state bounded (the loop's own divergence check never
-/// fires). When the lag is handled, the second half of this test is the one
-/// to turn into "settles".
+/// Without the lag model (`thruster_time_constant` = 0, the default): the
+/// paper's controller against a lagging plant. Measured, both orderings,
+/// 30 s: no lag settles at 9.339 s with 24.6 N; 2 ms still settles
+/// (9.32-9.36 s) with commands up to 37.4 N but 1000-1800x worse than
+/// Table 3 after settling (1.7e-4 rad); 50 and 200 ms do not settle, the
+/// commands sit at the 50 N limit and the errors over the last 5 s are
+/// 1.6-4.1 rad or m. What this test pins: the cases that settle keep settling
+/// within 0.1 s of those times, and the cases that do not stay safe: no
+/// failure, every force finite and within thrust_max.
 #[test]
-fn thruster_lag_envelope() {
+fn without_the_lag_model() {
     let cases = [0.0, 0.002, 0.05, 0.2];
     let handles: Vec<_> = cases
         .into_iter()
@@ -163,7 +202,7 @@ fn thruster_lag_envelope() {
     for h in handles {
         let (tp, jacobi, o) = h.join().unwrap();
         let ord = if jacobi { "Jacobi" } else { "Gauss-Seidel" };
-        show(&format!("plant lag {tp} s, {ord}"), &o);
+        show(&format!("no lag model, plant lag {tp} s, {ord}"), &o);
         assert!(o.failed.is_none(), "lag {tp} {ord}: {:?}", o.failed);
         assert!(
             o.max_commanded <= 50.0 && o.max_applied <= 50.0,
@@ -182,5 +221,61 @@ fn thruster_lag_envelope() {
         } else {
             assert!(o.err_last5.iter().all(|e| e.is_finite()), "lag {tp} {ord}");
         }
+    }
+}
+
+/// The requirement (issue 10, item 3): with the plant's thruster lag at 50,
+/// 100 and 200 ms and the controller's `thruster_time_constant` equal to it,
+/// half of it or twice it, in both orderings, the end-effector settles
+/// within 1 mm and 1 mrad within 30 s with every thruster force within 50 N.
+///
+/// Measured (18 runs, this revision): t_s 9.339-9.363 s in every case but the
+/// slowest loop (plant 200 ms, controller 400 ms: 9.402 s Gauss-Seidel,
+/// 9.491 s Jacobi; no lag: 9.339 s); largest command 29.17 N (plant 50 ms,
+/// controller 25 ms, Jacobi; no lag: 24.6 N), largest applied force 18.59 N;
+/// largest |xi - xi_d| over the last 5 s 2.26e-5 rad (roll, plant 200 ms,
+/// controller 400 ms, Jacobi), 8.9e-8 or less with the time constant matched;
+/// every commanded thrust over the last 5 s within 1.95e-2 N peak to peak and
+/// 3.9e-3 N/s total variation (the same slowest loop, still converging; 1e-4 N
+/// and 5e-5 N/s or less elsewhere); the output delay detected from the joint
+/// torques (0 Gauss-Seidel, 1 Jacobi). The bounds below leave 5-50 % margin.
+#[test]
+fn the_lag_model_settles_with_the_time_constant_matched_or_2x_off() {
+    let mut handles = vec![];
+    for tp in [0.05, 0.1, 0.2] {
+        for ratio in [0.5, 1.0, 2.0] {
+            for jacobi in [false, true] {
+                handles.push(std::thread::spawn(move || {
+                    let settings = ControllerSettings {
+                        thruster_time_constant: tp * ratio,
+                        ..system_settings()
+                    };
+                    (tp, ratio, jacobi, run(settings, tp, jacobi))
+                }));
+            }
+        }
+    }
+    for h in handles {
+        let (tp, ratio, jacobi, o) = h.join().unwrap();
+        let ord = if jacobi { "Jacobi" } else { "Gauss-Seidel" };
+        let case = format!("plant lag {tp} s, controller {} s, {ord}", tp * ratio);
+        show(&case, &o);
+        assert!(o.failed.is_none(), "{case}: {:?}", o.failed);
+        let t_s = o.t_s.unwrap_or_else(|| panic!("{case}: did not settle"));
+        assert!(t_s <= 10.0, "{case}: t_s {t_s} s");
+        assert!(o.max_commanded <= 32.0, "{case}: {} N", o.max_commanded);
+        assert!(o.max_applied <= 32.0, "{case}: {} N", o.max_applied);
+        assert!(
+            o.err_last5.iter().all(|e| e.is_finite()) && o.err_last5.amax() <= 3e-5,
+            "{case}: {:e}",
+            o.err_last5.amax()
+        );
+        assert!(
+            o.pp_tv_last5.0 <= 0.03 && o.pp_tv_last5.1 <= 6e-3,
+            "{case}: p-p {} N, TV {} N/s",
+            o.pp_tv_last5.0,
+            o.pp_tv_last5.1
+        );
+        assert_eq!(o.delay, usize::from(jacobi), "{case}: delay detected");
     }
 }
