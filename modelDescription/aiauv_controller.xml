@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{869a80c1-d9c0-81ff-a885-54388fd42c86}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{1f448d39-a56c-8b4c-8532-32687123f060}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -955,6 +955,9 @@
     </ScalarVariable>
     <ScalarVariable name="tau_q_max[8]" valueReference="301" description="Torque limit of joint motor 8 the allocation respects (set it to the plant&apos;s tau_q_max[8])" causality="parameter" variability="fixed">
       <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_time_constant" valueReference="302" description="First-order time constant the controller assumes for the thrusters (set it to the plant&apos;s thruster_time_constant; a factor 2 off either way is tolerated). 0 (default) = ideal thrusters, the paper&apos;s controller, which settles with at most ~2 ms of lag. &gt; 0: the base channels&apos; super-twisting is gain-limited to the bandwidth 1/T, the joint torques are computed for the thrust the plant will apply (from thrust_measured), the output delay is detected from the joint torques; needs observer_force_source = 1" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>

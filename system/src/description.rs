@@ -175,6 +175,12 @@ pub fn tracking_system(scenario: &Scenario) -> SystemDescription {
         .push(("observer_force_source".to_string(), ParamValue::Integer(1)));
     c.parameters
         .push(("output_delay_steps".to_string(), ParamValue::Integer(-1)));
+    // Not bound: the controller's `thruster_time_constant` (default 0, ideal
+    // thrusters). A scenario whose plant has a thruster lag (the plant's
+    // `thruster_time_constant` > 0) should bind the controller's to the same
+    // value (a factor 2 off either way still settles; without it a lag beyond
+    // ~2 ms never settles): fmu-controller/README.md, "Thruster lag". The
+    // default scenario's plant has no lag.
 
     SystemDescription {
         name: SYSTEM_NAME.to_string(),

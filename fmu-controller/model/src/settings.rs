@@ -205,6 +205,7 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     s.params
         .tau_q_max
         .copy_from_slice(&r[vr::TAU_Q_MAX..vr::TAU_Q_MAX + 8]);
+    s.thruster_time_constant = r[vr::THRUSTER_TIME_CONSTANT];
     s.allocation = AllocationSettings {
         thrust_max: s.params.thrust_max,
         tau_q_max: Joints::from(s.params.tau_q_max),

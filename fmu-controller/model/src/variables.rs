@@ -47,7 +47,9 @@ pub mod vr {
     pub const MODEL: usize = LINK_VOLUME + 9;
     /// `tau_q_max[1..8]`, added at the end so that no earlier value reference moves.
     pub const TAU_Q_MAX: usize = MODEL + crate::settings::MODEL_PARAMS.len();
-    pub const N_REAL: usize = TAU_Q_MAX + 8;
+    /// `thruster_time_constant`, added at the end for the same reason.
+    pub const THRUSTER_TIME_CONSTANT: usize = TAU_Q_MAX + 8;
+    pub const N_REAL: usize = THRUSTER_TIME_CONSTANT + 1;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -440,6 +442,21 @@ pub(crate) fn build_info() -> ModelInfo {
             Some("N.m"),
         );
     }
+    b.expect_real_at(vr::THRUSTER_TIME_CONSTANT, "thruster_time_constant");
+    b.real(
+        "thruster_time_constant".to_string(),
+        "First-order time constant the controller assumes for the thrusters (set it to the plant's \
+         thruster_time_constant; a factor 2 off either way is tolerated). 0 (default) = ideal thrusters, the \
+         paper's controller, which settles with at most ~2 ms of lag. > 0: the base channels' super-twisting is \
+         gain-limited to the bandwidth 1/T, the joint torques are computed for the thrust the plant will apply \
+         (from thrust_measured), the output delay is detected from the joint torques; needs \
+         observer_force_source = 1"
+            .to_string(),
+        Parameter,
+        Fixed,
+        Some(d.thruster_time_constant),
+        Some("s"),
+    );
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     // Every Integer is a fixed parameter with a start value and a range.

@@ -35,7 +35,8 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
     // thrust_max keeps its value reference (the last Real before tau_q_max was appended).
     assert_eq!(by_name("thrust_max"), vr::TAU_Q_MAX - 1);
     assert_eq!(by_name("tau_q_max[1]"), vr::TAU_Q_MAX);
-    assert_eq!(by_name("tau_q_max[8]"), vr::N_REAL - 1);
+    assert_eq!(by_name("tau_q_max[8]"), vr::THRUSTER_TIME_CONSTANT - 1);
+    assert_eq!(by_name("thruster_time_constant"), vr::N_REAL - 1);
     assert_eq!(by_name("observer_substeps"), vr::OBSERVER_SUBSTEPS);
     assert_eq!(by_name("output_delay_steps"), vr::OUTPUT_DELAY_STEPS);
     assert_eq!(by_name("observer_force_source"), vr::OBSERVER_FORCE_SOURCE);
