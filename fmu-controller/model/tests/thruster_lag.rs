@@ -279,3 +279,41 @@ fn the_lag_model_settles_with_the_time_constant_matched_or_2x_off() {
         assert_eq!(o.delay, usize::from(jacobi), "{case}: delay detected");
     }
 }
+
+/// Not a test: the study behind the README's "Thruster lag" numbers. Plant
+/// lags from `PLANTS` (comma-separated seconds, default 0.05,0.1,0.2), the
+/// controller's time constant each times `RATIOS` (default 0.5,1,2) or
+/// `CONTROLLER` seconds when set, both orderings:
+/// `PLANTS=0.002,0.005 cargo test --release -p aiauv-controller-model --test thruster_lag lag_study -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn lag_study() {
+    let list = |name: &str, default: &str| -> Vec<f64> {
+        std::env::var(name)
+            .unwrap_or_else(|_| default.to_string())
+            .split(',')
+            .map(|x| x.trim().parse().expect("a number"))
+            .collect()
+    };
+    let fixed: Option<f64> = std::env::var("CONTROLLER").ok().map(|c| c.parse().unwrap());
+    let mut handles = vec![];
+    for tp in list("PLANTS", "0.05,0.1,0.2") {
+        for ratio in list("RATIOS", "0.5,1,2") {
+            for jacobi in [false, true] {
+                let tc = fixed.unwrap_or(tp * ratio);
+                handles.push(std::thread::spawn(move || {
+                    let settings = ControllerSettings {
+                        thruster_time_constant: tc,
+                        ..system_settings()
+                    };
+                    (tp, tc, jacobi, run(settings, tp, jacobi))
+                }));
+            }
+        }
+    }
+    for h in handles {
+        let (tp, tc, jacobi, o) = h.join().unwrap();
+        let ord = if jacobi { "Jacobi" } else { "Gauss-Seidel" };
+        show(&format!("plant lag {tp} s, controller {tc} s, {ord}"), &o);
+    }
+}
