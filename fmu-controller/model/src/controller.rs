@@ -104,8 +104,9 @@ pub struct ControllerSettings {
     /// command at once, the paper's controller. With T > 0 (needs
     /// [`ForceSource::Measured`]): the base channels' STA is gain-limited to
     /// the bandwidth [`LAG_BANDWIDTH`] / T, the joint torques are computed for
-    /// the thrust the plant will apply (predicted from the measured one), and
-    /// the output delay is detected from the joint torques.
+    /// the thrust the plant will apply (predicted from the measured one), the
+    /// thrust demand leaves out the joints' fast STA term, and the output
+    /// delay is detected from the joint torques.
     pub thruster_time_constant: f64,
 }
 
@@ -783,7 +784,23 @@ impl Controller {
             &u_sta,
         );
         st.u_sta_sent = u_sta;
-        let tau = generalized_force_with(&m, &j, &w);
+        let tau = if lag > 0.0 {
+            // The force demand the allocation shares out, with the joint
+            // rows' u_sta reduced to its integral part v: the lagging
+            // thrusters cannot deliver the base's reaction to the joints'
+            // fast |sigma|^(1/2) term in time, and asking them to closes a
+            // loop (joint STA -> thrust -> error of the predicted thrust ->
+            // joint STA) that chatters when the assumed T is off and T ~ h.
+            // The joints still get all of w: their torques are computed
+            // below for the thrust the plant applies.
+            let mut w_demand = w;
+            for i in 6..N_DOF {
+                w_demand[i] += st.sta.v[i] - u_sta[i];
+            }
+            generalized_force_with(&m, &j, &w_demand)
+        } else {
+            generalized_force_with(&m, &j, &w)
+        };
         check_finite("tau", tau.as_slice()).map_err(|_| StepError::Internal("tau"))?;
 
         // Allocation.

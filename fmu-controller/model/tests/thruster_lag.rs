@@ -230,12 +230,12 @@ fn without_the_lag_model() {
 /// within 1 mm and 1 mrad within 30 s with every thruster force within 50 N.
 ///
 /// Measured (18 runs, this revision): t_s 9.339-9.363 s in every case but the
-/// slowest loop (plant 200 ms, controller 400 ms: 9.402 s Gauss-Seidel,
-/// 9.491 s Jacobi; no lag: 9.339 s); largest command 29.17 N (plant 50 ms,
-/// controller 25 ms, Jacobi; no lag: 24.6 N), largest applied force 18.59 N;
-/// largest |xi - xi_d| over the last 5 s 2.26e-5 rad (roll, plant 200 ms,
-/// controller 400 ms, Jacobi), 8.9e-8 or less with the time constant matched;
-/// every commanded thrust over the last 5 s within 1.95e-2 N peak to peak and
+/// slowest loop (plant 200 ms, controller 400 ms: 9.398 s Gauss-Seidel,
+/// 9.481 s Jacobi; no lag: 9.339 s); largest command 26.85 N (plant 100 ms,
+/// controller 50 ms, Jacobi; no lag: 24.6 N), largest applied force 18.57 N;
+/// largest |xi - xi_d| over the last 5 s 2.25e-5 rad (roll, plant 200 ms,
+/// controller 400 ms, Jacobi), 9.0e-8 or less with the time constant matched;
+/// every commanded thrust over the last 5 s within 1.94e-2 N peak to peak and
 /// 3.9e-3 N/s total variation (the same slowest loop, still converging; 1e-4 N
 /// and 5e-5 N/s or less elsewhere); the output delay detected from the joint
 /// torques (0 Gauss-Seidel, 1 Jacobi). The bounds below leave 5-50 % margin.
@@ -263,8 +263,8 @@ fn the_lag_model_settles_with_the_time_constant_matched_or_2x_off() {
         assert!(o.failed.is_none(), "{case}: {:?}", o.failed);
         let t_s = o.t_s.unwrap_or_else(|| panic!("{case}: did not settle"));
         assert!(t_s <= 10.0, "{case}: t_s {t_s} s");
-        assert!(o.max_commanded <= 32.0, "{case}: {} N", o.max_commanded);
-        assert!(o.max_applied <= 32.0, "{case}: {} N", o.max_applied);
+        assert!(o.max_commanded <= 29.0, "{case}: {} N", o.max_commanded);
+        assert!(o.max_applied <= 20.0, "{case}: {} N", o.max_applied);
         assert!(
             o.err_last5.iter().all(|e| e.is_finite()) && o.err_last5.amax() <= 3e-5,
             "{case}: {:e}",
