@@ -667,15 +667,16 @@ impl Controller {
         let measured = measured.filter(|_| !unconnected);
         st.delay = match (s.output_delay_steps, measured) {
             (Some(d), _) => d,
-            (None, Some(f)) => detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent)
-                .or_else(|| {
-                    // Lagging thrusters never echo the command; the joint
-                    // motors still do.
-                    (s.thruster_time_constant > 0.0)
-                        .then(|| detect_delay_joints(&f.tau_q, &st.sent))
-                        .flatten()
-                })
-                .unwrap_or(st.delay),
+            // Lagging thrusters never echo the command, and at rest their
+            // state is within the tolerance of an older one (a false 1 in a
+            // Gauss-Seidel loop): with a lag model the joint motors alone
+            // tell, and they cannot tell wrongly.
+            (None, Some(f)) if s.thruster_time_constant > 0.0 => {
+                detect_delay_joints(&f.tau_q, &st.sent).unwrap_or(st.delay)
+            }
+            (None, Some(f)) => {
+                detect_delay(&stack(&f.thrust, &f.tau_q), &st.sent).unwrap_or(st.delay)
+            }
             (None, None) if unconnected => 0,
             (None, None) => st.delay,
         };
@@ -911,6 +912,26 @@ mod tests {
         assert_eq!(detect_delay_joints(&joints(&b), &[a, b]), Some(1));
         assert_eq!(detect_delay_joints(&joints(&a), &[a, a]), None);
         assert_eq!(detect_delay_joints(&(joints(&a) * 0.9), &[a, b]), None);
+        // At rest a lagging thrust can sit within the tolerance of an older
+        // command and not of the last one: the whole vector then says 1 in a
+        // Gauss-Seidel loop (the joint torques echo the last output); the
+        // joint torques alone say 0.
+        let mut last = a;
+        last[0] += 1e-6;
+        let mut measured = a;
+        measured
+            .fixed_rows_mut::<8>(7)
+            .copy_from(&last.fixed_rows::<8>(7));
+        assert_eq!(detect_delay(&measured, &[last, a]), Some(1));
+        assert_eq!(detect_delay_joints(&joints(&measured), &[last, a]), None);
+        let mut last = last;
+        last[10] += 1e-6;
+        let mut measured = a;
+        measured
+            .fixed_rows_mut::<8>(7)
+            .copy_from(&last.fixed_rows::<8>(7));
+        assert_eq!(detect_delay(&measured, &[last, a]), None);
+        assert_eq!(detect_delay_joints(&joints(&measured), &[last, a]), Some(0));
     }
 
     #[test]

@@ -48,17 +48,58 @@ struct Outcome {
     failed: Option<String>,
     /// The output delay the controller ended with.
     delay: usize,
+    /// The smallest and the largest output delay in use from the third step
+    /// on (the first two cannot tell).
+    delay_range: (usize, usize),
+}
+
+/// A departure from the default scenario (`lag_study` only): the
+/// disturbance groups of master_runs.rs.
+#[derive(Clone, Copy, Debug)]
+enum Case {
+    Default,
+    /// 0.3 m/s current from 315 deg.
+    Current,
+    /// The plant 2 % heavy (buoyancy_ratio 0.98).
+    Heavy,
+    /// The set-point 0.3 rad in roll from the start pose.
+    Roll,
 }
 
 /// The default scenario's closed loop with the plant's lag `t_plant` [s];
 /// `jacobi`: the plant gets the controller's previous output.
 fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
-    let (xi0, sp) = default_scenario();
-    let robot = Robot::new(&Params {
+    run_case(settings, t_plant, jacobi, Case::Default)
+}
+
+fn run_case(settings: ControllerSettings, t_plant: f64, jacobi: bool, case: Case) -> Outcome {
+    let (xi0, mut sp) = default_scenario();
+    let mut params = Params {
         thruster_time_constant: t_plant,
         ..Params::default()
-    })
-    .unwrap();
+    };
+    let mut current = Vector3::zeros();
+    match case {
+        Case::Default => {}
+        Case::Current => {
+            let a = 315f64.to_radians();
+            current = Vector3::new(0.3 * a.cos(), 0.3 * a.sin(), 0.0);
+        }
+        Case::Heavy => params.buoyancy_ratio = 0.98,
+        Case::Roll => {
+            let x0: [f64; 14] = xi0.as_slice().try_into().unwrap();
+            let (p0, e0) = aiauv_dynamics::scenario::initial_ee_pose(&x0);
+            sp = nalgebra::Isometry3::from_parts(
+                nalgebra::Translation3::new(p0[0], p0[1], p0[2]),
+                aiauv_dynamics::kinematics::quaternion_from_euler(&Vector3::new(
+                    e0[0] + 0.3,
+                    e0[1],
+                    e0[2],
+                )),
+            );
+        }
+    }
+    let robot = Robot::new(&params).unwrap();
     let mut ctl = Controller::new(settings).unwrap();
     let mut s = PlantState {
         rigid: State::at_rest(config_from_xi(&xi0)),
@@ -66,12 +107,14 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
     };
     let mut euler = Vector3::zeros();
     let mut inputs = PlantInputs::zero();
+    inputs.current_ned = current;
     let n = (T_END / H).round() as usize;
     // Per step: time, ee inside the band, |xi - xi_d|.
     let mut rows: Vec<(f64, bool, Vec14, f64, f64)> = Vec::with_capacity(n);
     let mut thrust: Vec<[f64; 7]> = Vec::with_capacity(n);
     let (mut max_applied, mut max_commanded) = (0.0f64, 0.0f64);
     let mut failed = None;
+    let mut delay_range = (usize::MAX, 0);
     for k in 0..n {
         let xi = xi_of(&s, &mut euler);
         let ee = robot.end_effector_pose(&s.rigid.config);
@@ -91,6 +134,9 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
             }
         };
         let st = ctl.state().expect("started");
+        if k >= 2 {
+            delay_range = (delay_range.0.min(st.delay), delay_range.1.max(st.delay));
+        }
         rows.push((
             k as f64 * H,
             dp <= 1e-3 && da <= 1e-3,
@@ -154,6 +200,7 @@ fn run(settings: ControllerSettings, t_plant: f64, jacobi: bool) -> Outcome {
         pp_tv_last5,
         failed,
         delay: ctl.state().map_or(99, |st| st.delay),
+        delay_range,
     }
 }
 
@@ -161,7 +208,7 @@ fn show(label: &str, o: &Outcome) {
     eprintln!(
         "{label}: t_s {:?} s, max applied {:.2} N, commanded {:.2} N, worst Table-3 ratio {:?}, \
          last 5 s max err {:.2e} (element {}), ee after t_s {:.2e} m {:.2e} rad, thrust last 5 s p-p {:.3e} N \
-         TV {:.3e} N/s, delay {}{}",
+         TV {:.3e} N/s, delay {} ({:?} from step 2){}",
         o.t_s,
         o.max_applied,
         o.max_commanded,
@@ -173,6 +220,7 @@ fn show(label: &str, o: &Outcome) {
         o.pp_tv_last5.0,
         o.pp_tv_last5.1,
         o.delay,
+        o.delay_range,
         o.failed
             .as_deref()
             .map(|f| format!(" FAILED {f}"))
@@ -276,14 +324,20 @@ fn the_lag_model_settles_with_the_time_constant_matched_or_2x_off() {
             o.pp_tv_last5.0,
             o.pp_tv_last5.1
         );
-        assert_eq!(o.delay, usize::from(jacobi), "{case}: delay detected");
+        let d = usize::from(jacobi);
+        assert_eq!(
+            o.delay_range,
+            (d, d),
+            "{case}: delay detected at every step"
+        );
     }
 }
 
 /// Not a test: the study behind the README's "Thruster lag" numbers. Plant
 /// lags from `PLANTS` (comma-separated seconds, default 0.05,0.1,0.2), the
 /// controller's time constant each times `RATIOS` (default 0.5,1,2) or
-/// `CONTROLLER` seconds when set, both orderings:
+/// `CONTROLLER` seconds when set, both orderings; `CASE` = current, heavy or
+/// roll for the disturbances of master_runs.rs:
 /// `PLANTS=0.002,0.005 cargo test --release -p aiauv-controller-model --test thruster_lag lag_study -- --ignored --nocapture`
 #[test]
 #[ignore]
@@ -296,6 +350,12 @@ fn lag_study() {
             .collect()
     };
     let fixed: Option<f64> = std::env::var("CONTROLLER").ok().map(|c| c.parse().unwrap());
+    let case = match std::env::var("CASE").as_deref() {
+        Ok("current") => Case::Current,
+        Ok("heavy") => Case::Heavy,
+        Ok("roll") => Case::Roll,
+        _ => Case::Default,
+    };
     let mut handles = vec![];
     for tp in list("PLANTS", "0.05,0.1,0.2") {
         for ratio in list("RATIOS", "0.5,1,2") {
@@ -306,7 +366,7 @@ fn lag_study() {
                         thruster_time_constant: tc,
                         ..system_settings()
                     };
-                    (tp, tc, jacobi, run(settings, tp, jacobi))
+                    (tp, tc, jacobi, run_case(settings, tp, jacobi, case))
                 }));
             }
         }
@@ -314,6 +374,9 @@ fn lag_study() {
     for h in handles {
         let (tp, tc, jacobi, o) = h.join().unwrap();
         let ord = if jacobi { "Jacobi" } else { "Gauss-Seidel" };
-        show(&format!("plant lag {tp} s, controller {tc} s, {ord}"), &o);
+        show(
+            &format!("{case:?}: plant lag {tp} s, controller {tc} s, {ord}"),
+            &o,
+        );
     }
 }
