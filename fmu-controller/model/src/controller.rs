@@ -924,7 +924,6 @@ mod tests {
             .copy_from(&last.fixed_rows::<8>(7));
         assert_eq!(detect_delay(&measured, &[last, a]), Some(1));
         assert_eq!(detect_delay_joints(&joints(&measured), &[last, a]), None);
-        let mut last = last;
         last[10] += 1e-6;
         let mut measured = a;
         measured

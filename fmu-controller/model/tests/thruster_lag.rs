@@ -53,8 +53,8 @@ struct Outcome {
     delay_range: (usize, usize),
 }
 
-/// A departure from the default scenario (`lag_study` only): the
-/// disturbance groups of master_runs.rs.
+/// A departure from the default scenario: the disturbance groups of
+/// master_runs.rs.
 #[derive(Clone, Copy, Debug)]
 enum Case {
     Default,
@@ -324,6 +324,48 @@ fn the_lag_model_settles_with_the_time_constant_matched_or_2x_off() {
             o.pp_tv_last5.0,
             o.pp_tv_last5.1
         );
+        let d = usize::from(jacobi);
+        assert_eq!(
+            o.delay_range,
+            (d, d),
+            "{case}: delay detected at every step"
+        );
+    }
+}
+
+/// The disturbances of master_runs.rs (a 0.3 m/s current from 315 deg, a 2 %
+/// heavy plant, a set-point 0.3 rad in roll from the start pose) with the
+/// plant's lag at 200 ms and the controller's matched, both orderings.
+/// Measured: t_s 9.24 s (current), 9.53 / 9.61 s (heavy), 11.70 / 11.75 s
+/// (roll; 9.45 s without lag); largest command 44.07 N (current; 44.5 N without
+/// lag), 49.86 N (heavy, Jacobi; 48.0 N without lag), 40.80 N (roll). The
+/// whole study (50, 100, 200 ms, the controller's T matched or 2x off) is in
+/// the README; this test keeps the hardest lag. Bounds: settled by 12.5 s,
+/// commands strictly below 50 N (at 50 N the demand was clipped).
+#[test]
+fn disturbances_settle_with_the_lag_model() {
+    let handles: Vec<_> = [Case::Current, Case::Heavy, Case::Roll]
+        .into_iter()
+        .flat_map(|c| [(c, false), (c, true)])
+        .map(|(c, jacobi)| {
+            std::thread::spawn(move || {
+                let settings = ControllerSettings {
+                    thruster_time_constant: 0.2,
+                    ..system_settings()
+                };
+                (c, jacobi, run_case(settings, 0.2, jacobi, c))
+            })
+        })
+        .collect();
+    for h in handles {
+        let (c, jacobi, o) = h.join().unwrap();
+        let case = format!("{c:?}, plant and controller lag 0.2 s, jacobi {jacobi}");
+        show(&case, &o);
+        assert!(o.failed.is_none(), "{case}: {:?}", o.failed);
+        let t_s = o.t_s.unwrap_or_else(|| panic!("{case}: did not settle"));
+        assert!(t_s <= 12.5, "{case}: t_s {t_s} s");
+        assert!(o.max_commanded < 50.0, "{case}: {} N", o.max_commanded);
+        assert!(o.err_last5.iter().all(|e| e.is_finite()), "{case}");
         let d = usize::from(jacobi);
         assert_eq!(
             o.delay_range,
