@@ -34,26 +34,41 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn do_step_does_not_allocate() {
-    let mut v = start_values::<ControllerModel>();
-    let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
-    v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
-    let mut m = ControllerModel::new();
-    m.exit_initialization(&mut v, &mut Silent).unwrap();
-    // Also through saturation (a far set-point) and the warm-up of the first step.
-    v.real[vr::EE_SP_POSITION + 1] = 3.0;
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    let mut t = 0.0;
-    for k in 0..1000 {
-        // A measurement that moves, so every branch of the observer is used.
-        v.real[vr::XI + 2] = 1e-4 * (k as f64 * 0.01).sin();
-        m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
-        t += 1e-3;
+    // Without and with the thruster lag model (whose path needs measured
+    // forces: fed here as a lagging echo of the outputs). One test, so that no
+    // other test's allocations land in the count.
+    for lag in [0.0, 0.1] {
+        let mut v = start_values::<ControllerModel>();
+        let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
+        v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
+        v.real[vr::THRUSTER_TIME_CONSTANT] = lag;
+        let mut m = ControllerModel::new();
+        m.exit_initialization(&mut v, &mut Silent).unwrap();
+        // Also through saturation (a far set-point) and the warm-up of the first step.
+        v.real[vr::EE_SP_POSITION + 1] = 3.0;
+        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        let mut t = 0.0;
+        for k in 0..1000 {
+            // A measurement that moves, so every branch of the observer is used.
+            v.real[vr::XI + 2] = 1e-4 * (k as f64 * 0.01).sin();
+            if lag > 0.0 {
+                for i in 0..7 {
+                    let (c, x) = (v.real[vr::TAU_THR + i], v.real[vr::THRUST_MEASURED + i]);
+                    v.real[vr::THRUST_MEASURED + i] = x + 0.01 * (c - x);
+                }
+                for i in 0..8 {
+                    v.real[vr::TAU_Q_MEASURED + i] = v.real[vr::TAU_Q + i];
+                }
+            }
+            m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
+            t += 1e-3;
+        }
+        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        assert_eq!(
+            after - before,
+            0,
+            "lag {lag}: doStep allocated {} times in 1000 steps",
+            after - before
+        );
     }
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
-    assert_eq!(
-        after - before,
-        0,
-        "doStep allocated {} times in 1000 steps",
-        after - before
-    );
 }
