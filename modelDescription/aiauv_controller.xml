@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{35ac20b8-c0f5-8673-9e13-10bbc5bbf731}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{75172863-20ea-8f74-85f5-bce1579c2308}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1072,6 +1072,9 @@
     </ScalarVariable>
     <ScalarVariable name="ik_bend_shape[8]" valueReference="339" description="Joint 8 of the shape (its direction only) the bend barrier bends a straight body into (default: the scenario&apos;s bent start)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_time_constant" valueReference="340" description="First-order time constant the controller assumes for the thrusters (set it to the plant&apos;s thruster_time_constant; a factor 2 off either way is tolerated). 0 (default) = ideal thrusters, the paper&apos;s controller, which settles with at most ~2 ms of lag. &gt; 0: the base channels&apos; super-twisting is gain-limited to the bandwidth 1/T, the joint torques are computed for the thrust the plant will apply (from thrust_measured), the output delay is detected from the joint torques; needs observer_force_source = 1" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>
