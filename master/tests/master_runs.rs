@@ -480,3 +480,40 @@ fn pd_baseline_settles_through_the_packaged_fmus() {
         );
     }
 }
+
+/// Thruster lag through the packaged FMUs (issue "The controller for the real
+/// robot", thruster dynamics): the plant's thrusters lag by 100 ms, the
+/// controller told 100 ms, and told 200 ms (2x off), both orderings. In the
+/// Rust loop over the dynamics crate these settle at 9.342-9.354 s with at
+/// most 26.9 N (fmu-controller/README.md, "Thruster lag"); without the
+/// controller's time constant the same plant never settles. Bounds: settled
+/// by 10 s, forces below 30 N, all outputs finite.
+#[test]
+fn thruster_lag_settles_through_the_packaged_fmus() {
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::Ordering;
+    for t_controller in [0.1, 0.2] {
+        for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+            let mut o = opts(12.0);
+            o.ordering = ordering;
+            o.overrides.push((
+                "plant".into(),
+                "thruster_time_constant".into(),
+                ParamValue::Real(0.1),
+            ));
+            o.overrides.push((
+                "controller".into(),
+                "thruster_time_constant".into(),
+                ParamValue::Real(t_controller),
+            ));
+            let out = run(&o).expect("starts");
+            let name = format!("controller T {t_controller} s, {ordering:?}");
+            assert!(out.failure.is_none(), "{name}: {:?}", out.failure);
+            assert!(out.data.iter().all(|x| x.is_finite()), "{name}");
+            let an = analyse(&out, SettleCriterion::default()).unwrap();
+            let t_s = an.settling.as_ref().and_then(|s| s.t_s);
+            assert!(t_s.is_some_and(|t| t < 10.0), "{name}: t_s {t_s:?}");
+            assert!(an.max_thrust() < 30.0, "{name}: {} N", an.max_thrust());
+        }
+    }
+}

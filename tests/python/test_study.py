@@ -339,19 +339,14 @@ def test_bad_study_files_name_file_line_and_expectation(variables, tmp_path, wha
 
 
 def test_the_shipped_studies_validate(variables):
-    for name in ("quick", "envelope", "model-error"):
+    for name in ("quick", "envelope", "model-error", "disturbances"):
         s = load_study(REPO / "studies" / f"{name}.toml", variables)
         assert s.cases
     sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}
     assert sizes == {"axes": 96, "combined": 80}
     assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 200
-    # disturbances.toml names variables other engineers are adding: until they are in the
-    # FMUs, validation names the first one missing, with its line.
-    pending = ("control_law", "thruster_time_constant", "xi_noise_std", "noise_seed", "thruster_failure")
-    try:
-        load_study(REPO / "studies" / "disturbances.toml", variables)
-    except StudyError as e:
-        assert e.line and any(p in e.message for p in pending), str(e)
+    groups = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "disturbances.toml", variables).groups}
+    assert groups == {"current": 50, "thruster-lag": 10, "sensor-noise": 8, "thruster-failure": 14}, groups
 
 
 def test_random_draws_are_seeded(variables):
