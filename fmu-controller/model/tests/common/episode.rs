@@ -25,14 +25,27 @@ pub struct Episode {
     pub t_s: Option<f64>,
     /// Largest after-settling |xi - xi_d| per element.
     pub err_after: Option<Vec14>,
-    /// Largest |thrust applied| [N] and |joint torque applied| [N.m].
+    /// Largest |thrust applied| [N], |thrust commanded| (what the plant
+    /// was given) [N] and |joint torque applied| [N.m].
     pub max_thrust: f64,
+    pub max_commanded: f64,
     pub max_joint_torque: f64,
     /// Largest |q_i| of the plant [rad].
     pub max_joint_angle: f64,
     /// Per thruster, over the last 5 s: peak-to-peak [N] and total variation [N/s].
     pub p2p_last5: Thrusts,
     pub tv_last5: Thrusts,
+    /// The same for the commanded thrust (chattering of the command).
+    pub p2p_commanded_last5: Thrusts,
+    pub tv_commanded_last5: Thrusts,
+    /// Largest |xi - xi_d| per element over the last 5 s.
+    pub err_last5: Vec14,
+    /// Largest end-effector position [m] and angle [rad] error after t_s.
+    pub ee_after: Option<(f64, f64)>,
+    /// The controller's output delay at the end, and the smallest and
+    /// largest in use from the third step on (the first two cannot tell).
+    pub delay: usize,
+    pub delay_range: (usize, usize),
     /// The reference xi_d at the end (to compare laws on the same reference).
     pub xi_d_end: Vec14,
     pub failed: Option<String>,
@@ -59,6 +72,30 @@ pub fn run(
     t_end: f64,
     jacobi: bool,
 ) -> Episode {
+    run_in_current(
+        xi0,
+        sp,
+        settings,
+        params,
+        h,
+        t_end,
+        jacobi,
+        &Vector3::zeros(),
+    )
+}
+
+/// [`run`] in a constant ocean current (NED) [m/s].
+#[allow(clippy::too_many_arguments, reason = "one per knob of the episode")]
+pub fn run_in_current(
+    xi0: &Vec14,
+    sp: &Isometry3<f64>,
+    settings: ControllerSettings,
+    params: &Params,
+    h: f64,
+    t_end: f64,
+    jacobi: bool,
+    current: &Vector3<f64>,
+) -> Episode {
     let robot = Robot::new(params).unwrap();
     let mut ctl = Controller::new(settings).unwrap();
     let mut s = PlantState {
@@ -67,18 +104,26 @@ pub fn run(
     };
     let mut euler = Vector3::zeros();
     let mut inputs = PlantInputs::zero();
+    inputs.current_ned = *current;
     let n = (t_end / h).round() as usize;
     let n5 = n.saturating_sub((5.0 / h).round() as usize);
-    // Per step: time, ee inside the band, |xi - xi_d|.
-    let mut rows: Vec<(f64, bool, Vec14)> = Vec::with_capacity(n);
+    // Per step: time, ee inside the band, |xi - xi_d|, ee position and angle errors.
+    let mut rows: Vec<(f64, bool, Vec14, f64, f64)> = Vec::with_capacity(n);
     let mut ep = Episode {
         t_s: None,
         err_after: None,
         max_thrust: 0.0,
+        max_commanded: 0.0,
         max_joint_torque: 0.0,
         max_joint_angle: 0.0,
         p2p_last5: Thrusts::zeros(),
         tv_last5: Thrusts::zeros(),
+        p2p_commanded_last5: Thrusts::zeros(),
+        tv_commanded_last5: Thrusts::zeros(),
+        err_last5: Vec14::zeros(),
+        ee_after: None,
+        delay: 0,
+        delay_range: (usize::MAX, 0),
         xi_d_end: Vec14::zeros(),
         failed: None,
     };
@@ -87,6 +132,8 @@ pub fn run(
         Thrusts::repeat(f64::NEG_INFINITY),
     );
     let mut last: Option<Thrusts> = None;
+    let (mut clo, mut chi) = (lo, hi);
+    let mut clast: Option<Thrusts> = None;
     for k in 0..n {
         let xi = super::xi_of(&s, &mut euler);
         let ee = robot.end_effector_pose(&s.rigid.config);
@@ -116,16 +163,30 @@ pub fn run(
             }
         };
         let st = ctl.state().expect("started");
+        if k >= 2 {
+            ep.delay_range = (
+                ep.delay_range.0.min(st.delay),
+                ep.delay_range.1.max(st.delay),
+            );
+        }
         let err = (xi - st.reference.xi_d).abs();
-        if !err.iter().all(|e| e.is_finite()) || err.amax() > 1.0 {
-            ep.failed = Some(format!(
-                "diverged at step {k}: |xi - xi_d| = {}",
-                err.amax()
-            ));
+        // A large error is a run that does not settle, not a failure; only
+        // a non-finite one ends the run.
+        if !err.iter().all(|e| e.is_finite()) {
+            ep.failed = Some(format!("non-finite |xi - xi_d| at step {k}"));
             break;
         }
-        rows.push((k as f64 * h, dp <= 1e-3 && da <= 1e-3, err));
+        rows.push((k as f64 * h, dp <= 1e-3 && da <= 1e-3, err, dp, da));
         let applied = if jacobi { previous } else { out };
+        ep.max_commanded = ep.max_commanded.max(applied.tau_thr.amax());
+        if k >= n5 {
+            clo = clo.inf(&applied.tau_thr);
+            chi = chi.sup(&applied.tau_thr);
+            if let Some(l) = clast {
+                ep.tv_commanded_last5 += (applied.tau_thr - l).abs();
+            }
+            clast = Some(applied.tau_thr);
+        }
         inputs.tau_thr = applied.tau_thr;
         inputs.tau_q = applied.tau_q;
         if let Err(e) = plant::advance(&robot, &mut s, &inputs, h, h) {
@@ -134,11 +195,17 @@ pub fn run(
         }
     }
     ep.xi_d_end = ctl.state().map(|st| st.reference.xi_d).unwrap_or_default();
+    ep.delay = ctl.state().map_or(usize::MAX, |st| st.delay);
     if ep.failed.is_some() {
         return ep;
     }
     ep.p2p_last5 = hi - lo;
     ep.tv_last5 /= 5.0;
+    ep.p2p_commanded_last5 = chi - clo;
+    ep.tv_commanded_last5 /= 5.0;
+    ep.err_last5 = rows[n5.min(rows.len())..]
+        .iter()
+        .fold(Vec14::zeros(), |a, r| a.sup(&r.2));
     ep.t_s = match rows.iter().rposition(|r| !r.1) {
         None => Some(0.0),
         Some(i) if i + 1 < rows.len() => Some(rows[i + 1].0),
@@ -148,6 +215,11 @@ pub fn run(
         rows.iter()
             .filter(|r| r.0 >= ts)
             .fold(Vec14::zeros(), |a, r| a.sup(&r.2))
+    });
+    ep.ee_after = ep.t_s.map(|ts| {
+        rows.iter()
+            .filter(|r| r.0 >= ts)
+            .fold((0.0, 0.0), |(p, a), r| (r.3.max(p), r.4.max(a)))
     });
     ep
 }
