@@ -223,7 +223,11 @@ def test_a_killed_worker_loses_no_case(fmu_dir, master, tmp_path):
 
 
 def test_an_interrupted_study_resumes_with_the_missing_cases(fmu_dir, master, tmp_path):
-    study = short_study(tmp_path / "short.toml", 16, 2.0)
+    # 16 cases of 8 s (about 0.4-1.2 s each on one worker): the interruption after the third
+    # lands with most of the study still to run. A Ctrl-C that arrives while Dask's event loop
+    # holds the main thread can be absorbed there (seen once in CI: the study ran to its end),
+    # so the test presses it again every 5 s until the runner stops, as a user would.
+    study = short_study(tmp_path / "short.toml", 16, 8.0)
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONPATH=str(REPO / "study"))
     cmd = [sys.executable, "-m", "aiauv_study", str(study), "--workers", "1", "--out", str(out), "--batch", "1",
@@ -233,7 +237,13 @@ def test_an_interrupted_study_resumes_with_the_missing_cases(fmu_dir, master, tm
         deadline = time.monotonic() + 90
         while len(list((out / "parts").glob("part-*.parquet"))) < 3 and time.monotonic() < deadline:
             time.sleep(0.02)
-        p.send_signal(signal.SIGINT)
+        for _ in range(20):
+            p.send_signal(signal.SIGINT)
+            try:
+                p.wait(timeout=5.0)
+                break
+            except subprocess.TimeoutExpired:
+                pass
         _, err = p.communicate(timeout=60)
     finally:
         if p.poll() is None:
