@@ -224,26 +224,22 @@ def test_a_killed_worker_loses_no_case(fmu_dir, master, tmp_path):
 
 def test_an_interrupted_study_resumes_with_the_missing_cases(fmu_dir, master, tmp_path):
     # 16 cases of 8 s (about 0.4-1.2 s each on one worker): the interruption after the third
-    # lands with most of the study still to run. A Ctrl-C that arrives while Dask's event loop
-    # holds the main thread can be absorbed there (seen once in CI: the study ran to its end),
-    # so the test presses it again every 5 s until the runner stops, as a user would.
+    # lands with most of the study still to run. The child gets the default SIGINT action:
+    # a test run started in the background of a non-interactive shell (as CI may start it)
+    # inherits SIGINT ignored, and Python then never raises KeyboardInterrupt (seen in CI:
+    # the study ran to its end and exited 0).
     study = short_study(tmp_path / "short.toml", 16, 8.0)
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONPATH=str(REPO / "study"))
     cmd = [sys.executable, "-m", "aiauv_study", str(study), "--workers", "1", "--out", str(out), "--batch", "1",
            "--no-dashboard", "--master", str(master), "--fmu-dir", str(fmu_dir), "--quiet"]  # fmt: skip
-    p = subprocess.Popen(cmd, env=env, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(cmd, env=env, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # fmt: skip
     try:
         deadline = time.monotonic() + 90
         while len(list((out / "parts").glob("part-*.parquet"))) < 3 and time.monotonic() < deadline:
             time.sleep(0.02)
-        for _ in range(20):
-            p.send_signal(signal.SIGINT)
-            try:
-                p.wait(timeout=5.0)
-                break
-            except subprocess.TimeoutExpired:
-                pass
+        p.send_signal(signal.SIGINT)
         _, err = p.communicate(timeout=60)
     finally:
         if p.poll() is None:
