@@ -141,26 +141,9 @@ fn an_ee_offset_is_added_to_the_start_pose() {
 
 #[test]
 fn a_failing_fmu_is_recorded_with_its_message_and_time() {
-    // The recipe of master_runs' failing-FMU test: pitched up at the Euler
-    // singularity with the joint motors' limits lifted.
-    let mut args: Vec<String> = [
-        "--stop",
-        "1",
-        "--set",
-        "plant.xi0[5]=1.5",
-        "--set",
-        "plant.zeta0[5]=1.0",
-        "--set",
-        "controller.xi[5]=1.5",
-    ]
-    .map(String::from)
-    .to_vec();
-    for j in 1..=8 {
-        for c in ["plant", "controller"] {
-            args.push("--set".into());
-            args.push(format!("{c}.tau_q_max[{j}]=1e300"));
-        }
-    }
+    // The plant fails within a few steps (common::failing_fmu_sets).
+    let mut args: Vec<String> = ["--stop", "1"].map(String::from).to_vec();
+    args.extend(common::failing_fmu_sets());
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let p = case(&args);
     assert_eq!(p.status.code(), Some(1));

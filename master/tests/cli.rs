@@ -196,28 +196,9 @@ fn bad_input_exits_2_with_a_message() {
 #[test]
 fn a_failing_fmu_exits_1_and_keeps_the_partial_results() {
     let out = common::temp_dir("cli-fail");
-    // Pitched up by 1.5 rad at 1 rad/s with the joint motors' limits lifted
-    // (with them, 20 N m, the loop stays bounded): the demanded joint torques
-    // make the plant's state non-finite within a few steps, which it refuses.
-    let mut args: Vec<String> = [
-        "--no-plots",
-        "--stop",
-        "1",
-        "--set",
-        "plant.xi0[5]=1.5",
-        "--set",
-        "plant.zeta0[5]=1.0",
-        "--set",
-        "controller.xi[5]=1.5",
-    ]
-    .map(String::from)
-    .to_vec();
-    for j in 1..=8 {
-        for c in ["plant", "controller"] {
-            args.push("--set".into());
-            args.push(format!("{c}.tau_q_max[{j}]=1e300"));
-        }
-    }
+    // The plant fails within a few steps (common::failing_fmu_sets).
+    let mut args: Vec<String> = ["--no-plots", "--stop", "1"].map(String::from).to_vec();
+    args.extend(common::failing_fmu_sets());
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let p = scenario(&out, &args);
     let stderr = String::from_utf8_lossy(&p.stderr);

@@ -121,3 +121,27 @@ pub fn loose_ssd(name: &str, ssd: &str) -> PathBuf {
     std::fs::write(&p, ssd).unwrap();
     p
 }
+
+/// The `--set` arguments of a run whose plant FMU fails within a few steps:
+/// pitched up by 1.5 rad at 1 rad/s with the joint motors' limits lifted
+/// (with them, 20 N m, the loop stays bounded), the demanded joint torques
+/// make the plant's state non-finite, which it refuses.
+pub fn failing_fmu_sets() -> Vec<String> {
+    let mut args: Vec<String> = [
+        "--set",
+        "plant.xi0[5]=1.5",
+        "--set",
+        "plant.zeta0[5]=1.0",
+        "--set",
+        "controller.xi[5]=1.5",
+    ]
+    .map(String::from)
+    .to_vec();
+    for j in 1..=8 {
+        for c in ["plant", "controller"] {
+            args.push("--set".into());
+            args.push(format!("{c}.tau_q_max[{j}]=1e300"));
+        }
+    }
+    args
+}
