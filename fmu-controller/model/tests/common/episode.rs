@@ -127,13 +127,7 @@ pub fn run_in_current(
         xi_d_end: Vec14::zeros(),
         failed: None,
     };
-    let (mut lo, mut hi) = (
-        Thrusts::repeat(f64::INFINITY),
-        Thrusts::repeat(f64::NEG_INFINITY),
-    );
-    let mut last: Option<Thrusts> = None;
-    let (mut clo, mut chi) = (lo, hi);
-    let mut clast: Option<Thrusts> = None;
+    let (mut applied_window, mut commanded_window) = (Window::default(), Window::default());
     for k in 0..n {
         let xi = super::xi_of(&s, &mut euler);
         let ee = robot.end_effector_pose(&s.rigid.config);
@@ -148,12 +142,7 @@ pub fn run_in_current(
         ep.max_joint_torque = ep.max_joint_torque.max(measured.tau_q.amax());
         ep.max_joint_angle = ep.max_joint_angle.max(s.rigid.config.q.amax());
         if k >= n5 {
-            lo = lo.inf(&measured.thrust);
-            hi = hi.sup(&measured.thrust);
-            if let Some(l) = last {
-                ep.tv_last5 += (measured.thrust - l).abs();
-            }
-            last = Some(measured.thrust);
+            applied_window.push(&measured.thrust);
         }
         let out = match ctl.step_with(&xi, sp, Some(&measured), h) {
             Ok(o) => *o,
@@ -180,12 +169,7 @@ pub fn run_in_current(
         let applied = if jacobi { previous } else { out };
         ep.max_commanded = ep.max_commanded.max(applied.tau_thr.amax());
         if k >= n5 {
-            clo = clo.inf(&applied.tau_thr);
-            chi = chi.sup(&applied.tau_thr);
-            if let Some(l) = clast {
-                ep.tv_commanded_last5 += (applied.tau_thr - l).abs();
-            }
-            clast = Some(applied.tau_thr);
+            commanded_window.push(&applied.tau_thr);
         }
         inputs.tau_thr = applied.tau_thr;
         inputs.tau_q = applied.tau_q;
@@ -199,10 +183,8 @@ pub fn run_in_current(
     if ep.failed.is_some() {
         return ep;
     }
-    ep.p2p_last5 = hi - lo;
-    ep.tv_last5 /= 5.0;
-    ep.p2p_commanded_last5 = chi - clo;
-    ep.tv_commanded_last5 /= 5.0;
+    (ep.p2p_last5, ep.tv_last5) = applied_window.p2p_and_tv(5.0);
+    (ep.p2p_commanded_last5, ep.tv_commanded_last5) = commanded_window.p2p_and_tv(5.0);
     ep.err_last5 = rows[n5.min(rows.len())..]
         .iter()
         .fold(Vec14::zeros(), |a, r| a.sup(&r.2));
@@ -222,4 +204,39 @@ pub fn run_in_current(
             .fold((0.0, 0.0), |(p, a), r| (r.3.max(p), r.4.max(a)))
     });
     ep
+}
+
+/// Per-thruster range and total variation of a thrust signal over a window.
+struct Window {
+    lo: Thrusts,
+    hi: Thrusts,
+    variation: Thrusts,
+    last: Option<Thrusts>,
+}
+
+impl Default for Window {
+    fn default() -> Self {
+        Self {
+            lo: Thrusts::repeat(f64::INFINITY),
+            hi: Thrusts::repeat(f64::NEG_INFINITY),
+            variation: Thrusts::zeros(),
+            last: None,
+        }
+    }
+}
+
+impl Window {
+    fn push(&mut self, f: &Thrusts) {
+        self.lo = self.lo.inf(f);
+        self.hi = self.hi.sup(f);
+        if let Some(l) = self.last {
+            self.variation += (f - l).abs();
+        }
+        self.last = Some(*f);
+    }
+
+    /// Peak-to-peak [N] and total variation per second [N/s] over `seconds`.
+    fn p2p_and_tv(&self, seconds: f64) -> (Thrusts, Thrusts) {
+        (self.hi - self.lo, self.variation / seconds)
+    }
 }
