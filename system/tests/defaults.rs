@@ -4,35 +4,16 @@
 //! Jacobi ordering. The two model crates are driven here directly through
 //! their `fmi2_export::Model` implementations, as the FMUs' entry points do.
 
-use std::fmt;
-
 use aiauv_controller_model::ControllerModel;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_plant_model::PlantModel;
-use aiauv_system::{
-    CONNECTIONS, CONTROLLER, PLANT, ParamValue, Scenario, array_names, tracking_system,
-};
-use fmi2_export::{Log, Model, ModelInfo, Severity, Values};
+use aiauv_system::{CONNECTIONS, CONTROLLER, PLANT, ParamValue, Scenario, tracking_system};
+use fmi2_export::{Model, Values};
 use nalgebra::Vector3;
 
-fn info(component: &str) -> &'static ModelInfo {
-    match component {
-        PLANT => PlantModel::info(),
-        CONTROLLER => ControllerModel::info(),
-        other => panic!("unknown component {other}"),
-    }
-}
+mod common;
 
-fn vr(component: &str, name: &str) -> usize {
-    info(component)
-        .variable(name)
-        .unwrap_or_else(|| panic!("{component} has no variable {name}"))
-        .value_reference as usize
-}
-
-fn start_values(component: &str) -> Values {
-    fmi2_export::instance::start_values(info(component))
-}
+use common::{Warnings, scalar_links, start_values, vr};
 
 #[test]
 fn the_fmus_defaults_are_the_scenario() {
@@ -72,18 +53,6 @@ fn the_fmus_defaults_are_the_scenario() {
     }
 }
 
-/// Collects warnings; the rest is dropped.
-#[derive(Default)]
-struct Warnings(Vec<String>);
-
-impl Log for Warnings {
-    fn log(&mut self, severity: Severity, _category: &'static str, message: fmt::Arguments<'_>) {
-        if severity != Severity::Info {
-            self.0.push(message.to_string());
-        }
-    }
-}
-
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Ordering {
     /// Controller first, its output applied over the same step.
@@ -112,18 +81,9 @@ struct Run {
 fn run(ordering: Ordering, measured_forces_connected: bool) -> Run {
     const H: f64 = 1e-3;
     const STEPS: usize = 20_000;
-    let links: Vec<(&str, usize, &str, usize)> = CONNECTIONS
-        .iter()
-        .filter(|(_, out, ..)| {
-            measured_forces_connected || !matches!(*out, "thrust_applied" | "tau_q_applied")
-        })
-        .flat_map(|&(from, out, to, inp, n)| {
-            array_names(out, n)
-                .into_iter()
-                .zip(array_names(inp, n))
-                .map(move |(o, i)| (from, vr(from, &o), to, vr(to, &i)))
-        })
-        .collect();
+    let links = scalar_links(CONNECTIONS.iter().filter(|(_, out, ..)| {
+        measured_forces_connected || !matches!(*out, "thrust_applied" | "tau_q_applied")
+    }));
     let mut plant = PlantModel::new();
     let mut controller = ControllerModel::new();
     let mut pv = start_values(PLANT);

@@ -6,42 +6,18 @@
 //! margins stated at each test. Nothing here claims the controller was designed for noise
 //! or faults: the paper's loop measures xi exactly.
 
-use std::fmt;
-
 use aiauv_controller_model::ControllerModel;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_plant_model::PlantModel;
-use aiauv_system::{CONTROLLER, Measurement, PLANT, Scenario, array_names, connections};
-use fmi2_export::{Log, Model, ModelInfo, Severity, Values};
+use aiauv_system::{CONTROLLER, Measurement, PLANT, Scenario, connections};
+use fmi2_export::{Model, Values};
 use nalgebra::Vector3;
 
+mod common;
+
+use common::{Warnings, scalar_links, vr};
+
 const H: f64 = 1e-3;
-
-fn info(component: &str) -> &'static ModelInfo {
-    match component {
-        PLANT => PlantModel::info(),
-        CONTROLLER => ControllerModel::info(),
-        other => panic!("unknown component {other}"),
-    }
-}
-
-fn vr(component: &str, name: &str) -> usize {
-    info(component)
-        .variable(name)
-        .unwrap_or_else(|| panic!("{component} has no variable {name}"))
-        .value_reference as usize
-}
-
-#[derive(Default)]
-struct Warnings(Vec<String>);
-
-impl Log for Warnings {
-    fn log(&mut self, severity: Severity, _category: &'static str, message: fmt::Arguments<'_>) {
-        if severity != Severity::Info {
-            self.0.push(message.to_string());
-        }
-    }
-}
 
 /// What the plant is given beyond its start values.
 #[derive(Clone, Copy, Default)]
@@ -73,15 +49,7 @@ struct Run {
 
 fn run(m: Measurement, case: Case, seconds: f64) -> Run {
     let steps = (seconds / H).round() as usize;
-    let links: Vec<(&str, usize, &str, usize)> = connections(m)
-        .iter()
-        .flat_map(|&(from, out, to, inp, n)| {
-            array_names(out, n)
-                .into_iter()
-                .zip(array_names(inp, n))
-                .map(move |(o, i)| (from, vr(from, &o), to, vr(to, &i)))
-        })
-        .collect();
+    let links = scalar_links(connections(m).iter());
     let mut plant = PlantModel::new();
     let mut controller = ControllerModel::new();
     let mut pv = fmi2_export::instance::start_values(PlantModel::info());
