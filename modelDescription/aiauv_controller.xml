@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{75172863-20ea-8f74-85f5-bce1579c2308}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{572c2e9a-d29d-841c-9340-7823d103a399}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1075,6 +1075,51 @@
     </ScalarVariable>
     <ScalarVariable name="thruster_time_constant" valueReference="340" description="First-order time constant the controller assumes for the thrusters (set it to the plant&apos;s thruster_time_constant; a factor 2 off either way is tolerated). 0 (default) = ideal thrusters, the paper&apos;s controller, which settles with at most ~2 ms of lag. &gt; 0: the base channels&apos; super-twisting is gain-limited to the bandwidth 1/T, the joint torques are computed for the thrust the plant will apply (from thrust_measured), the output delay is detected from the joint torques; needs observer_force_source = 1" causality="parameter" variability="fixed">
       <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[1]" valueReference="341" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 1 (x)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[2]" valueReference="342" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 2 (y)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[3]" valueReference="343" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 3 (z)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[4]" valueReference="344" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 4 (phi)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[5]" valueReference="345" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 5 (theta)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[6]" valueReference="346" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 6 (psi)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[7]" valueReference="347" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 7 (q1)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[8]" valueReference="348" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 8 (q2)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[9]" valueReference="349" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 9 (q3)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[10]" valueReference="350" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 10 (q4)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[11]" valueReference="351" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 11 (q5)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[12]" valueReference="352" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 12 (q6)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[13]" valueReference="353" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 13 (q7)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_bandwidth[14]" valueReference="354" description="For measurement noise: bandwidth omega_o of the observer&apos;s linear band. Inside |e1| &lt; L / omega_o^3 the injections (11) are linear (poles about omega_o) and the control law leaves this element&apos;s injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the paper&apos;s observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise), channel 14 (q8)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sta_bandwidth" valueReference="355" description="For measurement noise: largest gain omega_c of the super-twisting algorithm on every channel; near the sliding surface it becomes a PI of proportional gain omega_c (alpha held) instead of a step that zeroes sigma at once. 0 (default) = the paper&apos;s algorithm" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>

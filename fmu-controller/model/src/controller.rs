@@ -104,6 +104,18 @@ pub struct ControllerSettings {
     pub measurement_gate_samples: usize,
     /// Observer gain L of k1 = 6 L^(1/3), k2 = 11 L^(1/2), k3 = 6 L (paper: 6).
     pub observer_l: Vec14,
+    /// Bandwidth omega_o [rad/s] of the observer's linear band per element
+    /// of xi, for measurement noise (README, "Measurement noise"): inside
+    /// |e1| < delta = L / omega_o^3 the injections (11) are linear, with the
+    /// observer's poles about omega_o, and the control law (21) leaves that
+    /// element's injections z1, z2 out. 0 (default): the paper's observer
+    /// and law.
+    pub observer_bandwidth: Vec14,
+    /// Bandwidth limit omega_c [rad/s] of the super-twisting algorithm on
+    /// every channel, for measurement noise: near the sliding surface it
+    /// becomes the PI of [`AdaptiveSuperTwisting::step_gain_limited`]
+    /// instead of a dead-beat step. 0 (default): the paper's STA.
+    pub sta_bandwidth: f64,
     /// Forward-Euler sub-steps of the observer per communication step.
     pub observer_substeps: usize,
     pub sta: StaGains<N_DOF>,
@@ -134,6 +146,23 @@ pub struct ControllerSettings {
 /// omega_c: closed-loop damping 1 / (2 (omega_c T)^(1/2)) = 0.5 with the
 /// assumed T, 0.35 with a plant twice as slow (README, "Thruster lag").
 pub const LAG_BANDWIDTH: f64 = 1.0;
+
+/// Largest `observer_bandwidth` and `sta_bandwidth` [rad/s]: beyond a
+/// tenth of the Nyquist rate of a 0.1 ms step nothing is filtered.
+pub const BANDWIDTH_MAX: f64 = 1000.0;
+
+/// The half-width delta = L / omega_o^3 of the observer's linear band per
+/// element (0 where omega_o is 0): the band in which the homogeneous
+/// injections (11), linearised through +-delta, give the characteristic
+/// polynomial s^3 + 6 omega_o s^2 + 11 L^(-1/6) omega_o^2 s + 6 omega_o^3
+/// (`ObserverGains::band_gains`), so omega_o sets the linear observer's
+/// bandwidth whatever L is.
+pub fn observer_band(l: &Vec14, omega_o: &Vec14) -> Vec14 {
+    Vec14::from_fn(|i, _| {
+        let w = omega_o[i];
+        if w > 0.0 { l[i] / (w * w * w) } else { 0.0 }
+    })
+}
 
 /// The paper's gains (Section 4.2).
 pub fn paper_sta_gains() -> StaGains<N_DOF> {
@@ -185,6 +214,8 @@ impl Default for ControllerSettings {
             measurement_gate: MEASUREMENT_GATE_DEFAULT,
             measurement_gate_samples: MEASUREMENT_GATE_SAMPLES_DEFAULT,
             observer_l: Vec14::repeat(6.0),
+            observer_bandwidth: Vec14::zeros(),
+            sta_bandwidth: 0.0,
             observer_substeps: OBSERVER_SUBSTEPS_DEFAULT,
             sta: paper_sta_gains(),
             alpha0: Vec14::repeat(ALPHA0_DEFAULT),
@@ -201,11 +232,34 @@ impl Default for ControllerSettings {
     }
 }
 
+/// The measurement-noise settings of README "Measurement noise": observer
+/// bandwidths 5 rad/s on x, y, z and 10 rad/s on the angles and joints, the
+/// STA limited to 4 rad/s.
+pub const NOISE_OBSERVER_BANDWIDTH: [f64; 3] = [5.0, 10.0, 10.0];
+pub const NOISE_STA_BANDWIDTH: f64 = 4.0;
+
 impl ControllerSettings {
+    /// These settings with the measurement-noise mode of README
+    /// "Measurement noise" ([`NOISE_OBSERVER_BANDWIDTH`] for the base
+    /// position, the Euler angles and the joints, [`NOISE_STA_BANDWIDTH`]).
+    pub fn for_noisy_measurements(self) -> Self {
+        let [p, a, q] = NOISE_OBSERVER_BANDWIDTH;
+        Self {
+            observer_bandwidth: Vec14::from_fn(|i, _| match i {
+                0..3 => p,
+                3..6 => a,
+                _ => q,
+            }),
+            sta_bandwidth: NOISE_STA_BANDWIDTH,
+            ..self
+        }
+    }
+
     /// Names the first invalid setting.
     pub fn validate(&self) -> Result<(), String> {
-        let vectors: [(&str, &Vec14, bool); 9] = [
+        let vectors: [(&str, &Vec14, bool); 10] = [
             ("pd_kp", &self.pd_kp, false),
+            ("observer_bandwidth", &self.observer_bandwidth, false),
             ("pd_kd", &self.pd_kd, false),
             ("L", &self.observer_l, true),
             ("epsilon", &self.sta.epsilon, false),
@@ -242,6 +296,18 @@ impl ControllerSettings {
                 );
             }
             None => {}
+        }
+        for (name, &w) in self
+            .observer_bandwidth
+            .iter()
+            .map(|w| ("observer_bandwidth", w))
+            .chain([("sta_bandwidth", &self.sta_bandwidth)])
+        {
+            if !(w.is_finite() && (0.0..=BANDWIDTH_MAX).contains(&w)) {
+                return Err(format!(
+                    "{name} = {w}, expected a value in 0..={BANDWIDTH_MAX} rad/s (0 = the paper's)"
+                ));
+            }
         }
         let tc = self.thruster_time_constant;
         if !(tc.is_finite() && (0.0..=10.0).contains(&tc)) {
@@ -508,7 +574,10 @@ impl Controller {
     pub fn new(settings: ControllerSettings) -> Result<Self, String> {
         settings.validate()?;
         let robot = Robot::new(&settings.params).map_err(|e| format!("controller model: {e}"))?;
-        let gains = ObserverGains::from_l(&settings.observer_l);
+        let gains = ObserverGains::with_band(
+            &settings.observer_l,
+            &observer_band(&settings.observer_l, &settings.observer_bandwidth),
+        );
         Ok(Self {
             settings,
             robot,
@@ -819,11 +888,30 @@ impl Controller {
                     .step_gain_limited(i, sigma[i], &s.sta, h, LAG_BANDWIDTH / lag);
             }
         }
+        if s.sta_bandwidth > 0.0 && s.control_law == ControlLaw::SuperTwisting {
+            st.sta = sta_before;
+            for i in 0..N_DOF {
+                let wc = if i < 6 && lag > 0.0 {
+                    s.sta_bandwidth.min(LAG_BANDWIDTH / lag)
+                } else {
+                    s.sta_bandwidth
+                };
+                u_sta[i] = st.sta.step_bandwidth_limited(i, sigma[i], &s.sta, h, wc);
+            }
+        }
+        let mut z1 = z.z1;
+        let mut z2 = z.z2;
+        for i in 0..N_DOF {
+            if s.observer_bandwidth[i] > 0.0 {
+                z1[i] = 0.0;
+                z2[i] = 0.0;
+            }
+        }
         let w = commanded_acceleration(
             &obs.x2_hat,
             &obs.x3_hat,
-            &z.z1,
-            &z.z2,
+            &z1,
+            &z2,
             &r.x1_d_dot,
             &r.x2_d_dot,
             &u_sta,

@@ -24,12 +24,20 @@
 
 use nalgebra::SVector;
 
-/// Observer gains k1, k2, k3 of eq (11) for every channel.
+/// Observer gains k1, k2, k3 of eq (11) for every channel, and the
+/// half-width of the linear band of the implicit step (0: none, the
+/// paper's observer).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObserverGains<const N: usize> {
     pub k1: SVector<f64, N>,
     pub k2: SVector<f64, N>,
     pub k3: SVector<f64, N>,
+    /// delta [m or rad]: inside |e1| < delta the injections (11) are
+    /// replaced by their secants through e1 = +-delta (see
+    /// [`SlidingModeObserver::step_implicit_injections`]).
+    pub band: SVector<f64, N>,
+    /// delta^(1/3), precomputed.
+    pub band_cbrt: SVector<f64, N>,
 }
 
 impl<const N: usize> ObserverGains<N> {
@@ -40,7 +48,29 @@ impl<const N: usize> ObserverGains<N> {
             k1: l.map(|l| 6.0 * l.cbrt()),
             k2: l.map(|l| 11.0 * l.sqrt()),
             k3: l.map(|l| 6.0 * l),
+            band: SVector::zeros(),
+            band_cbrt: SVector::zeros(),
         }
+    }
+
+    /// [`Self::from_l`] with a linear band of half-width `band` (>= 0) per
+    /// channel.
+    pub fn with_band(l: &SVector<f64, N>, band: &SVector<f64, N>) -> Self {
+        Self {
+            band: *band,
+            band_cbrt: band.map(f64::cbrt),
+            ..Self::from_l(l)
+        }
+    }
+
+    /// The linear gains of the band, l1 = k1 delta^(-1/3),
+    /// l2 = k2 delta^(-2/3), l3 = k3 / delta, of channel `i` (delta > 0):
+    /// inside it the observer is the linear one with the characteristic
+    /// polynomial s^3 + l1 s^2 + l2 s + l3.
+    pub fn band_gains(&self, i: usize) -> (f64, f64, f64) {
+        let d = self.band[i];
+        let c = self.band_cbrt[i];
+        (self.k1[i] / c, self.k2[i] / (c * c), self.k3[i] / d)
     }
 }
 
@@ -198,11 +228,27 @@ impl<const N: usize> SlidingModeObserver<N> {
         let mut b = [0.0; N];
         let mut rhs = [0.0; N];
         let mut active = [false; N];
+        let mut band = [false; N];
         for i in 0..N {
             let u = known_accel[i];
             r[i] =
                 x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - 0.5 * dt * dt * (self.x3_hat[i] + u);
             let thr = dt * dt * dt * gains.k3[i];
+            let d = gains.band[i];
+            if d > 0.0 {
+                // The left-hand side e1' + dt z1' + dt^2 z2' + dt^3 z3' at
+                // e1' = delta; below it the injections are linear in e1'.
+                let dc = gains.band_cbrt[i];
+                let r_band = d + dt * gains.k1[i] * dc * dc + dt * dt * gains.k2[i] * dc + thr;
+                if r[i].abs() <= r_band {
+                    // e1' = delta r / r_band; the secants of (11) through
+                    // +-delta give z1' = k1 delta^(2/3) e1' / delta, ...,
+                    // z3' = k3 e1' / delta, written below through c and s.
+                    s[i] = r[i] / r_band;
+                    band[i] = true;
+                    continue;
+                }
+            }
             if r[i].abs() <= thr {
                 s[i] = if thr > 0.0 { r[i] / thr } else { 0.0 };
             } else {
@@ -235,6 +281,20 @@ impl<const N: usize> SlidingModeObserver<N> {
         };
         for i in 0..N {
             let (k1, k2, k3) = (gains.k1[i], gains.k2[i], gains.k3[i]);
+            if band[i] {
+                // e1' = delta s with s = r / r_band in [-1, 1]; the
+                // injections are k_i delta^((3 - i) / 3) s.
+                let (d, dc) = (gains.band[i], gains.band_cbrt[i]);
+                let (z1, z2, z3) = (k1 * dc * dc * s[i], k2 * dc * s[i], k3 * s[i]);
+                let x3 = self.x3_hat[i];
+                self.x2_hat[i] += dt * (x3 + known_accel[i] + z2) + 1.5 * dt * dt * z3;
+                self.x3_hat[i] = x3 + dt * z3;
+                self.x1_hat[i] = x1[i] - d * s[i];
+                z.z1[i] = z1;
+                z.z2[i] = z2;
+                z.z3[i] = z3;
+                continue;
+            }
             let c = c[i].max(0.0);
             let sr = sgn(r[i]);
             let x3 = self.x3_hat[i];
@@ -495,6 +555,139 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// One implicit step of the linear observer with the band's gains,
+    /// written out as the linear system it is: (1 + h l1 + h^2 l2 + h^3 l3)
+    /// e1' = r, then the updates of the implicit step with z_i = l_i e1'.
+    fn linear_step(x: [f64; 3], y: f64, u: f64, l: (f64, f64, f64), h: f64) -> [f64; 3] {
+        let (l1, l2, l3) = l;
+        let r = y - x[0] - h * x[1] - 0.5 * h * h * (x[2] + u);
+        let e = r / (1.0 + h * l1 + h * h * l2 + h * h * h * l3);
+        [
+            y - e,
+            x[1] + h * (x[2] + u + l2 * e) + 1.5 * h * h * l3 * e,
+            x[2] + h * l3 * e,
+        ]
+    }
+
+    #[test]
+    fn inside_its_band_the_observer_is_the_linear_one_and_outside_the_paper_s() {
+        let h = 1e-3;
+        let l = SVector::from([6.0]);
+        let omega: f64 = 10.0;
+        let delta = 6.0 / omega.powi(3);
+        let banded = ObserverGains::<1>::with_band(&l, &SVector::from([delta]));
+        let paper = ObserverGains::<1>::from_l(&l);
+        let lin = banded.band_gains(0);
+        // l1 = 6 omega, l3 = 6 omega^3 whatever L: omega sets the bandwidth.
+        assert!((lin.0 - 6.0 * omega).abs() < 1e-9 && (lin.2 - 6.0 * omega.powi(3)).abs() < 1e-6);
+        let start = |obs: &mut SlidingModeObserver<1>| {
+            obs.x2_hat[0] = 0.01;
+            obs.x3_hat[0] = -0.2;
+        };
+        for (y, inside) in [
+            (1e-4, true),
+            (-2e-3, true),
+            (5e-3, true),
+            (2e-2, false),
+            (-0.3, false),
+        ] {
+            let (u, x1) = (0.05, SVector::from([y]));
+            let mut a = SlidingModeObserver::<1>::new(&SVector::zeros());
+            start(&mut a);
+            let mut b = a;
+            let z = a.step_implicit_injections(&x1, &SVector::from([u]), &banded, h);
+            let zp = b.step_implicit_injections(&x1, &SVector::from([u]), &paper, h);
+            let e = y - a.x1_hat[0];
+            if inside {
+                let want = linear_step([0.0, 0.01, -0.2], y, u, lin, h);
+                let got = [a.x1_hat[0], a.x2_hat[0], a.x3_hat[0]];
+                for k in 0..3 {
+                    assert!(
+                        (got[k] - want[k]).abs() <= 1e-12 * (1.0 + want[k].abs()),
+                        "{y}: {got:?} {want:?}"
+                    );
+                }
+                assert!(e.abs() <= delta);
+                assert!((z.z3[0] - lin.2 * e).abs() <= 1e-9 * lin.2 * delta);
+                assert!((z.z1[0] - lin.0 * e).abs() <= 1e-12);
+            } else {
+                // Outside the band the paper's step, bit for bit.
+                assert_eq!(a, b, "{y}");
+                assert_eq!(z, zp);
+                assert!(e.abs() > delta);
+            }
+        }
+        // Continuous across the band's edge.
+        let edge = |y: f64| {
+            let mut o = SlidingModeObserver::<1>::new(&SVector::zeros());
+            o.step_implicit(&SVector::from([y]), &SVector::zeros(), &banded, h);
+            o
+        };
+        let mut lo = 0.0;
+        let mut hi = 0.1;
+        for _ in 0..200 {
+            // Bisect for the y at which |e1'| = delta.
+            let mid = 0.5 * (lo + hi);
+            if (mid - edge(mid).x1_hat[0]).abs() < delta {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        let (a, b) = (edge(lo), edge(hi));
+        assert!(
+            (a.x2_hat[0] - b.x2_hat[0]).abs() < 1e-9 && (a.x3_hat[0] - b.x3_hat[0]).abs() < 1e-9
+        );
+    }
+
+    #[test]
+    fn the_band_filters_white_noise_as_the_linear_observer_does() {
+        // A channel at rest measured with white noise of std sigma, well
+        // inside the band: the std of x3_hat matches the linear observer's
+        // stationary std (the discrete Lyapunov equation of the map of
+        // `linear_step`), and it is far below the paper's.
+        let (h, sigma, omega) = (1e-3, 1e-4, 10.0_f64);
+        let l = SVector::from([6.0]);
+        let banded = ObserverGains::<1>::with_band(&l, &SVector::from([6.0 / omega.powi(3)]));
+        let lin = banded.band_gains(0);
+        // Stationary covariance of x_hat under unit white y: X = A X A^T + b b^T.
+        let col = |x: [f64; 3], y: f64| linear_step(x, y, 0.0, lin, h);
+        let a = nalgebra::Matrix3::from_columns(&[
+            col([1.0, 0.0, 0.0], 0.0).into(),
+            col([0.0, 1.0, 0.0], 0.0).into(),
+            col([0.0, 0.0, 1.0], 0.0).into(),
+        ]);
+        let b = nalgebra::Vector3::from(col([0.0; 3], 1.0));
+        let mut x = nalgebra::Matrix3::zeros();
+        for _ in 0..20_000 {
+            x = a * x * a.transpose() + b * b.transpose();
+        }
+        let want = sigma * x[(2, 2)].sqrt();
+        let std_of = |gains: &ObserverGains<1>| {
+            let mut rng = aiauv_dynamics::rng::SplitMix64::new(3);
+            let mut obs = SlidingModeObserver::<1>::new(&SVector::zeros());
+            let (mut s, mut s2, n) = (0.0, 0.0, 200_000);
+            for k in 0..n + 2000 {
+                let y = sigma * rng.normal_pair().0;
+                obs.step_implicit(&SVector::from([y]), &SVector::zeros(), gains, h);
+                if k >= 2000 {
+                    s += obs.x3_hat[0];
+                    s2 += obs.x3_hat[0] * obs.x3_hat[0];
+                }
+            }
+            let m = s / n as f64;
+            (s2 / n as f64 - m * m).sqrt()
+        };
+        let got = std_of(&banded);
+        let paper = std_of(&ObserverGains::<1>::from_l(&l));
+        assert!(
+            (got / want - 1.0).abs() < 0.05,
+            "x3_hat std {got:e}, linear theory {want:e}"
+        );
+        // Measured: 9.5e-2 against 1.8e-3 (53x).
+        assert!(paper > 20.0 * got, "paper {paper:e}, banded {got:e}");
     }
 
     #[test]

@@ -206,6 +206,8 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
         .tau_q_max
         .copy_from_slice(&r[vr::TAU_Q_MAX..vr::TAU_Q_MAX + 8]);
     s.thruster_time_constant = r[vr::THRUSTER_TIME_CONSTANT];
+    s.observer_bandwidth = v14(vr::OBSERVER_BANDWIDTH);
+    s.sta_bandwidth = r[vr::STA_BANDWIDTH];
     s.allocation = AllocationSettings {
         thrust_max: s.params.thrust_max,
         tau_q_max: Joints::from(s.params.tau_q_max),

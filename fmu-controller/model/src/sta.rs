@@ -141,16 +141,50 @@ impl<const N: usize> AdaptiveSuperTwisting<N> {
         dt: f64,
         omega_c: f64,
     ) -> f64 {
+        self.step_limited(i, sigma, gains, dt, omega_c, 0.0)
+    }
+
+    /// [`Self::step_gain_limited`] with the integral gain of the boundary
+    /// layer raised to omega_c^2 / 4 where beta / phi is below it: the PI
+    /// near the surface then has a double pole at omega_c / 2 instead of a
+    /// slow one at about beta / (alpha^2 / omega_c) (0.4 rad/s on the base
+    /// channels at omega_c = 4 with the paper's lambda = 0.1). The
+    /// measurement-noise mode's STA (`sta_bandwidth`; README, "Measurement
+    /// noise").
+    pub fn step_bandwidth_limited(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+        omega_c: f64,
+    ) -> f64 {
+        self.step_limited(i, sigma, gains, dt, omega_c, 0.25 * omega_c * omega_c)
+    }
+
+    /// The boundary-layer STA of both: integral gain inside the layer
+    /// max(beta / phi, `ki_min`).
+    fn step_limited(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+        omega_c: f64,
+        ki_min: f64,
+    ) -> f64 {
         let a = self.alpha[i];
         let eps = gains.epsilon[i];
         let beta = 2.0 * eps * a + gains.lambda[i] + 4.0 * eps * eps;
         let phi = (a / omega_c).powi(2);
-        let (psi, s) = if sigma.abs() >= phi {
-            (sigma.abs().sqrt() * sgn(sigma), sgn(sigma))
+        let (psi, rate) = if sigma.abs() >= phi {
+            (sigma.abs().sqrt() * sgn(sigma), beta * sgn(sigma))
+        } else if beta < ki_min * phi {
+            (sigma / phi.sqrt(), ki_min * sigma)
         } else {
-            (sigma / phi.sqrt(), sigma / phi)
+            (sigma / phi.sqrt(), beta * (sigma / phi))
         };
-        self.v[i] -= beta * s * dt;
+        self.v[i] -= rate * dt;
         self.v[i] - a * psi
     }
 }
@@ -210,6 +244,30 @@ mod tests {
         assert!((ua - ub).abs() < 1e-9);
         assert_eq!(sta.alpha, V2::repeat(alpha));
         assert_eq!(sta.v[1], 0.0);
+    }
+
+    #[test]
+    fn the_bandwidth_limited_sta_is_a_critically_damped_pi_at_least() {
+        let g = paper_gains();
+        let (omega_c, alpha, dt) = (4.0, 1.0, 1e-3);
+        let phi = (alpha / omega_c) * (alpha / omega_c);
+        let mut sta = AdaptiveSuperTwisting::new(&V2::repeat(alpha));
+        sta.v = V2::new(0.2, 0.2);
+        // Base channel: beta / phi = 1.6 < omega_c^2 / 4 = 4, raised.
+        let sigma = 0.1 * phi;
+        let u = sta.step_bandwidth_limited(0, sigma, &g, dt, omega_c);
+        let v = 0.2 - 4.0 * sigma * dt;
+        assert!((sta.v[0] - v).abs() < 1e-15 && (u - (v - omega_c * sigma)).abs() < 1e-15);
+        // Joint channel: beta / phi = 80 > 4, the gain-limited STA's.
+        let mut same = sta;
+        let u = sta.step_bandwidth_limited(1, sigma, &g, dt, omega_c);
+        let w = same.step_gain_limited(1, sigma, &g, dt, omega_c);
+        assert_eq!((u, sta.v[1]), (w, same.v[1]));
+        // Outside the layer (16), as the gain-limited STA.
+        let u = sta.step_bandwidth_limited(0, -3.0 * phi, &g, dt, omega_c);
+        let w = same.step_gain_limited(0, -3.0 * phi, &g, dt, omega_c);
+        assert_eq!(u - sta.v[0], w - same.v[0]);
+        assert_eq!(sta.alpha, V2::repeat(alpha));
     }
 
     #[test]

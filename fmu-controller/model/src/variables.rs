@@ -56,7 +56,10 @@ pub mod vr {
     pub const IK_BEND_SHAPE: usize = IK_BEND_MIN + 1;
     /// `thruster_time_constant`, added at the end for the same reason.
     pub const THRUSTER_TIME_CONSTANT: usize = IK_BEND_SHAPE + 8;
-    pub const N_REAL: usize = THRUSTER_TIME_CONSTANT + 1;
+    /// Measurement-noise mode: `observer_bandwidth[1..14]`, `sta_bandwidth`.
+    pub const OBSERVER_BANDWIDTH: usize = THRUSTER_TIME_CONSTANT + 1;
+    pub const STA_BANDWIDTH: usize = OBSERVER_BANDWIDTH + 14;
+    pub const N_REAL: usize = STA_BANDWIDTH + 1;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -517,6 +520,29 @@ pub(crate) fn build_info() -> ModelInfo {
         Fixed,
         Some(d.thruster_time_constant),
         Some("s"),
+    );
+    gains(
+        &mut b,
+        vr::OBSERVER_BANDWIDTH,
+        "observer_bandwidth",
+        "For measurement noise: bandwidth omega_o of the observer's linear band. Inside |e1| < L / omega_o^3 \
+         the injections (11) are linear (poles about omega_o) and the control law leaves this element's \
+         injections out, so sensor noise is filtered instead of being differentiated. 0 (default) = the \
+         paper's observer (dead-beat at rest; it loses the set-point from ~1e-8 of white noise)",
+        &d.observer_bandwidth,
+        Some("rad/s"),
+    );
+    b.expect_real_at(vr::STA_BANDWIDTH, "sta_bandwidth");
+    b.real(
+        "sta_bandwidth".to_string(),
+        "For measurement noise: largest gain omega_c of the super-twisting algorithm on every channel; near \
+         the sliding surface it becomes a PI of proportional gain omega_c (alpha held) instead of a step that \
+         zeroes sigma at once. 0 (default) = the paper's algorithm"
+            .to_string(),
+        Parameter,
+        Fixed,
+        Some(d.sta_bandwidth),
+        Some("rad/s"),
     );
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 

@@ -41,7 +41,13 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
     assert_eq!(by_name("ik_bend_gain"), vr::IK_BEND_GAIN);
     assert_eq!(by_name("ik_bend_min"), vr::IK_BEND_MIN);
     assert_eq!(by_name("ik_bend_shape[8]"), vr::THRUSTER_TIME_CONSTANT - 1);
-    assert_eq!(by_name("thruster_time_constant"), vr::N_REAL - 1);
+    assert_eq!(
+        by_name("thruster_time_constant"),
+        vr::OBSERVER_BANDWIDTH - 1
+    );
+    assert_eq!(by_name("observer_bandwidth[1]"), vr::OBSERVER_BANDWIDTH);
+    assert_eq!(by_name("observer_bandwidth[14]"), vr::STA_BANDWIDTH - 1);
+    assert_eq!(by_name("sta_bandwidth"), vr::N_REAL - 1);
     assert_eq!(by_name("control_law"), vr::CONTROL_LAW);
     assert_eq!(by_name("observer_substeps"), vr::OBSERVER_SUBSTEPS);
     assert_eq!(by_name("output_delay_steps"), vr::OUTPUT_DELAY_STEPS);

@@ -35,16 +35,19 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn do_step_does_not_allocate() {
     // Without and with the thruster lag model (whose path needs measured
-    // forces: fed here as a lagging echo of the outputs), and the PD baseline.
+    // forces: fed here as a lagging echo of the outputs), the PD baseline and
+    // the measurement-noise settings (observer band, bandwidth-limited STA).
     // The start shape (|q| = 0.485 rad) is inside the IK bend barrier's range,
     // so that path runs too. One test, so that no other test's allocations
     // land in the count.
-    for (lag, law) in [(0.0, 0), (0.1, 0), (0.0, 1)] {
+    for (lag, law, bandwidth) in [(0.0, 0, 0.0), (0.1, 0, 0.0), (0.0, 1, 0.0), (0.0, 0, 10.0)] {
         let mut v = start_values::<ControllerModel>();
         let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
         v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
         v.real[vr::THRUSTER_TIME_CONSTANT] = lag;
         v.integer[vr::CONTROL_LAW] = law;
+        v.real[vr::OBSERVER_BANDWIDTH..vr::OBSERVER_BANDWIDTH + 14].fill(bandwidth);
+        v.real[vr::STA_BANDWIDTH] = 0.4 * bandwidth;
         let mut m = ControllerModel::new();
         m.exit_initialization(&mut v, &mut Silent).unwrap();
         // Also through saturation (a far set-point) and the warm-up of the first step.
@@ -70,7 +73,7 @@ fn do_step_does_not_allocate() {
         assert_eq!(
             after - before,
             0,
-            "lag {lag}, control_law {law}: doStep allocated {} times in 1000 steps",
+            "lag {lag}, control_law {law}, bandwidth {bandwidth}: doStep allocated {} times in 1000 steps",
             after - before
         );
     }
