@@ -517,3 +517,80 @@ fn thruster_lag_settles_through_the_packaged_fmus() {
         }
     }
 }
+
+/// Measurement noise through the packaged FMUs (issue "The controller for
+/// the real robot", bad input): the sensed system (the controller measures
+/// the plant's `xi_measured`) with white noise of 1e-4 m on x, y, z, 1e-4 rad
+/// on the angles and 1e-5 rad on the joints. The paper's controller loses the
+/// set-point (it does from ~1e-8); with the measurement-noise settings of
+/// fmu-controller/README.md ("Measurement noise": observer_bandwidth 5 / 10 /
+/// 10 rad/s, sta_bandwidth 4 rad/s) it settles, in both orderings. In the
+/// Rust loop over the dynamics crate the same case settles at 10.74 s
+/// (Gauss-Seidel) and 10.76 s (Jacobi) with 8.3 N of thrust noise
+/// peak-to-peak (`fmu-controller/model/tests/sensor_noise.rs`); the plant's
+/// noise sequence differs here, so the bounds have margin: settled by 12 s,
+/// every force within 50 N, all values finite.
+#[test]
+fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
+    use aiauv_controller_model::controller::{NOISE_OBSERVER_BANDWIDTH, NOISE_STA_BANDWIDTH};
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::Ordering;
+    let real = |c: &str, v: String, x: f64| (c.to_string(), v, ParamValue::Real(x));
+    let mut noise = vec![(
+        "plant".to_string(),
+        "noise_seed".to_string(),
+        ParamValue::Integer(1),
+    )];
+    for i in 0..14 {
+        let std = if i < 6 { 1e-4 } else { 1e-5 };
+        noise.push(real("plant", format!("xi_noise_std[{}]", i + 1), std));
+    }
+    let mut settings = Vec::new();
+    for i in 0..14 {
+        let w = NOISE_OBSERVER_BANDWIDTH[match i {
+            0..3 => 0,
+            3..6 => 1,
+            _ => 2,
+        }];
+        settings.push(real(
+            "controller",
+            format!("observer_bandwidth[{}]", i + 1),
+            w,
+        ));
+    }
+    settings.push(real(
+        "controller",
+        "sta_bandwidth".to_string(),
+        NOISE_STA_BANDWIDTH,
+    ));
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        for with_settings in [false, true] {
+            let mut o = RunOptions::new(common::sensed_ssp());
+            o.stop = Some(16.0);
+            o.ordering = ordering;
+            o.overrides = noise.clone();
+            if with_settings {
+                o.overrides.extend(settings.iter().cloned());
+            }
+            let out = run(&o).expect("starts");
+            let name = format!("{ordering:?}, noise settings {with_settings}");
+            assert!(out.failure.is_none(), "{name}: {:?}", out.failure);
+            assert!(out.data.iter().all(|x| x.is_finite()), "{name}");
+            let an = analyse(&out, SettleCriterion::default()).unwrap();
+            let t_s = an.settling.as_ref().and_then(|s| s.t_s);
+            eprintln!(
+                "{name}: t_s {t_s:?}, largest thrust {:.2} N",
+                an.max_thrust()
+            );
+            assert!(an.max_thrust() <= 50.0 + 1e-9, "{name}");
+            if with_settings {
+                assert!(t_s.is_some_and(|t| t < 12.0), "{name}: t_s {t_s:?}");
+            } else {
+                assert!(
+                    t_s.is_none(),
+                    "{name}: the paper's controller settled at {t_s:?}"
+                );
+            }
+        }
+    }
+}

@@ -352,7 +352,13 @@ def test_the_shipped_studies_validate(variables):
     assert sizes == {"axes": 96, "combined": 80}
     assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 400
     groups = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "disturbances.toml", variables).groups}
-    assert groups == {"current": 50, "thruster-lag": 10, "sensor-noise": 8, "thruster-failure": 14}, groups
+    assert groups == {
+        "current": 50,
+        "thruster-lag": 10,
+        "sensor-noise": 8,
+        "sensor-noise-settings": 8,
+        "thruster-failure": 14,
+    }, groups
 
 
 def test_random_draws_are_seeded(variables):

@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 
 mod common;
 
-use common::episode::{Episode as Outcome, run_in_current};
+use common::episode::{Conditions, Episode as Outcome, run_with};
 use common::{default_scenario, setpoint_offset, system_settings};
 
 const H: f64 = 1e-3;
@@ -54,7 +54,11 @@ fn run_case(settings: ControllerSettings, t_plant: f64, jacobi: bool, case: Case
         Case::Heavy => params.buoyancy_ratio = 0.98,
         Case::Roll => sp = setpoint_offset(&xi0, [0.0; 3], [0.3, 0.0, 0.0]),
     }
-    run_in_current(&xi0, &sp, settings, &params, H, T_END, jacobi, &current)
+    let conditions = Conditions {
+        current,
+        ..Conditions::default()
+    };
+    run_with(&xi0, &sp, settings, &params, H, T_END, jacobi, &conditions)
 }
 
 fn show(label: &str, o: &Outcome) {

@@ -10,7 +10,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use aiauv_system::{CONTROLLER_ID, PLANT_ID, Scenario, tracking_system, write_system_files_for};
+use aiauv_system::{CONTROLLER_ID, PLANT_ID};
 use fmi2_export::{Model, ModelInfo};
 
 pub fn fmu_infos() -> [(&'static str, &'static ModelInfo); 2] {
@@ -81,13 +81,20 @@ pub fn temp_dir(name: &str) -> PathBuf {
     d
 }
 
-/// Packages both FMUs into `dir`, plus the default system files.
+/// Packages both FMUs into `dir`, plus the system files of both variants
+/// (`aiauv_tracking.ssp`; `aiauv_tracking_sensed.ssp`, whose controller
+/// measures `plant.xi_measured`), as `cargo xtask package-fmu` writes them.
 pub fn package_into(dir: &Path) {
     for (id, info) in fmu_infos() {
         let xml = fmi2_export::xml::model_description(info).expect("model description");
         write_fmu(dir, id, &xml, &shared_library(id));
     }
-    write_system_files_for(&tracking_system(&Scenario::default()), dir).expect("system files");
+    aiauv_system::write_system_files(dir).expect("system files");
+}
+
+/// The sensed variant's .ssp of the test FMUs.
+pub fn sensed_ssp() -> PathBuf {
+    fmu_dir().join(aiauv_system::SSP_SENSED_FILE)
 }
 
 /// A folder with both test FMUs and the default system files, made once per test binary.

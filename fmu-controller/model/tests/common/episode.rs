@@ -42,6 +42,8 @@ pub struct Episode {
     pub err_last5: Vec14,
     /// Largest end-effector position [m] and angle [rad] error after t_s.
     pub ee_after: Option<(f64, f64)>,
+    /// The same over the last 5 s, settled or not.
+    pub ee_last5: (f64, f64),
     /// The controller's output delay at the end, and the smallest and
     /// largest in use from the third step on (the first two cannot tell).
     pub delay: usize,
@@ -72,7 +74,7 @@ pub fn run(
     t_end: f64,
     jacobi: bool,
 ) -> Episode {
-    run_in_current(
+    run_with(
         xi0,
         sp,
         settings,
@@ -80,13 +82,23 @@ pub fn run(
         h,
         t_end,
         jacobi,
-        &Vector3::zeros(),
+        &Conditions::default(),
     )
 }
 
-/// [`run`] in a constant ocean current (NED) [m/s].
+/// What the plant's world adds: a constant current and white Gaussian
+/// noise on the measured xi (the plant FMU's `xi_measured`, std per element,
+/// one draw per step from `seed`).
+#[derive(Clone, Debug, Default)]
+pub struct Conditions {
+    pub current: Vector3<f64>,
+    pub noise_std: Vec14,
+    pub seed: u64,
+}
+
+/// [`run`] under `conditions`.
 #[allow(clippy::too_many_arguments, reason = "one per knob of the episode")]
-pub fn run_in_current(
+pub fn run_with(
     xi0: &Vec14,
     sp: &Isometry3<f64>,
     settings: ControllerSettings,
@@ -94,8 +106,10 @@ pub fn run_in_current(
     h: f64,
     t_end: f64,
     jacobi: bool,
-    current: &Vector3<f64>,
+    conditions: &Conditions,
 ) -> Episode {
+    let current = &conditions.current;
+    let mut rng = aiauv_dynamics::rng::SplitMix64::new(conditions.seed);
     let robot = Robot::new(params).unwrap();
     let mut ctl = Controller::new(settings).unwrap();
     let mut s = PlantState {
@@ -122,6 +136,7 @@ pub fn run_in_current(
         tv_commanded_last5: Thrusts::zeros(),
         err_last5: Vec14::zeros(),
         ee_after: None,
+        ee_last5: (0.0, 0.0),
         delay: 0,
         delay_range: (usize::MAX, 0),
         xi_d_end: Vec14::zeros(),
@@ -144,7 +159,15 @@ pub fn run_in_current(
         if k >= n5 {
             applied_window.push(&measured.thrust);
         }
-        let out = match ctl.step_with(&xi, sp, Some(&measured), h) {
+        let mut sensed = xi;
+        if conditions.noise_std != Vec14::zeros() {
+            for i in (0..14).step_by(2) {
+                let (a, b) = rng.normal_pair();
+                sensed[i] += conditions.noise_std[i] * a;
+                sensed[i + 1] += conditions.noise_std[i + 1] * b;
+            }
+        }
+        let out = match ctl.step_with(&sensed, sp, Some(&measured), h) {
             Ok(o) => *o,
             Err(e) => {
                 ep.failed = Some(format!("controller at step {k}: {e}"));
@@ -188,6 +211,9 @@ pub fn run_in_current(
     ep.err_last5 = rows[n5.min(rows.len())..]
         .iter()
         .fold(Vec14::zeros(), |a, r| a.sup(&r.2));
+    ep.ee_last5 = rows[n5.min(rows.len())..]
+        .iter()
+        .fold((0.0, 0.0), |(p, a), r| (r.3.max(p), r.4.max(a)));
     ep.t_s = match rows.iter().rposition(|r| !r.1) {
         None => Some(0.0),
         Some(i) if i + 1 < rows.len() => Some(rows[i + 1].0),
