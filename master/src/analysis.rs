@@ -199,6 +199,55 @@ impl Analysis {
             .map(|t| t.max_commanded.max(t.max_applied.unwrap_or(0.0)))
             .fold(0.0, f64::max)
     }
+
+    /// The rows of `ee_error` with from <= t < to.
+    fn ee_window(&self, from: f64, to: f64) -> &[(f64, f64, f64)] {
+        let a = self.ee_error.partition_point(|e| e.0 < from);
+        let b = self.ee_error.partition_point(|e| e.0 < to);
+        &self.ee_error[a..b.max(a)]
+    }
+
+    /// Largest end-effector position and orientation errors [m], [rad] over
+    /// the recorded rows with from <= t < to (a NaN counts as infinite);
+    /// None when no row is there.
+    pub fn ee_error_max(&self, from: f64, to: f64) -> Option<(f64, f64)> {
+        let w = self.ee_window(from, to);
+        let inf = |x: f64| if x.is_nan() { f64::INFINITY } else { x };
+        (!w.is_empty()).then(|| {
+            w.iter().fold((0.0f64, 0.0f64), |(p, a), e| {
+                (p.max(inf(e.1)), a.max(inf(e.2)))
+            })
+        })
+    }
+
+    /// The settling time counted from `from` on: the first recorded time
+    /// t >= from from which the end-effector stays within the band of the
+    /// analysis until the end of the run (`from` itself if it never leaves
+    /// it); None if it does not, or the run stopped early (`complete` false).
+    pub fn settle_time_from(&self, from: f64, complete: bool) -> Option<f64> {
+        let criterion = self.settling.as_ref()?.criterion;
+        settle_time(self.ee_window(from, f64::INFINITY), criterion, complete)
+    }
+}
+
+/// The first time of `ee_error` (time, position, orientation errors) from
+/// which every error stays within `criterion` to the end (a NaN counts as
+/// outside); None if the last sample is outside, or the run was cut short.
+fn settle_time(
+    ee_error: &[(f64, f64, f64)],
+    criterion: SettleCriterion,
+    complete: bool,
+) -> Option<f64> {
+    let (bp, ba) = (criterion.position, criterion.orientation);
+    // Scan back from the end for the last sample outside the band.
+    let outside = ee_error
+        .iter()
+        .rposition(|&(_, p, a)| !(p <= bp && a <= ba));
+    match outside {
+        None => ee_error.first().map(|e| e.0),
+        Some(i) if i + 1 < ee_error.len() && complete => Some(ee_error[i + 1].0),
+        _ => None,
+    }
 }
 
 fn start_real(o: &RunOutcome, component: &str, name: &str) -> Option<f64> {
@@ -268,18 +317,7 @@ pub fn analyse(o: &RunOutcome, criterion: SettleCriterion) -> Result<Analysis, S
     let settling = (!ee_error.is_empty()).then(|| {
         let (_, p0, a0) = ee_error[0];
         let (_, pf, af) = *ee_error.last().expect("non-empty");
-        let (bp, ba) = (criterion.position, criterion.orientation);
-        // Scan back from the end for the last sample outside the band
-        // (a NaN counts as outside).
-        let outside = ee_error
-            .iter()
-            .rposition(|&(_, p, a)| !(p <= bp && a <= ba));
-        let complete = o.failure.is_none();
-        let t_s = match outside {
-            None => Some(ee_error[0].0),
-            Some(i) if i + 1 < ee_error.len() && complete => Some(ee_error[i + 1].0),
-            _ => None,
-        };
+        let t_s = settle_time(&ee_error, criterion, o.failure.is_none());
         Settling {
             criterion,
             initial_position: p0,

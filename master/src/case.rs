@@ -18,7 +18,14 @@
 //!   commanded thrust;
 //! - a thruster energy proxy: the integral of sum_j |F_j| dt of the applied
 //!   thrust `thrust_applied` (the commanded one when the plant's is not
-//!   recorded), each row's force held over the step before it [N s].
+//!   recorded), each row's force held over the step before it [N s];
+//! - the largest end-effector position and orientation errors over the run
+//!   (the same errors the settling criterion uses);
+//! - the timed changes (`--set-at`) as run, with the communication point each
+//!   was applied at, and around the last one (at t_c): the largest
+//!   end-effector errors over the 5 s up to t_c and from t_c on, and
+//!   `t_s_after_last_change`, the first time >= t_c from which the
+//!   end-effector stays within the settling band to the end.
 
 use std::fmt::Write as _;
 
@@ -70,6 +77,18 @@ impl Json {
             .map(|(row, v)| format!("{}: {}", string(row.name), number(v)))
             .collect();
         self.raw(k, &format!("{{{}}}", body.join(", ")));
+    }
+    /// `max_ee_position_error<suffix>` and `max_ee_orientation_error<suffix>`
+    /// from (position, orientation).
+    fn ee_max(&mut self, suffix: &str, errors: Option<(f64, f64)>) {
+        self.num(
+            &format!("max_ee_position_error{suffix}"),
+            errors.map(|e| e.0),
+        );
+        self.num(
+            &format!("max_ee_orientation_error{suffix}"),
+            errors.map(|e| e.1),
+        );
     }
     fn finish(mut self) -> String {
         self.s.push_str("\n}\n");
@@ -228,6 +247,10 @@ pub fn case_json(
         "final_ee_orientation_error",
         settling.map(|s| s.final_orientation),
     );
+    j.ee_max(
+        "",
+        a.and_then(|a| a.ee_error_max(f64::NEG_INFINITY, f64::INFINITY)),
+    );
     j.num("max_thrust", a.map(|a| a.max_thrust()));
 
     let thr = o.and_then(|o| columns(o, "tau_thr", 7));
@@ -287,6 +310,7 @@ pub fn case_json(
         &o.and_then(|o| o.ee_start)
             .map_or("null".into(), |v| array(&v)),
     );
+    changes_json(&mut j, o, a);
     let warnings: Vec<String> = o
         .map(|o| o.warnings.iter().map(|w| string(w)).collect())
         .unwrap_or_default();
@@ -294,6 +318,43 @@ pub fn case_json(
     j.num("wall_time", Some(wall.total));
     j.num("loop_time", o.map(|o| o.timing.lp.as_secs_f64()));
     j.finish()
+}
+
+/// The timed changes (`--set-at`) as run, and the end-effector around the
+/// last one applied at t_c: its largest errors over the 5 s up to t_c (the
+/// row at t_c included: the change acts from the step after it) and from t_c
+/// on, and the settling time counted from t_c (t_c itself if it stays in the
+/// band). All null without a change.
+fn changes_json(j: &mut Json, o: Option<&RunOutcome>, a: Option<&Analysis>) {
+    let changes = o.map(|o| o.changes.as_slice()).unwrap_or(&[]);
+    let list: Vec<String> = changes
+        .iter()
+        .map(|c| {
+            let value = match c.set.value {
+                aiauv_system::ParamValue::Real(x) => number(Some(x)),
+                v => v.to_string(),
+            };
+            format!(
+                "{{\"time\": {}, \"component\": {}, \"variable\": {}, \"value\": {value}, \"applied_at\": {}}}",
+                number(Some(c.set.time)),
+                string(&c.set.component),
+                string(&c.set.variable),
+                number(c.applied_at)
+            )
+        })
+        .collect();
+    j.raw("set_at", &format!("[{}]", list.join(", ")));
+    let last = changes.last().and_then(|c| c.applied_at);
+    j.num("last_change_time", last);
+    let around = a.zip(last).zip(o);
+    let before = around.and_then(|((a, t), o)| a.ee_error_max(t - LAST_WINDOW, t + 0.5 * o.step));
+    let after = around.and_then(|((a, t), _)| a.ee_error_max(t, f64::INFINITY));
+    j.ee_max("_before_last_change", before);
+    j.ee_max("_after_last_change", after);
+    j.num(
+        "t_s_after_last_change",
+        around.and_then(|((a, t), o)| a.settle_time_from(t, o.failure.is_none())),
+    );
 }
 
 #[cfg(test)]

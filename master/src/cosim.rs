@@ -25,6 +25,12 @@
 //! t + h. The plant is driven over [t, t + h] by the controller's output of
 //! the step before, computed from xi(t - h).
 //!
+//! ## Timed changes (`--set-at`)
+//! A change due at a communication point t_k (the first t_k >= T - h/2) is
+//! applied at the top of the step from t_k, before the exchange of either
+//! ordering, so both apply it at the same point; the row at t_k is the last
+//! one without it ([`crate::schedule`]).
+//!
 //! ## Recording
 //! One row right after initialisation (t = start) and one after every
 //! communication step (t_{k+1}): every output connector the .ssd declares, in
@@ -49,6 +55,7 @@ use crate::error::MasterError;
 pub use crate::files::{SystemFiles, read_system_files};
 use crate::fmu::{Causality, Fmu, Slave, SlaveTiming, install_logger};
 use crate::progress::Progress;
+use crate::schedule::{AppliedChange, Schedule, TimedSet};
 use crate::wiring::{self, Recording, StartValues, Transfer, apply_transfers_into, record};
 
 /// What to run.
@@ -69,6 +76,8 @@ pub struct RunOptions {
     pub check_fresh: bool,
     /// Extra start values, applied after the .ssd's: (component, variable, value).
     pub overrides: Vec<(String, String, ParamValue)>,
+    /// Changes of inputs during the run (`--set-at`, [`crate::schedule`]).
+    pub set_at: Vec<TimedSet>,
     /// How outputs reach inputs within a step.
     pub ordering: Ordering,
     /// The controller's end-effector set-point as an offset (dx, dy, dz [m],
@@ -102,6 +111,7 @@ impl RunOptions {
             fmu_logging: false,
             check_fresh: true,
             overrides: Vec::new(),
+            set_at: Vec::new(),
             ordering: Ordering::GaussSeidel,
             ee_offset: None,
             print_warnings: true,
@@ -152,6 +162,9 @@ pub struct RunOutcome {
     pub timing: Timing,
     /// Start values of every component as finally set: component -> (variable, value).
     pub start_values: HashMap<String, Vec<(String, ParamValue)>>,
+    /// The timed changes in time order, with the communication point each
+    /// was applied at.
+    pub changes: Vec<AppliedChange>,
     /// Why the run stopped early, if it did (the data up to there is kept).
     pub failure: Option<MasterError>,
     /// What the user should know about the run's set-up (printed and reported).
@@ -368,10 +381,13 @@ struct Stepped {
 }
 
 /// Steps to the stop time, recording a row after initialisation and after
-/// every step; a failed step ends the loop and keeps the rows reached.
+/// every step; a failed step ends the loop and keeps the rows reached. The
+/// timed changes due at a communication point are applied first, before the
+/// ordering's exchange, so both orderings apply them at the same point.
 fn step_all(
     slaves: &mut [Slave],
     transfers: &mut [Transfer],
+    schedule: &mut Schedule,
     recording: &Recording,
     span: Span,
     opts: &RunOptions,
@@ -385,7 +401,9 @@ fn step_all(
     let progress = Progress::new(opts.progress, span.start, span.h, span.steps);
     let t_loop = Instant::now();
     for k in 0..span.steps {
-        let step = step_once(opts.ordering, slaves, transfers, span.t(k), span.h)
+        let step = schedule
+            .apply_due(slaves, span.t(k), span.h)
+            .and_then(|()| step_once(opts.ordering, slaves, transfers, span.t(k), span.h))
             .and_then(|()| record(recording, slaves, &mut data, span.t(k + 1)));
         if let Err(e) = step {
             failure = Some(e);
@@ -487,8 +505,29 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
     let fmus = load_fmus(&sys, &files, opts.check_fresh)?;
     let mut transfers = wiring::transfers(&sys, &fmus)?;
     let (columns, recording) = wiring::recording(&sys, &fmus)?;
-    let (mut start_values, warnings) = wiring::merged_start_values(&sys, &opts.overrides)?;
+    let (mut start_values, mut warnings) = wiring::merged_start_values(&sys, &opts.overrides)?;
     let settable = wiring::start_values(&sys, &fmus, &mut start_values)?;
+    let mut schedule = Schedule::resolve(&sys, &fmus, &opts.set_at)?;
+    for s in opts
+        .set_at
+        .iter()
+        .filter(|s| s.time > span.stop + 0.5 * span.h)
+    {
+        warnings.push(format!(
+            "--set-at {s}: the run stops at {} s, before the change is due",
+            span.stop
+        ));
+    }
+    for s in opts
+        .set_at
+        .iter()
+        .filter(|s| s.variable.starts_with("ee_setpoint_"))
+    {
+        warnings.push(format!(
+            "--set-at {s}: the analysis (t_s, the end-effector errors) measures against the \
+             set-point's start value, not against this change"
+        ));
+    }
     let offset = opts
         .ee_offset
         .map(|o| OffsetSetpoint::resolve(&fmus, o))
@@ -523,7 +562,14 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
     let init = t_init.elapsed();
 
     // Stepping and recording.
-    let mut stepped = step_all(&mut slaves, &mut transfers, &recording, span, opts)?;
+    let mut stepped = step_all(
+        &mut slaves,
+        &mut transfers,
+        &mut schedule,
+        &recording,
+        span,
+        opts,
+    )?;
     crate::fmu::report_repeats();
     if stepped.failure.is_none() {
         for s in slaves.iter_mut() {
@@ -556,6 +602,7 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
         ordering: opts.ordering,
         timing,
         start_values,
+        changes: schedule.into_record(),
         failure: stepped.failure,
         warnings,
         ee_start,

@@ -24,7 +24,7 @@ use fmi::fmi2::{Fmi2Error, schema};
 use fmi::traits::{FmiImport, FmiInstance};
 
 use crate::error::MasterError;
-pub use fmi2_export::Causality;
+pub use fmi2_export::{Causality, Variability};
 
 /// Every function an FMI 2.0 Co-Simulation FMU must export (FMI 2.0 standard, chapters 2 and 4).
 pub use fmi2_export::FMI2_CS_FUNCTIONS;
@@ -44,6 +44,7 @@ pub struct VarInfo {
     pub vr: u32,
     pub ty: VarType,
     pub causality: Causality,
+    pub variability: Variability,
 }
 
 /// An unpacked, checked FMU (not yet instantiated).
@@ -107,12 +108,21 @@ impl Fmu {
                 schema::Causality::Local => Causality::Local,
                 schema::Causality::Independent => Causality::Independent,
             };
+            // FMI 2.0: continuous when the attribute is absent.
+            let variability = match sv.variability {
+                Some(schema::Variability::Constant) => Variability::Constant,
+                Some(schema::Variability::Fixed) => Variability::Fixed,
+                Some(schema::Variability::Tunable) => Variability::Tunable,
+                Some(schema::Variability::Discrete) => Variability::Discrete,
+                Some(schema::Variability::Continuous) | None => Variability::Continuous,
+            };
             variables.insert(
                 sv.name.clone(),
                 VarInfo {
                     vr: sv.value_reference,
                     ty,
                     causality,
+                    variability,
                 },
             );
         }
@@ -124,6 +134,24 @@ impl Fmu {
             variables,
             import,
         })
+    }
+
+    /// " (it has a[1], a[2], a[3])": up to three variables of the array `name`
+    /// belongs to, for a message about a name the FMU lacks; "" if none.
+    pub fn similar_names(&self, name: &str) -> String {
+        let mut close: Vec<&str> = self
+            .variables
+            .keys()
+            .filter(|k| k.split('[').next() == name.split('[').next())
+            .map(String::as_str)
+            .collect();
+        close.sort();
+        close.truncate(3);
+        if close.is_empty() {
+            String::new()
+        } else {
+            format!(" (it has {})", close.join(", "))
+        }
     }
 
     /// The variable `name`, which plays `role` in the system ("connection
@@ -142,20 +170,10 @@ impl Fmu {
             reason,
         };
         let Some(v) = self.variables.get(name) else {
-            let mut close: Vec<&str> = self
-                .variables
-                .keys()
-                .filter(|k| k.split('[').next() == name.split('[').next())
-                .map(String::as_str)
-                .collect();
-            close.sort();
-            close.truncate(3);
-            let hint = if close.is_empty() {
-                String::new()
-            } else {
-                format!(" (it has {})", close.join(", "))
-            };
-            return Err(unknown(format!("has no variable of that name{hint}")));
+            return Err(unknown(format!(
+                "has no variable of that name{}",
+                self.similar_names(name)
+            )));
         };
         if !causalities.contains(&v.causality) {
             let want: Vec<&str> = causalities.iter().map(|c| c.as_str()).collect();

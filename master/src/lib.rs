@@ -32,4 +32,5 @@ pub mod plot;
 mod progress;
 pub mod report;
 pub mod scenario;
+pub mod schedule;
 mod wiring;

@@ -12,6 +12,7 @@ use aiauv_master::analysis::SettleCriterion;
 use aiauv_master::cosim::{Ordering, RunOptions};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
+use aiauv_master::schedule::TimedSet;
 use aiauv_system::layout::{fmu_dir, workspace_root};
 use aiauv_system::{self as system, ParamValue, SSP_FILE};
 
@@ -56,6 +57,12 @@ struct RunArgs {
     /// Extra start value, e.g. --set controller.L[1]=8 (repeatable).
     #[arg(long = "set", value_name = "C.V=X", value_parser = parse_set)]
     set: Vec<(String, String, ParamValue)>,
+    /// Change an input during the run, e.g. --set-at 20:plant.current_ned[1]=0
+    /// (repeatable): set at the communication point nearest T [s] (the first
+    /// t >= T - step/2), before that step. Inputs no connection drives and
+    /// tunable parameters only.
+    #[arg(long = "set-at", value_name = "T:C.V=X", value_parser = parse_set_at, allow_hyphen_values = true)]
+    set_at: Vec<TimedSet>,
     /// gauss-seidel: controller, then plant, each fed the outputs of the moment;
     /// jacobi (as libcosim and fmpy's simulate_ssp): all inputs from the outputs
     /// at t, then all step.
@@ -160,6 +167,33 @@ fn parse_set(s: &str) -> Result<(String, String, ParamValue), String> {
         },
     };
     Ok((comp.to_string(), var.to_string(), v))
+}
+
+fn parse_set_at(s: &str) -> Result<TimedSet, String> {
+    let bad = |why: &str| {
+        format!(
+            "'{s}': {why}; expected time:component.variable=value with a time >= 0 s, \
+             e.g. 20:plant.current_ned[1]=0"
+        )
+    };
+    let (t, set) = s
+        .split_once(':')
+        .ok_or_else(|| bad("no ':' after the time"))?;
+    let time = t
+        .trim()
+        .parse::<f64>()
+        .map_err(|_| bad(&format!("'{t}' is not a number")))?;
+    if !(time.is_finite() && time >= 0.0) {
+        return Err(bad(&format!("the time {t} is not a finite number >= 0")));
+    }
+    let (component, variable, value) =
+        parse_set(set).map_err(|_| bad("no component.variable=value after the ':'"))?;
+    Ok(TimedSet {
+        time,
+        component,
+        variable,
+        value,
+    })
 }
 
 fn parse_offset(v: &str) -> Result<[f64; 6], String> {
@@ -277,6 +311,7 @@ impl RunArgs {
         let mut o = RunOptions::new(system);
         o.stop = self.stop;
         o.overrides = self.set;
+        o.set_at = self.set_at;
         o.check_fresh = !self.no_fresh_check;
         o.ordering = self.ordering;
         o.fmu_logging = self.fmu_logging;

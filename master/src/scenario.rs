@@ -76,7 +76,8 @@ fn scenario_text(o: &RunOutcome) -> String {
     }) && o
         .start_values
         .iter()
-        .all(|(k, v)| o.system.component(k).is_some_and(|c| c.parameters == *v));
+        .all(|(k, v)| o.system.component(k).is_some_and(|c| c.parameters == *v))
+        && o.changes.is_empty();
     let mut s = String::new();
     if same {
         let _ = writeln!(
@@ -97,6 +98,19 @@ fn scenario_text(o: &RunOutcome) -> String {
                 .map(|(n, v)| format!("`{n} = {v}`"))
                 .collect();
             let _ = writeln!(s, "- {c}: {}", list.join(", "));
+        }
+    }
+    if !o.changes.is_empty() {
+        let _ = writeln!(s, "\nTimed changes (`--set-at`), in time order:\n");
+        for c in &o.changes {
+            let when = c.applied_at.map_or("never reached".to_string(), |t| {
+                format!("applied at t = {t} s")
+            });
+            let _ = writeln!(
+                s,
+                "- t = {} s: `{}.{} = {}` ({when})",
+                c.set.time, c.set.component, c.set.variable, c.set.value
+            );
         }
     }
     let order = o

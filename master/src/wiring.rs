@@ -186,31 +186,27 @@ pub(crate) fn start_values(
                 "start value",
                 &[Causality::Parameter, Causality::Input],
             )?;
-            match (info.ty, *v) {
-                (VarType::Real, ParamValue::Real(x)) => {
+            match typed(info.ty, *v) {
+                Some(Typed::Real(x)) => {
                     s.reals.0.push(info.vr);
                     s.reals.1.push(x);
+                    *v = ParamValue::Real(x);
                 }
-                (VarType::Real, ParamValue::Integer(x)) => {
-                    s.reals.0.push(info.vr);
-                    s.reals.1.push(x as f64);
-                    *v = ParamValue::Real(x as f64);
-                }
-                (VarType::Integer | VarType::Enumeration, ParamValue::Integer(x)) => {
+                Some(Typed::Integer(x)) => {
                     s.ints.0.push(info.vr);
                     s.ints.1.push(x);
                 }
-                (VarType::Boolean, ParamValue::Boolean(b)) => {
+                Some(Typed::Boolean(b)) => {
                     s.bools.0.push(info.vr);
-                    s.bools.1.push(b as i32);
+                    s.bools.1.push(b);
                 }
-                (ty, given) => {
+                None => {
                     return Err(MasterError::UnknownVariable {
                         component: c.name.clone(),
                         fmu: fmus[i].file.clone(),
                         variable: name.clone(),
                         role: "start value".into(),
-                        reason: format!("declares it as {ty:?}, but the system gives {given}"),
+                        reason: format!("declares it as {:?}, but the system gives {v}", info.ty),
                     });
                 }
             }
@@ -218,6 +214,28 @@ pub(crate) fn start_values(
         settable.push(s);
     }
     Ok(settable)
+}
+
+/// A value in the base type of the variable it is for (Booleans as fmi2Boolean).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Typed {
+    Real(f64),
+    Integer(i32),
+    Boolean(i32),
+}
+
+/// `v` as a value of a variable of type `ty`: an Integer given for a Real
+/// becomes that Real; None when the two do not fit.
+pub(crate) fn typed(ty: VarType, v: ParamValue) -> Option<Typed> {
+    match (ty, v) {
+        (VarType::Real, ParamValue::Real(x)) => Some(Typed::Real(x)),
+        (VarType::Real, ParamValue::Integer(x)) => Some(Typed::Real(x as f64)),
+        (VarType::Integer | VarType::Enumeration, ParamValue::Integer(x)) => {
+            Some(Typed::Integer(x))
+        }
+        (VarType::Boolean, ParamValue::Boolean(b)) => Some(Typed::Boolean(b as i32)),
+        _ => None,
+    }
 }
 
 /// Sets the inputs of component `to` from the outputs driving them.
