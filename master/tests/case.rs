@@ -66,10 +66,22 @@ fn a_case_prints_its_metrics_and_is_deterministic() {
         "thrust_tv_last5",
         "thrust_p2p_last5",
         "thrust_energy",
+        "max_ee_position_error",
+        "max_ee_orientation_error",
         "wall_time",
     ] {
         field(&json, key);
     }
+    // No timed change: an empty schedule and nothing around it.
+    assert_eq!(field(&json, "set_at"), "[]");
+    assert_eq!(field(&json, "last_change_time"), "null");
+    assert_eq!(field(&json, "t_s_after_last_change"), "null");
+    // The largest error over the run: about the initial one (the
+    // end-effector starts 0.2693 m from its set-point; over the first
+    // steps it drifts 0.4 um further before the controller moves it).
+    let max: f64 = field(&json, "max_ee_position_error").parse().unwrap();
+    let initial: f64 = field(&json, "initial_ee_position_error").parse().unwrap();
+    assert!(max >= initial && max < initial + 1e-4, "{max} {initial}");
     assert_eq!(field(&json, "failed"), "false");
     assert_eq!(field(&json, "steps"), "500");
     // 0.5 s is too short to settle: no after-settling numbers.
@@ -171,4 +183,39 @@ fn bad_input_exits_2_without_json() {
     assert!(stderr.contains("no_such_variable"), "{stderr}");
     let p = case(&["--ee-offset", "1,2,3"]);
     assert_eq!(p.status.code(), Some(2));
+}
+
+/// The JSON records the schedule a case ran with, in time order, with the
+/// point each change was applied at, and the end-effector around the last one.
+#[test]
+fn a_case_records_its_timed_changes() {
+    let p = case(&[
+        "--stop",
+        "0.1",
+        "--set-at",
+        "0.06:plant.current_ned[1]=0",
+        "--set-at",
+        "0.0304:plant.current_ned[1]=0.2",
+    ]);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let json = String::from_utf8(p.stdout).unwrap();
+    assert_eq!(
+        field(&json, "set_at"),
+        "[{\"time\": 0.0304, \"component\": \"plant\", \"variable\": \"current_ned[1]\", \"value\": 0.2, \"applied_at\": 0.03}, \
+         {\"time\": 0.06, \"component\": \"plant\", \"variable\": \"current_ned[1]\", \"value\": 0.0, \"applied_at\": 0.06}]"
+    );
+    assert_eq!(field(&json, "last_change_time"), "0.06");
+    // Still on its way to the set-point: the largest error after the change
+    // is at the change, and it does not settle in 0.1 s.
+    let before: f64 = field(&json, "max_ee_position_error_before_last_change")
+        .parse()
+        .unwrap();
+    let after: f64 = field(&json, "max_ee_position_error_after_last_change")
+        .parse()
+        .unwrap();
+    assert!(
+        before > 0.2 && after > 0.2 && after <= before,
+        "{before} {after}"
+    );
+    assert_eq!(field(&json, "t_s_after_last_change"), "null");
 }

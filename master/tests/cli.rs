@@ -217,3 +217,60 @@ fn a_failing_fmu_exits_1_and_keeps_the_partial_results() {
         - 1;
     assert!(rows > 1 && rows < 1001, "{rows} rows kept");
 }
+
+/// `--set-at` refuses, before anything runs (exit 2, no output folder), a
+/// time that is not >= 0, an unknown variable, an input a connection drives,
+/// an output and a fixed parameter, in `scenario` and `case` alike (they
+/// share the run options).
+#[test]
+fn bad_timed_changes_exit_2_with_a_message() {
+    let out = common::temp_dir("cli-set-at");
+    let cases: [(&str, &str); 6] = [
+        (
+            "-1:plant.current_ned[1]=0",
+            "the time -1 is not a finite number >= 0",
+        ),
+        (
+            "plant.current_ned[1]=0",
+            "expected time:component.variable=value",
+        ),
+        (
+            "20:plant.no_such_input=0",
+            "aiauv_plant.fmu has no variable 'no_such_input'",
+        ),
+        (
+            "20:plant.tau_thr[1]=0",
+            "plant.tau_thr[1] is connected to controller.tau_thr[1]",
+        ),
+        (
+            "20:plant.xi[1]=0",
+            "plant.xi[1] has causality output and variability continuous",
+        ),
+        (
+            "20:plant.xi0[1]=0",
+            "plant.xi0[1] has causality parameter and variability fixed",
+        ),
+    ];
+    for (change, needle) in cases {
+        let never = out.join("never");
+        let p = scenario(&never, &["--stop", "0.01", "--set-at", change]);
+        let stderr = String::from_utf8_lossy(&p.stderr);
+        assert_eq!(p.status.code(), Some(2), "{change}: {stderr}");
+        assert!(stderr.contains(needle), "{change}: {stderr}");
+        no_panic(&stderr);
+        assert!(
+            !never.exists(),
+            "{change}: bad input writes no output folder"
+        );
+        let p = master()
+            .args(["case", "--stop", "0.01", "--system"])
+            .arg(common::ssp())
+            .args(["--set-at", change])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&p.stderr);
+        assert_eq!(p.status.code(), Some(2), "case {change}: {stderr}");
+        assert!(stderr.contains(needle), "case {change}: {stderr}");
+        assert!(p.stdout.is_empty(), "case {change}: no JSON");
+    }
+}

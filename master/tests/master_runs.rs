@@ -517,3 +517,108 @@ fn thruster_lag_settles_through_the_packaged_fmus() {
         }
     }
 }
+
+/// The options of a run with a current of `speed` m/s towards `deg` degrees
+/// (north = 0, east = 90) from the start, switched off by `--set-at` at
+/// `off` s.
+fn current_switched_off(stop: f64, speed: f64, deg: f64, off: f64) -> RunOptions {
+    use aiauv_master::schedule::TimedSet;
+    let mut o = opts(stop);
+    let a = deg.to_radians();
+    for (k, x) in [(1, speed * a.cos()), (2, speed * a.sin())] {
+        let var = format!("current_ned[{k}]");
+        o.overrides
+            .push(("plant".into(), var.clone(), ParamValue::Real(x)));
+        o.set_at.push(TimedSet {
+            time: off,
+            component: "plant".into(),
+            variable: var,
+            value: ParamValue::Real(0.0),
+        });
+    }
+    o
+}
+
+/// Issue 10, "Currents": a 0.3 m/s current across the body (east, 90 deg:
+/// the base heads north) switched off at t = 20 s by a timed change, both
+/// orderings, 40 s. Measured (1 ms): before 20 s the end-effector holds
+/// within 2.6e-5 m and 1.6e-5 rad over 15-20 s, as without current; the
+/// sudden loss of the current it was leaning on throws it out of the band
+/// (4.8 mm Gauss-Seidel, 7.0 mm Jacobi) and drives the thrusters to the
+/// 50 N limit, where the controller clips and redistributes them; it settles
+/// again at 22.60 s (Gauss-Seidel) and 23.29 s (Jacobi). Bounds: within
+/// 1 mm / 1 mrad over 15-20 s, settled again (1 mm / 1 mrad) within 20 s of
+/// the switch-off, the end-effector never more than 0.1 m off after 15 s,
+/// forces at most 50 N, every output finite.
+#[test]
+fn a_current_switched_off_at_20_s_settles_again() {
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::Ordering;
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        let mut o = current_switched_off(40.0, 0.3, 90.0, 20.0);
+        o.ordering = ordering;
+        let out = run(&o).expect("starts");
+        assert!(out.failure.is_none(), "{ordering:?}: {:?}", out.failure);
+        assert!(out.data.iter().all(|x| x.is_finite()), "{ordering:?}");
+        // Both changes applied at the communication point t = 20 s.
+        assert_eq!(out.changes.len(), 2);
+        for c in &out.changes {
+            assert_eq!(c.applied_at, Some(out.row(20_000)[0]), "{ordering:?}");
+            assert!((c.applied_at.unwrap() - 20.0).abs() < 1e-9);
+        }
+        let an = analyse(&out, SettleCriterion::default()).unwrap();
+        let (p, a) = an.ee_error_max(15.0, 20.0).unwrap();
+        assert!(p < 1e-3 && a < 1e-3, "{ordering:?}: 15-20 s {p} m, {a} rad");
+        let (p, a) = an.ee_error_max(15.0, 41.0).unwrap();
+        assert!(
+            p < 0.1 && a < 0.1,
+            "{ordering:?}: after 15 s {p} m, {a} rad"
+        );
+        let t = an.settle_time_from(20.0, true);
+        eprintln!(
+            "{ordering:?}: 0.3 m/s east off at 20 s: settled again at {t:?} s, max ee error after 20 s {:?}, max thrust {:.2} N",
+            an.ee_error_max(20.0, 41.0),
+            an.max_thrust()
+        );
+        assert!(t.is_some_and(|t| t < 20.0 + 20.0), "{ordering:?}: {t:?}");
+        assert!(
+            an.max_thrust() <= 50.0,
+            "{ordering:?}: {} N",
+            an.max_thrust()
+        );
+    }
+}
+
+/// A timed change takes effect at the same communication point in both
+/// orderings: against the same run without it, the rows are bit-identical up
+/// to and including the point it is applied at (the row at t_k is recorded
+/// before the step from t_k) and differ from the next one. The current
+/// enters the plant's drag, so the body's velocity zeta shows it after one
+/// step. T = 0.0504 s and 0.0506 s at 1 ms: applied at the nearest point,
+/// 0.050 s and 0.051 s.
+#[test]
+fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
+    use aiauv_master::cosim::Ordering;
+    use aiauv_master::schedule::TimedSet;
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        let mut o = opts(0.1);
+        o.ordering = ordering;
+        let base = run(&o).expect("starts");
+        for (t, k) in [(0.0504, 50usize), (0.0506, 51)] {
+            let mut o = o.clone();
+            o.set_at.push(TimedSet {
+                time: t,
+                component: "plant".into(),
+                variable: "current_ned[2]".into(),
+                value: ParamValue::Real(0.5),
+            });
+            let out = run(&o).expect("starts");
+            assert!(out.failure.is_none(), "{ordering:?}: {:?}", out.failure);
+            assert_eq!(out.changes[0].applied_at, Some(base.row(k)[0]));
+            let first_diff = (0..out.rows()).find(|&r| out.row(r) != base.row(r));
+            assert_eq!(first_diff, Some(k + 1), "{ordering:?}, T = {t} s");
+            let v = out.column("zeta[2]").unwrap();
+            assert_ne!(out.row(k + 1)[v], base.row(k + 1)[v], "{ordering:?}");
+        }
+    }
+}
