@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
+from .spec import set_at_args
+
 LAW = "controller.control_law"
 LAW_NAMES = {0: "super-twisting", 1: "PD"}
 EE_COLS = ("ee_dx", "ee_dy", "ee_dz", "ee_droll", "ee_dpitch", "ee_dyaw")
@@ -187,7 +189,7 @@ def write_report(study, out: Path) -> Path:
         keys = g["keys"]
         for k in keys:
             # the laws are the lines (and compared below); vector offsets go on the map
-            if k == LAW or len(EE_KEYS.get(k, ())) > 1:
+            if k in (LAW, "set_at") or len(EE_KEYS.get(k, ())) > 1:
                 continue
             # the cases that sweep k (in mode "each" the others keep k at its default)
             rk = [r for r in rs if k in getattr(case_of.get((g["name"], r["index"])), "swept", {})]
@@ -196,12 +198,17 @@ def write_report(study, out: Path) -> Path:
         if any(k in EE_KEYS for k in keys) and _plot_envelope(rs, out / f"{slug}_envelope.png",
                                                                f"{g['name']}: settled (colour: t_s) / not (x)"):
             lines += [f"![{g['name']}: envelope]({slug}_envelope.png)", ""]
+        # cases with timed changes: how the end-effector held before the last one and
+        # when it settled again after it
+        changes = any(r.get("last_change_time") is not None for r in rs)
+        extra = ["max ee error 5 s before change [m]", "t_s after change [s]"] if changes else []
         head = ["#"] + keys + ["settled", "t_s [s]", "ratio", "max thrust [N]", "max tau_q [N m]",
-                               "TV last 5 s [N/s]", "energy [N s]", "note"]  # fmt: skip
+                               "TV last 5 s [N/s]", "energy [N s]"] + extra + ["note"]  # fmt: skip
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         for r in rs:
             c = case_of.get((g["name"], r["index"]))
-            sw = [_num(c.swept.get(k)) if c else "-" for k in keys]
+            sw = [(" ".join(set_at_args(c.swept.get(k, []))) if k == "set_at" else _num(c.swept.get(k))) if c else "-"
+                  for k in keys]  # fmt: skip
             note = ""
             if r["failed"]:
                 msg = (r["failure_message"] or "").splitlines()
@@ -209,7 +216,11 @@ def write_report(study, out: Path) -> Path:
             cells = [str(r["index"])] + sw + [_num(r["settled"]), _num(r["t_s"], "{:.3f}"),
                      _num(r["worst_after_ratio"]), _num(r["max_thrust"], "{:.1f}"),
                      _num(r["max_joint_torque"], "{:.2f}"), _num(r["thrust_tv_last5"]),
-                     _num(r["thrust_energy"], "{:.1f}"), note.replace("|", "/")]  # fmt: skip
+                     _num(r["thrust_energy"], "{:.1f}")]  # fmt: skip
+            if changes:
+                cells += [_num(r.get("max_ee_position_error_before_last_change")),
+                          _num(r.get("t_s_after_last_change"), "{:.3f}")]  # fmt: skip
+            cells.append(note.replace("|", "/"))
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
         if LAW in keys or any(k.startswith(LAW) for k in keys):

@@ -15,6 +15,8 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from .spec import set_at_args
+
 DOFS = ("x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8")
 PER_DOF = ("after_max", "after_ratio", "before_max", "rms_error")
 SCALARS = [
@@ -26,6 +28,13 @@ SCALARS = [
     ("max_thrust", pa.float64()), ("max_joint_torque", pa.float64()),
     ("thrust_tv_run", pa.float64()), ("thrust_tv_last5", pa.float64()), ("thrust_p2p_last5", pa.float64()),
     ("thrust_energy", pa.float64()), ("worst_after_ratio", pa.float64()),
+    ("max_ee_position_error", pa.float64()), ("max_ee_orientation_error", pa.float64()),
+    ("last_change_time", pa.float64()),
+    ("max_ee_position_error_before_last_change", pa.float64()),
+    ("max_ee_orientation_error_before_last_change", pa.float64()),
+    ("max_ee_position_error_after_last_change", pa.float64()),
+    ("max_ee_orientation_error_after_last_change", pa.float64()),
+    ("t_s_after_last_change", pa.float64()),
 ]  # fmt: skip
 VECTORS = ("ee_setpoint", "ee_start")
 TIMES = [("wall_time", pa.float64()), ("loop_time", pa.float64()), ("process_wall", pa.float64())]
@@ -142,13 +151,15 @@ class Store:
 
 
 def input_row(case) -> dict:
-    """The inputs of a case as columns: stop, step, ordering, start, settle, the
-    end-effector offset (ee_dx ... ee_dyaw, null when the scenario's set-point is
-    used) and every FMU start value it sets."""
+    """The inputs of a case as columns: stop, step, ordering, start, settle, the timed
+    changes (`set_at`: the master's --set-at values separated by spaces, null without
+    any), the end-effector offset (ee_dx ... ee_dyaw, null when the scenario's set-point
+    is used) and every FMU start value it sets."""
     i = case.inputs
     r = {"stop": i["stop"], "step": i["step"], "ordering": i["ordering"], "start": i["start"],
          "system": i.get("system", "default"),
-         "settle_position": i["settle"][0], "settle_orientation": i["settle"][1]}  # fmt: skip
+         "settle_position": i["settle"][0], "settle_orientation": i["settle"][1],
+         "set_at": " ".join(set_at_args(i.get("set_at", []))) or None}  # fmt: skip
     off = i["ee_offset"]
     for k, a in enumerate(("dx", "dy", "dz", "droll", "dpitch", "dyaw")):
         r[f"ee_{a}"] = None if off is None else float(off[k])
@@ -158,7 +169,8 @@ def input_row(case) -> dict:
 
 def input_columns(study, variables) -> list[tuple[str, pa.DataType]]:
     cols = [("stop", pa.float64()), ("step", pa.float64()), ("ordering", pa.string()), ("start", pa.string()),
-            ("system", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64())]  # fmt: skip
+            ("system", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64()),
+            ("set_at", pa.string())]  # fmt: skip
     cols += [(f"ee_{a}", pa.float64()) for a in ("dx", "dy", "dz", "droll", "dpitch", "dyaw")]
     names: dict[str, pa.DataType] = {}
     for c in study.cases:

@@ -27,7 +27,7 @@ SYSTEMS = ("default", "sensed")
 EE_AXES = ("dx", "dy", "dz", "droll", "dpitch", "dyaw")
 #: settings that are not FMU variables
 SPECIAL = (
-    ["stop", "step", "ordering", "start", "system", "settle", "ee_offset", "ee.position", "ee.orientation"]
+    ["stop", "step", "ordering", "start", "system", "settle", "set_at", "ee_offset", "ee.position", "ee.orientation"]
     + [f"ee.{a}" for a in EE_AXES]
 )
 STUDY_KEYS = ("name", "description")
@@ -64,6 +64,8 @@ class Case:
             a += ["--ee-offset", ",".join(repr(float(x)) for x in i["ee_offset"])]
         for k, v in i["set"].items():
             a += ["--set", f"{k}={format_value(v)}"]
+        for change in set_at_args(i.get("set_at", [])):
+            a += ["--set-at", change]
         return a
 
 
@@ -73,6 +75,15 @@ def format_value(v) -> str:
     if isinstance(v, int):
         return str(v)
     return repr(float(v))
+
+
+def set_at_args(schedule: list[dict]) -> list[str]:
+    """A canonical `set_at` schedule ([{"t", "set": {name: value}}]) as the master's
+    `--set-at T:C.V=X` values, in the order given."""
+    return [f"{e['t']!r}:{k}={format_value(v)}" for e in schedule for k, v in e["set"].items()]
+
+
+SET_AT_EXAMPLE = '[{t = 20.0, "plant.current_ned[1]" = 0.0}]'
 
 
 def case_hash(inputs: dict) -> str:
@@ -256,6 +267,8 @@ class Validator:
             if min(v) <= 0:
                 bad("[position m, orientation rad], both > 0")
             return v
+        if key == "set_at":
+            return self.check_set_at(value, where)
         n = {"ee_offset": 6, "ee.position": 3, "ee.orientation": 3}.get(key)
         if n:
             what = f"a list of {n} numbers"
@@ -263,6 +276,35 @@ class Validator:
                 bad(what)
             return [real(x, what) for x in value]
         return real(value)  # ee.dx ...
+
+    def check_set_at(self, value, where: tuple) -> list[dict]:
+        """A schedule of timed changes: a list of tables {t = seconds, "<component>.<input>" =
+        value, ...}; returns [{"t": float, "set": {name: value}}] in the order given."""
+        if not isinstance(value, list) or not all(isinstance(e, dict) for e in value):
+            self.err(where, f"'set_at' = {value!r}: expected a list of timed changes, e.g. {SET_AT_EXAMPLE}")
+        out = []
+        for e in value:
+            t = e.get("t")
+            if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) or t < 0:
+                self.err(where, f"'set_at': t = {t!r}: expected the time of the change in seconds, a finite "
+                                f"number >= 0, e.g. {SET_AT_EXAMPLE}")  # fmt: skip
+            sets = {}
+            for k, x in _flatten({k: x for k, x in e.items() if k != "t"}).items():
+                if k in SPECIAL:
+                    self.err(where, f"'set_at': '{k}' cannot change during a run; a timed change sets an "
+                                    "input of plant.<variable> or controller.<variable>")  # fmt: skip
+                for n, var in self.expand_key(k, where):
+                    if var.causality != "input" and not (var.causality == "parameter" and var.variability == "tunable"):
+                        self.err(where, f"'set_at': {n} has causality {var.causality} and variability "
+                                        f"{var.variability}; a timed change needs an input or a tunable parameter")  # fmt: skip
+                    if var.connected_from:
+                        self.err(where, f"'set_at': {n} is connected to {var.connected_from}, which sets it "
+                                        "before every step; only inputs no connection drives can change")  # fmt: skip
+                    sets[n] = self.check_value(k, var, x, where)
+            if not sets:
+                self.err(where, f"'set_at': the change at t = {t!r} sets nothing, e.g. {SET_AT_EXAMPLE}")
+            out.append({"t": float(t), "set": sets})
+        return out
 
     def random_spec(self, key, var, spec, where):
         """A random-draw spec, checked; returns a function rng -> value."""
@@ -285,7 +327,7 @@ class Validator:
                         return p
 
             return draw
-        if vector or key in ("settle", "ee_offset"):
+        if vector or key in ("settle", "ee_offset", "set_at"):
             if kind != "choice":
                 self.err(where, f"'{key}': draw it with {{choice = [...]}}" + (" or {ball = r}" if vector else ""))
         if kind == "choice":
@@ -326,9 +368,12 @@ def _settings(inputs_flat: dict) -> dict:
     s["settle"] = list(DEFAULTS["settle"])
     ee = None
     fmu = {}
+    set_at = []
     for k, v in inputs_flat.items():
         if k in ("stop", "step", "ordering", "start", "system", "settle"):
             s[k] = v
+        elif k == "set_at":
+            set_at = v
         elif k == "ee_offset":
             ee = list(v)
         elif k in ("ee.position", "ee.orientation") or k.startswith("ee."):
@@ -346,6 +391,8 @@ def _settings(inputs_flat: dict) -> dict:
     # Only when not the default, so the default system's case ids stay what they were.
     if s["system"] != "default":
         out["system"] = s["system"]
+    if set_at:
+        out["set_at"] = set_at
     return out
 
 

@@ -330,6 +330,20 @@ BAD = [
      9, "needs lists of one length"),
     ("step that does not divide", '[group.set]\nstep = 0.003', 4, "does not divide the stop time"),
     ("not TOML", '[group.vary]\n"plant.added_mass_ca" = [1.0,', 7, "not valid TOML"),
+    ("set_at not a list", '[group.set]\nset_at = 20.0', 7, "expected a list of timed changes"),
+    ("set_at negative time", '[group.set]\nset_at = [{t = -1.0, "plant.current_ned[1]" = 0.0}]', 7,
+     "t = -1.0: expected the time of the change in seconds, a finite number >= 0"),
+    ("set_at without time", '[group.set]\nset_at = [{"plant.current_ned[1]" = 0.0}]', 7, "t = None"),
+    ("set_at of nothing", '[group.set]\nset_at = [{t = 20.0}]', 7, "the change at t = 20.0 sets nothing"),
+    ("set_at unknown input", '[group.set]\nset_at = [{t = 20.0, "plant.current_nde[1]" = 0.0}]', 7,
+     "aiauv_plant.fmu has no variable 'current_nde[1]'"),
+    ("set_at fixed parameter", '[group.set]\nset_at = [{t = 20.0, "plant.added_mass_ca" = 1.0}]', 7,
+     "plant.added_mass_ca has causality parameter and variability fixed"),
+    ("set_at connected input", '[group.set]\nset_at = [{t = 20.0, "plant.tau_thr[1]" = 0.0}]', 7,
+     "plant.tau_thr[1] is connected to controller.tau_thr[1]"),
+    ("set_at special key", '[group.set]\nset_at = [{t = 20.0, stop = 30.0}]', 7, "'stop' cannot change during a run"),
+    ("set_at in a vary list", '[group.vary]\nset_at = [[{t = 1e400, "plant.current_ned[1]" = 0.0}]]', 7,
+     "t = inf"),
 ]  # fmt: skip
 
 
@@ -345,7 +359,7 @@ def test_bad_study_files_name_file_line_and_expectation(variables, tmp_path, wha
 
 
 def test_the_shipped_studies_validate(variables):
-    for name in ("quick", "envelope", "model-error", "disturbances"):
+    for name in ("quick", "envelope", "model-error", "disturbances", "current-off"):
         s = load_study(REPO / "studies" / f"{name}.toml", variables)
         assert s.cases
     sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}
@@ -353,6 +367,26 @@ def test_the_shipped_studies_validate(variables):
     assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 400
     groups = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "disturbances.toml", variables).groups}
     assert groups == {"current": 50, "thruster-lag": 10, "sensor-noise": 8, "thruster-failure": 14}, groups
+    off = load_study(REPO / "studies" / "current-off.toml", variables).cases
+    assert len(off) == 32 and all(c.inputs["set_at"] == [{"t": 20.0, "set": {"plant.current_ned[1]": 0.0,
+                                                                               "plant.current_ned[2]": 0.0}}]
+                                  for c in off)  # fmt: skip
+
+
+def test_timed_changes_become_set_at_arguments(variables, tmp_path):
+    """A `set_at` schedule reaches the master as --set-at T:C.V=X, in the order given, and a
+    case without one keeps its id (the key is left out of the canonical inputs)."""
+    f = tmp_path / "timed.toml"
+    f.write_text('[study]\nstop = 40.0\n\n[[group]]\nname = "off"\n[group.set]\n'
+                 'set_at = [{t = 20, "plant.current_ned[1:2]" = 0.0}, {t = 30.0, "plant.current_ned[3]" = 0.1}]\n'
+                 '[[group]]\nname = "none"\n')  # fmt: skip
+    s = load_study(f, variables)
+    timed, plain = s.cases
+    args = timed.master_args()
+    changes = [args[i + 1] for i, a in enumerate(args) if a == "--set-at"]
+    assert changes == ["20.0:plant.current_ned[1]=0.0", "20.0:plant.current_ned[2]=0.0",
+                       "30.0:plant.current_ned[3]=0.1"]  # fmt: skip
+    assert "--set-at" not in plain.master_args() and "set_at" not in plain.inputs
 
 
 def test_random_draws_are_seeded(variables):
