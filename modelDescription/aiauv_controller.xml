@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{572c2e9a-d29d-841c-9340-7823d103a399}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{138ef00b-b875-8f04-abba-7b72d4525c2a}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1138,6 +1138,9 @@
     </ScalarVariable>
     <ScalarVariable name="control_law" valueReference="5" description="Law on the observer&apos;s tracking error inside (21): 0 = the paper&apos;s adaptive super-twisting algorithm (default), 1 = the baseline computed-torque PD (gains pd_kp, pd_kd) with the same reference, observer, model terms and allocation" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="anti_windup" valueReference="6" description="Super-twisting on a step whose command the allocation clipped: 0 = nothing, 1 = alpha held and v takes the acceleration deficit (default), 2 = alpha held only, v integrates on (the real-robot settings: with 1 a clipped thruster writes its coupled deficit into every channel&apos;s v, and a 0.5 m/s current loses 4 of 8 directions)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="observer_start_from_model" valueReference="0" description="Start the observer&apos;s x3_hat at the controller model&apos;s acceleration at rest, -J M^-1 g(xi) (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 it needs ~50 ms to learn the bent shape&apos;s roll acceleration while the thrusters saturate. The paper gives no initial estimate" causality="parameter" variability="fixed">
       <Boolean start="true"/>

@@ -63,6 +63,20 @@ pub enum ControlLaw {
     Pd,
 }
 
+/// What the super-twisting algorithm does on a step whose command the
+/// allocation had to clip (FMU parameter `anti_windup`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AntiWindup {
+    /// Nothing: alpha adapts and v integrates as if nothing was clipped.
+    Off,
+    /// Alpha is held and v takes the acceleration deficit
+    /// J M^-1 (tau_realised - tau) (back-calculation; the default).
+    BackCalculation,
+    /// Alpha is held, v integrates on (the real-robot settings, README
+    /// "Settings for the real robot").
+    HoldAlpha,
+}
+
 /// Every setting of the controller.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerSettings {
@@ -125,10 +139,8 @@ pub struct ControllerSettings {
     pub allocation: AllocationSettings,
     /// The controller's own model (defaults = the plant's nominal values).
     pub params: Params,
-    /// Anti-windup of the STA when the allocation saturates (v takes the
-    /// acceleration deficit, alpha is held). Default on; not an FMU
-    /// variable: off only to show what it does (closed-loop test).
-    pub anti_windup: bool,
+    /// Anti-windup of the STA when the allocation saturates.
+    pub anti_windup: AntiWindup,
     /// First-order time constant T [s] the controller assumes for the
     /// thrusters (README, "Thruster lag"); 0 (default): they apply their
     /// command at once, the paper's controller. With T > 0 (needs
@@ -226,11 +238,18 @@ impl Default for ControllerSettings {
                 ..AllocationSettings::default()
             },
             params,
-            anti_windup: true,
+            anti_windup: AntiWindup::BackCalculation,
             thruster_time_constant: 0.0,
         }
     }
 }
+
+/// The real-robot settings of README "Settings for the real robot":
+/// `sta_bandwidth` [rad/s], `ik_max_speed` [m/s], `ik_max_rate` [rad/s]
+/// (with `anti_windup` = 2).
+pub const REAL_ROBOT_STA_BANDWIDTH: f64 = 10.0;
+pub const REAL_ROBOT_MAX_SPEED: f64 = 0.03;
+pub const REAL_ROBOT_MAX_RATE: f64 = 0.05;
 
 /// The measurement-noise settings of README "Measurement noise": observer
 /// bandwidths 5 rad/s on x, y, z and 10 rad/s on the angles and joints, the
@@ -253,6 +272,22 @@ impl ControllerSettings {
             sta_bandwidth: NOISE_STA_BANDWIDTH,
             ..self
         }
+    }
+
+    /// These settings with the real-robot changes of README "Settings for
+    /// the real robot": the STA bandwidth-limited to
+    /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha only, and
+    /// the CLIK's end-effector speed and rate limits lowered to
+    /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`].
+    pub fn for_the_real_robot(self) -> Self {
+        let mut s = Self {
+            sta_bandwidth: REAL_ROBOT_STA_BANDWIDTH,
+            anti_windup: AntiWindup::HoldAlpha,
+            ..self
+        };
+        s.reference.max_speed = REAL_ROBOT_MAX_SPEED;
+        s.reference.max_rate = REAL_ROBOT_MAX_RATE;
+        s
     }
 
     /// Names the first invalid setting.
@@ -981,7 +1016,7 @@ impl Controller {
         st.tau_applied = tau_realised;
         st.sent = [stack(&tau_thr, &tau_q), st.sent[0]];
         if (status.saturated || status.joint_saturated)
-            && s.anti_windup
+            && s.anti_windup != AntiWindup::Off
             && s.control_law == ControlLaw::SuperTwisting
         {
             // Anti-windup, on thrust and on joint-torque saturation alike (a
@@ -994,8 +1029,17 @@ impl Controller {
             // up, and alpha does not adapt on a step the actuators could not
             // follow (its growth would be a response to saturation, not to
             // the disturbance it is meant to dominate).
-            let deficit = j.apply(&chol.solve(&(tau_realised - tau)));
-            st.sta.v += deficit;
+            //
+            // With AntiWindup::HoldAlpha only alpha is held and v integrates
+            // on: the deficit is a coupled one (a clipped thruster changes
+            // every channel's acceleration through M^-1, by up to 27 rad/s^2
+            // in roll, whose inertia is tiny), and written into v it stays
+            // there, since v unwinds only at beta <= 5 per second; v's own
+            // windup is bounded by beta per second.
+            if s.anti_windup == AntiWindup::BackCalculation {
+                let deficit = j.apply(&chol.solve(&(tau_realised - tau)));
+                st.sta.v += deficit;
+            }
             st.sta.alpha = sta_before.alpha;
         }
 

@@ -4,7 +4,9 @@
 //! (measurement, set-point) with their finiteness check.
 
 use crate::allocation::AllocationSettings;
-use crate::controller::{ControlLaw, Controller, ControllerSettings, Discretization, ForceSource};
+use crate::controller::{
+    AntiWindup, ControlLaw, Controller, ControllerSettings, Discretization, ForceSource,
+};
 use crate::sta::StaGains;
 use crate::types::{Joints, Vec14};
 use crate::variables::vr;
@@ -233,6 +235,11 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     s.measurement_gate_samples =
         values.integer[vr::MEASUREMENT_GATE_SAMPLES].clamp(0, 1001) as usize;
     s.observer_start_from_model = values.boolean[vr::OBSERVER_START_FROM_MODEL];
+    s.anti_windup = match values.integer[vr::ANTI_WINDUP] {
+        0 => AntiWindup::Off,
+        2 => AntiWindup::HoldAlpha,
+        _ => AntiWindup::BackCalculation,
+    };
     s.control_law = match values.integer[vr::CONTROL_LAW] {
         0 => ControlLaw::SuperTwisting,
         _ => ControlLaw::Pd,
@@ -308,6 +315,16 @@ mod tests {
         assert_eq!(s.control_law, ControlLaw::SuperTwisting);
         assert_eq!(s.pd_kp, ControllerSettings::default().pd_kp);
         assert_eq!(s.pd_kd, ControllerSettings::default().pd_kd);
+        assert_eq!(s.anti_windup, AntiWindup::BackCalculation);
+        for (i, want) in [
+            (0, AntiWindup::Off),
+            (1, AntiWindup::BackCalculation),
+            (2, AntiWindup::HoldAlpha),
+        ] {
+            let mut w = v.clone();
+            w.integer[vr::ANTI_WINDUP] = i;
+            assert_eq!(settings_from(&w).anti_windup, want);
+        }
         v.integer[vr::CONTROL_LAW] = 1;
         v.real[vr::PD_KP + 2] = 9.0;
         v.real[vr::PD_KD + 13] = 0.5;

@@ -68,7 +68,8 @@ pub mod vr {
     pub const OBSERVER_FORCE_SOURCE: usize = 3;
     pub const MEASUREMENT_GATE_SAMPLES: usize = 4;
     pub const CONTROL_LAW: usize = 5;
-    pub const N_INTEGER: usize = 6;
+    pub const ANTI_WINDUP: usize = 6;
+    pub const N_INTEGER: usize = 7;
 
     /// Boolean value references.
     pub const OBSERVER_START_FROM_MODEL: usize = 0;
@@ -634,6 +635,18 @@ pub(crate) fn build_info() -> ModelInfo {
         0,
         0,
         1,
+    );
+    int(
+        &mut b,
+        vr::ANTI_WINDUP,
+        "anti_windup",
+        "Super-twisting on a step whose command the allocation clipped: 0 = nothing, 1 = alpha held and v takes \
+         the acceleration deficit (default), 2 = alpha held only, v integrates on (the real-robot settings: with \
+         1 a clipped thruster writes its coupled deficit into every channel's v, and a 0.5 m/s current loses \
+         4 of 8 directions)",
+        1,
+        0,
+        2,
     );
     b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
 

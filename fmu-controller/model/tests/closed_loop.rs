@@ -7,8 +7,8 @@
 //! anti-windup acts; and the step study the README quotes.
 
 use aiauv_controller_model::controller::{
-    Controller, ControllerSettings, Discretization, ForceSource, MeasuredForces, StepError, Vec15,
-    detect_delay,
+    AntiWindup, Controller, ControllerSettings, Discretization, ForceSource, MeasuredForces,
+    StepError, Vec15, detect_delay,
 };
 use aiauv_controller_model::reference::config_from_xi;
 use aiauv_controller_model::types::Vec14;
@@ -500,7 +500,11 @@ fn anti_windup_keeps_the_saturated_loop_tracking() {
     let (xi0, sp) = bent_case();
     let limited = |anti_windup: bool| {
         let mut s = ControllerSettings {
-            anti_windup,
+            anti_windup: if anti_windup {
+                AntiWindup::BackCalculation
+            } else {
+                AntiWindup::Off
+            },
             ..ControllerSettings::default()
         };
         s.allocation.thrust_max = 30.0;
