@@ -699,3 +699,64 @@ fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
         }
     }
 }
+
+/// The real-robot settings through the packaged FMUs (issue "The controller
+/// for the real robot", currents; fmu-controller/README.md, "Settings for the
+/// real robot"): a 0.5 m/s current across the body (towards 90 deg) from the
+/// start, switched off at 20 s. With the paper's settings the robot loses
+/// its pose in the current (3.5 m off over 15-20 s in the study of
+/// master/README.md). With `sta_bandwidth` 10, `anti_windup` 2 and the
+/// CLIK's limits at 0.03 m/s and 0.05 rad/s it holds the end effector within
+/// 1 mm / 1 mrad over 15-20 s and again after the switch-off, in both
+/// orderings, with every force within its limit.
+#[test]
+fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
+    use aiauv_controller_model::controller::{
+        REAL_ROBOT_MAX_RATE, REAL_ROBOT_MAX_SPEED, REAL_ROBOT_STA_BANDWIDTH,
+    };
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::Ordering;
+    let real = |c: &str, x: f64| ("controller".to_string(), c.to_string(), ParamValue::Real(x));
+    let settings = [
+        real("sta_bandwidth", REAL_ROBOT_STA_BANDWIDTH),
+        real("ik_max_speed", REAL_ROBOT_MAX_SPEED),
+        real("ik_max_rate", REAL_ROBOT_MAX_RATE),
+        (
+            "controller".to_string(),
+            "anti_windup".to_string(),
+            ParamValue::Integer(2),
+        ),
+    ];
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        for with_settings in [false, true] {
+            let mut o = current_switched_off(40.0, 0.5, 90.0, 20.0);
+            o.ordering = ordering;
+            if with_settings {
+                o.overrides.extend(settings.iter().cloned());
+            }
+            let name = format!("{ordering:?}, real-robot settings {with_settings}");
+            let out = run(&o).expect("starts");
+            assert!(out.failure.is_none(), "{name}: {:?}", out.failure);
+            assert!(out.data.iter().all(|x| x.is_finite()), "{name}");
+            let an = analyse(&out, SettleCriterion::default()).unwrap();
+            let (p, a) = an.ee_error_max(15.0, 20.0).unwrap();
+            let again = an.settle_time_from(20.0, true);
+            eprintln!(
+                "{name}: 15-20 s {p:.2e} m {a:.2e} rad, settled again at {again:?}, max thrust {:.2} N",
+                an.max_thrust()
+            );
+            assert!(an.max_thrust() <= 50.0 + 1e-9, "{name}");
+            if with_settings {
+                assert!(p < 1e-3 && a < 1e-3, "{name}: 15-20 s {p} m, {a} rad");
+                let (p, a) = an.ee_error_max(15.0, 41.0).unwrap();
+                assert!(p < 0.1 && a < 0.1, "{name}: after 15 s {p} m, {a} rad");
+                assert!(again.is_some_and(|t| t < 40.0), "{name}: {again:?}");
+            } else {
+                assert!(
+                    p > 0.1,
+                    "{name}: the paper's settings held the pose ({p} m)"
+                );
+            }
+        }
+    }
+}

@@ -374,7 +374,7 @@ def test_the_shipped_studies_validate(variables):
         "thruster-failure": 14,
     }, groups
     off = load_study(REPO / "studies" / "current-off.toml", variables).cases
-    assert len(off) == 32 and all(c.inputs["set_at"] == [{"t": 20.0, "set": {"plant.current_ned[1]": 0.0,
+    assert len(off) == 48 and all(c.inputs["set_at"] == [{"t": 20.0, "set": {"plant.current_ned[1]": 0.0,
                                                                                "plant.current_ned[2]": 0.0}}]
                                   for c in off)  # fmt: skip
 

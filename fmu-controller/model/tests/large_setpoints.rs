@@ -14,12 +14,11 @@
 //! fmu-controller/README.md ("Large set-points"): they saturate the
 //! thrusters for seconds and the loop loses the reference.
 
-use aiauv_controller_model::types::Vec14;
 use aiauv_dynamics::Params;
 
 mod common;
-use common::episode::run;
-use common::{setpoint_offset, system_settings};
+use common::episode::{run_offsets, single_axis_offsets};
+use common::system_settings;
 
 /// (start, axis 0..6 = x y z roll pitch yaw, offset) of the cases that do not settle.
 const DO_NOT_SETTLE: [(&str, usize, f64); 4] = [
@@ -29,74 +28,17 @@ const DO_NOT_SETTLE: [(&str, usize, f64); 4] = [
     ("straight", 3, 0.5),
 ];
 
-fn cases() -> Vec<(&'static str, Vec14, usize, f64)> {
-    let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
-    let mut cases = Vec::new();
-    for (start, xi0) in [("bent", bent), ("straight", Vec14::zeros())] {
-        for axis in 0..6 {
-            let mags = if axis < 3 {
-                [0.5, -0.5, 1.0, -1.0]
-            } else {
-                [0.3, -0.3, 0.5, -0.5]
-            };
-            for m in mags {
-                if !DO_NOT_SETTLE.contains(&(start, axis, m)) {
-                    cases.push((start, xi0, axis, m));
-                }
-            }
-        }
-    }
-    cases
-}
-
 fn envelope(jacobi: bool) {
-    let cases = cases();
+    let cases: Vec<_> = single_axis_offsets()
+        .into_iter()
+        .filter(|&(start, _, axis, m)| !DO_NOT_SETTLE.contains(&(start, axis, m)))
+        .collect();
     assert_eq!(cases.len(), 44);
-    let results: Vec<_> = std::thread::scope(|sc| {
-        let handles: Vec<_> = cases
-            .chunks(cases.len().div_ceil(2))
-            .map(|chunk| {
-                sc.spawn(move || {
-                    chunk
-                        .iter()
-                        .map(|&(start, xi0, axis, m)| {
-                            let mut dp = [0.0; 3];
-                            let mut de = [0.0; 3];
-                            if axis < 3 {
-                                dp[axis] = m
-                            } else {
-                                de[axis - 3] = m
-                            }
-                            let sp = setpoint_offset(&xi0, dp, de);
-                            let ep = run(
-                                &xi0,
-                                &sp,
-                                system_settings(),
-                                &Params::default(),
-                                1e-3,
-                                30.0,
-                                jacobi,
-                            );
-                            (start, axis, m, ep)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap())
-            .collect()
-    });
+    let results = run_offsets(&cases, &system_settings(), 30.0, jacobi);
     let limits = Params::default();
-    for (start, axis, m, ep) in &results {
-        let name = format!(
-            "{start} {} {m:+}, jacobi {jacobi}",
-            ["x", "y", "z", "roll", "pitch", "yaw"][*axis]
-        );
+    for (name, ep) in &results {
         assert!(ep.failed.is_none(), "{name}: {:?}", ep.failed);
         // Measured: settled by 18.0 s; 30 s runs leave 12 s of staying settled.
-
         let t_s = ep.t_s.unwrap_or_else(|| panic!("{name}: did not settle"));
         assert!(t_s <= 20.0, "{name}: t_s {t_s}");
         assert!(ep.max_thrust <= limits.thrust_max, "{name}");

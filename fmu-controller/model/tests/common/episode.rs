@@ -266,3 +266,75 @@ impl Window {
         (self.hi - self.lo, self.variation / seconds)
     }
 }
+
+/// One single-axis set-point offset of the large set-points: the
+/// start's name and xi0, the axis (0..6 = x y z roll pitch yaw) and the
+/// offset [m or rad].
+pub type Offset = (&'static str, Vec14, usize, f64);
+
+/// The 48 single-axis offsets: from the bent start (the scenario's xi0) and
+/// the straight one, each axis alone at +-0.5 and +-1.0 m (x, y, z) and
+/// +-0.3 and +-0.5 rad (roll, pitch, yaw).
+pub fn single_axis_offsets() -> Vec<Offset> {
+    let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
+    let mut cases = Vec::new();
+    for (start, xi0) in [("bent", bent), ("straight", Vec14::zeros())] {
+        for axis in 0..6 {
+            let mags = if axis < 3 {
+                [0.5, -0.5, 1.0, -1.0]
+            } else {
+                [0.3, -0.3, 0.5, -0.5]
+            };
+            for m in mags {
+                cases.push((start, xi0, axis, m));
+            }
+        }
+    }
+    cases
+}
+
+/// Runs each offset for `t_end` s at 1 ms with `settings` and the default
+/// plant, on two threads; each result is named "bent y +1, jacobi false".
+pub fn run_offsets(
+    cases: &[Offset],
+    settings: &ControllerSettings,
+    t_end: f64,
+    jacobi: bool,
+) -> Vec<(String, Episode)> {
+    std::thread::scope(|sc| {
+        let handles: Vec<_> = cases
+            .chunks(cases.len().div_ceil(2))
+            .map(|chunk| {
+                sc.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|&(start, xi0, axis, m)| {
+                            let (mut dp, mut de) = ([0.0; 3], [0.0; 3]);
+                            if axis < 3 {
+                                dp[axis] = m
+                            } else {
+                                de[axis - 3] = m
+                            }
+                            let sp = super::setpoint_offset(&xi0, dp, de);
+                            let ep = run(
+                                &xi0,
+                                &sp,
+                                settings.clone(),
+                                &Params::default(),
+                                1e-3,
+                                t_end,
+                                jacobi,
+                            );
+                            let name = ["x", "y", "z", "roll", "pitch", "yaw"][axis];
+                            (format!("{start} {name} {m:+}, jacobi {jacobi}"), ep)
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    })
+}
