@@ -66,6 +66,106 @@ pub fn default_ee_setpoint() -> ([f64; 3], [f64; 3]) {
     ee_setpoint(&XI0, &EE_POSITION_OFFSET, &EE_EULER_OFFSET)
 }
 
+/// One row of the paper's Table 3 (maximum absolute errors).
+#[derive(Clone, Copy, Debug)]
+pub struct PaperRow {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub before: f64,
+    pub after: f64,
+}
+
+/// Table 3 of Borlaug, Pettersen and Gravdahl: the largest absolute
+/// tracking errors of the scenario before and after settling, per element of
+/// xi (angles in rad). The master's analysis and the controller's tests
+/// compare against it.
+pub const TABLE3: [PaperRow; 14] = [
+    PaperRow {
+        name: "x",
+        unit: "m",
+        before: 0.1014,
+        after: 4.2240e-4,
+    },
+    PaperRow {
+        name: "y",
+        unit: "m",
+        before: 0.0078,
+        after: 3.3649e-4,
+    },
+    PaperRow {
+        name: "z",
+        unit: "m",
+        before: 0.0116,
+        after: 0.0023,
+    },
+    PaperRow {
+        name: "phi",
+        unit: "rad",
+        before: 0.0048,
+        after: 0.0043,
+    },
+    PaperRow {
+        name: "theta",
+        unit: "rad",
+        before: 0.0051,
+        after: 0.0023,
+    },
+    PaperRow {
+        name: "psi",
+        unit: "rad",
+        before: 0.0100,
+        after: 2.5682e-7,
+    },
+    PaperRow {
+        name: "q1",
+        unit: "rad",
+        before: 0.0018,
+        after: 1.8732e-7,
+    },
+    PaperRow {
+        name: "q2",
+        unit: "rad",
+        before: 0.0011,
+        after: 1.7646e-7,
+    },
+    PaperRow {
+        name: "q3",
+        unit: "rad",
+        before: 0.0034,
+        after: 3.0269e-7,
+    },
+    PaperRow {
+        name: "q4",
+        unit: "rad",
+        before: 0.0025,
+        after: 1.3706e-7,
+    },
+    PaperRow {
+        name: "q5",
+        unit: "rad",
+        before: 8.8742e-4,
+        after: 2.3196e-7,
+    },
+    PaperRow {
+        name: "q6",
+        unit: "rad",
+        before: 0.0022,
+        after: 1.1751e-7,
+    },
+    PaperRow {
+        name: "q7",
+        unit: "rad",
+        before: 6.5230e-4,
+        after: 2.1077e-7,
+    },
+    PaperRow {
+        name: "q8",
+        unit: "rad",
+        before: 4.5640e-4,
+        after: 1.4460e-7,
+    },
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -13,10 +13,15 @@ use aiauv_dynamics::{Params, Robot, State};
 use nalgebra::{Isometry3, Vector3};
 
 /// Paper Table 3, after settling (x y z phi theta psi q1..q8).
-pub const TABLE3_AFTER: [f64; 14] = [
-    4.2240e-4, 3.3649e-4, 0.0023, 0.0043, 0.0023, 2.5682e-7, 1.8732e-7, 1.7646e-7, 3.0269e-7,
-    1.3706e-7, 2.3196e-7, 1.1751e-7, 2.1077e-7, 1.4460e-7,
-];
+pub const TABLE3_AFTER: [f64; 14] = {
+    let mut a = [0.0; 14];
+    let mut i = 0;
+    while i < 14 {
+        a[i] = aiauv_dynamics::scenario::TABLE3[i].after;
+        i += 1;
+    }
+    a
+};
 
 #[derive(Debug)]
 pub struct Episode {
