@@ -705,14 +705,16 @@ fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
 /// real robot"): a 0.5 m/s current across the body (towards 90 deg) from the
 /// start, switched off at 20 s. With the paper's settings the robot loses
 /// its pose in the current (3.5 m off over 15-20 s in the study of
-/// master/README.md). With `sta_bandwidth` 10, `anti_windup` 2 and the
-/// CLIK's limits at 0.03 m/s and 0.05 rad/s it holds the end effector within
+/// master/README.md). With `sta_bandwidth` 10, `anti_windup` 2, the CLIK's
+/// limits at 0.03 m/s and 0.05 rad/s and `ik_weight_base_linear` 5 it holds
+/// the end effector within
 /// 1 mm / 1 mrad over 15-20 s and again after the switch-off, in both
 /// orderings, with every force within its limit.
 #[test]
 fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
     use aiauv_controller_model::controller::{
         REAL_ROBOT_MAX_RATE, REAL_ROBOT_MAX_SPEED, REAL_ROBOT_STA_BANDWIDTH,
+        REAL_ROBOT_WEIGHT_BASE_LINEAR,
     };
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
@@ -721,6 +723,7 @@ fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
         real("sta_bandwidth", REAL_ROBOT_STA_BANDWIDTH),
         real("ik_max_speed", REAL_ROBOT_MAX_SPEED),
         real("ik_max_rate", REAL_ROBOT_MAX_RATE),
+        real("ik_weight_base_linear", REAL_ROBOT_WEIGHT_BASE_LINEAR),
         (
             "controller".to_string(),
             "anti_windup".to_string(),

@@ -359,7 +359,7 @@ def test_bad_study_files_name_file_line_and_expectation(variables, tmp_path, wha
 
 
 def test_the_shipped_studies_validate(variables):
-    for name in ("quick", "envelope", "model-error", "disturbances", "current-off"):
+    for name in ("quick", "envelope", "model-error", "disturbances", "current-off", "real-robot"):
         s = load_study(REPO / "studies" / f"{name}.toml", variables)
         assert s.cases
     sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}

@@ -246,10 +246,15 @@ impl Default for ControllerSettings {
 
 /// The real-robot settings of README "Settings for the real robot":
 /// `sta_bandwidth` [rad/s], `ik_max_speed` [m/s], `ik_max_rate` [rad/s]
-/// (with `anti_windup` = 2).
+/// (with `anti_windup` = 2 and [`REAL_ROBOT_WEIGHT_BASE_LINEAR`]).
 pub const REAL_ROBOT_STA_BANDWIDTH: f64 = 10.0;
 pub const REAL_ROBOT_MAX_SPEED: f64 = 0.03;
 pub const REAL_ROBOT_MAX_RATE: f64 = 0.05;
+/// `ik_weight_base_linear` of the real-robot settings (default 20): large
+/// translations move the base rather than bend the joints to their torque
+/// limits. The angular weight stays 20: a lower one lost every bent roll
+/// offset (the base must then roll against the restoring moment).
+pub const REAL_ROBOT_WEIGHT_BASE_LINEAR: f64 = 5.0;
 
 /// The measurement-noise settings of README "Measurement noise": observer
 /// bandwidths 5 rad/s on x, y, z and 10 rad/s on the angles and joints, the
@@ -276,9 +281,10 @@ impl ControllerSettings {
 
     /// These settings with the real-robot changes of README "Settings for
     /// the real robot": the STA bandwidth-limited to
-    /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha only, and
-    /// the CLIK's end-effector speed and rate limits lowered to
-    /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`].
+    /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha only, the
+    /// CLIK's end-effector speed and rate limits lowered to
+    /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`], and its base
+    /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`].
     pub fn for_the_real_robot(self) -> Self {
         let mut s = Self {
             sta_bandwidth: REAL_ROBOT_STA_BANDWIDTH,
@@ -287,6 +293,7 @@ impl ControllerSettings {
         };
         s.reference.max_speed = REAL_ROBOT_MAX_SPEED;
         s.reference.max_rate = REAL_ROBOT_MAX_RATE;
+        s.reference.weight_base_linear = REAL_ROBOT_WEIGHT_BASE_LINEAR;
         s
     }
 

@@ -1,7 +1,8 @@
 //! The real-robot settings (`ControllerSettings::for_the_real_robot`;
 //! fmu-controller/README.md, "Settings for the real robot"): the STA
-//! bandwidth-limited to 10 rad/s, the anti-windup holding alpha only and the
-//! CLIK's end-effector speed and rate limits at 0.03 m/s and 0.05 rad/s,
+//! bandwidth-limited to 10 rad/s, the anti-windup holding alpha only, the
+//! CLIK's end-effector speed and rate limits at 0.03 m/s and 0.05 rad/s and
+//! its base linear weight at 5,
 //! against the dynamics crate's plant at 1 ms, in the cases where the paper's
 //! settings fail: a 0.5 m/s current, a thruster lag with a current, and large
 //! set-points.
@@ -61,9 +62,9 @@ fn assert_settles(label: &str, e: &Episode, t_max: f64) {
 
 #[test]
 fn the_default_scenario_with_the_real_robot_settings() {
-    // Slower than the paper's settings (14.67 s against 9.34 s: the CLIK's
-    // 0.03 m/s), closer to Table 3 after settling (1.41x against 5.46x), the
-    // thrust as steady at rest (0.08 N p-p, 0.02 N/s).
+    // Slower than the paper's settings (14.66 s against 9.34 s: the CLIK's
+    // 0.03 m/s), closer to Table 3 after settling (0.97x against 5.46x), the
+    // thrust as steady at rest (0.07 N p-p, 0.01 N/s).
     let (xi0, sp) = default_scenario();
     for jacobi in [false, true] {
         let e = run_with(
@@ -89,9 +90,10 @@ fn a_half_metre_per_second_current_from_eight_directions() {
     // With the paper's settings 4 of the 8 directions (90, 135, 270, 315
     // deg) lose the pose within a second: the back-calculation writes the
     // coupled deficit of the clipped thrusters into v. With the real-robot
-    // settings all 8 settle at 14.67 s in Gauss-Seidel (worst 1.51x Table 3),
-    // 7 in Jacobi: 315 deg still loses the pose at ~2 s (thrusters and joint
-    // motors at their limits from 25 ms on).
+    // settings all 8 settle at 14.66 s in Jacobi (worst 1.01x Table 3), 7 in
+    // Gauss-Seidel: 315 deg still loses the pose (thrusters and joint motors
+    // at their limits from 25 ms on; the case is at the edge: with the base
+    // linear weight at 20 or 1 it is Jacobi that loses it).
     let (xi0, sp) = default_scenario();
     let paper = run_with(
         &xi0,
@@ -108,7 +110,7 @@ fn a_half_metre_per_second_current_from_eight_directions() {
     for jacobi in [false, true] {
         for k in 0..8 {
             let deg = 45.0 * k as f64;
-            if jacobi && deg == 315.0 {
+            if !jacobi && deg == 315.0 {
                 continue;
             }
             let e = run_with(
@@ -133,8 +135,8 @@ fn a_half_metre_per_second_current_from_eight_directions() {
 #[test]
 fn thruster_lag_and_a_current() {
     // Plant and controller 100 ms, 0.5 m/s from every direction
-    // (Gauss-Seidel): all settle at 14.67 s; worst after-settling error
-    // 23.7x Table 3 (from 90 deg; the lag's PI base loop).
+    // (Gauss-Seidel): all settle at 14.65-14.66 s; worst after-settling error
+    // 18.9x Table 3 (from 90 deg; the lag's PI base loop).
     let (xi0, sp) = default_scenario();
     let params = Params {
         thruster_time_constant: 0.1,
@@ -165,14 +167,12 @@ fn thruster_lag_and_a_current() {
 #[test]
 fn single_axis_offsets_with_the_real_robot_settings() {
     // The 48 single-axis offsets of `large_setpoints.rs` (bent and straight
-    // start; +-0.5, +-1 m; +-0.3, +-0.5 rad), 60 s, both orderings: 47 settle
-    // (44 with the paper's settings); bent +1 m in y does not (its joint
-    // motors reach 20 N.m and the loop loses the reference).
-    let cases: Vec<_> = single_axis_offsets()
-        .into_iter()
-        .filter(|&(start, _, axis, m)| !(start == "bent" && axis == 1 && m == 1.0))
-        .collect();
-    assert_eq!(cases.len(), 47);
+    // start; +-0.5, +-1 m; +-0.3, +-0.5 rad), 60 s, both orderings: all 48
+    // settle (44 with the paper's settings). With the base linear weight at
+    // 20, bent +1 m in y did not: the joints took the move, and their motors
+    // reached 20 N.m.
+    let cases = single_axis_offsets();
+    assert_eq!(cases.len(), 48);
     for jacobi in [false, true] {
         let results = run_offsets(&cases, &real(), 60.0, jacobi);
         let slowest = results.iter().filter_map(|r| r.1.t_s).fold(0.0, f64::max);
