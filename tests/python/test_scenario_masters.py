@@ -391,10 +391,17 @@ LIBCOSIM_RECORDED = {
 
 
 def libcosim_run(
-    system_file: Path, h: float, stop: float, *, from_ssp: bool, extra: dict[str, list[str]] | None = None
+    system_file: Path,
+    h: float,
+    stop: float,
+    *,
+    from_ssp: bool,
+    extra: dict[str, list[str]] | None = None,
+    initial: dict[str, dict[str, float | int]] | None = None,
 ) -> dict[str, np.ndarray]:
     """libcosim's rows after each step (no row at t = 0) of LIBCOSIM_RECORDED and of the
-    `extra` variables per slave ({slave: [variable]})."""
+    `extra` variables per slave ({slave: [variable]}), with the `initial` values per slave
+    ({slave: {variable: value}}, an int for an Integer variable) set before the run."""
     from libcosimpy.CosimEnums import CosimExecutionState
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
@@ -413,6 +420,11 @@ def libcosim_run(
         vrs = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
         wanted = LIBCOSIM_RECORDED[name] + (extra or {}).get(name, [])
         channels[name] = (idx, wanted, [vrs[w] for w in wanted])
+        for var, value in (initial or {}).get(name, {}).items():
+            if isinstance(value, int):
+                assert ex.integer_initial_value(idx, vrs[var], value), f"{name}.{var}"
+            else:
+                assert ex.real_initial_value(idx, vrs[var], value), f"{name}.{var}"
     rows = []
     n = int(round(stop / h))
     for _ in range(n):
@@ -794,3 +806,37 @@ def test_a_failing_fmu_keeps_partial_results(master_bin, ssp, tmp_path):
     assert "Run FAILED" in report
     run = read_csv(out / "timeseries.csv")
     assert 1 < len(run["time"]) < 1001
+
+
+# The real-robot settings in libcosim (fmu-controller/README.md, "Settings for the real
+# robot"; the Rust master runs the same case in master/tests/master_runs.rs)
+
+REAL_ROBOT = {
+    "sta_bandwidth": 10.0,
+    "anti_windup": 2,
+    "ik_max_speed": 0.03,
+    "ik_max_rate": 0.05,
+    "ik_weight_base_linear": 5.0,
+}
+
+
+def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_settings(ssp):
+    """A 0.5 m/s current across the body (towards east) from the start, 16 s at 1 ms in
+    libcosim (Jacobi), from the shipped .ssp with libcosim's initial values. With the
+    controller's real-robot settings the end effector is within 1 mm / 1 mrad of its
+    set-point over the last second (the Rust loop settles it at 14.66 s); with the defaults
+    the robot loses its pose (metres off). Every force stays within its 50 N limit."""
+    ee = vec("ee_error", 6)
+    runs = {}
+    for label, settings in [("defaults", {}), ("real robot", REAL_ROBOT)]:
+        initial = {"plant": {"current_ned[2]": 0.5}, "controller": settings}
+        runs[label] = libcosim_run(ssp, H, 16.0, from_ssp=True, extra={"controller": ee}, initial=initial)
+    for label, run in runs.items():
+        assert all(np.all(np.isfinite(v)) for v in run.values()), label
+        assert max(np.max(np.abs(run[n])) for n in vec("tau_thr", 7)) <= 50.0 + 1e-9, label
+    last = runs["real robot"]["time"] >= 15.0
+    pos = np.sqrt(sum(runs["real robot"][n][last] ** 2 for n in ee[:3]))
+    ang = np.sqrt(sum(runs["real robot"][n][last] ** 2 for n in ee[3:]))
+    assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
+    end = np.sqrt(sum(runs["defaults"][n][-1] ** 2 for n in ee[:3]))
+    assert end > 0.1, f"the defaults held the pose ({end} m)"
