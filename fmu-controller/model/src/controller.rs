@@ -126,9 +126,10 @@ pub struct ControllerSettings {
     /// and law.
     pub observer_bandwidth: Vec14,
     /// Bandwidth limit omega_c [rad/s] of the super-twisting algorithm on
-    /// every channel, for measurement noise: near the sliding surface it
-    /// becomes the PI of [`AdaptiveSuperTwisting::step_gain_limited`]
-    /// instead of a dead-beat step. 0 (default): the paper's STA.
+    /// every channel (README, "Measurement noise" and "Settings for the real
+    /// robot"): near the sliding surface it becomes the PI of
+    /// [`AdaptiveSuperTwisting::step_bandwidth_limited`] instead of a
+    /// dead-beat step. 0 (default): the paper's STA.
     pub sta_bandwidth: f64,
     /// Forward-Euler sub-steps of the observer per communication step.
     pub observer_substeps: usize,
