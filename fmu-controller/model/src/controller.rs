@@ -300,9 +300,8 @@ impl ControllerSettings {
 
     /// Names the first invalid setting.
     pub fn validate(&self) -> Result<(), String> {
-        let vectors: [(&str, &Vec14, bool); 10] = [
+        let vectors: [(&str, &Vec14, bool); 9] = [
             ("pd_kp", &self.pd_kp, false),
-            ("observer_bandwidth", &self.observer_bandwidth, false),
             ("pd_kd", &self.pd_kd, false),
             ("L", &self.observer_l, true),
             ("epsilon", &self.sta.epsilon, false),
@@ -340,12 +339,13 @@ impl ControllerSettings {
             }
             None => {}
         }
-        for (name, &w) in self
+        let bandwidths = self
             .observer_bandwidth
             .iter()
-            .map(|w| ("observer_bandwidth", w))
-            .chain([("sta_bandwidth", &self.sta_bandwidth)])
-        {
+            .enumerate()
+            .map(|(i, &w)| (format!("observer_bandwidth[{}]", i + 1), w))
+            .chain([("sta_bandwidth".to_string(), self.sta_bandwidth)]);
+        for (name, w) in bandwidths {
             if !(w.is_finite() && (0.0..=BANDWIDTH_MAX).contains(&w)) {
                 return Err(format!(
                     "{name} = {w}, expected a value in 0..={BANDWIDTH_MAX} rad/s (0 = the paper's)"
@@ -893,7 +893,20 @@ impl Controller {
             sigma += st.u_sta_sent * h;
         }
         let sta_before = st.sta;
+        let lag = s.thruster_time_constant;
         let mut u_sta = match s.control_law {
+            ControlLaw::SuperTwisting if s.sta_bandwidth > 0.0 => {
+                // Bandwidth-limited on every channel (alpha held); with lag
+                // the base channels take the smaller of omega_c and 1 / T.
+                Vec14::from_fn(|i, _| {
+                    let wc = if i < 6 && lag > 0.0 {
+                        s.sta_bandwidth.min(LAG_BANDWIDTH / lag)
+                    } else {
+                        s.sta_bandwidth
+                    };
+                    st.sta.step_bandwidth_limited(i, sigma[i], &s.sta, h, wc)
+                })
+            }
             ControlLaw::SuperTwisting => match s.discretization {
                 Discretization::Explicit => st.sta.step(&sigma, &s.sta, h),
                 Discretization::Implicit => st.sta.step_implicit(&sigma, &s.sta, h),
@@ -910,9 +923,9 @@ impl Controller {
                 pd_term(&e1, &e2, &s.pd_kp, &s.pd_kd)
             }
         };
-        let lag = s.thruster_time_constant;
-        // (The PD baseline is gain-limited already: its u stays as it is.)
-        if lag > 0.0 && s.control_law == ControlLaw::SuperTwisting {
+        // (The PD baseline is gain-limited already: its u stays as it is;
+        // the bandwidth-limited STA has taken the lag into account above.)
+        if lag > 0.0 && s.control_law == ControlLaw::SuperTwisting && s.sta_bandwidth == 0.0 {
             // The base channels act through the lagging thrusters: their STA
             // is redone gain-limited from its state before the step (alpha
             // held). The joint channels keep (16): their motors act at once,
@@ -929,17 +942,6 @@ impl Controller {
                 u_sta[i] = st
                     .sta
                     .step_gain_limited(i, sigma[i], &s.sta, h, LAG_BANDWIDTH / lag);
-            }
-        }
-        if s.sta_bandwidth > 0.0 && s.control_law == ControlLaw::SuperTwisting {
-            st.sta = sta_before;
-            for i in 0..N_DOF {
-                let wc = if i < 6 && lag > 0.0 {
-                    s.sta_bandwidth.min(LAG_BANDWIDTH / lag)
-                } else {
-                    s.sta_bandwidth
-                };
-                u_sta[i] = st.sta.step_bandwidth_limited(i, sigma[i], &s.sta, h, wc);
             }
         }
         let mut z1 = z.z1;
@@ -1143,6 +1145,29 @@ mod tests {
                 ..measured.clone()
             };
             assert!(s.validate().unwrap_err().contains("thruster_time_constant"));
+        }
+    }
+
+    #[test]
+    fn bandwidths_are_checked_and_the_bad_element_named() {
+        let presets = [
+            ControllerSettings::default().for_noisy_measurements(),
+            ControllerSettings::default().for_the_real_robot(),
+        ];
+        for s in &presets {
+            assert_eq!(s.validate(), Ok(()));
+        }
+        for bad in [-1.0, BANDWIDTH_MAX * 1.5, f64::NAN, f64::INFINITY] {
+            let mut s = presets[0].clone();
+            s.observer_bandwidth[2] = bad;
+            let e = s.validate().unwrap_err();
+            assert!(e.starts_with("observer_bandwidth[3] = "), "{e}");
+            let s = ControllerSettings {
+                sta_bandwidth: bad,
+                ..presets[1].clone()
+            };
+            let e = s.validate().unwrap_err();
+            assert!(e.starts_with("sta_bandwidth = "), "{e}");
         }
     }
 
