@@ -532,7 +532,7 @@ fn thruster_lag_settles_through_the_packaged_fmus() {
 /// every force within 50 N, all values finite.
 #[test]
 fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
-    use aiauv_controller_model::controller::{NOISE_OBSERVER_BANDWIDTH, NOISE_STA_BANDWIDTH};
+    use aiauv_controller_model::controller::ControllerSettings;
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
     let real = |c: &str, v: String, x: f64| (c.to_string(), v, ParamValue::Real(x));
@@ -545,23 +545,21 @@ fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
         let std = if i < 6 { 1e-4 } else { 1e-5 };
         noise.push(real("plant", format!("xi_noise_std[{}]", i + 1), std));
     }
-    let mut settings = Vec::new();
-    for i in 0..14 {
-        let w = NOISE_OBSERVER_BANDWIDTH[match i {
-            0..3 => 0,
-            3..6 => 1,
-            _ => 2,
-        }];
-        settings.push(real(
-            "controller",
-            format!("observer_bandwidth[{}]", i + 1),
-            w,
-        ));
-    }
+    // The FMU parameters of the settings the Rust loop tests.
+    let preset = ControllerSettings::default().for_noisy_measurements();
+    let mut settings: Vec<_> = (0..14)
+        .map(|i| {
+            real(
+                "controller",
+                format!("observer_bandwidth[{}]", i + 1),
+                preset.observer_bandwidth[i],
+            )
+        })
+        .collect();
     settings.push(real(
         "controller",
         "sta_bandwidth".to_string(),
-        NOISE_STA_BANDWIDTH,
+        preset.sta_bandwidth,
     ));
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
         for with_settings in [false, true] {
@@ -712,18 +710,19 @@ fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
 /// orderings, with every force within its limit.
 #[test]
 fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
-    use aiauv_controller_model::controller::{
-        REAL_ROBOT_MAX_RATE, REAL_ROBOT_MAX_SPEED, REAL_ROBOT_STA_BANDWIDTH,
-        REAL_ROBOT_WEIGHT_BASE_LINEAR,
-    };
+    use aiauv_controller_model::controller::{AntiWindup, ControllerSettings};
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
+    // The FMU parameters of the settings the Rust loop tests
+    // (`anti_windup` 2 is AntiWindup::HoldAlpha).
+    let preset = ControllerSettings::default().for_the_real_robot();
+    assert_eq!(preset.anti_windup, AntiWindup::HoldAlpha);
     let real = |c: &str, x: f64| ("controller".to_string(), c.to_string(), ParamValue::Real(x));
     let settings = [
-        real("sta_bandwidth", REAL_ROBOT_STA_BANDWIDTH),
-        real("ik_max_speed", REAL_ROBOT_MAX_SPEED),
-        real("ik_max_rate", REAL_ROBOT_MAX_RATE),
-        real("ik_weight_base_linear", REAL_ROBOT_WEIGHT_BASE_LINEAR),
+        real("sta_bandwidth", preset.sta_bandwidth),
+        real("ik_max_speed", preset.reference.max_speed),
+        real("ik_max_rate", preset.reference.max_rate),
+        real("ik_weight_base_linear", preset.reference.weight_base_linear),
         (
             "controller".to_string(),
             "anti_windup".to_string(),
