@@ -126,8 +126,7 @@ pub fn run_with(
     inputs.current_ned = *current;
     let n = (t_end / h).round() as usize;
     let n5 = n.saturating_sub((5.0 / h).round() as usize);
-    // Per step: time, ee inside the band, |xi - xi_d|, ee position and angle errors.
-    let mut rows: Vec<(f64, bool, Vec14, f64, f64)> = Vec::with_capacity(n);
+    let mut rows: Vec<Row> = Vec::with_capacity(n);
     let mut ep = Episode {
         t_s: None,
         err_after: None,
@@ -213,28 +212,32 @@ pub fn run_with(
     }
     (ep.p2p_last5, ep.tv_last5) = applied_window.p2p_and_tv(5.0);
     (ep.p2p_commanded_last5, ep.tv_commanded_last5) = commanded_window.p2p_and_tv(5.0);
-    ep.err_last5 = rows[n5.min(rows.len())..]
-        .iter()
-        .fold(Vec14::zeros(), |a, r| a.sup(&r.2));
-    ep.ee_last5 = rows[n5.min(rows.len())..]
-        .iter()
-        .fold((0.0, 0.0), |(p, a), r| (r.3.max(p), r.4.max(a)));
-    ep.t_s = match rows.iter().rposition(|r| !r.1) {
-        None => Some(0.0),
-        Some(i) if i + 1 < rows.len() => Some(rows[i + 1].0),
+    (ep.err_last5, ep.ee_last5) = largest(&rows[n5.min(rows.len())..]);
+    // Settled from the row after the last one outside the band.
+    let settled_from = match rows.iter().rposition(|r| !r.1) {
+        None => Some(0),
+        Some(i) if i + 1 < rows.len() => Some(i + 1),
         _ => None,
     };
-    ep.err_after = ep.t_s.map(|ts| {
-        rows.iter()
-            .filter(|r| r.0 >= ts)
-            .fold(Vec14::zeros(), |a, r| a.sup(&r.2))
-    });
-    ep.ee_after = ep.t_s.map(|ts| {
-        rows.iter()
-            .filter(|r| r.0 >= ts)
-            .fold((0.0, 0.0), |(p, a), r| (r.3.max(p), r.4.max(a)))
-    });
+    ep.t_s = settled_from.map(|k| rows[k].0);
+    if let Some(k) = settled_from {
+        let (err, ee) = largest(&rows[k..]);
+        (ep.err_after, ep.ee_after) = (Some(err), Some(ee));
+    }
     ep
+}
+
+/// Per step: time, end effector inside the band, |xi - xi_d|, end-effector
+/// position and angle errors.
+type Row = (f64, bool, Vec14, f64, f64);
+
+/// The largest |xi - xi_d| per element and the largest end-effector
+/// position and angle errors over `rows`.
+fn largest(rows: &[Row]) -> (Vec14, (f64, f64)) {
+    rows.iter()
+        .fold((Vec14::zeros(), (0.0, 0.0)), |(e, (p, a)), r| {
+            (e.sup(&r.2), (r.3.max(p), r.4.max(a)))
+        })
 }
 
 /// Per-thruster range and total variation of a thrust signal over a window.
