@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{138ef00b-b875-8f04-abba-7b72d4525c2a}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{31faf454-297e-8110-8374-92ec158ed751}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1120,6 +1120,9 @@
     </ScalarVariable>
     <ScalarVariable name="sta_bandwidth" valueReference="355" description="For measurement noise: largest gain omega_c of the super-twisting algorithm on every channel; near the sliding surface it becomes a PI of proportional gain omega_c (alpha held) instead of a step that zeroes sigma at once. 0 (default) = the paper&apos;s algorithm" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_level_gain" valueReference="356" description="Gain k_l of the IK null-space levelling term: while the largest thrust is above half of thrust_max (full gain at 0.8), the reference descends the robot&apos;s hydrostatic potential in the end-effector task&apos;s null space, so the body takes a shape whose restoring moments the thrusters can hold (the rate is k_l W^-1 g(xi_d) / (W BG)). 0 (default) = off" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>

@@ -19,7 +19,9 @@ use crate::allocation::{
 use crate::control_law::{commanded_acceleration, generalized_force_with, pd_term};
 use crate::linalg::CholeskyFactor;
 use crate::observer::{ObserverGains, SlidingModeObserver};
-use crate::reference::{ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi};
+use crate::reference::{
+    ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi, level_weight,
+};
 use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::types::Mat14;
 use crate::types::{Joints, N_DOF, Thrusts, Vec14};
@@ -256,6 +258,11 @@ pub const REAL_ROBOT_MAX_RATE: f64 = 0.05;
 /// limits. The angular weight stays 20: a lower one lost every bent roll
 /// offset (the base must then roll against the restoring moment).
 pub const REAL_ROBOT_WEIGHT_BASE_LINEAR: f64 = 5.0;
+/// `ik_level_gain` of the real-robot settings [1/s] (default 0): the
+/// reference levels the body while the thrusters are loaded beyond half
+/// their limit. 2 settled the same combined offsets as 4, 4 with 2-6x
+/// smaller after-settling errors.
+pub const REAL_ROBOT_LEVEL_GAIN: f64 = 4.0;
 
 /// The measurement-noise settings of README "Measurement noise": observer
 /// bandwidths 5 rad/s on x, y, z and 10 rad/s on the angles and joints, the
@@ -285,7 +292,8 @@ impl ControllerSettings {
     /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha only, the
     /// CLIK's end-effector speed and rate limits lowered to
     /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`], and its base
-    /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`].
+    /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`], and its levelling
+    /// on at [`REAL_ROBOT_LEVEL_GAIN`].
     pub fn for_the_real_robot(self) -> Self {
         let mut s = Self {
             sta_bandwidth: REAL_ROBOT_STA_BANDWIDTH,
@@ -295,6 +303,7 @@ impl ControllerSettings {
         s.reference.max_speed = REAL_ROBOT_MAX_SPEED;
         s.reference.max_rate = REAL_ROBOT_MAX_RATE;
         s.reference.weight_base_linear = REAL_ROBOT_WEIGHT_BASE_LINEAR;
+        s.reference.level_gain = REAL_ROBOT_LEVEL_GAIN;
         s
     }
 
@@ -597,6 +606,9 @@ pub struct MeasuredForces {
 pub struct Controller {
     pub settings: ControllerSettings,
     robot: Robot,
+    /// k_l / (W BG) [1/(N.m.s)]: the levelling gain over the model's
+    /// righting moment scale (0 without a righting moment, cg_below_cb <= 0).
+    level_coefficient: f64,
     gains: ObserverGains<N_DOF>,
     state: Option<ControllerState>,
     output: ControllerOutput,
@@ -621,9 +633,16 @@ impl Controller {
             &settings.observer_l,
             &observer_band(&settings.observer_l, &settings.observer_bandwidth),
         );
+        let righting = robot.total_mass() * settings.params.gravity * settings.params.cg_below_cb;
+        let level_coefficient = if righting > 0.0 {
+            settings.reference.level_gain / righting
+        } else {
+            0.0
+        };
         Ok(Self {
             settings,
             robot,
+            level_coefficient,
             gains,
             state: None,
             output: ControllerOutput::zero(),
@@ -862,9 +881,12 @@ impl Controller {
         // h x1_d_dot, 3x the after-settling base errors of the default
         // scenario.)
         let r_now = st.reference.signals();
+        // The thrust load of the last output turns the levelling on.
+        let load = st.sent[0].fixed_rows::<7>(0).amax() / s.allocation.thrust_max;
+        let level = self.level_coefficient * level_weight(load);
         let reference_status = st
             .reference
-            .advance(&self.robot, setpoint, &s.reference, h)
+            .advance(&self.robot, setpoint, &s.reference, level, h)
             .map_err(|_| StepError::EulerSingularity {
                 what: "reference",
                 theta: st.reference.xi_d[4],

@@ -50,6 +50,12 @@ pub trait EndEffectorKinematics {
     fn ee_pose_and_jacobian(&self, c: &Config) -> (Isometry3<f64>, Mat6x14) {
         (self.ee_pose(c), self.ee_jacobian(&c.q))
     }
+    /// The restoring (gravity and buoyancy) generalized force g(xi) of eq (1)
+    /// in zeta coordinates, the gradient of the hydrostatic potential; None
+    /// for a kinematic model without one (the levelling term is then off).
+    fn restoring_force(&self, _c: &Config) -> Option<Vec14> {
+        None
+    }
 }
 
 impl EndEffectorKinematics for Robot {
@@ -58,6 +64,9 @@ impl EndEffectorKinematics for Robot {
     }
     fn ee_jacobian(&self, q: &Joints) -> Mat6x14 {
         self.end_effector_jacobian(q)
+    }
+    fn restoring_force(&self, c: &Config) -> Option<Vec14> {
+        Some(self.bias(&aiauv_dynamics::State::at_rest(*c), &Vector3::zeros()))
     }
     /// One pass of forward kinematics instead of two: the pose is read off
     /// the Jacobian's base block ([`ee_pose_from_jacobian`]), which the
@@ -134,6 +143,30 @@ pub struct ReferenceSettings {
     pub bend_min: f64,
     /// Shape the barrier bends a straight body into (its direction only).
     pub bend_shape: Joints,
+    /// Gain k_l [1/s] of the null-space levelling term (0 = off): while the
+    /// thrusters are loaded (see [`level_weight`]), the reference descends
+    /// the robot's hydrostatic potential V(xi_d) in the task's null space,
+    /// so the end effector keeps its pose while the body takes a shape whose
+    /// restoring moments the thrusters need not hold. Near-straight shapes
+    /// have little roll authority: 1.2 N.m of restoring roll moment
+    /// saturated two thrusters at 50 N in a reachable-looking pose.
+    pub level_gain: f64,
+}
+
+/// Thrust load (largest |thrust| / thrust_max of the last output) at which
+/// the levelling term starts, and at which it has its full gain: at rest in
+/// the default scenario the load is 0.3, so the term is off there and the
+/// reference settles; a thruster held near its limit (a pose whose
+/// restoring moments it cannot hold, a strong current) turns it on.
+pub const LEVEL_LOAD_ON: f64 = 0.5;
+pub const LEVEL_LOAD_FULL: f64 = 0.8;
+
+/// Weight in [0, 1] of the levelling term at thrust `load`: a C1 smoothstep
+/// from [`LEVEL_LOAD_ON`] to [`LEVEL_LOAD_FULL`], so the reference's
+/// acceleration does not step as the load crosses the band.
+pub fn level_weight(load: f64) -> f64 {
+    let x = ((load - LEVEL_LOAD_ON) / (LEVEL_LOAD_FULL - LEVEL_LOAD_ON)).clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
 }
 
 /// Largest bending rate of the barrier [rad/s, norm over the joints]: from
@@ -164,6 +197,7 @@ impl Default for ReferenceSettings {
             bend_gain: BEND_GAIN_DEFAULT,
             bend_min: BEND_MIN_DEFAULT,
             bend_shape: Joints::from_column_slice(&aiauv_dynamics::scenario::XI0[6..14]),
+            level_gain: 0.0,
         }
     }
 }
@@ -198,6 +232,7 @@ impl ReferenceSettings {
             ("ik_gain_orientation", self.gain_orientation),
             ("ik_nullspace_gain", self.nullspace_gain),
             ("ik_bend_gain", self.bend_gain),
+            ("ik_level_gain", self.level_gain),
             ("ik_bend_min", self.bend_min),
         ];
         for (n, x) in nonneg {
@@ -308,12 +343,15 @@ impl ReferenceState {
         }
     }
 
-    /// The damped least-squares CLIK velocity zeta_ik for the set-point.
+    /// The damped least-squares CLIK velocity zeta_ik for the set-point;
+    /// `level` [1/(N.m.s)] is the levelling coefficient (the gain k_l, its
+    /// load weight, over the righting moment scale W BG; 0 = off).
     pub fn clik_velocity<K: EndEffectorKinematics>(
         &mut self,
         kin: &K,
         setpoint: &Isometry3<f64>,
         s: &ReferenceSettings,
+        level: f64,
     ) -> (Vec14, ReferenceStatus) {
         let config = self.config();
         let (ee, j) = kin.ee_pose_and_jacobian(&config);
@@ -399,6 +437,17 @@ impl ReferenceState {
                 z0[6 + i] += rate * d[i];
             }
         }
+        // Levelling: descend the hydrostatic potential V(xi_d) in the task's
+        // null space, z0 += -level W^-1 g(xi_d) (g = dV/dzeta, the restoring
+        // force of eq (1); the base's linear part is left out: it would only
+        // move a robot that is not neutral up or down).
+        if level > 0.0
+            && let Some(g) = kin.restoring_force(&config)
+        {
+            for i in 3..N_DOF {
+                z0[i] -= level * w_inv[i] * g[i];
+            }
+        }
         // Zero (every joint below its activation angle, the usual case): so
         // is its projection, up to the sign of zero.
         let zeta_ns = if z0.iter().all(|&x| x == 0.0) {
@@ -416,12 +465,14 @@ impl ReferenceState {
     }
 
     /// Advance the reference over `h` (sub-stepped so that every sub-step is at
-    /// most T_f / 20, which keeps the explicit filter accurate).
+    /// most T_f / 20, which keeps the explicit filter accurate); `level` as
+    /// in [`Self::clik_velocity`], held over the step.
     pub fn advance<K: EndEffectorKinematics>(
         &mut self,
         kin: &K,
         setpoint: &Isometry3<f64>,
         s: &ReferenceSettings,
+        level: f64,
         h: f64,
     ) -> Result<ReferenceStatus, String> {
         let n = ((h / (0.05 * s.filter_time_constant)).ceil() as usize).clamp(1, 10_000);
@@ -437,7 +488,7 @@ impl ReferenceState {
                     eta2_d[1]
                 ));
             }
-            let (zeta_ik, st) = self.clik_velocity(kin, setpoint, s);
+            let (zeta_ik, st) = self.clik_velocity(kin, setpoint, s, level);
             status = st;
             let acc = (zeta_ik - self.zeta_d) * (wf * wf) - self.zeta_d_dot * (2.0 * wf);
             // Semi-implicit Euler: stable for wf dt < 2, here wf dt <= 0.05.
@@ -559,7 +610,7 @@ mod tests {
             }
             // The kinematic robot moves with the reference velocity held over the step.
             robot.step(&r.zeta_d, h);
-            let st = r.advance(&chain, &target, s, h).unwrap();
+            let st = r.advance(&chain, &target, s, 0.0, h).unwrap();
             out.max_damping = out.max_damping.max(st.damping);
             let sig = r.signals();
             out.max_joint = out.max_joint.max(r.xi_d.fixed_rows::<8>(6).amax());
@@ -663,6 +714,78 @@ mod tests {
     }
 
     #[test]
+    fn levelling_lowers_the_potential_and_keeps_the_end_effector() {
+        // A bent, tilted shape where the thrusters must hold 1.2 N.m of
+        // restoring roll moment; the set-point is its own end-effector pose,
+        // so without levelling the reference stays put. With it, the
+        // potential (the dynamics library's potential_energy, not the
+        // restoring force the term uses) falls and the end effector stays.
+        let robot = Robot::new(&aiauv_dynamics::Params::default()).unwrap();
+        let mut xi0 = bent_xi();
+        xi0.fixed_rows_mut::<3>(3)
+            .copy_from(&Vector3::new(-0.025, -0.018, -0.012));
+        xi0.fixed_rows_mut::<8>(6)
+            .copy_from_slice(&[0.233, -0.426, 0.505, 0.421, -0.297, -0.237, 0.516, 0.438]);
+        let sp = robot.end_effector_pose(&config_from_xi(&xi0));
+        let s = ReferenceSettings::default();
+        let p = robot.params();
+        let level = 4.0 / (robot.total_mass() * p.gravity * p.cg_below_cb);
+        let v0 = robot.potential_energy(&config_from_xi(&xi0));
+        let mut still = ReferenceState::new(&xi0);
+        let mut levelled = ReferenceState::new(&xi0);
+        for _ in 0..2000 {
+            still.advance(&robot, &sp, &s, 0.0, 1e-3).unwrap();
+            levelled.advance(&robot, &sp, &s, level, 1e-3).unwrap();
+        }
+        assert!((still.xi_d - xi0).amax() < 1e-12);
+        let v = robot.potential_energy(&levelled.config());
+        let moved = (levelled.xi_d - xi0).fixed_rows::<8>(6).amax();
+        assert!(v < v0 - 0.05, "V {v0} -> {v} J");
+        assert!(moved > 0.01, "joints moved {moved} rad");
+        // The end effector strays while the body moves (the zeta_d filter
+        // lags the projection; measured 4.1e-3 m, rad), then, levelling off,
+        // returns at the CLIK's rate exp(-K t), K = 0.5 /s: after 5 s at
+        // most 4.1e-3 e^-2.5 = 3.4e-4 (measured 1.9e-4).
+        let e = pose_error(&robot.end_effector_pose(&levelled.config()), &sp);
+        assert!(e.amax() < 5e-3, "ee strayed {}", e.amax());
+        let shape = levelled.xi_d;
+        for _ in 0..5000 {
+            levelled.advance(&robot, &sp, &s, 0.0, 1e-3).unwrap();
+        }
+        let e = pose_error(&robot.end_effector_pose(&levelled.config()), &sp);
+        assert!(e.amax() < 3.4e-4, "ee error {} after 5 s", e.amax());
+        assert!(robot.potential_energy(&levelled.config()) < v0 - 0.05);
+        let levelled = shape;
+        // The base restoring moments the thrusters hold fall: roll, their
+        // weak axis, -1.18 -> -0.96 N.m in these 2 s, pitch -2.49 -> -2.30.
+        let g = |xi: &Vec14| robot.restoring_force(&config_from_xi(xi)).unwrap();
+        let (m0, m) = (g(&xi0), g(&levelled));
+        assert!(
+            m[3].abs() < 0.85 * m0[3].abs(),
+            "roll {} -> {}",
+            m0[3],
+            m[3]
+        );
+        assert!(m[4].abs() < m0[4].abs(), "pitch {} -> {}", m0[4], m[4]);
+    }
+
+    #[test]
+    fn the_levelling_weight_is_a_smooth_step_of_the_load() {
+        assert_eq!(level_weight(0.0), 0.0);
+        assert_eq!(level_weight(LEVEL_LOAD_ON), 0.0);
+        assert_eq!(level_weight(LEVEL_LOAD_FULL), 1.0);
+        assert_eq!(level_weight(1.0), 1.0);
+        let mid = 0.5 * (LEVEL_LOAD_ON + LEVEL_LOAD_FULL);
+        assert!((level_weight(mid) - 0.5).abs() < 1e-12);
+        let mut last = 0.0;
+        for k in 0..=1000 {
+            let w = level_weight(k as f64 * 1e-3);
+            assert!(w >= last && w - last < 5e-3, "load {}", k as f64 * 1e-3);
+            last = w;
+        }
+    }
+
+    #[test]
     fn arm_only_singularity_is_damped() {
         // Straight robot, base practically frozen: the joints alone cannot
         // move the head tip along x or roll it, J W^-1 J^T is singular.
@@ -680,7 +803,7 @@ mod tests {
             ..ReferenceSettings::default()
         };
         let mut r = ReferenceState::new(&xi0);
-        let (zeta, st) = r.clik_velocity(&chain, &sp, &s);
+        let (zeta, st) = r.clik_velocity(&chain, &sp, &s, 0.0);
         assert!(st.s2_min < 1e-9, "s2_min = {}", st.s2_min);
         assert!(st.damping > 0.9 * s.damping_max);
         assert!(zeta.iter().all(|x| x.is_finite()));

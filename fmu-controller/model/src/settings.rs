@@ -210,6 +210,7 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     s.thruster_time_constant = r[vr::THRUSTER_TIME_CONSTANT];
     s.observer_bandwidth = v14(vr::OBSERVER_BANDWIDTH);
     s.sta_bandwidth = r[vr::STA_BANDWIDTH];
+    s.reference.level_gain = r[vr::IK_LEVEL_GAIN];
     s.allocation = AllocationSettings {
         thrust_max: s.params.thrust_max,
         tau_q_max: Joints::from(s.params.tau_q_max),

@@ -59,7 +59,9 @@ pub mod vr {
     /// Measurement-noise mode: `observer_bandwidth[1..14]`, `sta_bandwidth`.
     pub const OBSERVER_BANDWIDTH: usize = THRUSTER_TIME_CONSTANT + 1;
     pub const STA_BANDWIDTH: usize = OBSERVER_BANDWIDTH + 14;
-    pub const N_REAL: usize = STA_BANDWIDTH + 1;
+    /// Reference levelling: `ik_level_gain`.
+    pub const IK_LEVEL_GAIN: usize = STA_BANDWIDTH + 1;
+    pub const N_REAL: usize = IK_LEVEL_GAIN + 1;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -544,6 +546,19 @@ pub(crate) fn build_info() -> ModelInfo {
         Fixed,
         Some(d.sta_bandwidth),
         Some("rad/s"),
+    );
+    b.expect_real_at(vr::IK_LEVEL_GAIN, "ik_level_gain");
+    b.real(
+        "ik_level_gain".to_string(),
+        "Gain k_l of the IK null-space levelling term: while the largest thrust is above half of thrust_max \
+         (full gain at 0.8), the reference descends the robot's hydrostatic potential in the end-effector \
+         task's null space, so the body takes a shape whose restoring moments the thrusters can hold \
+         (the rate is k_l W^-1 g(xi_d) / (W BG)). 0 (default) = off"
+            .to_string(),
+        Parameter,
+        Fixed,
+        Some(d.reference.level_gain),
+        Some("1/s"),
     );
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 

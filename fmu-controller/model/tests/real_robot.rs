@@ -10,9 +10,11 @@
 mod common;
 
 use aiauv_controller_model::controller::ControllerSettings;
+use aiauv_controller_model::reference::ReferenceSettings;
+use aiauv_controller_model::types::Vec14;
 use aiauv_dynamics::Params;
-use common::episode::{Conditions, Episode, run_offsets, run_with, single_axis_offsets};
-use common::{default_scenario, system_settings};
+use common::episode::{Conditions, Episode, run, run_offsets, run_with, single_axis_offsets};
+use common::{default_scenario, setpoint_offset, system_settings};
 use nalgebra::Vector3;
 
 const H: f64 = 1e-3;
@@ -90,10 +92,14 @@ fn a_half_metre_per_second_current_from_eight_directions() {
     // With the paper's settings 4 of the 8 directions (90, 135, 270, 315
     // deg) lose the pose within a second: the back-calculation writes the
     // coupled deficit of the clipped thrusters into v. With the real-robot
-    // settings all 8 settle at 14.66 s in Jacobi (worst 1.01x Table 3), 7 in
-    // Gauss-Seidel: 315 deg still loses the pose (thrusters and joint motors
-    // at their limits from 25 ms on; the case is at the edge: with the base
-    // linear weight at 20 or 1 it is Jacobi that loses it).
+    // settings all 8 settle at 14.56-14.66 s in both orderings. (Before the
+    // levelling, Gauss-Seidel lost 315 deg: thrusters and joint motors at
+    // their limits from 25 ms on.) Where the current keeps the thrusters
+    // above half their limit (90, 135, 270, 315 deg) the levelling goes on
+    // reshaping the body after the end effector has settled, and the joints
+    // and base lag their still-moving reference by 22-38x Table 3's
+    // after-settling errors (at most 1.01x in the other four directions and
+    // without levelling); the end effector stays within 1 mm / 1 mrad.
     let (xi0, sp) = default_scenario();
     let paper = run_with(
         &xi0,
@@ -110,9 +116,6 @@ fn a_half_metre_per_second_current_from_eight_directions() {
     for jacobi in [false, true] {
         for k in 0..8 {
             let deg = 45.0 * k as f64;
-            if !jacobi && deg == 315.0 {
-                continue;
-            }
             let e = run_with(
                 &xi0,
                 &sp,
@@ -127,7 +130,11 @@ fn a_half_metre_per_second_current_from_eight_directions() {
             show(&label, &e);
             assert_settles(&label, &e, 15.5);
             let r = e.worst_table3_ratio().unwrap();
-            assert!(r <= 10.0, "{label}: worst / Table 3 = {r}");
+            let loaded = [90.0, 135.0, 270.0, 315.0].contains(&deg);
+            assert!(
+                r <= if loaded { 40.0 } else { 1.1 },
+                "{label}: worst / Table 3 = {r}"
+            );
         }
     }
 }
@@ -179,6 +186,59 @@ fn single_axis_offsets_with_the_real_robot_settings() {
         println!("jacobi {jacobi}: slowest t_s {slowest:.2} s");
         for (label, e) in &results {
             assert_settles(label, e, 60.0);
+        }
+    }
+}
+
+#[test]
+fn combined_offsets_that_need_the_levelling() {
+    // Four of the 20 seeded combined offsets of studies/real-robot.toml
+    // (bent start) that did not settle within 60 s before the levelling, in
+    // either ordering: their end-effector orientations need a base roll or
+    // a shape whose restoring roll moment (1.2 N.m) the thrusters, with
+    // little roll authority in these shapes, cannot hold (two at 50 N from
+    // 8 s on, 0.1 rad off; the last one then lost the pose at 34 s). With
+    // the levelling they settle at 13.7-37.0 s, largest command 35-50 N.
+    let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
+    let offsets = [
+        ([-0.263, -0.015, 0.010], [-0.228, 0.296, 0.216]),
+        ([-0.498, -0.514, -0.630], [-0.261, 0.252, 0.040]),
+        ([0.115, -0.204, -0.075], [-0.167, 0.158, 0.225]),
+        ([0.574, 0.549, 0.456], [-0.128, 0.270, 0.307]),
+    ];
+    let without = ControllerSettings {
+        reference: ReferenceSettings {
+            level_gain: 0.0,
+            ..real().reference
+        },
+        ..real()
+    };
+    let (dp, de) = offsets[0];
+    let e = run(
+        &bent,
+        &setpoint_offset(&bent, dp, de),
+        without,
+        &Params::default(),
+        H,
+        60.0,
+        false,
+    );
+    show("without the levelling", &e);
+    assert!(e.t_s.is_none(), "settled without the levelling");
+    for jacobi in [false, true] {
+        for (dp, de) in offsets {
+            let e = run(
+                &bent,
+                &setpoint_offset(&bent, dp, de),
+                real(),
+                &Params::default(),
+                H,
+                60.0,
+                jacobi,
+            );
+            let label = format!("{dp:?} {de:?}, jacobi {jacobi}");
+            show(&label, &e);
+            assert_settles(&label, &e, 40.0);
         }
     }
 }
