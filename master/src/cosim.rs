@@ -47,6 +47,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use aiauv_controller_model::presets::{ParameterValue, Preset};
 use fmi2_export::Model as _;
 
 use aiauv_system::{CONTROLLER_ID, PLANT_ID, ParamValue, SystemDescription};
@@ -57,6 +58,24 @@ use crate::fmu::{Causality, Fmu, Slave, SlaveTiming, install_logger};
 use crate::progress::Progress;
 use crate::schedule::{AppliedChange, Schedule, TimedSet};
 use crate::wiring::{self, Recording, StartValues, Transfer, apply_transfers_into, record};
+
+/// The FMU parameters of a controller settings preset
+/// ([`aiauv_controller_model::presets::Preset`]) as start-value overrides of
+/// the system's `controller` component, to go before any other override.
+pub fn preset_overrides(preset: Preset) -> Vec<(String, String, ParamValue)> {
+    preset
+        .parameters()
+        .into_iter()
+        .map(|(name, value)| {
+            let v = match value {
+                ParameterValue::Real(x) => ParamValue::Real(x),
+                ParameterValue::Integer(x) => ParamValue::Integer(x),
+                ParameterValue::Boolean(x) => ParamValue::Boolean(x),
+            };
+            (aiauv_system::CONTROLLER.to_string(), name.to_string(), v)
+        })
+        .collect()
+}
 
 /// What to run.
 #[derive(Clone, Debug)]

@@ -8,8 +8,9 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
+use aiauv_controller_model::presets::Preset;
 use aiauv_master::analysis::SettleCriterion;
-use aiauv_master::cosim::{Ordering, RunOptions};
+use aiauv_master::cosim::{Ordering, RunOptions, preset_overrides};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
 use aiauv_master::schedule::TimedSet;
@@ -37,6 +38,14 @@ enum Command {
     Case(CaseCmd),
     /// Run the scenario for several communication steps; write step_study.md.
     StepStudy(StepStudyCmd),
+    /// List the controller's settings presets and the FMU parameters each sets.
+    ///
+    /// With NAME, only that preset's parameters, one component.variable=value
+    /// per line (what `--preset NAME` sets).
+    Presets {
+        /// A preset's name, e.g. real-robot.
+        name: Option<String>,
+    },
     /// Write aiauv_tracking.ssp and OspSystemStructure.xml beside the packaged FMUs.
     System {
         /// Folder of the packaged FMUs [default: target/fmu].
@@ -54,6 +63,11 @@ struct RunArgs {
     /// The .ssp or .ssd to run [default: target/fmu/aiauv_tracking.ssp].
     #[arg(long, value_name = "FILE")]
     system: Option<PathBuf>,
+    /// Start from a controller settings preset: real-robot or
+    /// noisy-measurements (`aiauv-master presets` lists what each sets).
+    /// Its parameters are set before every --set, which may change them.
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    preset: Option<Preset>,
     /// Extra start value, e.g. --set controller.L[1]=8 (repeatable).
     #[arg(long = "set", value_name = "C.V=X", value_parser = parse_set)]
     set: Vec<(String, String, ParamValue)>,
@@ -152,6 +166,16 @@ fn number(s: &str) -> Result<f64, String> {
     s.trim()
         .parse::<f64>()
         .map_err(|_| format!("'{s}' is not a number"))
+}
+
+fn parse_preset(s: &str) -> Result<Preset, String> {
+    Preset::from_name(s.trim()).ok_or_else(|| {
+        let names: Vec<_> = Preset::ALL.iter().map(|p| p.name()).collect();
+        format!(
+            "'{s}' is not a preset; expected one of {}",
+            names.join(", ")
+        )
+    })
 }
 
 fn parse_set(s: &str) -> Result<(String, String, ParamValue), String> {
@@ -310,7 +334,8 @@ impl RunArgs {
         };
         let mut o = RunOptions::new(system);
         o.stop = self.stop;
-        o.overrides = self.set;
+        o.overrides = self.preset.map(preset_overrides).unwrap_or_default();
+        o.overrides.extend(self.set);
         o.set_at = self.set_at;
         o.check_fresh = !self.no_fresh_check;
         o.ordering = self.ordering;
@@ -458,6 +483,26 @@ fn cmd_step_study(a: StepStudyCmd) -> Result<(), MasterError> {
     Ok(())
 }
 
+fn cmd_presets(name: Option<String>) -> Result<(), MasterError> {
+    match name {
+        Some(n) => {
+            let p = parse_preset(&n).map_err(MasterError::Usage)?;
+            for (c, v, x) in preset_overrides(p) {
+                println!("{c}.{v}={x}");
+            }
+        }
+        None => {
+            for p in Preset::ALL {
+                println!("{}: {}", p.name(), p.description());
+                for (c, v, x) in preset_overrides(p) {
+                    println!("  {c}.{v}={x}");
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 fn cmd_system(fmu_dir: Option<PathBuf>) -> Result<(), MasterError> {
     let dir = fmu_dir.unwrap_or_else(aiauv_system::layout::fmu_dir);
     let written = system::write_system_files(&dir).map_err(|e| match e {
@@ -486,6 +531,7 @@ fn main() -> ExitCode {
         },
         Command::Scenario(a) => cmd_scenario(a, command),
         Command::StepStudy(a) => cmd_step_study(a),
+        Command::Presets { name } => cmd_presets(name),
         Command::System { fmu_dir } => cmd_system(fmu_dir),
     };
     match result {

@@ -274,3 +274,74 @@ fn bad_timed_changes_exit_2_with_a_message() {
         assert!(p.stdout.is_empty(), "case {change}: no JSON");
     }
 }
+
+/// `--preset NAME` sets what `aiauv-master presets NAME` lists, before any
+/// `--set`: a case with the preset equals the case with those values spelt
+/// out, a later `--set` wins, and an unknown name exits 2 naming the presets.
+#[test]
+fn a_preset_is_its_listed_parameters() {
+    let listed = master().args(["presets", "real-robot"]).output().unwrap();
+    assert!(listed.status.success());
+    let lines: Vec<String> = String::from_utf8(listed.stdout)
+        .unwrap()
+        .lines()
+        .map(str::to_string)
+        .collect();
+    assert!(
+        lines.contains(&"controller.ik_level_gain=4.0".to_string()),
+        "{lines:?}"
+    );
+    assert!(
+        lines.contains(&"controller.anti_windup=2".to_string()),
+        "{lines:?}"
+    );
+    let case = |args: &[String]| {
+        let p = master()
+            .args([
+                "case",
+                "--stop",
+                "1",
+                "--ee-offset",
+                "0.3,0,0,0,0,0",
+                "--system",
+            ])
+            .arg(common::ssp())
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        let json = String::from_utf8(p.stdout).unwrap();
+        // Everything but the wall times, which differ run to run.
+        json.split(',')
+            .filter(|f| !f.contains("wall_time") && !f.contains("loop_time"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let named = case(&["--preset".into(), "real-robot".into()]);
+    let spelt: Vec<String> = lines
+        .iter()
+        .flat_map(|l| ["--set".to_string(), l.clone()])
+        .collect();
+    assert_eq!(named, case(&spelt));
+    assert_ne!(named, case(&[]), "the preset changed nothing");
+    let overridden = case(&[
+        "--preset".into(),
+        "real-robot".into(),
+        "--set".into(),
+        "controller.ik_max_speed=0.1".into(),
+    ]);
+    assert_ne!(named, overridden, "--set after --preset did not win");
+
+    let p = master()
+        .args(["case", "--stop", "0.01", "--preset", "paper", "--system"])
+        .arg(common::ssp())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert_eq!(p.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("'paper' is not a preset; expected one of real-robot, noisy-measurements"),
+        "{stderr}"
+    );
+    no_panic(&stderr);
+}

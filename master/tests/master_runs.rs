@@ -4,7 +4,8 @@
 
 mod common;
 
-use aiauv_master::cosim::{RunOptions, run, steps_for};
+use aiauv_controller_model::presets::Preset;
+use aiauv_master::cosim::{RunOptions, preset_overrides, run, steps_for};
 use aiauv_master::error::MasterError;
 use aiauv_system::{
     Component, Connector, ConnectorKind, PLANT, ParamValue, Scenario, SystemDescription,
@@ -532,7 +533,6 @@ fn thruster_lag_settles_through_the_packaged_fmus() {
 /// every force within 50 N, all values finite.
 #[test]
 fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
-    use aiauv_controller_model::controller::ControllerSettings;
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
     let real = |c: &str, v: String, x: f64| (c.to_string(), v, ParamValue::Real(x));
@@ -546,21 +546,8 @@ fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
         noise.push(real("plant", format!("xi_noise_std[{}]", i + 1), std));
     }
     // The FMU parameters of the settings the Rust loop tests.
-    let preset = ControllerSettings::default().for_noisy_measurements();
-    let mut settings: Vec<_> = (0..14)
-        .map(|i| {
-            real(
-                "controller",
-                format!("observer_bandwidth[{}]", i + 1),
-                preset.observer_bandwidth[i],
-            )
-        })
-        .collect();
-    settings.push(real(
-        "controller",
-        "sta_bandwidth".to_string(),
-        preset.sta_bandwidth,
-    ));
+    let settings = preset_overrides(Preset::NoisyMeasurements);
+    assert_eq!(settings.len(), 15);
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
         for with_settings in [false, true] {
             let mut o = RunOptions::new(common::sensed_ssp());
@@ -703,32 +690,22 @@ fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
 /// real robot"): a 0.5 m/s current across the body (towards 90 deg) from the
 /// start, switched off at 20 s. With the paper's settings the robot loses
 /// its pose in the current (3.5 m off over 15-20 s in the study of
-/// master/README.md). With `sta_bandwidth` 10, `anti_windup` 2, the CLIK's
-/// limits at 0.03 m/s and 0.05 rad/s and `ik_weight_base_linear` 5 it holds
-/// the end effector within
+/// master/README.md). With the preset "real-robot" (`sta_bandwidth` 10,
+/// `anti_windup` 2, the CLIK's limits at 0.03 m/s and 0.05 rad/s,
+/// `ik_weight_base_linear` 5, `ik_level_gain` 4) it holds the end effector within
 /// 1 mm / 1 mrad over 15-20 s and again after the switch-off, in both
 /// orderings, with every force within its limit.
 #[test]
 fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
-    use aiauv_controller_model::controller::{AntiWindup, ControllerSettings};
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
-    // The FMU parameters of the settings the Rust loop tests
-    // (`anti_windup` 2 is AntiWindup::HoldAlpha).
-    let preset = ControllerSettings::default().for_the_real_robot();
-    assert_eq!(preset.anti_windup, AntiWindup::HoldAlpha);
-    let real = |c: &str, x: f64| ("controller".to_string(), c.to_string(), ParamValue::Real(x));
-    let settings = [
-        real("sta_bandwidth", preset.sta_bandwidth),
-        real("ik_max_speed", preset.reference.max_speed),
-        real("ik_max_rate", preset.reference.max_rate),
-        real("ik_weight_base_linear", preset.reference.weight_base_linear),
-        (
-            "controller".to_string(),
-            "anti_windup".to_string(),
-            ParamValue::Integer(2),
-        ),
-    ];
+    // The FMU parameters of the settings the Rust loop tests.
+    let settings = preset_overrides(Preset::RealRobot);
+    assert!(settings.contains(&(
+        "controller".to_string(),
+        "anti_windup".to_string(),
+        ParamValue::Integer(2)
+    )));
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
         for with_settings in [false, true] {
             let mut o = current_switched_off(40.0, 0.5, 90.0, 20.0);

@@ -151,13 +151,14 @@ class Store:
 
 
 def input_row(case) -> dict:
-    """The inputs of a case as columns: stop, step, ordering, start, settle, the timed
+    """The inputs of a case as columns: stop, step, ordering, start, system, preset (null
+    without one), settle, the timed
     changes (`set_at`: the master's --set-at values separated by spaces, null without
     any), the end-effector offset (ee_dx ... ee_dyaw, null when the scenario's set-point
     is used) and every FMU start value it sets."""
     i = case.inputs
     r = {"stop": i["stop"], "step": i["step"], "ordering": i["ordering"], "start": i["start"],
-         "system": i.get("system", "default"),
+         "system": i.get("system", "default"), "preset": i.get("preset"),
          "settle_position": i["settle"][0], "settle_orientation": i["settle"][1],
          "set_at": " ".join(set_at_args(i.get("set_at", []))) or None}  # fmt: skip
     off = i["ee_offset"]
@@ -169,7 +170,7 @@ def input_row(case) -> dict:
 
 def input_columns(study, variables) -> list[tuple[str, pa.DataType]]:
     cols = [("stop", pa.float64()), ("step", pa.float64()), ("ordering", pa.string()), ("start", pa.string()),
-            ("system", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64()),
+            ("system", pa.string()), ("preset", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64()),
             ("set_at", pa.string())]  # fmt: skip
     cols += [(f"ee_{a}", pa.float64()) for a in ("dx", "dy", "dz", "droll", "dpitch", "dyaw")]
     names: dict[str, pa.DataType] = {}

@@ -25,9 +25,12 @@ STARTS = ("bent", "straight")
 #: the system files a case can run: the plant's true xi, or its measured xi_measured, to the controller
 SYSTEMS = ("default", "sensed")
 EE_AXES = ("dx", "dy", "dz", "droll", "dpitch", "dyaw")
+#: the controller's settings presets (`aiauv-master presets`; a test checks the two agree)
+PRESETS = ("real-robot", "noisy-measurements")
 #: settings that are not FMU variables
 SPECIAL = (
-    ["stop", "step", "ordering", "start", "system", "settle", "set_at", "ee_offset", "ee.position", "ee.orientation"]
+    ["stop", "step", "ordering", "start", "system", "preset", "settle", "set_at", "ee_offset", "ee.position",
+     "ee.orientation"]
     + [f"ee.{a}" for a in EE_AXES]
 )
 STUDY_KEYS = ("name", "description")
@@ -62,6 +65,8 @@ class Case:
              "--settle", f"{i['settle'][0]!r},{i['settle'][1]!r}", "--start", i["start"]]  # fmt: skip
         if i["ee_offset"] is not None:
             a += ["--ee-offset", ",".join(repr(float(x)) for x in i["ee_offset"])]
+        if "preset" in i:
+            a += ["--preset", i["preset"]]  # before the --set values, which may change its parameters
         for k, v in i["set"].items():
             a += ["--set", f"{k}={format_value(v)}"]
         for change in set_at_args(i.get("set_at", [])):
@@ -260,6 +265,10 @@ class Validator:
             if value not in SYSTEMS:
                 bad(" or ".join(f'"{o}"' for o in SYSTEMS))
             return value
+        if key == "preset":
+            if value not in PRESETS:
+                bad(" or ".join(f'"{o}"' for o in PRESETS))
+            return value
         if key == "settle":
             if not isinstance(value, list) or len(value) != 2:
                 bad("[position m, orientation rad], both > 0")
@@ -370,7 +379,7 @@ def _settings(inputs_flat: dict) -> dict:
     fmu = {}
     set_at = []
     for k, v in inputs_flat.items():
-        if k in ("stop", "step", "ordering", "start", "system", "settle"):
+        if k in ("stop", "step", "ordering", "start", "system", "preset", "settle"):
             s[k] = v
         elif k == "set_at":
             set_at = v
@@ -391,6 +400,8 @@ def _settings(inputs_flat: dict) -> dict:
     # Only when not the default, so the default system's case ids stay what they were.
     if s["system"] != "default":
         out["system"] = s["system"]
+    if "preset" in s:
+        out["preset"] = s["preset"]
     if set_at:
         out["set_at"] = set_at
     return out

@@ -811,16 +811,19 @@ def test_a_failing_fmu_keeps_partial_results(master_bin, ssp, tmp_path):
 # The real-robot settings in libcosim (fmu-controller/README.md, "Settings for the real
 # robot"; the Rust master runs the same case in master/tests/master_runs.rs)
 
-REAL_ROBOT = {
-    "sta_bandwidth": 10.0,
-    "anti_windup": 2,
-    "ik_max_speed": 0.03,
-    "ik_max_rate": 0.05,
-    "ik_weight_base_linear": 5.0,
-}
+def preset(master: Path, name: str) -> dict:
+    """The controller's FMU parameters of a settings preset, as `aiauv-master presets NAME`
+    lists them (from the Rust settings the closed-loop tests run): {variable: value}."""
+    p = subprocess.run([master, "presets", name], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    out = {}
+    for line in p.stdout.split():
+        key, value = line.removeprefix("controller.").split("=")
+        out[key] = int(value) if value.lstrip("-").isdigit() else float(value)
+    return out
 
 
-def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_settings(ssp):
+def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_settings(ssp, master_bin):
     """A 0.5 m/s current across the body (towards east) from the start, 16 s at 1 ms in
     libcosim (Jacobi), from the shipped .ssp with libcosim's initial values. With the
     controller's real-robot settings the end effector is within 1 mm / 1 mrad of its
@@ -828,7 +831,9 @@ def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_sett
     the robot loses its pose (metres off). Every force stays within its 50 N limit."""
     ee = vec("ee_error", 6)
     runs = {}
-    for label, settings in [("defaults", {}), ("real robot", REAL_ROBOT)]:
+    real_robot = preset(master_bin, "real-robot")
+    assert real_robot["anti_windup"] == 2 and real_robot["sta_bandwidth"] == 10.0, real_robot
+    for label, settings in [("defaults", {}), ("real robot", real_robot)]:
         initial = {"plant": {"current_ned[2]": 0.5}, "controller": settings}
         runs[label] = libcosim_run(ssp, H, 16.0, from_ssp=True, extra={"controller": ee}, initial=initial)
     for label, run in runs.items():

@@ -35,6 +35,7 @@ from aiauv_study import RunError, StudyError, load_assets, load_study, run_study
 from aiauv_study import worker  # noqa: E402
 from aiauv_study.fmu import read_components  # noqa: E402
 from aiauv_study.results import flatten  # noqa: E402
+from aiauv_study.spec import PRESETS  # noqa: E402
 
 QUICK = REPO / "studies" / "quick.toml"
 #: columns that may differ between two runs of the same case
@@ -319,6 +320,7 @@ BAD = [
     ("unknown setting", '[group.vary]\nordring = ["jacobi"]', 7, "unknown setting 'ordring' (did you mean 'ordering'?)"),
     ("bad ordering", '[group.vary]\nordering = ["jacoby"]', 7, 'expected "gauss-seidel" or "jacobi"'),
     ("bad system", '[group.set]\nsystem = "measured"', 7, 'expected "default" or "sensed"'),
+    ("bad preset", '[group.set]\npreset = "paper"', 7, 'expected "real-robot" or "noisy-measurements"'),
     ("output variable", '[group.vary]\n"plant.xi[1]" = [0.0]', 7, "has causality output"),
     ("bad index range", '[group.set]\n"plant.xi0[3:1]" = 0.0', 7, "index range [a:b] needs 1 <= a <= b"),
     ("range past the end", '[group.set]\n"plant.xi0[10:15]" = 0.0', 7, "has no variable 'xi0[15]'"),
@@ -393,6 +395,39 @@ def test_timed_changes_become_set_at_arguments(variables, tmp_path):
     assert changes == ["20.0:plant.current_ned[1]=0.0", "20.0:plant.current_ned[2]=0.0",
                        "30.0:plant.current_ned[3]=0.1"]  # fmt: skip
     assert "--set-at" not in plain.master_args() and "set_at" not in plain.inputs
+
+
+def test_a_preset_sets_what_the_master_lists(fmu_dir, master, variables, tmp_path):
+    """`preset` names the master's presets (`aiauv-master presets`, from the Rust settings
+    the closed-loop tests run); a case with one runs exactly as with its parameters spelt out
+    as --set values, and a case without one keeps its id."""
+    listed = subprocess.run([master, "presets"], capture_output=True, text=True, timeout=60)
+    assert listed.returncode == 0, listed.stderr
+    names = [line.split(":")[0] for line in listed.stdout.splitlines() if not line.startswith(" ")]
+    assert tuple(names) == PRESETS
+    one = subprocess.run([master, "presets", "real-robot"], capture_output=True, text=True, timeout=60)
+    params = dict(line.split("=", 1) for line in one.stdout.split())
+    assert params["controller.ik_level_gain"] == "4.0" and params["controller.anti_windup"] == "2", params
+    spelt = ", ".join(f'"{k}" = {v}' for k, v in params.items())
+    f = tmp_path / "preset.toml"
+    f.write_text(f'[study]\nstop = 2.0\n\n[[group]]\nname = "named"\n[group.set]\npreset = "real-robot"\n'
+                 f'[[group]]\nname = "spelt"\n[group.set]\n{spelt.replace(", ", chr(10))}\n'
+                 '[[group]]\nname = "none"\n')  # fmt: skip
+    s = load_study(f, variables)
+    named, spelt_out, none = s.cases
+    args = named.master_args()
+    assert args[args.index("--preset") + 1] == "real-robot" and "--set" not in args
+    assert "preset" not in none.inputs and "--preset" not in none.master_args()
+    out = run_study(f, workers=1, out=tmp_path / "out", master=master, fmu_dir=fmu_dir, dashboard=False,
+                    progress=False)  # fmt: skip
+    assert out["computed"] == 3 and out["failed"] == 0, out
+    rows = {r["group"]: r for r in pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()}
+    assert rows["named"]["preset"] == "real-robot" and rows["none"]["preset"] is None
+    metrics = [k for k in rows["named"] if k.startswith(("rms_", "max_", "thrust_")) and isinstance(rows["named"][k], float)]
+    assert metrics
+    assert all(rows["named"][k] == rows["spelt"][k] for k in metrics)
+    # and the preset changes the run (the CLIK's 0.03 m/s against 0.1 m/s)
+    assert any(rows["named"][k] != rows["none"][k] for k in metrics)
 
 
 def test_random_draws_are_seeded(variables):

@@ -51,6 +51,7 @@ pub mod controller;
 pub mod linalg;
 pub mod model;
 pub mod observer;
+pub mod presets;
 pub mod reference;
 mod settings;
 pub mod sta;

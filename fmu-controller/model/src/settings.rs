@@ -303,6 +303,66 @@ pub(crate) fn setpoint(values: &Values) -> Isometry3<f64> {
     Isometry3::from_parts(Translation3::from(p), quaternion_from_euler(&e))
 }
 
+/// The parameter values of `s`: the inverse of [`settings_from`] (every
+/// parameter [`settings_from`] reads is written; the inputs of `base` are
+/// kept). `settings_from(&values_of(s, base)) == s` for settings an FMU can
+/// hold (tested, so the two cannot drift apart).
+pub(crate) fn values_of(s: &ControllerSettings, base: &Values) -> Values {
+    let mut v = base.clone();
+    let r = &mut v.real;
+    let put14 = |r: &mut Vec<f64>, o: usize, x: &Vec14| r[o..o + 14].copy_from_slice(x.as_slice());
+    put14(r, vr::L, &s.observer_l);
+    put14(r, vr::EPSILON, &s.sta.epsilon);
+    put14(r, vr::LAMBDA, &s.sta.lambda);
+    put14(r, vr::GAMMA1, &s.sta.gamma1);
+    put14(r, vr::OMEGA1, &s.sta.omega1);
+    put14(r, vr::ALPHA_M, &s.sta.alpha_m);
+    put14(r, vr::ALPHA0, &s.alpha0);
+    put14(r, vr::OBSERVER_BANDWIDTH, &s.observer_bandwidth);
+    put14(r, vr::PD_KP, &s.pd_kp);
+    put14(r, vr::PD_KD, &s.pd_kd);
+    let mut t = s.clone();
+    for (k, (_, _, _, field)) in SETTINGS.iter().enumerate() {
+        r[vr::SETTINGS + k] = *field(&mut t);
+    }
+    let mut p = s.params.clone();
+    for (k, (_, _, _, field)) in MODEL_PARAMS.iter().enumerate() {
+        r[vr::MODEL + k] = *field(&mut p);
+    }
+    r[vr::LINK_LENGTH..vr::LINK_LENGTH + 9].copy_from_slice(&s.params.link_length);
+    r[vr::LINK_VOLUME..vr::LINK_VOLUME + 9].copy_from_slice(&s.params.link_volume);
+    r[vr::TAU_Q_MAX..vr::TAU_Q_MAX + 8].copy_from_slice(&s.params.tau_q_max);
+    r[vr::THRUSTER_TIME_CONSTANT] = s.thruster_time_constant;
+    r[vr::STA_BANDWIDTH] = s.sta_bandwidth;
+    r[vr::IK_LEVEL_GAIN] = s.reference.level_gain;
+    r[vr::IK_BEND_GAIN] = s.reference.bend_gain;
+    r[vr::IK_BEND_MIN] = s.reference.bend_min;
+    r[vr::IK_BEND_SHAPE..vr::IK_BEND_SHAPE + 8].copy_from_slice(s.reference.bend_shape.as_slice());
+    let i = &mut v.integer;
+    i[vr::OBSERVER_SUBSTEPS] = s.observer_substeps as i32;
+    i[vr::DISCRETIZATION] = match s.discretization {
+        Discretization::Explicit => 0,
+        Discretization::Implicit => 1,
+    };
+    i[vr::OUTPUT_DELAY_STEPS] = s.output_delay_steps.map_or(-1, |d| d as i32);
+    i[vr::OBSERVER_FORCE_SOURCE] = match s.force_source {
+        ForceSource::OwnOutput => 0,
+        ForceSource::Measured => 1,
+    };
+    i[vr::MEASUREMENT_GATE_SAMPLES] = s.measurement_gate_samples as i32;
+    i[vr::ANTI_WINDUP] = match s.anti_windup {
+        AntiWindup::Off => 0,
+        AntiWindup::BackCalculation => 1,
+        AntiWindup::HoldAlpha => 2,
+    };
+    i[vr::CONTROL_LAW] = match s.control_law {
+        ControlLaw::SuperTwisting => 0,
+        ControlLaw::Pd => 1,
+    };
+    v.boolean[vr::OBSERVER_START_FROM_MODEL] = s.observer_start_from_model;
+    v
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,151 @@
+//! Named settings presets (fmu-controller/README.md, "Measurement noise" and
+//! "Settings for the real robot") as FMU parameter values, for masters and
+//! study files: the Rust constructors [`ControllerSettings::for_the_real_robot`]
+//! and [`ControllerSettings::for_noisy_measurements`] are the one source; the
+//! parameters are what they change from the FMU's own defaults, read back
+//! through the variable table, so a preset cannot drift from the settings
+//! the closed-loop tests run.
+
+use crate::controller::ControllerSettings;
+use crate::model::ControllerModel;
+use crate::settings::{settings_from, values_of};
+use fmi2_export::instance::start_values;
+use fmi2_export::{Causality, Model, VarType};
+
+/// A named preset of the controller's settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    /// [`ControllerSettings::for_the_real_robot`].
+    RealRobot,
+    /// [`ControllerSettings::for_noisy_measurements`].
+    NoisyMeasurements,
+}
+
+/// One FMU parameter value of a preset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParameterValue {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl std::fmt::Display for ParameterValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParameterValue::Real(x) => write!(f, "{x}"),
+            ParameterValue::Integer(x) => write!(f, "{x}"),
+            ParameterValue::Boolean(x) => write!(f, "{x}"),
+        }
+    }
+}
+
+impl Preset {
+    pub const ALL: [Preset; 2] = [Preset::RealRobot, Preset::NoisyMeasurements];
+
+    /// The name masters and study files use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::RealRobot => "real-robot",
+            Preset::NoisyMeasurements => "noisy-measurements",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// One line on what the preset is for.
+    pub fn description(self) -> &'static str {
+        match self {
+            Preset::RealRobot => {
+                "thruster lag, currents, large set-points and actuator limits: the STA bandwidth-limited, alpha \
+                 held under saturation, a slower CLIK with a lighter base and the levelling on \
+                 (fmu-controller/README.md, \"Settings for the real robot\")"
+            }
+            Preset::NoisyMeasurements => {
+                "measured xi with white noise of 1e-4 to 1e-3: the observer's linear band and the STA \
+                 bandwidth-limited (fmu-controller/README.md, \"Measurement noise\")"
+            }
+        }
+    }
+
+    /// The preset applied to `settings`.
+    pub fn apply(self, settings: ControllerSettings) -> ControllerSettings {
+        match self {
+            Preset::RealRobot => settings.for_the_real_robot(),
+            Preset::NoisyMeasurements => settings.for_noisy_measurements(),
+        }
+    }
+
+    /// The FMU parameters (name, value) the preset changes from the FMU's
+    /// defaults, in the variable table's order.
+    pub fn parameters(self) -> Vec<(&'static str, ParameterValue)> {
+        let info = ControllerModel::info();
+        let defaults = start_values(info);
+        let changed = values_of(&self.apply(settings_from(&defaults)), &defaults);
+        info.variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .filter_map(|v| {
+                let k = v.value_reference as usize;
+                let value = match v.var_type {
+                    VarType::Real { .. } => (changed.real[k] != defaults.real[k])
+                        .then_some(ParameterValue::Real(changed.real[k])),
+                    VarType::Integer { .. } => (changed.integer[k] != defaults.integer[k])
+                        .then_some(ParameterValue::Integer(changed.integer[k])),
+                    VarType::Boolean { .. } => (changed.boolean[k] != defaults.boolean[k])
+                        .then_some(ParameterValue::Boolean(changed.boolean[k])),
+                };
+                value.map(|x| (v.name.as_str(), x))
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_of_inverts_settings_from() {
+        // At the defaults, and for every preset: what a master sets is what
+        // the Rust constructors give.
+        let info = ControllerModel::info();
+        let defaults = start_values(info);
+        let s0 = settings_from(&defaults);
+        assert_eq!(values_of(&s0, &defaults), defaults);
+        for p in Preset::ALL {
+            let s = p.apply(s0.clone());
+            assert_eq!(settings_from(&values_of(&s, &defaults)), s, "{p:?}");
+        }
+    }
+
+    #[test]
+    fn the_presets_name_their_parameters() {
+        let real: Vec<_> = Preset::RealRobot.parameters();
+        let names: Vec<_> = real.iter().map(|p| p.0).collect();
+        assert_eq!(
+            names,
+            [
+                "ik_weight_base_linear",
+                "ik_max_speed",
+                "ik_max_rate",
+                "sta_bandwidth",
+                "ik_level_gain",
+                "anti_windup"
+            ]
+        );
+        assert!(real.contains(&("anti_windup", ParameterValue::Integer(2))));
+        let noisy = Preset::NoisyMeasurements.parameters();
+        assert_eq!(noisy.len(), 15);
+        assert_eq!(
+            noisy[0],
+            ("observer_bandwidth[1]", ParameterValue::Real(5.0))
+        );
+        assert_eq!(noisy[14], ("sta_bandwidth", ParameterValue::Real(4.0)));
+        for p in Preset::ALL {
+            assert_eq!(Preset::from_name(p.name()), Some(p));
+        }
+        assert_eq!(Preset::from_name("paper"), None);
+    }
+}
