@@ -345,3 +345,38 @@ fn a_preset_is_its_listed_parameters() {
     );
     no_panic(&stderr);
 }
+
+/// A set-point the thrusters cannot hold says so through the logger (issue
+/// "The controller for the real robot", bad input: a saturating set-point):
+/// one of the combined offsets of studies/real-robot.toml, whose shape needs
+/// a restoring roll moment the thrusters lack, with the real-robot settings
+/// but the levelling off. The thrusters saturate from ~6.5 s; 10 s later the
+/// controller FMU warns once, naming the end-effector error and the remedy.
+/// With the levelling on the same case settles (at 15.04 s) without it.
+#[test]
+fn a_set_point_beyond_the_thrusters_is_reported() {
+    let case = |extra: &[&str]| {
+        let p = master()
+            .args(["case", "--stop", "25", "--preset", "real-robot", "--system"])
+            .arg(common::ssp())
+            .arg("--ee-offset=-0.263,-0.015,0.01,-0.228,0.296,0.216")
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        let json = String::from_utf8(p.stdout).unwrap();
+        let stderr = String::from_utf8(p.stderr).unwrap();
+        (json, stderr)
+    };
+    let (json, stderr) = case(&["--set", "controller.ik_level_gain=0"]);
+    assert!(json.contains("\"settled\": false"), "{json}");
+    let reports: Vec<_> = stderr
+        .lines()
+        .filter(|l| l.contains("thrusters at their limits for 10.0 s without a break"))
+        .collect();
+    assert_eq!(reports.len(), 1, "{stderr}");
+    assert!(reports[0].contains("from its set-point") && reports[0].contains("ik_level_gain > 0"));
+    let (json, stderr) = case(&[]);
+    assert!(json.contains("\"settled\": true"), "{json}");
+    assert!(!stderr.contains("without a break"), "{stderr}");
+}

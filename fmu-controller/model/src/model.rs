@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use crate::controller::{Controller, MeasuredForces, MeasurementStatus, StepError};
 use crate::settings::{build_controller, check_inputs, measurement, setpoint};
-use crate::status::Reported;
+use crate::status::{Reported, StepContext};
 use crate::types::{Joints, Thrusts, Vec14};
 use crate::variables::build_info;
 use fmi2_export::{Log, Model, ModelError, ModelInfo, Severity, Values};
@@ -232,7 +232,17 @@ impl Model for ControllerModel {
             self.unconnected_reported = true;
         }
         Self::write_outputs_for(c, values, &xi, &sp);
-        self.reported.report(&out, log);
+        let e = &values.real[vr::EE_ERROR..vr::EE_ERROR + 6];
+        let step = StepContext {
+            t_end: t + h,
+            h,
+            ee_error: (
+                e[..3].iter().map(|x| x * x).sum::<f64>().sqrt(),
+                e[3..].iter().map(|x| x * x).sum::<f64>().sqrt(),
+            ),
+            levelling: c.settings.reference.level_gain > 0.0,
+        };
+        self.reported.report(&out, &step, log);
         Ok(())
     }
 

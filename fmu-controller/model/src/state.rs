@@ -240,6 +240,8 @@ words! {
         "ik_damped": Flag = |r| r.ik_damped,
         "alloc_damped": Flag = |r| r.alloc_damped,
         "saturated reported": Flag = |r| r.saturated,
+        "saturated for": Real = |r| r.saturated_for,
+        "sustained saturation reported": Flag = |r| r.sustained,
     }
 }
 
@@ -315,10 +317,11 @@ mod tests {
 
     #[test]
     fn layout_is_the_saved_format() {
-        // The format of states saved by earlier builds and the conformance
-        // suite: 250 words, these fields at these offsets. A change here is a
-        // change of the FMU state format.
-        assert_eq!(STATE_LEN, 250);
+        // The format of saved states: 252 words, these fields at these
+        // offsets. A change here is a change of the FMU state format (250
+        // words before the sustained-saturation report added its two; a
+        // state of the older format is refused by its length).
+        assert_eq!(STATE_LEN, 252);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -349,6 +352,8 @@ mod tests {
             ("ik_damped", 247),
             ("alloc_damped", 248),
             ("saturated reported", 249),
+            ("saturated for", 250),
+            ("sustained saturation reported", 251),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);

@@ -1,6 +1,8 @@
 //! Status logging: each degraded condition (damped inverse kinematics, damped
 //! allocation, saturated thrusters) is logged once when it starts and once
-//! when it ends, not every step.
+//! when it ends, not every step; thrusters saturated for
+//! [`SUSTAINED_SATURATION`] on end are logged once more, with the end
+//! effector's error: the set-point may be out of the actuators' reach.
 
 use crate::controller::ControllerOutput;
 use fmi2_export::{Log, Severity};
@@ -12,11 +14,35 @@ pub(crate) struct Reported {
     pub(crate) ik_damped: bool,
     pub(crate) alloc_damped: bool,
     pub(crate) saturated: bool,
+    /// Time [s] the thrusters have been saturated without a break.
+    pub(crate) saturated_for: f64,
+    /// The sustained saturation has been reported.
+    pub(crate) sustained: bool,
+}
+
+/// Saturation lasting this long [s] is reported with the end-effector
+/// error. Measured in the Rust loop: the longest stretch of a run that then
+/// settled is 4.5 s (a combined 1 m / 0.4 rad offset with the real-robot
+/// settings; 2.1 s with the paper's, single-axis offsets; 0.3 s in a
+/// 0.5 m/s current), while the runs that never settle stay saturated for
+/// 20-57 s. At twice the longest good one, it means the set-point or a
+/// disturbance is beyond the actuators, not a move in progress.
+pub(crate) const SUSTAINED_SATURATION: f64 = 10.0;
+
+/// What [`Reported::report`] says about a step besides its output.
+pub(crate) struct StepContext {
+    /// Time at the end of the step [s] and its length.
+    pub(crate) t_end: f64,
+    pub(crate) h: f64,
+    /// End-effector position [m] and orientation [rad] error norms.
+    pub(crate) ee_error: (f64, f64),
+    /// The levelling term is configured (ik_level_gain > 0).
+    pub(crate) levelling: bool,
 }
 
 impl Reported {
     /// Logs the conditions of `out` that started or ended with it.
-    pub(crate) fn report(&mut self, out: &ControllerOutput, log: &mut dyn Log) {
+    pub(crate) fn report(&mut self, out: &ControllerOutput, step: &StepContext, log: &mut dyn Log) {
         let ik = out.reference_status.damping > 0.0;
         if ik != self.ik_damped {
             if ik {
@@ -76,6 +102,101 @@ impl Reported {
                 );
             }
             self.saturated = sat;
+        }
+        self.saturated_for = if sat {
+            self.saturated_for + step.h
+        } else {
+            0.0
+        };
+        if !sat {
+            self.sustained = false;
+        } else if !self.sustained && self.saturated_for >= SUSTAINED_SATURATION - 0.5 * step.h {
+            // (half a step of slack: the sum of 10 000 steps of 1 ms is not 10.0)
+            let (p, a) = step.ee_error;
+            let hint = if step.levelling {
+                ""
+            } else {
+                "; if the pose's own gravity and buoyancy moments are what the thrusters hold, ik_level_gain > 0 \
+                 (preset real-robot) lets the body take a shape they can hold"
+            };
+            log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "t = {:.3} s: thrusters at their limits for {:.1} s without a break, the end effector {p:.3e} m \
+                     and {a:.3e} rad from its set-point: the set-point, in this shape, or the disturbance may be \
+                     beyond what the thrusters can hold{hint}",
+                    step.t_end, self.saturated_for
+                ),
+            );
+            self.sustained = true;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Default)]
+    struct Messages(Vec<(Severity, String)>);
+
+    impl Log for Messages {
+        fn log(&mut self, severity: Severity, _: &'static str, message: std::fmt::Arguments<'_>) {
+            self.0.push((severity, message.to_string()));
+        }
+    }
+
+    fn step(saturated: bool, k: usize, levelling: bool) -> (ControllerOutput, StepContext) {
+        let mut out = ControllerOutput::zero();
+        out.allocation_status.saturated = saturated;
+        let ctx = StepContext {
+            t_end: (k + 1) as f64 * 1e-3,
+            h: 1e-3,
+            ee_error: (0.12, 0.09),
+            levelling,
+        };
+        (out, ctx)
+    }
+
+    #[test]
+    fn sustained_saturation_is_reported_once_per_stretch() {
+        for levelling in [false, true] {
+            let mut r = Reported::default();
+            let mut log = Messages::default();
+            let sustained = |log: &Messages| {
+                log.0
+                    .iter()
+                    .filter(|(s, m)| *s == Severity::Warning && m.contains("without a break"))
+                    .count()
+            };
+            // 9.9 s saturated, a break, then 12 s: one report, 10 s into the second stretch.
+            let plan = (0..9900)
+                .map(|_| true)
+                .chain([false])
+                .chain((0..12_000).map(|_| true));
+            for (k, sat) in plan.enumerate() {
+                let (out, ctx) = step(sat, k, levelling);
+                r.report(&out, &ctx, &mut log);
+                if k == 9900 + 9998 {
+                    assert_eq!(sustained(&log), 0, "reported before 10 s");
+                }
+            }
+            assert_eq!(sustained(&log), 1, "{:?}", log.0);
+            let m = &log
+                .0
+                .iter()
+                .find(|(_, m)| m.contains("without a break"))
+                .unwrap()
+                .1;
+            assert!(m.contains("1.200e-1 m and 9.000e-2 rad"), "{m}");
+            assert_eq!(m.contains("ik_level_gain > 0"), !levelling, "{m}");
+            // A break resets it; the next stretch is reported again.
+            for k in 0..10_001 {
+                let (out, ctx) = step(k > 0, k, levelling);
+                r.report(&out, &ctx, &mut log);
+            }
+            assert_eq!(sustained(&log), 2);
         }
     }
 }
