@@ -64,10 +64,12 @@ struct RunArgs {
     #[arg(long, value_name = "FILE")]
     system: Option<PathBuf>,
     /// Start from a controller settings preset: real-robot or
-    /// noisy-measurements (`aiauv-master presets` lists what each sets).
-    /// Its parameters are set before every --set, which may change them.
+    /// noisy-measurements (`aiauv-master presets` lists what each sets);
+    /// repeatable, applied in order (`--preset real-robot --preset
+    /// noisy-measurements`: the noise settings' sta_bandwidth replaces the
+    /// real robot's). Set before every --set, which may change them.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
-    preset: Option<Preset>,
+    preset: Vec<Preset>,
     /// Extra start value, e.g. --set controller.L[1]=8 (repeatable).
     #[arg(long = "set", value_name = "C.V=X", value_parser = parse_set)]
     set: Vec<(String, String, ParamValue)>,
@@ -334,7 +336,7 @@ impl RunArgs {
         };
         let mut o = RunOptions::new(system);
         o.stop = self.stop;
-        o.overrides = self.preset.map(preset_overrides).unwrap_or_default();
+        o.overrides = self.preset.into_iter().flat_map(preset_overrides).collect();
         o.overrides.extend(self.set);
         o.set_at = self.set_at;
         o.check_fresh = !self.no_fresh_check;

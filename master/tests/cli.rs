@@ -380,3 +380,64 @@ fn a_set_point_beyond_the_thrusters_is_reported() {
     assert!(json.contains("\"settled\": true"), "{json}");
     assert!(!stderr.contains("without a break"), "{stderr}");
 }
+
+/// Presets apply in order: `--preset real-robot --preset noisy-measurements`
+/// is the real robot's parameters with the noise settings' over them
+/// (sta_bandwidth 4 replaces 10), as `for_noisy_measurements` after
+/// `for_the_real_robot` in Rust.
+#[test]
+fn presets_apply_in_order() {
+    use aiauv_controller_model::controller::ControllerSettings;
+    use aiauv_controller_model::presets::{ParameterValue, Preset};
+    let listed = |name: &str| -> Vec<String> {
+        let p = master().args(["presets", name]).output().unwrap();
+        String::from_utf8(p.stdout)
+            .unwrap()
+            .lines()
+            .map(str::to_string)
+            .collect()
+    };
+    let case = |args: &[String]| {
+        let p = master()
+            .args([
+                "case",
+                "--stop",
+                "0.5",
+                "--ee-offset",
+                "0.1,0,0,0,0,0.1",
+                "--system",
+            ])
+            .arg(common::ssp())
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        String::from_utf8(p.stdout)
+            .unwrap()
+            .split(',')
+            .filter(|f| !f.contains("wall_time") && !f.contains("loop_time"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let both = case(&[
+        "--preset".into(),
+        "real-robot".into(),
+        "--preset".into(),
+        "noisy-measurements".into(),
+    ]);
+    let spelt: Vec<String> = listed("real-robot")
+        .into_iter()
+        .chain(listed("noisy-measurements"))
+        .flat_map(|l| ["--set".to_string(), l])
+        .collect();
+    assert_eq!(both, case(&spelt));
+    // The Rust composition sets the same sta_bandwidth the later preset does.
+    let rust = ControllerSettings::default()
+        .for_the_real_robot()
+        .for_noisy_measurements();
+    assert!(
+        Preset::NoisyMeasurements
+            .parameters()
+            .contains(&("sta_bandwidth", ParameterValue::Real(rust.sta_bandwidth)))
+    );
+}

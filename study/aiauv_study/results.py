@@ -15,7 +15,7 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .spec import set_at_args
+from .spec import preset_list, set_at_args
 
 DOFS = ("x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8")
 PER_DOF = ("after_max", "after_ratio", "before_max", "rms_error")
@@ -151,14 +151,14 @@ class Store:
 
 
 def input_row(case) -> dict:
-    """The inputs of a case as columns: stop, step, ordering, start, system, preset (null
-    without one), settle, the timed
+    """The inputs of a case as columns: stop, step, ordering, start, system, preset (names
+    joined by "+", null without one), settle, the timed
     changes (`set_at`: the master's --set-at values separated by spaces, null without
     any), the end-effector offset (ee_dx ... ee_dyaw, null when the scenario's set-point
     is used) and every FMU start value it sets."""
     i = case.inputs
     r = {"stop": i["stop"], "step": i["step"], "ordering": i["ordering"], "start": i["start"],
-         "system": i.get("system", "default"), "preset": i.get("preset"),
+         "system": i.get("system", "default"), "preset": "+".join(preset_list(i.get("preset"))) or None,
          "settle_position": i["settle"][0], "settle_orientation": i["settle"][1],
          "set_at": " ".join(set_at_args(i.get("set_at", []))) or None}  # fmt: skip
     off = i["ee_offset"]

@@ -65,13 +65,20 @@ class Case:
              "--settle", f"{i['settle'][0]!r},{i['settle'][1]!r}", "--start", i["start"]]  # fmt: skip
         if i["ee_offset"] is not None:
             a += ["--ee-offset", ",".join(repr(float(x)) for x in i["ee_offset"])]
-        if "preset" in i:
-            a += ["--preset", i["preset"]]  # before the --set values, which may change its parameters
+        for p in preset_list(i.get("preset")):
+            a += ["--preset", p]  # in order, before the --set values, which may change their parameters
         for k, v in i["set"].items():
             a += ["--set", f"{k}={format_value(v)}"]
         for change in set_at_args(i.get("set_at", [])):
             a += ["--set-at", change]
         return a
+
+
+def preset_list(preset) -> list[str]:
+    """The canonical `preset` (absent, one name, or a list applied in order) as a list."""
+    if preset is None:
+        return []
+    return [preset] if isinstance(preset, str) else list(preset)
 
 
 def format_value(v) -> str:
@@ -266,8 +273,9 @@ class Validator:
                 bad(" or ".join(f'"{o}"' for o in SYSTEMS))
             return value
         if key == "preset":
-            if value not in PRESETS:
-                bad(" or ".join(f'"{o}"' for o in PRESETS))
+            names = [value] if isinstance(value, str) else value
+            if not isinstance(names, list) or not names or any(n not in PRESETS for n in names):
+                bad(" or ".join(f'"{o}"' for o in PRESETS) + ", or a list of them applied in order")
             return value
         if key == "settle":
             if not isinstance(value, list) or len(value) != 2:

@@ -321,6 +321,7 @@ BAD = [
     ("bad ordering", '[group.vary]\nordering = ["jacoby"]', 7, 'expected "gauss-seidel" or "jacobi"'),
     ("bad system", '[group.set]\nsystem = "measured"', 7, 'expected "default" or "sensed"'),
     ("bad preset", '[group.set]\npreset = "paper"', 7, 'expected "real-robot" or "noisy-measurements"'),
+    ("bad preset in a list", '[group.set]\npreset = ["real-robot", "paper"]', 7, "or a list of them applied in order"),
     ("output variable", '[group.vary]\n"plant.xi[1]" = [0.0]', 7, "has causality output"),
     ("bad index range", '[group.set]\n"plant.xi0[3:1]" = 0.0', 7, "index range [a:b] needs 1 <= a <= b"),
     ("range past the end", '[group.set]\n"plant.xi0[10:15]" = 0.0', 7, "has no variable 'xi0[15]'"),
@@ -418,6 +419,12 @@ def test_a_preset_sets_what_the_master_lists(fmu_dir, master, variables, tmp_pat
     args = named.master_args()
     assert args[args.index("--preset") + 1] == "real-robot" and "--set" not in args
     assert "preset" not in none.inputs and "--preset" not in none.master_args()
+    both = tmp_path / "both.toml"
+    both.write_text('[study]\nstop = 2.0\n\n[[group]]\nname = "both"\n[group.set]\n'
+                    'preset = ["real-robot", "noisy-measurements"]\n"controller.sta_bandwidth" = 6.0\n')  # fmt: skip
+    args = load_study(both, variables).cases[0].master_args()
+    assert [args[k + 1] for k, a in enumerate(args) if a == "--preset"] == ["real-robot", "noisy-measurements"]
+    assert args.index("--preset") < args.index("--set")
     out = run_study(f, workers=1, out=tmp_path / "out", master=master, fmu_dir=fmu_dir, dashboard=False,
                     progress=False)  # fmt: skip
     assert out["computed"] == 3 and out["failed"] == 0, out
