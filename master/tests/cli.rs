@@ -275,6 +275,24 @@ fn bad_timed_changes_exit_2_with_a_message() {
     }
 }
 
+/// `aiauv-master case` of `stop` s towards `offset` with `args`: its JSON
+/// without the wall times, which differ run to run.
+fn case_json(stop: &str, offset: &str, args: &[String]) -> String {
+    let p = master()
+        .args(["case", "--stop", stop, "--ee-offset", offset, "--system"])
+        .arg(common::ssp())
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    String::from_utf8(p.stdout)
+        .unwrap()
+        .split(',')
+        .filter(|f| !f.contains("wall_time") && !f.contains("loop_time"))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
 /// `--preset NAME` sets what `aiauv-master presets NAME` lists, before any
 /// `--set`: a case with the preset equals the case with those values spelt
 /// out, a later `--set` wins, and an unknown name exits 2 naming the presets.
@@ -295,28 +313,7 @@ fn a_preset_is_its_listed_parameters() {
         lines.contains(&"controller.anti_windup=2".to_string()),
         "{lines:?}"
     );
-    let case = |args: &[String]| {
-        let p = master()
-            .args([
-                "case",
-                "--stop",
-                "1",
-                "--ee-offset",
-                "0.3,0,0,0,0,0",
-                "--system",
-            ])
-            .arg(common::ssp())
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
-        let json = String::from_utf8(p.stdout).unwrap();
-        // Everything but the wall times, which differ run to run.
-        json.split(',')
-            .filter(|f| !f.contains("wall_time") && !f.contains("loop_time"))
-            .collect::<Vec<_>>()
-            .join(",")
-    };
+    let case = |args: &[String]| case_json("1", "0.3,0,0,0,0,0", args);
     let named = case(&["--preset".into(), "real-robot".into()]);
     let spelt: Vec<String> = lines
         .iter()
@@ -397,28 +394,7 @@ fn presets_apply_in_order() {
             .map(str::to_string)
             .collect()
     };
-    let case = |args: &[String]| {
-        let p = master()
-            .args([
-                "case",
-                "--stop",
-                "0.5",
-                "--ee-offset",
-                "0.1,0,0,0,0,0.1",
-                "--system",
-            ])
-            .arg(common::ssp())
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
-        String::from_utf8(p.stdout)
-            .unwrap()
-            .split(',')
-            .filter(|f| !f.contains("wall_time") && !f.contains("loop_time"))
-            .collect::<Vec<_>>()
-            .join(",")
-    };
+    let case = |args: &[String]| case_json("0.5", "0.1,0,0,0,0,0.1", args);
     let both = case(&[
         "--preset".into(),
         "real-robot".into(),
