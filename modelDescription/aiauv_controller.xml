@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{31faf454-297e-8110-8374-92ec158ed751}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{9d9c00dd-414d-85c9-801b-fa0cd9b715d0}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1124,6 +1124,27 @@
     <ScalarVariable name="ik_level_gain" valueReference="356" description="Gain k_l of the IK null-space levelling term: while the largest thrust is above half of thrust_max (full gain at 0.8), the reference descends the robot&apos;s hydrostatic potential in the end-effector task&apos;s null space, so the body takes a shape whose restoring moments the thrusters can hold (the rate is k_l W^-1 g(xi_d) / (W BG)). 0 (default) = off" causality="parameter" variability="fixed">
       <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[1]" valueReference="357" description="Force thruster 1 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[2]" valueReference="358" description="Force thruster 2 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[3]" valueReference="359" description="Force thruster 3 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[4]" valueReference="360" description="Force thruster 4 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[5]" valueReference="361" description="Force thruster 5 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[6]" valueReference="362" description="Force thruster 6 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_effectiveness[7]" valueReference="363" description="Force thruster 7 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
@@ -1144,6 +1165,9 @@
     </ScalarVariable>
     <ScalarVariable name="anti_windup" valueReference="6" description="Super-twisting on a step whose command the allocation clipped: 0 = nothing, 1 = alpha held and v takes the acceleration deficit (default), 2 = alpha held only, v integrates on (the real-robot settings: with 1 a clipped thruster writes its coupled deficit into every channel&apos;s v, and a 0.5 m/s current loses 4 of 8 directions)" causality="parameter" variability="fixed">
       <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_fault_detection" valueReference="7" description="1 = estimate each thruster&apos;s effectiveness from thrust_measured (a least-squares fit of applied on commanded force over the last 0.2 s) and, once one delivers less than half its command, allocate with its effective force (a dead one is left out) and say so; the real-robot settings. 0 (default) = the allocation counts on every thruster. Needs observer_force_source = 1 with the inputs connected" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_start_from_model" valueReference="0" description="Start the observer&apos;s x3_hat at the controller model&apos;s acceleration at rest, -J M^-1 g(xi) (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 it needs ~50 ms to learn the bent shape&apos;s roll acceleration while the thrusters saturate. The paper gives no initial estimate" causality="parameter" variability="fixed">
       <Boolean start="true"/>
@@ -1270,6 +1294,13 @@
       <Unknown index="152"/>
       <Unknown index="153"/>
       <Unknown index="154"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="36"/>
@@ -1391,6 +1422,13 @@
       <Unknown index="152"/>
       <Unknown index="153"/>
       <Unknown index="154"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -417,3 +417,51 @@ fn presets_apply_in_order() {
             .contains(&("sta_bandwidth", ParameterValue::Real(rust.sta_bandwidth)))
     );
 }
+
+/// A thruster that fails is found and left out (issue "The controller for
+/// the real robot"): thruster 1 dies at 5 s (the plant's
+/// thruster_failure_*), Jacobi, with the real-robot settings. The
+/// controller warns once, 0.09 s later, naming the thruster, and the run
+/// settles at 14.655 s; with `thruster_fault_detection` = 0 the pose is lost.
+#[test]
+fn a_failed_thruster_is_found_and_the_run_settles() {
+    let case = |detection: &str| {
+        let p = master()
+            .args([
+                "case",
+                "--stop",
+                "30",
+                "--ordering",
+                "jacobi",
+                "--preset",
+                "real-robot",
+                "--system",
+            ])
+            .arg(common::ssp())
+            .args([
+                "--set",
+                &format!("controller.thruster_fault_detection={detection}"),
+            ])
+            .args(["--set", "plant.thruster_failure_index=1"])
+            .args(["--set", "plant.thruster_failure_time=5"])
+            .args(["--set", "plant.thruster_failure_factor=0"])
+            .output()
+            .unwrap();
+        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        (
+            String::from_utf8(p.stdout).unwrap(),
+            String::from_utf8(p.stderr).unwrap(),
+        )
+    };
+    let (json, stderr) = case("1");
+    assert!(json.contains("\"settled\": true"), "{json}");
+    let found: Vec<_> = stderr
+        .lines()
+        .filter(|l| l.contains("counts as failed"))
+        .collect();
+    assert_eq!(found.len(), 1, "{stderr}");
+    assert!(found[0].contains("thruster 1 delivers"), "{}", found[0]);
+    let (json, stderr) = case("0");
+    assert!(json.contains("\"settled\": false"), "{json}");
+    assert!(!stderr.contains("counts as failed"), "{stderr}");
+}

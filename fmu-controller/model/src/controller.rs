@@ -17,6 +17,7 @@ use crate::allocation::{
     Allocation, AllocationSettings, AllocationStatus, Allocator, joint_torques_for_thrust,
 };
 use crate::control_law::{commanded_acceleration, generalized_force_with, pd_term};
+use crate::health::ThrusterHealth;
 use crate::linalg::CholeskyFactor;
 use crate::observer::{ObserverGains, SlidingModeObserver};
 use crate::reference::{
@@ -24,7 +25,7 @@ use crate::reference::{
 };
 use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::types::Mat14;
-use crate::types::{Joints, N_DOF, Thrusts, Vec14};
+use crate::types::{Joints, N_DOF, N_THRUSTERS, Thrusts, Vec14};
 use aiauv_dynamics::kinematics::VelocityTransform;
 use aiauv_dynamics::{Params, Robot, State};
 use nalgebra::{Isometry3, Vector3, Vector6};
@@ -153,6 +154,10 @@ pub struct ControllerSettings {
     /// thrust demand leaves out the joints' fast STA term, and the output
     /// delay is detected from the joint torques.
     pub thruster_time_constant: f64,
+    /// Estimate each thruster's effectiveness from the measured thrust and
+    /// leave a failed one out of the allocation ([`crate::health`]; needs
+    /// [`ForceSource::Measured`] with the inputs connected).
+    pub thruster_fault_detection: bool,
 }
 
 /// omega_c T: the bandwidth of the base channels' STA when the thrusters lag
@@ -243,6 +248,7 @@ impl Default for ControllerSettings {
             params,
             anti_windup: AntiWindup::BackCalculation,
             thruster_time_constant: 0.0,
+            thruster_fault_detection: false,
         }
     }
 }
@@ -304,6 +310,7 @@ impl ControllerSettings {
         s.reference.max_rate = REAL_ROBOT_MAX_RATE;
         s.reference.weight_base_linear = REAL_ROBOT_WEIGHT_BASE_LINEAR;
         s.reference.level_gain = REAL_ROBOT_LEVEL_GAIN;
+        s.thruster_fault_detection = true;
         s
     }
 
@@ -494,6 +501,8 @@ pub struct ControllerState {
     /// u_sta of the last output (the one on its way to the plant when the
     /// delay is 1).
     pub u_sta_sent: Vec14,
+    /// Each thruster's estimated effectiveness ([`crate::health`]).
+    pub health: ThrusterHealth,
 }
 
 /// [tau_thr; tau_q]: what the controller sends and the plant reports back.
@@ -561,6 +570,8 @@ pub struct ControllerOutput {
     /// ([`measured_forces_unconnected`]): the observer was fed the
     /// controller's own output, with the configured delay (0 when detected).
     pub measured_forces_unconnected: bool,
+    /// Thrusters found failed on this step ([`crate::health`]).
+    pub thrusters_found_failed: [bool; N_THRUSTERS],
 }
 
 /// What the measurement gate did with a step's sample.
@@ -589,6 +600,7 @@ impl ControllerOutput {
             allocation_status: AllocationStatus::default(),
             measurement: MeasurementStatus::Accepted,
             measured_forces_unconnected: false,
+            thrusters_found_failed: [false; N_THRUSTERS],
         }
     }
 }
@@ -704,6 +716,7 @@ impl Controller {
             sent: [Vec15::zeros(); 2],
             delay: self.settings.output_delay_steps.unwrap_or(0),
             u_sta_sent: Vec14::zeros(),
+            health: ThrusterHealth::default(),
         }
     }
 
@@ -812,9 +825,12 @@ impl Controller {
                 gated: st.gated + 1,
                 ..st
             },
-            (None, _) | (Some(_), MeasurementStatus::Restarted { .. }) => {
-                self.initial_state(xi, &j, &chol)
-            }
+            (None, _) => self.initial_state(xi, &j, &chol),
+            // A restart is about the measurement: a failed thruster stays failed.
+            (Some(st), MeasurementStatus::Restarted { .. }) => ControllerState {
+                health: st.health,
+                ..self.initial_state(xi, &j, &chol)
+            },
         };
         let s = &self.settings;
         let t = self.robot.thruster_matrix(&q);
@@ -841,6 +857,17 @@ impl Controller {
             (None, None) if unconnected => 0,
             (None, None) => st.delay,
         };
+        // Thruster health, from the force the plant applied over the step
+        // just ended under the command it was given then.
+        let mut thrusters_found_failed = [false; N_THRUSTERS];
+        if s.thruster_fault_detection
+            && let Some(f) = measured
+        {
+            let commanded: Thrusts = st.sent[st.delay.min(1)].fixed_rows::<7>(0).into_owned();
+            thrusters_found_failed =
+                st.health
+                    .update(&commanded, &f.thrust, s.thruster_time_constant, h);
+        }
         let applied = match measured {
             Some(f) => {
                 let mut tau = t * f.thrust;
@@ -1009,22 +1036,35 @@ impl Controller {
             tau_q,
             tau_realised,
             status,
-        } = st.allocator.allocate(&t, &tau, &s.allocation);
+        } = if st.health.all_healthy() {
+            st.allocator.allocate(&t, &tau, &s.allocation)
+        } else {
+            // T(q) diag(e): a failed thruster's column is its effective one
+            // (zero when dead: the minimum-norm solution then leaves it out).
+            let mut t_eff = t;
+            for k in 0..N_THRUSTERS {
+                t_eff.column_mut(k).scale_mut(st.health.effectiveness[k]);
+            }
+            st.allocator.allocate(&t_eff, &tau, &s.allocation)
+        };
+        // The force the plant applies per newton commanded.
+        let e = st.health.effectiveness;
         let (tau_q, status) = match measured {
             Some(f) if lag > 0.0 => {
                 // The thrust the plant applies over the step this output acts
                 // in: from the measured one (t_k) under the output on its way
                 // first when the delay is 1, then towards tau_thr, averaged
                 // over the step (x(t) = c + (x0 - c) exp(-t / T)).
-                let e = (-h / lag).exp();
-                let mean = lag / h * (1.0 - e);
-                let on_its_way: Thrusts = st.sent[0].fixed_rows::<7>(0).into_owned();
+                let decay = (-h / lag).exp();
+                let mean = lag / h * (1.0 - decay);
+                let on_its_way: Thrusts = st.sent[0].fixed_rows::<7>(0).component_mul(&e);
                 let x0 = if st.delay == 1 {
-                    on_its_way + (f.thrust - on_its_way) * e
+                    on_its_way + (f.thrust - on_its_way) * decay
                 } else {
                     f.thrust
                 };
-                let thrust = tau_thr + (x0 - tau_thr) * mean;
+                let target = tau_thr.component_mul(&e);
+                let thrust = target + (x0 - target) * mean;
                 let nu_q: Joints = j.apply_inverse(&w).fixed_rows::<8>(6).into_owned();
                 let (tau_q, clamped) =
                     joint_torques_for_thrust(&m, &t, &nu_q, &thrust, &s.allocation.tau_q_max)
@@ -1085,6 +1125,7 @@ impl Controller {
             allocation_status: status,
             measurement,
             measured_forces_unconnected: unconnected,
+            thrusters_found_failed,
         };
         Ok(&self.output)
     }

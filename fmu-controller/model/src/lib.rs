@@ -48,6 +48,7 @@
 pub mod allocation;
 pub mod control_law;
 pub mod controller;
+pub mod health;
 pub mod linalg;
 pub mod model;
 pub mod observer;

@@ -62,6 +62,8 @@ impl ControllerModel {
                 r[vr::X2_HAT..vr::X2_HAT + 14].copy_from_slice(st.observer.x2_hat.as_slice());
                 r[vr::X3_HAT..vr::X3_HAT + 14].copy_from_slice(st.observer.x3_hat.as_slice());
                 r[vr::ALPHA..vr::ALPHA + 14].copy_from_slice(st.sta.alpha.as_slice());
+                r[vr::THRUSTER_EFFECTIVENESS..vr::THRUSTER_EFFECTIVENESS + 7]
+                    .copy_from_slice(st.health.effectiveness.as_slice());
             }
             None => {
                 // Not started: what the first doStep will start from.
@@ -76,6 +78,7 @@ impl ControllerModel {
                 r[vr::X2_HAT..vr::X2_HAT + 14].fill(0.0);
                 r[vr::X3_HAT..vr::X3_HAT + 14].fill(0.0);
                 r[vr::ALPHA..vr::ALPHA + 14].copy_from_slice(controller.settings.alpha0.as_slice());
+                r[vr::THRUSTER_EFFECTIVENESS..vr::THRUSTER_EFFECTIVENESS + 7].fill(1.0);
             }
         }
         let inputs_finite = xi.iter().all(|x| x.is_finite())
@@ -212,6 +215,28 @@ impl Model for ControllerModel {
                     c.settings.measurement_gate_samples
                 ),
             ),
+        }
+        for (k, _) in out
+            .thrusters_found_failed
+            .iter()
+            .enumerate()
+            .filter(|f| *f.1)
+        {
+            let st = c.state().expect("a step was made");
+            log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "t = {:.3} s: thruster {} delivers {:.2} of its command (thrust_measured[{}] against the \
+                     command, fitted over the last 0.2 s): it counts as failed, and the allocation uses it at \
+                     its estimated effectiveness from now on (thruster_effectiveness[{}]; 0 = left out)",
+                    t + h,
+                    k + 1,
+                    st.health.effectiveness[k],
+                    k + 1,
+                    k + 1
+                ),
+            );
         }
         if out.measured_forces_unconnected && !self.unconnected_reported {
             let (delay, when) = match c.settings.output_delay_steps {

@@ -132,7 +132,8 @@ mod tests {
                 "ik_max_rate",
                 "sta_bandwidth",
                 "ik_level_gain",
-                "anti_windup"
+                "anti_windup",
+                "thruster_fault_detection"
             ]
         );
         assert!(real.contains(&("anti_windup", ParameterValue::Integer(2))));

@@ -241,6 +241,7 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
         2 => AntiWindup::HoldAlpha,
         _ => AntiWindup::BackCalculation,
     };
+    s.thruster_fault_detection = values.integer[vr::THRUSTER_FAULT_DETECTION] != 0;
     s.control_law = match values.integer[vr::CONTROL_LAW] {
         0 => ControlLaw::SuperTwisting,
         _ => ControlLaw::Pd,
@@ -355,6 +356,7 @@ pub(crate) fn values_of(s: &ControllerSettings, base: &Values) -> Values {
         AntiWindup::BackCalculation => 1,
         AntiWindup::HoldAlpha => 2,
     };
+    i[vr::THRUSTER_FAULT_DETECTION] = i32::from(s.thruster_fault_detection);
     i[vr::CONTROL_LAW] = match s.control_law {
         ControlLaw::SuperTwisting => 0,
         ControlLaw::Pd => 1,

@@ -23,6 +23,7 @@
 
 use crate::allocation::{AllocationStatus, Allocator};
 use crate::controller::{Controller, ControllerOutput, ControllerState, MeasurementStatus, Vec15};
+use crate::health::ThrusterHealth;
 use crate::observer::SlidingModeObserver;
 use crate::reference::{ReferenceState, ReferenceStatus};
 use crate::settings::build_controller;
@@ -84,6 +85,23 @@ impl Codec for Flag {
     }
     fn take(v: &mut bool, w: &[f64]) -> Result<(), String> {
         *v = w[0] != 0.0;
+        Ok(())
+    }
+}
+
+/// N flags, one word each.
+struct Flags<const N: usize>;
+
+impl<const N: usize> Codec for Flags<N> {
+    type Value = [bool; N];
+    const LEN: usize = N;
+    fn put(v: &[bool; N], out: &mut Vec<f64>) {
+        out.extend(v.iter().map(|&b| if b { 1.0 } else { 0.0 }));
+    }
+    fn take(v: &mut [bool; N], w: &[f64]) -> Result<(), String> {
+        for (b, x) in v.iter_mut().zip(w) {
+            *b = *x != 0.0;
+        }
         Ok(())
     }
 }
@@ -187,6 +205,7 @@ impl Started {
                 sent: [Vec15::zeros(); 2],
                 delay: 0,
                 u_sta_sent: z,
+                health: ThrusterHealth::default(),
             },
             output: ControllerOutput {
                 tau_thr: Thrusts::zeros(),
@@ -197,6 +216,7 @@ impl Started {
                 allocation_status: AllocationStatus::default(),
                 measurement: MeasurementStatus::Accepted,
                 measured_forces_unconnected: false,
+                thrusters_found_failed: [false; 7],
             },
         }
     }
@@ -231,6 +251,11 @@ words! {
         "allocation s2_min": Real = |s| s.output.allocation_status.s2_min,
         "allocation damping": Real = |s| s.output.allocation_status.damping,
         "saturated": Flag = |s| s.output.allocation_status.saturated,
+        "thruster effectiveness": Reals<7> = |s| s.state.health.effectiveness,
+        "thrusters failed": Flags<7> = |s| s.state.health.failed,
+        "health fit n": Reals<7> = |s| s.state.health.num,
+        "health fit d": Reals<7> = |s| s.state.health.den,
+        "health expected thrust": Reals<7> = |s| s.state.health.expected,
     }
 }
 
@@ -317,11 +342,12 @@ mod tests {
 
     #[test]
     fn layout_is_the_saved_format() {
-        // The format of saved states: 252 words, these fields at these
+        // The format of saved states: 287 words, these fields at these
         // offsets. A change here is a change of the FMU state format (250
-        // words before the sustained-saturation report added its two; a
-        // state of the older format is refused by its length).
-        assert_eq!(STATE_LEN, 252);
+        // words before the sustained-saturation report added its two and
+        // the thruster health its 35; a state of an older format is refused
+        // by its length).
+        assert_eq!(STATE_LEN, 287);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -349,11 +375,16 @@ mod tests {
             ("allocation s2_min", 244),
             ("allocation damping", 245),
             ("saturated", 246),
-            ("ik_damped", 247),
-            ("alloc_damped", 248),
-            ("saturated reported", 249),
-            ("saturated for", 250),
-            ("sustained saturation reported", 251),
+            ("thruster effectiveness", 247),
+            ("thrusters failed", 254),
+            ("health fit n", 261),
+            ("health fit d", 268),
+            ("health expected thrust", 275),
+            ("ik_damped", 282),
+            ("alloc_damped", 283),
+            ("saturated reported", 284),
+            ("saturated for", 285),
+            ("sustained saturation reported", 286),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);

@@ -61,7 +61,9 @@ pub mod vr {
     pub const STA_BANDWIDTH: usize = OBSERVER_BANDWIDTH + 14;
     /// Reference levelling: `ik_level_gain`.
     pub const IK_LEVEL_GAIN: usize = STA_BANDWIDTH + 1;
-    pub const N_REAL: usize = IK_LEVEL_GAIN + 1;
+    /// Output `thruster_effectiveness[1..7]` (crate::health).
+    pub const THRUSTER_EFFECTIVENESS: usize = IK_LEVEL_GAIN + 1;
+    pub const N_REAL: usize = THRUSTER_EFFECTIVENESS + 7;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -71,7 +73,8 @@ pub mod vr {
     pub const MEASUREMENT_GATE_SAMPLES: usize = 4;
     pub const CONTROL_LAW: usize = 5;
     pub const ANTI_WINDUP: usize = 6;
-    pub const N_INTEGER: usize = 7;
+    pub const THRUSTER_FAULT_DETECTION: usize = 7;
+    pub const N_INTEGER: usize = 8;
 
     /// Boolean value references.
     pub const OBSERVER_START_FROM_MODEL: usize = 0;
@@ -560,6 +563,21 @@ pub(crate) fn build_info() -> ModelInfo {
         Some(d.reference.level_gain),
         Some("1/s"),
     );
+    b.expect_real_at(vr::THRUSTER_EFFECTIVENESS, "thruster_effectiveness");
+    for k in 0..7 {
+        b.real(
+            format!("thruster_effectiveness[{}]", k + 1),
+            format!(
+                "Force thruster {} applies per newton commanded, as the allocation uses it: 1 unless \
+                 thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)",
+                k + 1
+            ),
+            Output,
+            Discrete,
+            None,
+            None,
+        );
+    }
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     // Every Integer is a fixed parameter with a start value and a range.
@@ -662,6 +680,18 @@ pub(crate) fn build_info() -> ModelInfo {
         1,
         0,
         2,
+    );
+    int(
+        &mut b,
+        vr::THRUSTER_FAULT_DETECTION,
+        "thruster_fault_detection",
+        "1 = estimate each thruster's effectiveness from thrust_measured (a least-squares fit of applied on \
+         commanded force over the last 0.2 s) and, once one delivers less than half its command, allocate \
+         with its effective force (a dead one is left out) and say so; the real-robot settings. 0 (default) \
+         = the allocation counts on every thruster. Needs observer_force_source = 1 with the inputs connected",
+        0,
+        0,
+        1,
     );
     b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
 

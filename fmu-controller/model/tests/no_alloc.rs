@@ -36,11 +36,19 @@ static GLOBAL: Counting = Counting;
 fn do_step_does_not_allocate() {
     // Without and with the thruster lag model (whose path needs measured
     // forces: fed here as a lagging echo of the outputs), the PD baseline and
-    // the measurement-noise settings (observer band, bandwidth-limited STA).
+    // the measurement-noise settings (observer band, bandwidth-limited STA),
+    // and the real robot's levelling and fault detection with thruster 1
+    // dead (its measured force 0: found, then allocated around).
     // The start shape (|q| = 0.485 rad) is inside the IK bend barrier's range,
     // so that path runs too. One test, so that no other test's allocations
     // land in the count.
-    for (lag, law, bandwidth) in [(0.0, 0, 0.0), (0.1, 0, 0.0), (0.0, 1, 0.0), (0.0, 0, 10.0)] {
+    for (lag, law, bandwidth, fault) in [
+        (0.0, 0, 0.0, false),
+        (0.1, 0, 0.0, false),
+        (0.0, 1, 0.0, false),
+        (0.0, 0, 10.0, false),
+        (0.0, 0, 0.0, true),
+    ] {
         let mut v = start_values::<ControllerModel>();
         let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
         v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
@@ -48,6 +56,10 @@ fn do_step_does_not_allocate() {
         v.integer[vr::CONTROL_LAW] = law;
         v.real[vr::OBSERVER_BANDWIDTH..vr::OBSERVER_BANDWIDTH + 14].fill(bandwidth);
         v.real[vr::STA_BANDWIDTH] = 0.4 * bandwidth;
+        if fault {
+            v.integer[vr::THRUSTER_FAULT_DETECTION] = 1;
+            v.real[vr::IK_LEVEL_GAIN] = 4.0;
+        }
         let mut m = ControllerModel::new();
         m.exit_initialization(&mut v, &mut Silent).unwrap();
         // Also through saturation (a far set-point) and the warm-up of the first step.
@@ -66,14 +78,30 @@ fn do_step_does_not_allocate() {
                     v.real[vr::TAU_Q_MEASURED + i] = v.real[vr::TAU_Q + i];
                 }
             }
+            if fault {
+                for i in 0..7 {
+                    v.real[vr::THRUST_MEASURED + i] =
+                        if i == 0 { 0.0 } else { v.real[vr::TAU_THR + i] };
+                }
+                for i in 0..8 {
+                    v.real[vr::TAU_Q_MEASURED + i] = v.real[vr::TAU_Q + i];
+                }
+            }
             m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
             t += 1e-3;
         }
         let after = ALLOCATIONS.load(Ordering::SeqCst);
+        if fault {
+            assert_eq!(
+                v.real[vr::THRUSTER_EFFECTIVENESS],
+                0.0,
+                "thruster 1 not found failed"
+            );
+        }
         assert_eq!(
             after - before,
             0,
-            "lag {lag}, control_law {law}, bandwidth {bandwidth}: doStep allocated {} times in 1000 steps",
+            "lag {lag}, control_law {law}, bandwidth {bandwidth}, fault {fault}: doStep allocated {} times in 1000 steps",
             after - before
         );
     }

@@ -62,6 +62,15 @@ fn assert_settles(label: &str, e: &Episode, t_max: f64) {
     assert!(e.max_joint_angle <= 65f64.to_radians(), "{label}");
 }
 
+/// No thruster failed in these runs: the fault detection must not find one.
+fn assert_no_false_alarm(label: &str, e: &Episode) {
+    assert!(
+        e.thrusters_found_failed.is_empty(),
+        "{label}: thrusters {:?} found failed",
+        e.thrusters_found_failed
+    );
+}
+
 #[test]
 fn the_default_scenario_with_the_real_robot_settings() {
     // Slower than the paper's settings (14.66 s against 9.34 s: the CLIK's
@@ -81,6 +90,7 @@ fn the_default_scenario_with_the_real_robot_settings() {
         );
         show(&format!("default, jacobi {jacobi}"), &e);
         assert_settles("default", &e, 15.5);
+        assert_no_false_alarm("default", &e);
         let r = e.worst_table3_ratio().unwrap();
         assert!(r <= 10.0, "worst / Table 3 = {r}");
         assert!(e.p2p_last5.amax() <= 0.5 && e.tv_last5.amax() <= 20.0);
@@ -129,6 +139,7 @@ fn a_half_metre_per_second_current_from_eight_directions() {
             let label = format!("0.5 m/s from {deg} deg, jacobi {jacobi}");
             show(&label, &e);
             assert_settles(&label, &e, 15.5);
+            assert_no_false_alarm(&label, &e);
             let r = e.worst_table3_ratio().unwrap();
             let loaded = [90.0, 135.0, 270.0, 315.0].contains(&deg);
             assert!(
@@ -168,6 +179,7 @@ fn thruster_lag_and_a_current() {
         let label = format!("lag 100 ms, 0.5 m/s from {deg} deg");
         show(&label, &e);
         assert_settles(&label, &e, 15.5);
+        assert_no_false_alarm(&label, &e);
     }
 }
 
@@ -186,6 +198,7 @@ fn single_axis_offsets_with_the_real_robot_settings() {
         println!("jacobi {jacobi}: slowest t_s {slowest:.2} s");
         for (label, e) in &results {
             assert_settles(label, e, 60.0);
+            assert_no_false_alarm(label, e);
         }
     }
 }
@@ -239,6 +252,96 @@ fn combined_offsets_that_need_the_levelling() {
             let label = format!("{dp:?} {de:?}, jacobi {jacobi}");
             show(&label, &e);
             assert_settles(&label, &e, 40.0);
+            assert_no_false_alarm(&label, &e);
+        }
+    }
+}
+
+#[test]
+fn a_failed_thruster_is_found_and_left_out() {
+    // Each thruster in turn fails completely at 5 s (the plant FMU's
+    // thruster_failure_*), default scenario, 30 s. Without the fault
+    // detection 3 of 7 settle (thrusters 3, 4, 5; 1, 2, 6, 7 lose the pose
+    // by 0.2-3 m); with it, the failed thruster is found within 0.2 s and
+    // all 7 settle at 14.65-14.66 s in both orderings, within 37x Table 3.
+    // A 30 % thruster (factor 0.3) settles by 14.67 s, and with a 100 ms lag
+    // the controller knows, by 14.66 s (thruster 1: 23.3 s).
+    let (xi0, sp) = default_scenario();
+    let fail = |k: usize, factor: f64| Conditions {
+        thruster_failure: Some((k, 5.0, factor)),
+        ..Conditions::default()
+    };
+    let without = ControllerSettings {
+        thruster_fault_detection: false,
+        ..real()
+    };
+    let e = run_with(
+        &xi0,
+        &sp,
+        without,
+        &Params::default(),
+        H,
+        30.0,
+        false,
+        &fail(0, 0.0),
+    );
+    show("thruster 1 failed, no detection", &e);
+    assert!(e.t_s.is_none(), "settled without the detection");
+    let lag = Params {
+        thruster_time_constant: 0.1,
+        ..Params::default()
+    };
+    let lagged = ControllerSettings {
+        thruster_time_constant: 0.1,
+        ..real()
+    };
+    for k in 0..7 {
+        for (what, settings, params, jacobi, factor) in [
+            ("dead", real(), Params::default(), false, 0.0),
+            ("dead, Jacobi", real(), Params::default(), true, 0.0),
+            ("30 %", real(), Params::default(), false, 0.3),
+            ("dead, 100 ms lag", lagged.clone(), lag.clone(), false, 0.0),
+        ] {
+            let e = run_with(
+                &xi0,
+                &sp,
+                settings,
+                &params,
+                H,
+                30.0,
+                jacobi,
+                &fail(k, factor),
+            );
+            let label = format!("thruster {} {what}", k + 1);
+            show(&label, &e);
+            // Only the failed thruster is ever found; one that is barely
+            // commanded when it fails (thruster 2 at 30 %: a few newtons)
+            // cannot be told from a healthy one, and need not be.
+            assert!(
+                e.thrusters_found_failed.iter().all(|&i| i == k),
+                "{label}: found {:?}",
+                e.thrusters_found_failed
+            );
+            if factor == 0.0 {
+                assert_eq!(e.thrusters_found_failed, vec![k], "{label}");
+            }
+            // The allocation's estimate at the end: 0 for a dead thruster
+            // that is still commanded after it was found, and its factor
+            // for the 30 % one (measured 0.300-0.306). Thruster 3, little
+            // used in this shape, keeps its estimate from when it was found
+            // (0.18-0.31 dead, 0.45 at 30 %); the allocation then still
+            // counts on a little of it, which the STA makes up.
+            let eff = e.effectiveness_end[k];
+            let bound = match (k, factor == 0.0) {
+                (2, true) => 0.35,
+                (2, false) => 0.5,
+                (_, true) => 0.01,
+                (_, false) => 0.31,
+            };
+            if !e.thrusters_found_failed.is_empty() {
+                assert!(eff <= bound, "{label}: effectiveness {eff}");
+            }
+            assert_settles(&label, &e, 25.0);
         }
     }
 }

@@ -55,6 +55,10 @@ pub struct Episode {
     pub delay_range: (usize, usize),
     /// The reference xi_d at the end (to compare laws on the same reference).
     pub xi_d_end: Vec14,
+    /// Thrusters the controller found failed by the end (crate health), and
+    /// each thruster's effectiveness then.
+    pub thrusters_found_failed: Vec<usize>,
+    pub effectiveness_end: Thrusts,
     pub failed: Option<String>,
 }
 
@@ -99,6 +103,10 @@ pub struct Conditions {
     pub current: Vector3<f64>,
     pub noise_std: Vec14,
     pub seed: u64,
+    /// A thruster that fails: (index 0..7, time [s], factor), as the plant
+    /// FMU's `thruster_failure_*`: from that time it applies factor x its
+    /// (saturated) command, and its lag state drops to factor x its value.
+    pub thruster_failure: Option<(usize, f64, f64)>,
 }
 
 /// [`run`] under `conditions`.
@@ -144,6 +152,8 @@ pub fn run_with(
         delay: 0,
         delay_range: (usize::MAX, 0),
         xi_d_end: Vec14::zeros(),
+        thrusters_found_failed: Vec::new(),
+        effectiveness_end: Thrusts::repeat(1.0),
         failed: None,
     };
     let (mut applied_window, mut commanded_window) = (Window::default(), Window::default());
@@ -200,12 +210,26 @@ pub fn run_with(
         }
         inputs.tau_thr = applied.tau_thr;
         inputs.tau_q = applied.tau_q;
+        if let Some((i, t_fail, factor)) = conditions.thruster_failure {
+            let t = k as f64 * h;
+            if t >= t_fail - 0.5 * h {
+                let m = params.thrust_max;
+                inputs.tau_thr[i] = factor * inputs.tau_thr[i].clamp(-m, m);
+                if t < t_fail + 0.5 * h {
+                    s.thrust[i] *= factor;
+                }
+            }
+        }
         if let Err(e) = plant::advance(&robot, &mut s, &inputs, h, h) {
             ep.failed = Some(format!("plant at step {k}: {e:?}"));
             break;
         }
     }
     ep.xi_d_end = ctl.state().map(|st| st.reference.xi_d).unwrap_or_default();
+    if let Some(st) = ctl.state() {
+        ep.thrusters_found_failed = (0..7).filter(|&k| st.health.failed[k]).collect();
+        ep.effectiveness_end = st.health.effectiveness;
+    }
     ep.delay = ctl.state().map_or(usize::MAX, |st| st.delay);
     if ep.failed.is_some() {
         return ep;
