@@ -465,3 +465,21 @@ fn a_failed_thruster_is_found_and_the_run_settles() {
     assert!(json.contains("\"settled\": false"), "{json}");
     assert!(!stderr.contains("counts as failed"), "{stderr}");
 }
+
+/// The real-robot parameter lists the READMEs show are what `aiauv-master
+/// presets real-robot` prints (the docs cannot drift from the preset).
+#[test]
+fn the_readmes_list_the_real_robot_preset_as_the_master_prints_it() {
+    let p = master().args(["presets", "real-robot"]).output().unwrap();
+    let printed = String::from_utf8(p.stdout).unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for readme in ["master/README.md", "fmu-controller/README.md"] {
+        let text = std::fs::read_to_string(root.join(readme)).unwrap();
+        let start = text
+            .find("```text\ncontroller.ik_weight_base_linear")
+            .unwrap_or_else(|| panic!("{readme}: no preset block"));
+        let block = &text[start + "```text\n".len()..];
+        let block = &block[..block.find("```").unwrap()];
+        assert_eq!(block, printed, "{readme}");
+    }
+}

@@ -12,9 +12,12 @@
 //! annotation; it builds into `target/release`.) Instructions per doStep =
 //! the collected total / the step count. Without valgrind, the wall-clock
 //! figure it prints over a few 100 000 steps is a quick A/B between builds.
+//! A second argument names a settings preset to profile instead of the
+//! defaults (`profile_do_step 2000 real-robot`).
 
 use aiauv_controller_model::ControllerModel;
 use aiauv_controller_model::model::vr;
+use aiauv_controller_model::presets::{ParameterValue, Preset};
 use fmi2_export::{Model, Values};
 
 use fmi2_export::logging::Silent;
@@ -42,6 +45,21 @@ fn main() {
         .map(|a| a.parse().expect("the step count, a positive integer"))
         .unwrap_or(2000);
     let mut v = start_values();
+    if let Some(name) = std::env::args().nth(2) {
+        let preset = Preset::from_name(&name).expect("a preset: real-robot or noisy-measurements");
+        let info = ControllerModel::info();
+        for (var, value) in preset.parameters() {
+            let k = info
+                .variable(var)
+                .expect("a preset names the FMU's variables")
+                .value_reference as usize;
+            match value {
+                ParameterValue::Real(x) => v.real[k] = x,
+                ParameterValue::Integer(x) => v.integer[k] = x,
+                ParameterValue::Boolean(x) => v.boolean[k] = x,
+            }
+        }
+    }
     let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
     v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
     let mut m = ControllerModel::new();
