@@ -845,3 +845,37 @@ def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_sett
     assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
     end = np.sqrt(sum(runs["defaults"][n][-1] ** 2 for n in ee[:3]))
     assert end > 0.1, f"the defaults held the pose ({end} m)"
+
+
+def test_libcosim_finds_a_failed_thruster_and_settles_with_the_real_robot_settings(ssp, master_bin):
+    """Thruster 1 dies at 5 s (the plant's thruster_failure_*), 16 s at 1 ms in libcosim
+    (Jacobi) from the shipped .ssp. With the controller's real-robot settings, which include
+    thruster_fault_detection, the controller finds it (thruster_effectiveness[1] drops to 0
+    within 0.2 s of the failure; the Rust loop settles this case at 14.65 s) and the end
+    effector is within 1 mm / 1 mrad over the last second; with the fault detection off, the
+    same settings lose the pose (more than 0.1 m off at the end)."""
+    ee = vec("ee_error", 6)
+    extra = {"controller": ee + ["thruster_effectiveness[1]"]}
+    failure = {"thruster_failure_index": 1, "thruster_failure_time": 5.0, "thruster_failure_factor": 0.0}
+    real_robot = preset(master_bin, "real-robot")
+    assert real_robot["thruster_fault_detection"] == 1, real_robot
+    runs = {}
+    for label, detection in [("detection", 1), ("no detection", 0)]:
+        initial = {"plant": failure, "controller": {**real_robot, "thruster_fault_detection": detection}}
+        runs[label] = libcosim_run(ssp, H, 16.0, from_ssp=True, extra=extra, initial=initial)
+    for label, run in runs.items():
+        assert all(np.all(np.isfinite(v)) for v in run.values()), label
+        assert max(np.max(np.abs(run[n])) for n in vec("tau_thr", 7)) <= 50.0 + 1e-9, label
+    run = runs["detection"]
+    t, eff = run["time"], run["thruster_effectiveness[1]"]
+    assert np.all(eff[t < 5.0] == 1.0)
+    found = t[eff < 1.0]
+    assert found.size and 5.0 < found[0] < 5.2, found[:3]
+    assert eff[-1] < 0.01, eff[-1]
+    last = t >= 15.0
+    pos = np.sqrt(sum(run[n][last] ** 2 for n in ee[:3]))
+    ang = np.sqrt(sum(run[n][last] ** 2 for n in ee[3:]))
+    assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
+    end = np.sqrt(sum(runs["no detection"][n][-1] ** 2 for n in ee[:3]))
+    assert end > 0.1, f"the settings held the pose without the detection ({end} m)"
+    assert np.all(runs["no detection"]["thruster_effectiveness[1]"] == 1.0)
