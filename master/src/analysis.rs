@@ -16,7 +16,9 @@
 //! than a fraction of the initial error keeps the split independent of how far
 //! the set-point is; the README shows how Table 3 moves with the threshold.
 //! The end-effector pose is the plant's output and the set-point the
-//! controller's start value, so the criterion does not depend on the
+//! controller's start value, changed where a timed change
+//! (`--set-at T:controller.ee_setpoint_*`) changes it, from the step after
+//! its communication point on; so the criterion does not depend on the
 //! controller's own diagnostics. "Before settling" is t < t_s, "after
 //! settling" t >= t_s.
 
@@ -205,11 +207,53 @@ pub fn analyse(o: &RunOutcome, criterion: SettleCriterion) -> Result<Analysis, S
     let ee_e: Option<Vec<usize>> = (1..=3)
         .map(|k| o.column(&format!("ee_euler[{k}]")))
         .collect();
-    if let (Some(sp_p), Some(sp_e), Some(ee_p), Some(ee_e)) = (sp_p, sp_e, ee_p, ee_e) {
-        let p_sp = Vector3::new(sp_p[0], sp_p[1], sp_p[2]);
-        let r_sp = rotation([sp_e[0], sp_e[1], sp_e[2]]);
+    if let (Some(mut sp_p), Some(mut sp_e), Some(ee_p), Some(ee_e)) = (sp_p, sp_e, ee_p, ee_e) {
+        // Timed changes of the set-point (`--set-at T:controller.ee_setpoint_*`)
+        // in the order applied: each acts from the step after its
+        // communication point, so the row at that point is the last without it.
+        let mut changes: Vec<(f64, usize, f64)> = o
+            .changes
+            .iter()
+            .filter(|c| c.set.component == CONTROLLER)
+            .filter_map(|c| {
+                let at = c.applied_at?;
+                let value = match c.set.value {
+                    ParamValue::Real(x) => x,
+                    ParamValue::Integer(i) => i as f64,
+                    ParamValue::Boolean(_) => return None,
+                };
+                (1..=3).find_map(|k| {
+                    if c.set.variable == format!("ee_setpoint_position[{k}]") {
+                        Some((at, k - 1, value))
+                    } else if c.set.variable == format!("ee_setpoint_euler[{k}]") {
+                        Some((at, k + 2, value))
+                    } else {
+                        None
+                    }
+                })
+            })
+            .collect();
+        changes.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut next = 0;
+        let mut p_sp = Vector3::new(sp_p[0], sp_p[1], sp_p[2]);
+        let mut r_sp = rotation([sp_e[0], sp_e[1], sp_e[2]]);
         for r in 0..rows {
             let row = o.row(r);
+            let mut changed = false;
+            while next < changes.len() && changes[next].0 < row[0] {
+                let (_, k, x) = changes[next];
+                if k < 3 {
+                    sp_p[k] = x;
+                } else {
+                    sp_e[k - 3] = x;
+                }
+                next += 1;
+                changed = true;
+            }
+            if changed {
+                p_sp = Vector3::new(sp_p[0], sp_p[1], sp_p[2]);
+                r_sp = rotation([sp_e[0], sp_e[1], sp_e[2]]);
+            }
             let p = Vector3::new(row[ee_p[0]], row[ee_p[1]], row[ee_p[2]]);
             let rot = rotation([row[ee_e[0]], row[ee_e[1]], row[ee_e[2]]]);
             ee_error.push((

@@ -537,16 +537,6 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
             span.stop
         ));
     }
-    for s in opts
-        .set_at
-        .iter()
-        .filter(|s| s.variable.starts_with("ee_setpoint_"))
-    {
-        warnings.push(format!(
-            "--set-at {s}: the analysis (t_s, the end-effector errors) measures against the \
-             set-point's start value, not against this change"
-        ));
-    }
     let offset = opts
         .ee_offset
         .map(|o| OffsetSetpoint::resolve(&fmus, o))

@@ -483,3 +483,64 @@ fn the_readmes_list_the_real_robot_preset_as_the_master_prints_it() {
         assert_eq!(block, printed, "{readme}");
     }
 }
+
+/// A set-point changed during the run (`--set-at T:controller.ee_setpoint_*`)
+/// is tracked, and the case's end-effector errors follow it: the real-robot
+/// settings reach a combined offset, then, switched at 25 s to the paper's
+/// set-point 0.49 m away, settle there again at 47.05 s. (Before the analysis
+/// followed the change, errors were measured against the first set-point
+/// and this case read "never settled".)
+#[test]
+fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
+    let sp = [2.826711, 1.072058, 0.399203, -0.072836, -0.037298, 0.685034];
+    let mut args: Vec<String> = [
+        "--preset",
+        "real-robot",
+        "--ee-offset=-0.263,-0.015,0.01,-0.228,0.296,0.216",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    for (k, x) in sp.iter().enumerate() {
+        let var = if k < 3 { "position" } else { "euler" };
+        args.push("--set-at".into());
+        args.push(format!(
+            "25:controller.ee_setpoint_{var}[{}]={x}",
+            k % 3 + 1
+        ));
+    }
+    let p = master()
+        .args(["case", "--stop", "50", "--system"])
+        .arg(common::ssp())
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let json = String::from_utf8(p.stdout).unwrap();
+    let number = |key: &str| -> f64 {
+        let at = json
+            .find(&format!("\"{key}\": "))
+            .unwrap_or_else(|| panic!("{key}: {json}"));
+        let rest = &json[at + key.len() + 4..];
+        rest[..rest.find([',', '\n']).unwrap()]
+            .trim()
+            .parse()
+            .unwrap_or(f64::NAN)
+    };
+    // The first set-point is held before the change ...
+    assert!(
+        number("max_ee_position_error_before_last_change") < 1e-3,
+        "{json}"
+    );
+    // ... the new one is 0.49 m away, and is reached.
+    assert!(
+        number("max_ee_position_error_after_last_change") > 0.4,
+        "{json}"
+    );
+    let again = number("t_s_after_last_change");
+    assert!(
+        again > 25.0 && again < 50.0,
+        "settled again at {again}: {json}"
+    );
+    assert!(number("final_ee_position_error") < 1e-3, "{json}");
+}
