@@ -298,8 +298,8 @@ impl ControllerSettings {
     /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha only, the
     /// CLIK's end-effector speed and rate limits lowered to
     /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`], and its base
-    /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`], and its levelling
-    /// on at [`REAL_ROBOT_LEVEL_GAIN`].
+    /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`], its levelling on at
+    /// [`REAL_ROBOT_LEVEL_GAIN`], and the thruster fault detection on.
     pub fn for_the_real_robot(self) -> Self {
         let mut s = Self {
             sta_bandwidth: REAL_ROBOT_STA_BANDWIDTH,

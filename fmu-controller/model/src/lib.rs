@@ -19,6 +19,13 @@
 //!    the (6+8)x7 T(q) (erratum 2), the joint motors cancelling the thrusters'
 //!    joint torques.
 //!
+//! Off by default (the paper's controller), on in the real-robot settings:
+//! [`health`] finds a failed thruster from the measured thrust so the
+//! allocation leaves it out; the reference's levelling term
+//! ([`crate::reference::ReferenceSettings::level_gain`]) reshapes the body while the
+//! thrusters are loaded. [`presets`] gives those settings, and the
+//! measurement-noise ones, as FMU parameter values.
+//!
 //! [`controller`] runs the chain for one communication step; [`model`] maps it
 //! onto FMI variables (its variable table, parameter mapping, status logging and
 //! FMU state are the private modules `variables`, `settings`, `status` and
