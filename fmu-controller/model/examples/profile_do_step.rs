@@ -17,7 +17,7 @@
 
 use aiauv_controller_model::ControllerModel;
 use aiauv_controller_model::model::vr;
-use aiauv_controller_model::presets::{ParameterValue, Preset};
+use aiauv_controller_model::presets::Preset;
 use fmi2_export::{Model, Values};
 
 use fmi2_export::logging::Silent;
@@ -47,18 +47,7 @@ fn main() {
     let mut v = start_values();
     if let Some(name) = std::env::args().nth(2) {
         let preset = Preset::from_name(&name).expect("a preset: real-robot or noisy-measurements");
-        let info = ControllerModel::info();
-        for (var, value) in preset.parameters() {
-            let k = info
-                .variable(var)
-                .expect("a preset names the FMU's variables")
-                .value_reference as usize;
-            match value {
-                ParameterValue::Real(x) => v.real[k] = x,
-                ParameterValue::Integer(x) => v.integer[k] = x,
-                ParameterValue::Boolean(x) => v.boolean[k] = x,
-            }
-        }
+        v = preset.values(&v);
     }
     let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
     v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);

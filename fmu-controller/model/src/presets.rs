@@ -10,7 +10,7 @@ use crate::controller::ControllerSettings;
 use crate::model::ControllerModel;
 use crate::settings::{settings_from, values_of};
 use fmi2_export::instance::start_values;
-use fmi2_export::{Causality, Model, VarType};
+use fmi2_export::{Causality, Model, Values, VarType};
 
 /// A named preset of the controller's settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,16 +27,6 @@ pub enum ParameterValue {
     Real(f64),
     Integer(i32),
     Boolean(bool),
-}
-
-impl std::fmt::Display for ParameterValue {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            ParameterValue::Real(x) => write!(f, "{x}"),
-            ParameterValue::Integer(x) => write!(f, "{x}"),
-            ParameterValue::Boolean(x) => write!(f, "{x}"),
-        }
-    }
 }
 
 impl Preset {
@@ -77,12 +67,18 @@ impl Preset {
         }
     }
 
+    /// The FMU values `base` (a full set, e.g. the start values) with the
+    /// preset applied to the settings they hold; inputs are kept.
+    pub fn values(self, base: &Values) -> Values {
+        values_of(&self.apply(settings_from(base)), base)
+    }
+
     /// The FMU parameters (name, value) the preset changes from the FMU's
     /// defaults, in the variable table's order.
     pub fn parameters(self) -> Vec<(&'static str, ParameterValue)> {
         let info = ControllerModel::info();
         let defaults = start_values(info);
-        let changed = values_of(&self.apply(settings_from(&defaults)), &defaults);
+        let changed = self.values(&defaults);
         info.variables
             .iter()
             .filter(|v| v.causality == Causality::Parameter)
