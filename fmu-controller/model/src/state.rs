@@ -266,7 +266,6 @@ words! {
         "alloc_damped": Flag = |r| r.alloc_damped,
         "saturated reported": Flag = |r| r.saturated,
         "saturated for": Real = |r| r.saturated_for,
-        "sustained saturation reported": Flag = |r| r.sustained,
     }
 }
 
@@ -342,12 +341,12 @@ mod tests {
 
     #[test]
     fn layout_is_the_saved_format() {
-        // The format of saved states: 287 words, these fields at these
+        // The format of saved states: 286 words, these fields at these
         // offsets. A change here is a change of the FMU state format (250
-        // words before the sustained-saturation report added its two and
+        // words before the sustained-saturation report added its one and
         // the thruster health its 35; a state of an older format is refused
         // by its length).
-        assert_eq!(STATE_LEN, 287);
+        assert_eq!(STATE_LEN, 286);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -384,7 +383,6 @@ mod tests {
             ("alloc_damped", 283),
             ("saturated reported", 284),
             ("saturated for", 285),
-            ("sustained saturation reported", 286),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);

@@ -14,10 +14,10 @@ pub(crate) struct Reported {
     pub(crate) ik_damped: bool,
     pub(crate) alloc_damped: bool,
     pub(crate) saturated: bool,
-    /// Time [s] the thrusters have been saturated without a break.
+    /// Time [s] the thrusters have been saturated without a break (the
+    /// sustained saturation is reported as it crosses
+    /// [`SUSTAINED_SATURATION`], so once per stretch).
     pub(crate) saturated_for: f64,
-    /// The sustained saturation has been reported.
-    pub(crate) sustained: bool,
 }
 
 /// Saturation lasting this long [s] is reported with the end-effector
@@ -103,15 +103,11 @@ impl Reported {
             }
             self.saturated = sat;
         }
-        self.saturated_for = if sat {
-            self.saturated_for + step.h
-        } else {
-            0.0
-        };
-        if !sat {
-            self.sustained = false;
-        } else if !self.sustained && self.saturated_for >= SUSTAINED_SATURATION - 0.5 * step.h {
-            // (half a step of slack: the sum of 10 000 steps of 1 ms is not 10.0)
+        let before = self.saturated_for;
+        self.saturated_for = if sat { before + step.h } else { 0.0 };
+        // (A microsecond of slack: the sum of 10 000 steps of 1 ms is not 10.0.)
+        let at = SUSTAINED_SATURATION - 1e-6;
+        if sat && before < at && self.saturated_for >= at {
             let (p, a) = step.ee_error;
             let hint = if step.levelling {
                 ""
@@ -129,7 +125,6 @@ impl Reported {
                     step.t_end, self.saturated_for
                 ),
             );
-            self.sustained = true;
         }
     }
 }
