@@ -75,10 +75,25 @@ pub enum AntiWindup {
     /// Alpha is held and v takes the acceleration deficit
     /// J M^-1 (tau_realised - tau) (back-calculation; the default).
     BackCalculation,
-    /// Alpha is held, v integrates on (the real-robot settings, README
-    /// "Settings for the real robot").
-    HoldAlpha,
+    /// Alpha is held and v bleeds towards 0 at [`V_BLEED_RATE`] (the
+    /// real-robot settings, README "Settings for the real robot").
+    Bleed,
 }
+
+/// Rate [1/s] at which v bleeds towards 0 on a clipped step with
+/// [`AntiWindup::Bleed`]: v_dot = -k v on top of (16), a time constant of
+/// 67 ms. Why v may go: the observer's x3_hat is the windup-free integral
+/// action (it is fed the force the plant realised, so it settles on the
+/// true perturbation whatever was clipped), while v integrates sigma, which
+/// a clipped command cannot bring to zero. Bled away, v hands the
+/// disturbance over to x3_hat instead of pushing the demand further beyond
+/// the actuators. Measured in the Rust loop (real-robot settings, currents
+/// of 0.5, 0.55 and 0.6 m/s from 8 directions, both orderings, 5 set-points
+/// within 1 mm of the scenario's, 240 runs of 30 s): 176 settle with v
+/// left free, 213 with k = 10, 223 with k = 15; the PD baseline (no v at
+/// all) settles 230, losing only 0.6 m/s across the body (90 deg), which
+/// needs 60 N of a thruster to be held at all.
+pub const V_BLEED_RATE: f64 = 15.0;
 
 /// Every setting of the controller.
 #[derive(Clone, Debug, PartialEq)]
@@ -255,7 +270,7 @@ impl Default for ControllerSettings {
 
 /// The real-robot settings of README "Settings for the real robot":
 /// `sta_bandwidth` [rad/s], `ik_max_speed` [m/s], `ik_max_rate` [rad/s]
-/// (with `anti_windup` = 2 and [`REAL_ROBOT_WEIGHT_BASE_LINEAR`]).
+/// (with [`AntiWindup::Bleed`] and [`REAL_ROBOT_WEIGHT_BASE_LINEAR`]).
 pub const REAL_ROBOT_STA_BANDWIDTH: f64 = 10.0;
 pub const REAL_ROBOT_MAX_SPEED: f64 = 0.03;
 pub const REAL_ROBOT_MAX_RATE: f64 = 0.05;
@@ -295,7 +310,8 @@ impl ControllerSettings {
 
     /// These settings with the real-robot changes of README "Settings for
     /// the real robot": the STA bandwidth-limited to
-    /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha only, the
+    /// [`REAL_ROBOT_STA_BANDWIDTH`], the anti-windup holding alpha and
+    /// bleeding v ([`AntiWindup::Bleed`]), the
     /// CLIK's end-effector speed and rate limits lowered to
     /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`], and its base
     /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`], its levelling on at
@@ -303,7 +319,7 @@ impl ControllerSettings {
     pub fn for_the_real_robot(self) -> Self {
         let mut s = Self {
             sta_bandwidth: REAL_ROBOT_STA_BANDWIDTH,
-            anti_windup: AntiWindup::HoldAlpha,
+            anti_windup: AntiWindup::Bleed,
             ..self
         };
         s.reference.max_speed = REAL_ROBOT_MAX_SPEED;
@@ -1102,15 +1118,25 @@ impl Controller {
             // follow (its growth would be a response to saturation, not to
             // the disturbance it is meant to dominate).
             //
-            // With AntiWindup::HoldAlpha only alpha is held and v integrates
-            // on: the deficit is a coupled one (a clipped thruster changes
-            // every channel's acceleration through M^-1, by up to 27 rad/s^2
-            // in roll, whose inertia is tiny), and written into v it stays
-            // there, since v unwinds only at beta <= 5 per second; v's own
-            // windup is bounded by beta per second.
-            if s.anti_windup == AntiWindup::BackCalculation {
-                let deficit = j.apply(&chol.solve(&(tau_realised - tau)));
-                st.sta.v += deficit;
+            // With AntiWindup::Bleed the deficit is not written into v: it is
+            // a coupled one (a clipped thruster changes every channel's
+            // acceleration through M^-1, by up to 27 rad/s^2 in roll, whose
+            // inertia is tiny), and in v it would stay, since v unwinds only
+            // at beta <= 5 per second. Nor is v left to integrate on: over a
+            // stretch of saturation it winds up at beta per second, and the
+            // demand it adds keeps the thrusters at their limits (a 0.5 m/s
+            // current across the body folded the chain that way; 25 s of a
+            // set-point beyond the thrusters left v so large that a later
+            // feasible one was never reached). v bleeds towards 0 instead
+            // (implicit Euler of v_dot = -k v, stable for any step), and
+            // x3_hat, fed the realised force, takes the disturbance over.
+            match s.anti_windup {
+                AntiWindup::BackCalculation => {
+                    let deficit = j.apply(&chol.solve(&(tau_realised - tau)));
+                    st.sta.v += deficit;
+                }
+                AntiWindup::Bleed => st.sta.v /= 1.0 + V_BLEED_RATE * h,
+                AntiWindup::Off => {}
             }
             st.sta.alpha = sta_before.alpha;
         }

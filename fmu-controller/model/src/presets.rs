@@ -49,7 +49,7 @@ impl Preset {
         match self {
             Preset::RealRobot => {
                 "thruster lag, currents, large set-points and actuator limits: the STA bandwidth-limited, alpha \
-                 held under saturation, a slower CLIK with a lighter base and the levelling on \
+                 held and v bled under saturation, a slower CLIK with a lighter base and the levelling on \
                  (fmu-controller/README.md, \"Settings for the real robot\")"
             }
             Preset::NoisyMeasurements => {

@@ -238,7 +238,7 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     s.observer_start_from_model = values.boolean[vr::OBSERVER_START_FROM_MODEL];
     s.anti_windup = match values.integer[vr::ANTI_WINDUP] {
         0 => AntiWindup::Off,
-        2 => AntiWindup::HoldAlpha,
+        2 => AntiWindup::Bleed,
         _ => AntiWindup::BackCalculation,
     };
     s.thruster_fault_detection = values.integer[vr::THRUSTER_FAULT_DETECTION] != 0;
@@ -354,7 +354,7 @@ pub(crate) fn values_of(s: &ControllerSettings, base: &Values) -> Values {
     i[vr::ANTI_WINDUP] = match s.anti_windup {
         AntiWindup::Off => 0,
         AntiWindup::BackCalculation => 1,
-        AntiWindup::HoldAlpha => 2,
+        AntiWindup::Bleed => 2,
     };
     i[vr::THRUSTER_FAULT_DETECTION] = i32::from(s.thruster_fault_detection);
     i[vr::CONTROL_LAW] = match s.control_law {
@@ -382,7 +382,7 @@ mod tests {
         for (i, want) in [
             (0, AntiWindup::Off),
             (1, AntiWindup::BackCalculation),
-            (2, AntiWindup::HoldAlpha),
+            (2, AntiWindup::Bleed),
         ] {
             let mut w = v.clone();
             w.integer[vr::ANTI_WINDUP] = i;

@@ -674,9 +674,9 @@ pub(crate) fn build_info() -> ModelInfo {
         vr::ANTI_WINDUP,
         "anti_windup",
         "Super-twisting on a step whose command the allocation clipped: 0 = nothing, 1 = alpha held and v takes \
-         the acceleration deficit (default), 2 = alpha held only, v integrates on (the real-robot settings: with \
-         1 a clipped thruster writes its coupled deficit into every channel's v, and a 0.5 m/s current loses \
-         4 of 8 directions)",
+         the acceleration deficit (default), 2 = alpha held and v bled towards 0 at 15/s (the real-robot settings: \
+         with 1 a clipped thruster writes its coupled deficit into every channel's v, and a 0.5 m/s current \
+         loses 4 of 8 directions; left to integrate, v winds up under long saturation)",
         1,
         0,
         2,

@@ -37,8 +37,9 @@ fn do_step_does_not_allocate() {
     // Without and with the thruster lag model (whose path needs measured
     // forces: fed here as a lagging echo of the outputs), the PD baseline and
     // the measurement-noise settings (observer band, bandwidth-limited STA),
-    // and the real robot's levelling and fault detection with thruster 1
-    // dead (its measured force 0: found, then allocated around).
+    // and the real robot's levelling, anti-windup (v bled on clipped steps)
+    // and fault detection with thruster 1 dead (its measured force 0: found,
+    // then allocated around).
     // The start shape (|q| = 0.485 rad) is inside the IK bend barrier's range,
     // so that path runs too. One test, so that no other test's allocations
     // land in the count.
@@ -59,6 +60,7 @@ fn do_step_does_not_allocate() {
         if fault {
             v.integer[vr::THRUSTER_FAULT_DETECTION] = 1;
             v.real[vr::IK_LEVEL_GAIN] = 4.0;
+            v.integer[vr::ANTI_WINDUP] = 2;
         }
         let mut m = ControllerModel::new();
         m.exit_initialization(&mut v, &mut Silent).unwrap();

@@ -1,6 +1,7 @@
 //! The real-robot settings (`ControllerSettings::for_the_real_robot`;
 //! fmu-controller/README.md, "Settings for the real robot"): the STA
-//! bandwidth-limited to 10 rad/s, the anti-windup holding alpha only, the
+//! bandwidth-limited to 10 rad/s, the anti-windup holding alpha and bleeding
+//! v, the
 //! CLIK's end-effector speed and rate limits at 0.03 m/s and 0.05 rad/s and
 //! its base linear weight at 5,
 //! against the dynamics crate's plant at 1 ms, in the cases where the paper's
@@ -9,7 +10,7 @@
 
 mod common;
 
-use aiauv_controller_model::controller::ControllerSettings;
+use aiauv_controller_model::controller::{AntiWindup, ControllerSettings};
 use aiauv_controller_model::reference::ReferenceSettings;
 use aiauv_controller_model::types::Vec14;
 use aiauv_dynamics::Params;
@@ -148,6 +149,79 @@ fn a_half_metre_per_second_current_from_eight_directions() {
             );
         }
     }
+}
+
+#[test]
+fn currents_at_the_edge_of_the_actuators() {
+    // 0.5 m/s holds with a margin only while v does not wind up on the
+    // steps the allocation clips. The cases: 0.55 m/s from the scenario's
+    // set-point, and 0.5 m/s from the set-point as the .ssp gives it (six
+    // decimals: 2.826711, ...; the Jacobi 315 deg case of the current-off
+    // study was lost through the FMUs from it), 8 directions, both
+    // orderings. With the bleed (AntiWindup::Bleed) all 32 settle. With v
+    // left to integrate (AntiWindup::Off, which is that here: alpha never
+    // leaves its start value in these runs) 4 were lost: 0.55 m/s from 90
+    // deg in both orderings and from 135 deg in Jacobi (the chain folds
+    // within 2 s, joint motors at +-20 N.m in a zig-zag along the body),
+    // and 0.5 m/s from 315 deg in Jacobi. The loss is sensitive to the
+    // set-point at the millimetre level, so the contrast asserted is "at
+    // least 2 lost", not the list.
+    let (xi0, sp) = default_scenario();
+    let ssp = nalgebra::Isometry3::from_parts(
+        nalgebra::Translation3::new(2.826711, 1.072058, 0.399203),
+        nalgebra::UnitQuaternion::from_euler_angles(-0.072836, -0.037298, 0.685034),
+    );
+    let mut cases = Vec::new();
+    for (speed, setpoint) in [(0.55, sp), (0.5, ssp)] {
+        for jacobi in [false, true] {
+            for k in 0..8 {
+                cases.push((speed, setpoint, jacobi, 45.0 * k as f64));
+            }
+        }
+    }
+    let run_all = |s: &ControllerSettings| -> Vec<(String, Episode)> {
+        std::thread::scope(|scope| {
+            let halves: Vec<_> = cases
+                .chunks(cases.len() / 2)
+                .map(|part| {
+                    scope.spawn(move || {
+                        part.iter()
+                            .map(|&(speed, setpoint, jacobi, deg)| {
+                                let e = run_with(
+                                    &xi0,
+                                    &setpoint,
+                                    s.clone(),
+                                    &Params::default(),
+                                    H,
+                                    30.0,
+                                    jacobi,
+                                    &current(speed, deg),
+                                );
+                                (format!("{speed} m/s from {deg} deg, jacobi {jacobi}"), e)
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+        })
+    };
+    for (label, e) in run_all(&real()) {
+        show(&label, &e);
+        assert_settles(&label, &e, 15.5);
+        assert_no_false_alarm(&label, &e);
+    }
+    let free_v = ControllerSettings {
+        anti_windup: AntiWindup::Off,
+        ..real()
+    };
+    let lost: Vec<String> = run_all(&free_v)
+        .into_iter()
+        .filter(|(_, e)| e.t_s.is_none())
+        .map(|(label, _)| label)
+        .collect();
+    println!("v left to integrate, lost: {lost:?}");
+    assert!(lost.len() >= 2, "lost {lost:?}");
 }
 
 #[test]
