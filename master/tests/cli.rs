@@ -484,14 +484,11 @@ fn the_readmes_list_the_real_robot_preset_as_the_master_prints_it() {
     }
 }
 
-/// A set-point changed during the run (`--set-at T:controller.ee_setpoint_*`)
-/// is tracked, and the case's end-effector errors follow it: the real-robot
-/// settings reach a combined offset, then, switched at 25 s to the paper's
-/// set-point 0.49 m away, settle there again at 47.05 s. (Before the analysis
-/// followed the change, errors were measured against the first set-point
-/// and this case read "never settled".)
-#[test]
-fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
+/// `case --stop 50 --preset real-robot` from the combined offset of
+/// `a_set_point_beyond_the_thrusters_is_reported`, with the set-point
+/// switched at 25 s to the paper's (0.49 m away) and `extra` after: the
+/// case's JSON and the FMUs' messages.
+fn set_point_switched_at_25_s(extra: &[&str]) -> (String, String) {
     let sp = [2.826711, 1.072058, 0.399203, -0.072836, -0.037298, 0.685034];
     let mut args: Vec<String> = [
         "--preset",
@@ -513,20 +510,38 @@ fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
         .args(["case", "--stop", "50", "--system"])
         .arg(common::ssp())
         .args(&args)
+        .args(extra)
         .output()
         .unwrap();
     assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
-    let json = String::from_utf8(p.stdout).unwrap();
-    let number = |key: &str| -> f64 {
-        let at = json
-            .find(&format!("\"{key}\": "))
-            .unwrap_or_else(|| panic!("{key}: {json}"));
-        let rest = &json[at + key.len() + 4..];
-        rest[..rest.find([',', '\n']).unwrap()]
-            .trim()
-            .parse()
-            .unwrap_or(f64::NAN)
-    };
+    (
+        String::from_utf8(p.stdout).unwrap(),
+        String::from_utf8(p.stderr).unwrap(),
+    )
+}
+
+/// The number after `"key": ` in a case's JSON (NaN for null).
+fn json_number(json: &str, key: &str) -> f64 {
+    let at = json
+        .find(&format!("\"{key}\": "))
+        .unwrap_or_else(|| panic!("{key}: {json}"));
+    let rest = &json[at + key.len() + 4..];
+    rest[..rest.find([',', '\n']).unwrap()]
+        .trim()
+        .parse()
+        .unwrap_or(f64::NAN)
+}
+
+/// A set-point changed during the run (`--set-at T:controller.ee_setpoint_*`)
+/// is tracked, and the case's end-effector errors follow it: the real-robot
+/// settings reach a combined offset, then, switched at 25 s to the paper's
+/// set-point 0.49 m away, settle there again at 47.05 s. (Before the analysis
+/// followed the change, errors were measured against the first set-point
+/// and this case read "never settled".)
+#[test]
+fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
+    let (json, _) = set_point_switched_at_25_s(&[]);
+    let number = |key: &str| json_number(&json, key);
     // The first set-point is held before the change ...
     assert!(
         number("max_ee_position_error_before_last_change") < 1e-3,
@@ -543,4 +558,38 @@ fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
         "settled again at {again}: {json}"
     );
     assert!(number("final_ee_position_error") < 1e-3, "{json}");
+}
+
+/// Bad input, "the FMU stays usable": a set-point the thrusters cannot hold
+/// (the levelling off: saturated without a break from 6.5 s, reported at
+/// 16.45 s), then at 25 s a feasible one, which is reached (47.01 s). This
+/// needs the real-robot anti-windup to bleed v on the clipped steps: with v
+/// left to integrate (anti_windup = 0, or the former 2, which held alpha
+/// only) 18.5 s of saturation wound it up so far that the loop never came
+/// back (3.2 m off at 50 s).
+#[test]
+fn after_a_set_point_beyond_the_thrusters_a_feasible_one_is_reached() {
+    let (json, stderr) = set_point_switched_at_25_s(&["--set", "controller.ik_level_gain=0"]);
+    let number = |key: &str| json_number(&json, key);
+    assert!(
+        number("max_ee_position_error_before_last_change") > 0.05,
+        "{json}"
+    );
+    assert_eq!(stderr.matches("without a break").count(), 1, "{stderr}");
+    let again = number("t_s_after_last_change");
+    assert!(
+        again > 25.0 && again < 50.0,
+        "settled again at {again}: {json}"
+    );
+    assert!(number("final_ee_position_error") < 1e-3, "{json}");
+    let (json, _) = set_point_switched_at_25_s(&[
+        "--set",
+        "controller.ik_level_gain=0",
+        "--set",
+        "controller.anti_windup=0",
+    ]);
+    assert!(
+        json_number(&json, "final_ee_position_error") > 0.1,
+        "{json}"
+    );
 }
