@@ -1,6 +1,6 @@
 //! fmi2DoStep (and the get/set calls around it) must not touch the heap: the
 //! backup is copied into preallocated buffers. Counted with a global allocator
-//! in this test binary (one test only, so no other thread allocates meanwhile).
+//! in this test binary, per thread.
 
 include!("support/oscillator.rs");
 pub type FmuModel = Oscillator;
@@ -11,21 +11,34 @@ mod harness {
 }
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Per thread, as in the dynamics crate's and the controller's no_alloc
+    // tests: the test harness's own threads may allocate meanwhile.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -35,12 +48,18 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn stepping_does_not_allocate() {
+    let seen = allocations();
+    drop(std::hint::black_box(vec![0u8; 64]));
+    assert!(
+        allocations() > seen,
+        "the counter sees this thread's allocations"
+    );
     let f = harness::Fmu::initialized(0.0);
     let mut x = [0.0; 3];
     let vr_out = [vr::X, vr::V, vr::ENERGY];
     // Warm up once (nothing should be lazily allocated, but be fair).
     assert_eq!(f.step(0.0, 0.01), harness::OK);
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     let mut t = 0.01;
     for i in 0..1000 {
         let force = (i as f64 * 0.01).sin();
@@ -54,7 +73,7 @@ fn stepping_does_not_allocate() {
         }
         t += 0.01;
     }
-    let after = ALLOCATIONS.load(Ordering::Relaxed);
+    let after = allocations();
     assert_eq!(
         after - before,
         0,

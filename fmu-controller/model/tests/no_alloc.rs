@@ -4,7 +4,7 @@
 mod common;
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use aiauv_controller_model::ControllerModel;
 use aiauv_controller_model::model::vr;
@@ -13,18 +13,33 @@ use fmi2_export::Model;
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Per thread: the test harness's own threads allocate while the test
+    // runs (seen: 4 allocations in 1 of ~10 runs on a loaded machine), and
+    // those are not doStep's. Const-initialised without a destructor, so
+    // reading it from the allocator allocates nothing.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    // try_with: a thread being torn down may still free and allocate.
+    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -34,6 +49,12 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn do_step_does_not_allocate() {
+    let seen = allocations();
+    drop(std::hint::black_box(vec![0u8; 64]));
+    assert!(
+        allocations() > seen,
+        "the counter sees this thread's allocations"
+    );
     // Without and with the thruster lag model (whose path needs measured
     // forces: fed here as a lagging echo of the outputs), the PD baseline and
     // the measurement-noise settings (observer band, bandwidth-limited STA),
@@ -66,7 +87,7 @@ fn do_step_does_not_allocate() {
         m.exit_initialization(&mut v, &mut Silent).unwrap();
         // Also through saturation (a far set-point) and the warm-up of the first step.
         v.real[vr::EE_SP_POSITION + 1] = 3.0;
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        let before = allocations();
         let mut t = 0.0;
         for k in 0..1000 {
             // A measurement that moves, so every branch of the observer is used.
@@ -92,7 +113,7 @@ fn do_step_does_not_allocate() {
             m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
             t += 1e-3;
         }
-        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        let after = allocations();
         if fault {
             assert_eq!(
                 v.real[vr::THRUSTER_EFFECTIVENESS],
