@@ -319,7 +319,9 @@ class Slave:
                 setters[ty](vrs, [conv(v) for v in vals])
 
 
-def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float) -> dict[str, np.ndarray]:
+def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float, tamper=None) -> dict[str, np.ndarray]:
+    """The .ssd's system stepped by hand, Gauss-Seidel; `tamper(target, t, inputs, values)`,
+    when given, may replace the values each connection carries into `target` at time t."""
     start_values = ssd_start_values(ssp)
     order, outputs = ssd_order_and_outputs(ssp)
     files = {"plant": "aiauv_plant.fmu", "controller": "aiauv_controller.fmu"}
@@ -338,14 +340,16 @@ def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float) -> dict[str, np.n
         slaves[name].fmu.setupExperiment(startTime=0.0, stopTime=stop)
         slaves[name].fmu.enterInitializationMode()
 
-    def exchange(name):
+    def exchange(name, t):
         # Before `name` steps: its inputs from the current outputs driving them.
         for src, (outs, ins) in into[name].items():
             values = slaves[src].fmu.getReal(slaves[src].refs(outs))
+            if tamper is not None:
+                values = tamper(name, t, ins, values)
             slaves[name].fmu.setReal(slaves[name].refs(ins), values)
 
     for name in order:  # one propagation in initialisation mode, as the Rust master
-        exchange(name)
+        exchange(name, 0.0)
     for name in order:
         slaves[name].fmu.exitInitializationMode()
     rec = {name: slaves[name].refs(outputs[name]) for name in order}
@@ -361,7 +365,7 @@ def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float) -> dict[str, np.n
     for k in range(n):
         t = k * h
         for name in order:
-            exchange(name)
+            exchange(name, t)
             slaves[name].fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         rows.append(row((k + 1) * h))
     for s in slaves.values():
@@ -379,6 +383,32 @@ def test_fmpy_loop_reproduces_the_rust_master_exactly(fmu_dir, ssp, rust_short):
     assert len(py["time"]) == len(rust["time"]) == int(round(STOP_SHORT / H)) + 1
     worst = max((np.max(np.abs(py[c] - rust[c])), c) for c in rust)
     assert worst[0] == 0.0, f"largest difference {worst[0]:.3e} in {worst[1]}"
+
+
+def test_an_implausible_measured_force_is_ignored(fmu_dir, ssp, rust_short):
+    """Bad input on a connected input: from 1.0 s to 1.05 s the plant's thrust_applied[4]
+    reaches the controller as 1e6 N (a sensor or wiring fault: the plant clamps what it
+    applies at 50 N). The controller warns and feeds its observer its own output meanwhile
+    (fmu-controller/README.md, "Bad input"), so the run stays the Rust master's without the
+    glitch. The own output is the force applied as the allocation computed it, with the
+    thruster matrix of the step before (a 1 ms older shape), so the runs differ by
+    measured 9.4e-9 in xi and 1.25e-3 N in the forces at most. Bounds: 1e-7 m / rad on xi
+    (below every after-settling row of Table 3, the smallest being 2.6e-7 rad) and 0.01 N
+    on the forces. Before the check the observer took the 1e6 N as applied: q8 ended
+    4.66 rad off and a thrust 64 N off within the 2 s."""
+
+    def glitch(target, t, inputs, values):
+        if target == "controller" and 1.0 - H / 2 <= t < 1.05 - H / 2:
+            return [1e6 if n == "thrust_measured[4]" else x for n, x in zip(inputs, values)]
+        return values
+
+    rust = rust_short[(GS, H)]
+    py = fmpy_loop(fmu_dir, ssp, H, STOP_SHORT, tamper=glitch)
+    for prefix, bound in [("xi[", 1e-7), ("thrust_applied[", 0.01), ("tau_thr[", 0.01), ("tau_q[", 0.01)]:
+        cols = [c for c in rust if c.startswith(prefix)]
+        assert cols, prefix
+        worst = max((np.max(np.abs(py[c] - rust[c])), c) for c in cols)
+        assert worst[0] <= bound, f"largest difference {worst[0]:.3e} in {worst[1]}"
 
 
 # ---------------------------------------------------------------------------------------

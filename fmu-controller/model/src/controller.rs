@@ -570,6 +570,37 @@ pub fn measured_forces_unconnected(measured: &Vec15, sent: &[Vec15; 2]) -> bool 
     measured.iter().all(|&x| x == 0.0) && sent.iter().all(|o| o.iter().any(|&x| x != 0.0))
 }
 
+/// Measured forces beyond this multiple of the actuator limits are taken
+/// as a fault of the measurement, not as a force: the plant clamps what it
+/// applies at `thrust_max` and `tau_q_max`, so such a value is a sensor or
+/// wiring fault (a glitch, a unit error, a conformance sweep's 1e60). The
+/// margin over 1 leaves room for a plant whose limits are set above the
+/// controller's.
+pub const MEASURED_FORCE_PLAUSIBLE: f64 = 1.5;
+
+/// The first measured force beyond [`MEASURED_FORCE_PLAUSIBLE`] times its
+/// actuator's limit in `limits`: (name, 0-based index, value, limit), thrusts
+/// first. None when every element is plausible.
+pub fn implausible_measured_force(
+    f: &MeasuredForces,
+    limits: &AllocationSettings,
+) -> Option<(&'static str, usize, f64, f64)> {
+    let thrust_limit = MEASURED_FORCE_PLAUSIBLE * limits.thrust_max;
+    if let Some(k) = f.thrust.iter().position(|x| x.abs() > thrust_limit) {
+        return Some(("thrust_measured", k, f.thrust[k], thrust_limit));
+    }
+    (0..f.tau_q.len())
+        .find(|&j| f.tau_q[j].abs() > MEASURED_FORCE_PLAUSIBLE * limits.tau_q_max[j])
+        .map(|j| {
+            (
+                "tau_q_measured",
+                j,
+                f.tau_q[j],
+                MEASURED_FORCE_PLAUSIBLE * limits.tau_q_max[j],
+            )
+        })
+}
+
 /// Outputs and diagnostics of a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControllerOutput {
@@ -586,6 +617,11 @@ pub struct ControllerOutput {
     /// ([`measured_forces_unconnected`]): the observer was fed the
     /// controller's own output, with the configured delay (0 when detected).
     pub measured_forces_unconnected: bool,
+    /// The measured forces were implausible on this step
+    /// ([`implausible_measured_force`]): the observer was fed the
+    /// controller's own output, with the delay in use, and the health fit
+    /// skipped the step.
+    pub measured_forces_implausible: bool,
     /// Thrusters found failed on this step ([`crate::health`]).
     pub thrusters_found_failed: [bool; N_THRUSTERS],
 }
@@ -616,6 +652,7 @@ impl ControllerOutput {
             allocation_status: AllocationStatus::default(),
             measurement: MeasurementStatus::Accepted,
             measured_forces_unconnected: false,
+            measured_forces_implausible: false,
             thrusters_found_failed: [false; N_THRUSTERS],
         }
     }
@@ -858,6 +895,11 @@ impl Controller {
         let unconnected = measured
             .is_some_and(|f| measured_forces_unconnected(&stack(&f.thrust, &f.tau_q), &st.sent));
         let measured = measured.filter(|_| !unconnected);
+        // Implausible ones neither: the step goes on as if they were not
+        // connected, with the delay in use (they say nothing about it).
+        let implausible =
+            measured.is_some_and(|f| implausible_measured_force(f, &s.allocation).is_some());
+        let measured = measured.filter(|_| !implausible);
         st.delay = match (s.output_delay_steps, measured) {
             (Some(d), _) => d,
             // Lagging thrusters never echo the command, and at rest their
@@ -1151,6 +1193,7 @@ impl Controller {
             allocation_status: status,
             measurement,
             measured_forces_unconnected: unconnected,
+            measured_forces_implausible: implausible,
             thrusters_found_failed,
         };
         Ok(&self.output)

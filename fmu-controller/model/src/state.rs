@@ -216,6 +216,7 @@ impl Started {
                 allocation_status: AllocationStatus::default(),
                 measurement: MeasurementStatus::Accepted,
                 measured_forces_unconnected: false,
+                measured_forces_implausible: false,
                 thrusters_found_failed: [false; 7],
             },
         }
@@ -265,6 +266,7 @@ words! {
         "ik_damped": Flag = |r| r.ik_damped,
         "alloc_damped": Flag = |r| r.alloc_damped,
         "saturated reported": Flag = |r| r.saturated,
+        "implausible measured forces reported": Flag = |r| r.measured_implausible,
         "saturated for": Real = |r| r.saturated_for,
     }
 }
@@ -341,12 +343,12 @@ mod tests {
 
     #[test]
     fn layout_is_the_saved_format() {
-        // The format of saved states: 286 words, these fields at these
+        // The format of saved states: 287 words, these fields at these
         // offsets. A change here is a change of the FMU state format (250
-        // words before the sustained-saturation report added its one and
-        // the thruster health its 35; a state of an older format is refused
-        // by its length).
-        assert_eq!(STATE_LEN, 286);
+        // words before the sustained-saturation report added its one, the
+        // thruster health its 35 and the implausible-force report its one;
+        // a state of an older format is refused by its length).
+        assert_eq!(STATE_LEN, 287);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -382,7 +384,8 @@ mod tests {
             ("ik_damped", 282),
             ("alloc_damped", 283),
             ("saturated reported", 284),
-            ("saturated for", 285),
+            ("implausible measured forces reported", 285),
+            ("saturated for", 286),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);

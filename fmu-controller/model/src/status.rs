@@ -14,6 +14,9 @@ pub(crate) struct Reported {
     pub(crate) ik_damped: bool,
     pub(crate) alloc_damped: bool,
     pub(crate) saturated: bool,
+    /// The measured forces are implausible (reported when they become so,
+    /// and again when they are plausible again).
+    pub(crate) measured_implausible: bool,
     /// Time [s] the thrusters have been saturated without a break (the
     /// sustained saturation is reported as it crosses
     /// [`SUSTAINED_SATURATION`], so once per stretch).
@@ -38,6 +41,9 @@ pub(crate) struct StepContext {
     pub(crate) ee_error: (f64, f64),
     /// The levelling term is configured (ik_level_gain > 0).
     pub(crate) levelling: bool,
+    /// The first implausible measured force of the step
+    /// ([`crate::controller::implausible_measured_force`]).
+    pub(crate) implausible_force: Option<(&'static str, usize, f64, f64)>,
 }
 
 impl Reported {
@@ -85,6 +91,33 @@ impl Reported {
                 );
             }
             self.alloc_damped = al;
+        }
+        let implausible = out.measured_forces_implausible;
+        if implausible != self.measured_implausible {
+            match (implausible, step.implausible_force) {
+                (true, Some((name, i, x, limit))) => log.log(
+                    Severity::Warning,
+                    "logController",
+                    format_args!(
+                        "t = {:.3} s: {name}[{}] = {x:e} is beyond {limit} ({} x its actuator's limit, which the \
+                         plant never exceeds): the measured forces are taken as faulty and ignored until they \
+                         are plausible again, the observer taking the controller's own output meanwhile",
+                        step.t_end,
+                        i + 1,
+                        crate::controller::MEASURED_FORCE_PLAUSIBLE
+                    ),
+                ),
+                (true, None) => {}
+                (false, _) => log.log(
+                    Severity::Info,
+                    "logController",
+                    format_args!(
+                        "t = {:.3} s: the measured forces are plausible again and used",
+                        step.t_end
+                    ),
+                ),
+            }
+            self.measured_implausible = implausible;
         }
         let sat = out.allocation_status.saturated;
         if sat != self.saturated {
@@ -150,6 +183,7 @@ mod tests {
             h: 1e-3,
             ee_error: (0.12, 0.09),
             levelling,
+            implausible_force: None,
         };
         (out, ctx)
     }

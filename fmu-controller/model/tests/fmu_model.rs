@@ -481,3 +481,73 @@ fn unconnected_measured_forces_fall_back_to_the_own_output_with_one_warning() {
     // Connected, the same defaults say nothing.
     assert_eq!(unconnected_warnings(true), Vec::<String>::new());
 }
+
+/// 100 steps of the defaults, open loop (xi held at xi0), the measured forces
+/// echoing the last output (a Gauss-Seidel master, controller first), with
+/// `glitch` written over thrust_measured[4] on steps 40-49 when given: the
+/// commanded forces of every step and what was logged.
+fn run_with_a_measured_force_glitch(
+    glitch: Option<f64>,
+) -> (Vec<Vec<f64>>, Vec<(Severity, String)>) {
+    let mut v = start_values::<ControllerModel>();
+    let mut m = ControllerModel::new();
+    let mut log = Recorder::default();
+    m.exit_initialization(&mut v, &mut log).unwrap();
+    let mut outputs = Vec::new();
+    for k in 0..100 {
+        if let (Some(x), 40..50) = (glitch, k) {
+            v.real[vr::THRUST_MEASURED + 3] = x;
+        }
+        m.do_step(&mut v, k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+        let out = v.real[vr::TAU_THR..vr::TAU_Q + 8].to_vec();
+        assert!(out.iter().all(|x| x.is_finite()), "step {k}");
+        v.real[vr::THRUST_MEASURED..vr::TAU_Q_MEASURED + 8].copy_from_slice(&out);
+        outputs.push(out);
+    }
+    (outputs, log.messages)
+}
+
+#[test]
+fn implausible_measured_forces_are_ignored_with_a_warning() {
+    // A thrust the plant cannot report (it clamps at thrust_max = 50 N):
+    // 1e6 N on thruster 4 for 10 steps. The observer takes the controller's
+    // own output meanwhile, which in this loop is what the plant applied, so
+    // the commands stay those of the clean run (measured: identical; bound
+    // 1e-9 N, far below any force that matters and far above rounding).
+    // Without the check the observer took the 1e6 N as applied, and the
+    // commands left the clean run's by 100 N (a thruster thrown from one
+    // limit to the other; this open loop holds the thrusters at 50 N).
+    let (clean, said_clean) = run_with_a_measured_force_glitch(None);
+    let (glitched, said) = run_with_a_measured_force_glitch(Some(1e6));
+    let worst = clean
+        .iter()
+        .zip(&glitched)
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-9, "commands differ by {worst} N");
+    let about = |list: &[(Severity, String)]| -> Vec<(Severity, String)> {
+        list.iter()
+            .filter(|(_, m)| m.contains("measured forces"))
+            .cloned()
+            .collect()
+    };
+    assert!(about(&said_clean).is_empty(), "{said_clean:?}");
+    let said = about(&said);
+    assert_eq!(said.len(), 2, "{said:?}");
+    assert_eq!(said[0].0, Severity::Warning);
+    assert!(
+        said[0]
+            .1
+            .starts_with("t = 0.041 s: thrust_measured[4] = 1e6 is beyond 75 "),
+        "{}",
+        said[0].1
+    );
+    assert_eq!(said[1].0, Severity::Info);
+    assert!(
+        said[1]
+            .1
+            .starts_with("t = 0.051 s: the measured forces are plausible again"),
+        "{}",
+        said[1].1
+    );
+}

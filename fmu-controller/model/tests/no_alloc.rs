@@ -60,7 +60,7 @@ fn do_step_does_not_allocate() {
     // the measurement-noise settings (observer band, bandwidth-limited STA),
     // and the real robot's levelling, anti-windup (v bled on clipped steps)
     // and fault detection with thruster 1 dead (its measured force 0: found,
-    // then allocated around).
+    // then allocated around), with 10 steps of an implausible measured force.
     // The start shape (|q| = 0.485 rad) is inside the IK bend barrier's range,
     // so that path runs too. One test, so that no other test's allocations
     // land in the count.
@@ -108,6 +108,10 @@ fn do_step_does_not_allocate() {
                 }
                 for i in 0..8 {
                     v.real[vr::TAU_Q_MEASURED + i] = v.real[vr::TAU_Q + i];
+                }
+                // And through the implausible-measurement path.
+                if (500..510).contains(&k) {
+                    v.real[vr::THRUST_MEASURED + 3] = 1e6;
                 }
             }
             m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
