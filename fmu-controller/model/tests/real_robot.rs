@@ -331,6 +331,122 @@ fn combined_offsets_that_need_the_levelling() {
     }
 }
 
+/// `n` offsets uniform in the balls |dp| <= 1 m and |de| <= 0.5 rad (de
+/// added to the end effector's Euler angles, as the study's `ee.orientation`
+/// ball is), from the project's SplitMix64 with `seed`.
+fn random_offsets(n: usize, seed: u64) -> Vec<([f64; 3], [f64; 3])> {
+    let mut rng = aiauv_dynamics::rng::SplitMix64::new(seed);
+    let mut ball = |radius: f64| -> [f64; 3] {
+        let (a, b) = rng.normal_pair();
+        let (c, _) = rng.normal_pair();
+        let norm = (a * a + b * b + c * c).sqrt();
+        let r = radius * rng.uniform().cbrt() / norm;
+        [a * r, b * r, c * r]
+    };
+    (0..n).map(|_| (ball(1.0), ball(0.5))).collect()
+}
+
+/// Label, start, position and Euler-angle offsets, Jacobi ordering.
+type CombinedCase = (String, Vec14, [f64; 3], [f64; 3], bool);
+
+#[test]
+fn twenty_seeded_combined_offsets_from_each_start() {
+    // Issue 10, item 6, in the Rust loop with offsets of its own (seed
+    // 20261218; the study's seed 20261217 draws others, through the FMUs,
+    // where all 80 settle): 20 combined offsets, from the bent and the
+    // straight start, both orderings, 60 s. Settled means 1 mm / 1 mrad,
+    // forces within 50 N, joint torques within 20 N.m and joints within
+    // 65 deg (assert_settles). 78 of the 80 settle, the slowest at 42.8 s.
+    //
+    // The two that do not are offset 14 from the straight start, in both
+    // orderings: dp (-0.34, -0.46, -0.37) m, de (+0.24, -0.22, +0.35) rad.
+    // The roll offset needs the nearly straight body rolled 0.13 rad against
+    // its righting moment, where the thrusters have little roll authority:
+    // thruster 5 holds it at 50 N from 9.5 s, thrusters 3 and 4 reach their
+    // limits at 9.98 s, and the roll is lost (0.3 rad by 11 s). The
+    // levelling is what tips it: descending the hydrostatic potential moves
+    // joints 4 and 6 towards a shape with even less roll authority. With
+    // ik_level_gain = 0 it settles (2.2x Table 3 after), and with any gain
+    // from 1 to 6 it does not; the PD law settles it with the levelling on.
+    // Without the allocation's scaled fallback it is lost too.
+    let offsets = random_offsets(20, 20261218);
+    let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
+    let mut cases = Vec::new();
+    for (start, xi0) in [("bent", bent), ("straight", Vec14::zeros())] {
+        for jacobi in [false, true] {
+            for (k, &(dp, de)) in offsets.iter().enumerate() {
+                cases.push((
+                    format!("{start} offset {k}, jacobi {jacobi}"),
+                    xi0,
+                    dp,
+                    de,
+                    jacobi,
+                ));
+            }
+        }
+    }
+    let run_all = |s: &ControllerSettings, cases: &[CombinedCase]| {
+        std::thread::scope(|scope| {
+            let halves: Vec<_> = cases
+                .chunks(cases.len().div_ceil(2))
+                .map(|part| {
+                    scope.spawn(move || {
+                        part.iter()
+                            .map(|(label, xi0, dp, de, jacobi)| {
+                                let sp = setpoint_offset(xi0, *dp, *de);
+                                let e =
+                                    run(xi0, &sp, s.clone(), &Params::default(), H, 60.0, *jacobi);
+                                (label.clone(), e)
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            halves
+                .into_iter()
+                .flat_map(|h| h.join().unwrap())
+                .collect::<Vec<(String, Episode)>>()
+        })
+    };
+    let results = run_all(&real(), &cases);
+    let known = [
+        "straight offset 14, jacobi false",
+        "straight offset 14, jacobi true",
+    ];
+    let slowest = results.iter().filter_map(|r| r.1.t_s).fold(0.0, f64::max);
+    println!("slowest t_s {slowest:.2} s");
+    for (label, e) in &results {
+        show(label, e);
+        assert!(e.failed.is_none(), "{label}: {:?}", e.failed);
+        if known.contains(&label.as_str()) {
+            assert!(
+                e.t_s.is_none(),
+                "{label} settles now: update this test and the README"
+            );
+        } else {
+            assert_settles(label, e, 60.0);
+            assert_no_false_alarm(label, e);
+        }
+    }
+    // The known case without the levelling.
+    let without = ControllerSettings {
+        reference: ReferenceSettings {
+            level_gain: 0.0,
+            ..real().reference
+        },
+        ..real()
+    };
+    let straight_14: Vec<_> = cases
+        .iter()
+        .filter(|c| c.0.starts_with("straight offset 14,"))
+        .cloned()
+        .collect();
+    for (label, e) in run_all(&without, &straight_14) {
+        show(&format!("{label}, levelling off"), &e);
+        assert_settles(&label, &e, 60.0);
+    }
+}
+
 #[test]
 fn a_failed_thruster_is_found_and_left_out() {
     // Each thruster in turn fails completely at 5 s (the plant FMU's
