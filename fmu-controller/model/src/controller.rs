@@ -578,26 +578,42 @@ pub fn measured_forces_unconnected(measured: &Vec15, sent: &[Vec15; 2]) -> bool 
 /// controller's.
 pub const MEASURED_FORCE_PLAUSIBLE: f64 = 1.5;
 
-/// The first measured force beyond [`MEASURED_FORCE_PLAUSIBLE`] times its
-/// actuator's limit in `limits`: (name, 0-based index, value, limit), thrusts
-/// first. None when every element is plausible.
+/// A measured force beyond [`MEASURED_FORCE_PLAUSIBLE`] times its
+/// actuator's limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImplausibleForce {
+    /// `thrust_measured` or `tau_q_measured`.
+    pub name: &'static str,
+    /// 0-based element.
+    pub index: usize,
+    pub value: f64,
+    /// The plausible bound it is beyond [N or N m].
+    pub limit: f64,
+}
+
+/// The first implausible measured force, thrusts first, with the limits
+/// of `limits`; None when every element is plausible.
 pub fn implausible_measured_force(
     f: &MeasuredForces,
     limits: &AllocationSettings,
-) -> Option<(&'static str, usize, f64, f64)> {
+) -> Option<ImplausibleForce> {
     let thrust_limit = MEASURED_FORCE_PLAUSIBLE * limits.thrust_max;
     if let Some(k) = f.thrust.iter().position(|x| x.abs() > thrust_limit) {
-        return Some(("thrust_measured", k, f.thrust[k], thrust_limit));
+        return Some(ImplausibleForce {
+            name: "thrust_measured",
+            index: k,
+            value: f.thrust[k],
+            limit: thrust_limit,
+        });
     }
     (0..f.tau_q.len())
-        .find(|&j| f.tau_q[j].abs() > MEASURED_FORCE_PLAUSIBLE * limits.tau_q_max[j])
-        .map(|j| {
-            (
-                "tau_q_measured",
-                j,
-                f.tau_q[j],
-                MEASURED_FORCE_PLAUSIBLE * limits.tau_q_max[j],
-            )
+        .map(|j| (j, MEASURED_FORCE_PLAUSIBLE * limits.tau_q_max[j]))
+        .find(|&(j, limit)| f.tau_q[j].abs() > limit)
+        .map(|(j, limit)| ImplausibleForce {
+            name: "tau_q_measured",
+            index: j,
+            value: f.tau_q[j],
+            limit,
         })
 }
 
@@ -617,11 +633,11 @@ pub struct ControllerOutput {
     /// ([`measured_forces_unconnected`]): the observer was fed the
     /// controller's own output, with the configured delay (0 when detected).
     pub measured_forces_unconnected: bool,
-    /// The measured forces were implausible on this step
-    /// ([`implausible_measured_force`]): the observer was fed the
-    /// controller's own output, with the delay in use, and the health fit
-    /// skipped the step.
-    pub measured_forces_implausible: bool,
+    /// The first implausible measured force of this step
+    /// ([`implausible_measured_force`]); when there is one, the observer was
+    /// fed the controller's own output, with the delay in use, and the
+    /// health fit skipped the step.
+    pub measured_forces_implausible: Option<ImplausibleForce>,
     /// Thrusters found failed on this step ([`crate::health`]).
     pub thrusters_found_failed: [bool; N_THRUSTERS],
 }
@@ -652,7 +668,7 @@ impl ControllerOutput {
             allocation_status: AllocationStatus::default(),
             measurement: MeasurementStatus::Accepted,
             measured_forces_unconnected: false,
-            measured_forces_implausible: false,
+            measured_forces_implausible: None,
             thrusters_found_failed: [false; N_THRUSTERS],
         }
     }
@@ -897,9 +913,8 @@ impl Controller {
         let measured = measured.filter(|_| !unconnected);
         // Implausible ones neither: the step goes on as if they were not
         // connected, with the delay in use (they say nothing about it).
-        let implausible =
-            measured.is_some_and(|f| implausible_measured_force(f, &s.allocation).is_some());
-        let measured = measured.filter(|_| !implausible);
+        let implausible = measured.and_then(|f| implausible_measured_force(f, &s.allocation));
+        let measured = measured.filter(|_| implausible.is_none());
         st.delay = match (s.output_delay_steps, measured) {
             (Some(d), _) => d,
             // Lagging thrusters never echo the command, and at rest their

@@ -6,9 +6,7 @@
 
 use std::sync::OnceLock;
 
-use crate::controller::{
-    Controller, MeasuredForces, MeasurementStatus, StepError, implausible_measured_force,
-};
+use crate::controller::{Controller, MeasuredForces, MeasurementStatus, StepError};
 use crate::settings::{build_controller, check_inputs, measurement, setpoint};
 use crate::status::{Reported, StepContext};
 use crate::types::{Joints, Thrusts, Vec14};
@@ -268,7 +266,6 @@ impl Model for ControllerModel {
                 e[3..].iter().map(|x| x * x).sum::<f64>().sqrt(),
             ),
             levelling: c.settings.reference.level_gain > 0.0,
-            implausible_force: implausible_measured_force(&measured, &c.settings.allocation),
         };
         self.reported.report(&out, &step, log);
         Ok(())

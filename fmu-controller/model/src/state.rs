@@ -216,7 +216,7 @@ impl Started {
                 allocation_status: AllocationStatus::default(),
                 measurement: MeasurementStatus::Accepted,
                 measured_forces_unconnected: false,
-                measured_forces_implausible: false,
+                measured_forces_implausible: None,
                 thrusters_found_failed: [false; 7],
             },
         }

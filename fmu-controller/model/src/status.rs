@@ -41,9 +41,6 @@ pub(crate) struct StepContext {
     pub(crate) ee_error: (f64, f64),
     /// The levelling term is configured (ik_level_gain > 0).
     pub(crate) levelling: bool,
-    /// The first implausible measured force of the step
-    /// ([`crate::controller::implausible_measured_force`]).
-    pub(crate) implausible_force: Option<(&'static str, usize, f64, f64)>,
 }
 
 impl Reported {
@@ -93,22 +90,24 @@ impl Reported {
             self.alloc_damped = al;
         }
         let implausible = out.measured_forces_implausible;
-        if implausible != self.measured_implausible {
-            match (implausible, step.implausible_force) {
-                (true, Some((name, i, x, limit))) => log.log(
+        if implausible.is_some() != self.measured_implausible {
+            match implausible {
+                Some(f) => log.log(
                     Severity::Warning,
                     "logController",
                     format_args!(
-                        "t = {:.3} s: {name}[{}] = {x:e} is beyond {limit} ({} x its actuator's limit, which the \
-                         plant never exceeds): the measured forces are taken as faulty and ignored until they \
-                         are plausible again, the observer taking the controller's own output meanwhile",
+                        "t = {:.3} s: {}[{}] = {:e} is beyond {} ({} x its actuator's limit, which the plant \
+                         never exceeds): the measured forces are taken as faulty and ignored until they are \
+                         plausible again, the observer taking the controller's own output meanwhile",
                         step.t_end,
-                        i + 1,
+                        f.name,
+                        f.index + 1,
+                        f.value,
+                        f.limit,
                         crate::controller::MEASURED_FORCE_PLAUSIBLE
                     ),
                 ),
-                (true, None) => {}
-                (false, _) => log.log(
+                None => log.log(
                     Severity::Info,
                     "logController",
                     format_args!(
@@ -117,7 +116,7 @@ impl Reported {
                     ),
                 ),
             }
-            self.measured_implausible = implausible;
+            self.measured_implausible = implausible.is_some();
         }
         let sat = out.allocation_status.saturated;
         if sat != self.saturated {
@@ -183,7 +182,6 @@ mod tests {
             h: 1e-3,
             ee_error: (0.12, 0.09),
             levelling,
-            implausible_force: None,
         };
         (out, ctx)
     }
