@@ -91,8 +91,9 @@ pub enum AntiWindup {
 /// of 0.5, 0.55 and 0.6 m/s from 8 directions, both orderings, 5 set-points
 /// within 1 mm of the scenario's, 240 runs of 30 s): 176 settle with v
 /// left free, 213 with k = 10, 223 with k = 15; the PD baseline (no v at
-/// all) settles 230, losing only 0.6 m/s across the body (90 deg), which
-/// needs 60 N of a thruster to be held at all.
+/// all) settles 230, losing only 0.6 m/s across the body (90 deg), where
+/// the minimum-norm allocation of the holding wrench puts 60 N on one
+/// thruster.
 pub const V_BLEED_RATE: f64 = 15.0;
 
 /// Every setting of the controller.
