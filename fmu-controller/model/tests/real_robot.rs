@@ -14,7 +14,9 @@ use aiauv_controller_model::controller::{AntiWindup, ControllerSettings};
 use aiauv_controller_model::reference::ReferenceSettings;
 use aiauv_controller_model::types::Vec14;
 use aiauv_dynamics::Params;
-use common::episode::{Conditions, Episode, run, run_offsets, run_with, single_axis_offsets};
+use common::episode::{
+    Conditions, Episode, on_two_threads, run, run_offsets, run_with, single_axis_offsets,
+};
 use common::{default_scenario, setpoint_offset, system_settings};
 use nalgebra::Vector3;
 
@@ -180,30 +182,18 @@ fn currents_at_the_edge_of_the_actuators() {
         }
     }
     let run_all = |s: &ControllerSettings| -> Vec<(String, Episode)> {
-        std::thread::scope(|scope| {
-            let halves: Vec<_> = cases
-                .chunks(cases.len() / 2)
-                .map(|part| {
-                    scope.spawn(move || {
-                        part.iter()
-                            .map(|&(speed, setpoint, jacobi, deg)| {
-                                let e = run_with(
-                                    &xi0,
-                                    &setpoint,
-                                    s.clone(),
-                                    &Params::default(),
-                                    H,
-                                    30.0,
-                                    jacobi,
-                                    &current(speed, deg),
-                                );
-                                (format!("{speed} m/s from {deg} deg, jacobi {jacobi}"), e)
-                            })
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+        on_two_threads(&cases, |&(speed, setpoint, jacobi, deg)| {
+            let e = run_with(
+                &xi0,
+                &setpoint,
+                s.clone(),
+                &Params::default(),
+                H,
+                30.0,
+                jacobi,
+                &current(speed, deg),
+            );
+            (format!("{speed} m/s from {deg} deg, jacobi {jacobi}"), e)
         })
     };
     for (label, e) in run_all(&real()) {
@@ -386,26 +376,10 @@ fn twenty_seeded_combined_offsets_from_each_start() {
         }
     }
     let run_all = |s: &ControllerSettings, cases: &[CombinedCase]| {
-        std::thread::scope(|scope| {
-            let halves: Vec<_> = cases
-                .chunks(cases.len().div_ceil(2))
-                .map(|part| {
-                    scope.spawn(move || {
-                        part.iter()
-                            .map(|(label, xi0, dp, de, jacobi)| {
-                                let sp = setpoint_offset(xi0, *dp, *de);
-                                let e =
-                                    run(xi0, &sp, s.clone(), &Params::default(), H, 60.0, *jacobi);
-                                (label.clone(), e)
-                            })
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            halves
-                .into_iter()
-                .flat_map(|h| h.join().unwrap())
-                .collect::<Vec<(String, Episode)>>()
+        on_two_threads(cases, |(label, xi0, dp, de, jacobi)| {
+            let sp = setpoint_offset(xi0, *dp, *de);
+            let e = run(xi0, &sp, s.clone(), &Params::default(), H, 60.0, *jacobi);
+            (label.clone(), e)
         })
     };
     let results = run_all(&real(), &cases);

@@ -325,6 +325,22 @@ pub fn single_axis_offsets() -> Vec<Offset> {
     cases
 }
 
+/// `f` of every case, on two threads (each takes half of the cases, in
+/// order), the results in the cases' order.
+pub fn on_two_threads<C: Sync, R: Send>(cases: &[C], f: impl Fn(&C) -> R + Sync) -> Vec<R> {
+    let f = &f;
+    std::thread::scope(|sc| {
+        let handles: Vec<_> = cases
+            .chunks(cases.len().div_ceil(2).max(1))
+            .map(|chunk| sc.spawn(move || chunk.iter().map(f).collect::<Vec<_>>()))
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    })
+}
+
 /// Runs each offset for `t_end` s at 1 ms with `settings` and the default
 /// plant, on two threads; each result is named "bent y +1, jacobi false".
 pub fn run_offsets(
@@ -333,40 +349,24 @@ pub fn run_offsets(
     t_end: f64,
     jacobi: bool,
 ) -> Vec<(String, Episode)> {
-    std::thread::scope(|sc| {
-        let handles: Vec<_> = cases
-            .chunks(cases.len().div_ceil(2))
-            .map(|chunk| {
-                sc.spawn(move || {
-                    chunk
-                        .iter()
-                        .map(|&(start, xi0, axis, m)| {
-                            let (mut dp, mut de) = ([0.0; 3], [0.0; 3]);
-                            if axis < 3 {
-                                dp[axis] = m
-                            } else {
-                                de[axis - 3] = m
-                            }
-                            let sp = super::setpoint_offset(&xi0, dp, de);
-                            let ep = run(
-                                &xi0,
-                                &sp,
-                                settings.clone(),
-                                &Params::default(),
-                                1e-3,
-                                t_end,
-                                jacobi,
-                            );
-                            let name = ["x", "y", "z", "roll", "pitch", "yaw"][axis];
-                            (format!("{start} {name} {m:+}, jacobi {jacobi}"), ep)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap())
-            .collect()
+    on_two_threads(cases, |&(start, xi0, axis, m)| {
+        let (mut dp, mut de) = ([0.0; 3], [0.0; 3]);
+        if axis < 3 {
+            dp[axis] = m
+        } else {
+            de[axis - 3] = m
+        }
+        let sp = super::setpoint_offset(&xi0, dp, de);
+        let ep = run(
+            &xi0,
+            &sp,
+            settings.clone(),
+            &Params::default(),
+            1e-3,
+            t_end,
+            jacobi,
+        );
+        let name = ["x", "y", "z", "roll", "pitch", "yaw"][axis];
+        (format!("{start} {name} {m:+}, jacobi {jacobi}"), ep)
     })
 }
