@@ -448,6 +448,13 @@ impl Robot {
             f[i] = inertia.mul_motion(&a) + nu_r[i].cross_force(&inertia.mul_motion(&nu_r[i]))
                 - f_ext[i];
         }
+        self.backward_pass(&x_up, f)
+    }
+
+    /// The inverse dynamics' backward pass: the generalized force of the link wrenches `f`
+    /// (each link's net wrench, link frame), carried from the tip to the base.
+    #[inline]
+    fn backward_pass(&self, x_up: &[JointTransform; N_JOINTS], mut f: [Force; N_LINKS]) -> Vec14 {
         let mut tau = Vec14::zeros();
         for i in (1..N_LINKS).rev() {
             let j = i - 1;
@@ -468,7 +475,27 @@ impl Robot {
     /// T(q), (6 + 8) x 7: column k is J_k(q)^T [t_k; p_k x t_k] for a 1 N force of thruster k,
     /// which loads the base and every joint between the base and the thruster (erratum 2).
     pub fn thruster_matrix(&self, q: &Joints) -> Mat14x7 {
-        let x_up = self.x_up(q);
+        self.thruster_matrix_at(&self.x_up(q))
+    }
+
+    /// The restoring force g(q, eta2) of eq. (1) (gravity and buoyancy alone: [`Robot::bias`]
+    /// at rest in still water) and T(q), from one set of joint transforms. What a controller
+    /// needs to find the thrusts that hold a configuration, without the damping terms' strip
+    /// integrals, which are zero at rest.
+    pub fn restoring_and_thruster_matrix(&self, c: &Config) -> (Vec14, Mat14x7) {
+        let x_up = self.x_up(&c.q);
+        let down_base = c
+            .orientation
+            .to_rotation_matrix()
+            .matrix()
+            .tr_mul(&Vector3::z());
+        let down = self.down_directions(&x_up, down_base);
+        // The inverse dynamics' link wrenches at rest: f_i = -f_ext,i.
+        let f = std::array::from_fn(|i| Force(-self.hydrostatic_wrench(i, &down[i]).0));
+        (self.backward_pass(&x_up, f), self.thruster_matrix_at(&x_up))
+    }
+
+    fn thruster_matrix_at(&self, x_up: &[JointTransform; N_JOINTS]) -> Mat14x7 {
         let mut t = Mat14x7::zeros();
         for (k, th) in self.thrusters.iter().enumerate() {
             let mut f = th.unit_wrench;
@@ -694,6 +721,42 @@ impl Robot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn restoring_and_thruster_matrix_are_bias_at_rest_and_t() {
+        // The same arithmetic as bias() at rest in still water (whose damping and
+        // inertia terms are exactly zero there) and thruster_matrix(): equal to the bit,
+        // in the bent start, a rolled straight body and a pitched, yawed, twisted one.
+        let robot = Robot::new(&Params::default()).unwrap();
+        let configs = [
+            (
+                Vector3::zeros(),
+                [0.35, -0.25, 0.3, 0.25, -0.3, -0.2, 0.25, 0.2],
+            ),
+            (
+                Vector3::new(0.13, 0.0, 0.0),
+                [0.05, -0.04, 0.06, 0.03, -0.05, 0.04, 0.02, -0.03],
+            ),
+            (
+                Vector3::new(-0.4, 0.7, 2.1),
+                [1.1, -0.9, 0.2, -1.0, 0.6, 0.8, -1.1, 0.4],
+            ),
+        ];
+        for (eta2, q) in configs {
+            let c = Config {
+                eta1: Vector3::new(1.0, -2.0, 3.0),
+                orientation: crate::kinematics::quaternion_from_euler(&eta2),
+                q: Joints::from_row_slice(&q),
+            };
+            let (g, t) = robot.restoring_and_thruster_matrix(&c);
+            assert_eq!(
+                g,
+                robot.bias(&State::at_rest(c), &Vector3::zeros()),
+                "{eta2:?}"
+            );
+            assert_eq!(t, robot.thruster_matrix(&c.q), "{eta2:?}");
+        }
+    }
 
     #[test]
     fn gauss_legendre_integrates_polynomials_exactly() {
