@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{b68dfd2a-ec80-8d9d-bbdd-3cde7a4398b2}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{e3ddc139-82df-8a7e-960a-e3445620f1f5}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1144,6 +1144,9 @@
     </ScalarVariable>
     <ScalarVariable name="thruster_effectiveness[7]" valueReference="363" description="Force thruster 7 applies per newton commanded, as the allocation uses it: 1 unless thruster_fault_detection found it failed (then its estimate from thrust_measured, 0 when dead)" causality="output" variability="discrete" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ik_unload_gain" valueReference="364" description="Gain k_u of the IK null-space unloading term: while the largest thrust is above half of thrust_max and so is the thrust the reference&apos;s shape needs (to hold its gravity and buoyancy, or for a 1 N.m roll correction), the reference descends that needed thrust in the end-effector task&apos;s null space: the body takes the shape the thrusters hold most easily, which near the straight body means bending for roll authority. 0 (default) = off" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer_substeps" valueReference="0" description="Forward-Euler sub-steps of the sliding-mode observer per communication step (measurement held; the paper ran everything at 1e-5 s)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>

@@ -347,9 +347,10 @@ fn a_preset_is_its_listed_parameters() {
 /// "The controller for the real robot", bad input: a saturating set-point):
 /// one of the combined offsets of studies/real-robot.toml, whose shape needs
 /// a restoring roll moment the thrusters lack, with the real-robot settings
-/// but the levelling off. The thrusters saturate from ~6.5 s; 10 s later the
-/// controller FMU warns once, naming the end-effector error and the remedy.
-/// With the levelling on the same case settles (at 15.04 s) without it.
+/// but the levelling and the unloading off (either alone settles it). The
+/// thrusters saturate from ~6.5 s; 10 s later the controller FMU warns once,
+/// naming the end-effector error and the remedy. With the real-robot
+/// settings the same case settles without it.
 #[test]
 fn a_set_point_beyond_the_thrusters_is_reported() {
     let case = |extra: &[&str]| {
@@ -365,7 +366,12 @@ fn a_set_point_beyond_the_thrusters_is_reported() {
         let stderr = String::from_utf8(p.stderr).unwrap();
         (json, stderr)
     };
-    let (json, stderr) = case(&["--set", "controller.ik_level_gain=0"]);
+    let (json, stderr) = case(&[
+        "--set",
+        "controller.ik_level_gain=0",
+        "--set",
+        "controller.ik_unload_gain=0",
+    ]);
     assert!(json.contains("\"settled\": false"), "{json}");
     let reports: Vec<_> = stderr
         .lines()
@@ -561,7 +567,7 @@ fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
 }
 
 /// Bad input, "the FMU stays usable": a set-point the thrusters cannot hold
-/// (the levelling off: saturated without a break from 6.5 s, reported at
+/// (the levelling and the unloading off: saturated without a break from 6.5 s, reported at
 /// 16.45 s), then at 25 s a feasible one, which is reached (47.01 s). This
 /// needs the real-robot anti-windup to bleed v on the clipped steps: with v
 /// left to integrate (anti_windup = 0, or the former 2, which held alpha
@@ -569,7 +575,12 @@ fn a_set_point_changed_during_the_run_is_tracked_and_measured() {
 /// back (3.2 m off at 50 s).
 #[test]
 fn after_a_set_point_beyond_the_thrusters_a_feasible_one_is_reached() {
-    let (json, stderr) = set_point_switched_at_25_s(&["--set", "controller.ik_level_gain=0"]);
+    let (json, stderr) = set_point_switched_at_25_s(&[
+        "--set",
+        "controller.ik_level_gain=0",
+        "--set",
+        "controller.ik_unload_gain=0",
+    ]);
     let number = |key: &str| json_number(&json, key);
     assert!(
         number("max_ee_position_error_before_last_change") > 0.05,
@@ -585,6 +596,8 @@ fn after_a_set_point_beyond_the_thrusters_a_feasible_one_is_reached() {
     let (json, _) = set_point_switched_at_25_s(&[
         "--set",
         "controller.ik_level_gain=0",
+        "--set",
+        "controller.ik_unload_gain=0",
         "--set",
         "controller.anti_windup=0",
     ]);

@@ -13,7 +13,10 @@
 //! the collected total / the step count. Without valgrind, the wall-clock
 //! figure it prints over a few 100 000 steps is a quick A/B between builds.
 //! A second argument names a settings preset to profile instead of the
-//! defaults (`profile_do_step 2000 real-robot`).
+//! defaults (`profile_do_step 2000 real-robot`). A third, `unloading`, starts
+//! from a nearly straight body rolled 0.13 rad with a set-point 3 m off, so
+//! that the real-robot settings' unloading term runs on every step
+//! (`profile_do_step 2000 real-robot unloading`).
 
 use aiauv_controller_model::ControllerModel;
 use aiauv_controller_model::model::vr;
@@ -49,7 +52,14 @@ fn main() {
         let preset = Preset::from_name(&name).expect("a preset: real-robot or noisy-measurements");
         v = preset.values(&v);
     }
-    let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
+    let unloading = std::env::args().nth(3).is_some_and(|a| a == "unloading");
+    let q = if unloading {
+        v.real[vr::XI + 3] = 0.13;
+        v.real[vr::EE_SP_POSITION + 1] = 3.0;
+        [0.05, -0.04, 0.06, 0.03, -0.05, 0.04, 0.02, -0.03]
+    } else {
+        [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0]
+    };
     v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
     let mut m = ControllerModel::new();
     m.exit_initialization(&mut v, &mut Silent).unwrap();

@@ -21,7 +21,7 @@ use crate::health::ThrusterHealth;
 use crate::linalg::CholeskyFactor;
 use crate::observer::{ObserverGains, SlidingModeObserver};
 use crate::reference::{
-    ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi, level_weight,
+    Levelling, ReferenceSettings, ReferenceState, ReferenceStatus, config_from_xi, level_weight,
 };
 use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::types::Mat14;
@@ -285,6 +285,11 @@ pub const REAL_ROBOT_WEIGHT_BASE_LINEAR: f64 = 5.0;
 /// their limit. 2 settled the same combined offsets as 4, 4 with 2-6x
 /// smaller after-settling errors.
 pub const REAL_ROBOT_LEVEL_GAIN: f64 = 4.0;
+/// `ik_unload_gain` of the real-robot settings [1/s] (default 0): the
+/// reference reshapes the body towards less thrust while the thrusters are
+/// loaded and the shape is why. 1, 2 and 4 settled all of 80 seeded
+/// combined offsets, 0.5 lost one; 2 is the middle of that range.
+pub const REAL_ROBOT_UNLOAD_GAIN: f64 = 2.0;
 
 /// The measurement-noise settings of README "Measurement noise": observer
 /// bandwidths 5 rad/s on x, y, z and 10 rad/s on the angles and joints, the
@@ -316,7 +321,8 @@ impl ControllerSettings {
     /// CLIK's end-effector speed and rate limits lowered to
     /// [`REAL_ROBOT_MAX_SPEED`] and [`REAL_ROBOT_MAX_RATE`], and its base
     /// linear weight to [`REAL_ROBOT_WEIGHT_BASE_LINEAR`], its levelling on at
-    /// [`REAL_ROBOT_LEVEL_GAIN`], and the thruster fault detection on.
+    /// [`REAL_ROBOT_LEVEL_GAIN`] and its unloading at
+    /// [`REAL_ROBOT_UNLOAD_GAIN`], and the thruster fault detection on.
     pub fn for_the_real_robot(self) -> Self {
         let mut s = Self {
             sta_bandwidth: REAL_ROBOT_STA_BANDWIDTH,
@@ -327,6 +333,7 @@ impl ControllerSettings {
         s.reference.max_rate = REAL_ROBOT_MAX_RATE;
         s.reference.weight_base_linear = REAL_ROBOT_WEIGHT_BASE_LINEAR;
         s.reference.level_gain = REAL_ROBOT_LEVEL_GAIN;
+        s.reference.unload_gain = REAL_ROBOT_UNLOAD_GAIN;
         s.thruster_fault_detection = true;
         s
     }
@@ -984,7 +991,11 @@ impl Controller {
         let r_now = st.reference.signals();
         // The thrust load of the last output turns the levelling on.
         let load = st.sent[0].fixed_rows::<7>(0).amax() / s.allocation.thrust_max;
-        let level = self.level_coefficient * level_weight(load);
+        let level = Levelling {
+            potential: self.level_coefficient * level_weight(load),
+            load,
+            thrust_max: s.allocation.thrust_max,
+        };
         let reference_status = st
             .reference
             .advance(&self.robot, setpoint, &s.reference, level, h)

@@ -21,8 +21,9 @@
 //!
 //! Off by default (the paper's controller), on in the real-robot settings:
 //! [`health`] finds a failed thruster from the measured thrust so the
-//! allocation leaves it out; the reference's levelling term
-//! ([`crate::reference::ReferenceSettings::level_gain`]) reshapes the body while the
+//! allocation leaves it out; the reference's levelling and unloading terms
+//! ([`crate::reference::ReferenceSettings::level_gain`],
+//! [`crate::reference::ReferenceSettings::unload_gain`]) reshape the body while the
 //! thrusters are loaded. [`presets`] gives those settings, and the
 //! measurement-noise ones, as FMU parameter values.
 //!

@@ -49,7 +49,7 @@ impl Preset {
         match self {
             Preset::RealRobot => {
                 "thruster lag, currents, large set-points and actuator limits: the STA bandwidth-limited, alpha \
-                 held and v bled under saturation, a slower CLIK with a lighter base and the levelling on \
+                 held and v bled under saturation, a slower CLIK with a lighter base and the levelling and unloading on \
                  (fmu-controller/README.md, \"Settings for the real robot\")"
             }
             Preset::NoisyMeasurements => {
@@ -128,6 +128,7 @@ mod tests {
                 "ik_max_rate",
                 "sta_bandwidth",
                 "ik_level_gain",
+                "ik_unload_gain",
                 "anti_windup",
                 "thruster_fault_detection"
             ]

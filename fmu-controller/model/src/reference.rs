@@ -11,6 +11,7 @@
 //! e      = [R_ee^T (p_sp - p_ee); 2 sgn(w) vec(q_ee^-1 q_sp)]       pose error, ee frame
 //! zeta_ik = W^-1 J^T (J W^-1 J^T + mu^2 I)^-1 K e  +  (I - J# J) z0   damped least squares
 //! z0_i   = -k_ns W^-1 dH/dq_i + k_b max(0, b_min - |q_d|) d_i           joint limits, bend barrier
+//! z0    += -w (k_l W^-1 g(xi_d) / (W BG) + k_u W^-1 dH_u/dzeta)          levelling, unloading
 //! zeta_d_ddot = (zeta_ik - zeta_d) / T_f^2 - 2 zeta_d_dot / T_f          critically damped filter
 //! xi_d_dot = J(eta2_d) zeta_d                                           eq (5)
 //! ```
@@ -27,15 +28,22 @@
 //! - The filter makes zeta_d and its derivative continuous, so
 //!   x1_d_dot = J(eta2_d) zeta_d and x2_d_dot = d/dt(J) zeta_d + J zeta_d_dot
 //!   needed by the control law (21) never step, even when the set-point does.
+//! - The levelling and unloading terms act only while the thrusters are loaded
+//!   (w, [`level_weight`]): the first descends the hydrostatic potential V, the
+//!   second the thrust the configuration needs, H_u ([`HoldThrust::cost`]).
 //! - K e is limited in norm (linear and angular separately), which bounds the
 //!   reference speeds for large set-point changes without a discontinuity.
 
-use crate::linalg::{DampedFactor, damped_factor, reset_direction, symmetric_product};
-use crate::types::{Joints, Mat6x14, N_DOF, Vec14};
+use crate::linalg::{
+    CholeskyFactor, DampedFactor, damped_factor, gram, reset_direction, symmetric_product,
+};
+use crate::types::{Joints, Mat6x14, N_DOF, N_THRUSTERS, Thrusts, Vec14};
 use aiauv_dynamics::kinematics::VelocityTransform;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_dynamics::{Config, Robot};
-use nalgebra::{Isometry3, Matrix6, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{
+    Isometry3, Matrix6, Rotation3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6,
+};
 
 /// What the reference generator needs from a kinematic model; implemented by
 /// the dynamics crate's [`Robot`] and, in tests, by independent models.
@@ -56,7 +64,58 @@ pub trait EndEffectorKinematics {
     fn restoring_force(&self, _c: &Config) -> Option<Vec14> {
         None
     }
+    /// Thruster loads of the configuration `c`, for the unloading term:
+    /// the thrusts that hold the base rows of the restoring force, and those
+    /// that produce a unit roll moment [N per N.m] (both damped minimum norm,
+    /// [`HOLD_DAMPING`]); None for a model without thrusters (the unloading
+    /// term is then off).
+    fn hold_thrust(&self, _c: &Config) -> Option<HoldThrust> {
+        None
+    }
 }
+
+/// What [`EndEffectorKinematics::hold_thrust`] returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HoldThrust {
+    /// Thrusts (N) that hold the restoring force's base rows (body frame).
+    pub restoring: Thrusts,
+    /// Thrusts [N/(N.m)] of a unit roll moment about the base's x axis.
+    pub roll: Thrusts,
+}
+
+impl HoldThrust {
+    /// The unloading term's cost H = (|f_g|^2 + kappa^2 |f_r|^2) / (2 f_max^2),
+    /// kappa = [`UNLOAD_ROLL_RESERVE`].
+    pub fn cost(&self, thrust_max: f64) -> f64 {
+        let k2 = UNLOAD_ROLL_RESERVE * UNLOAD_ROLL_RESERVE;
+        0.5 * (self.restoring.norm_squared() + k2 * self.roll.norm_squared())
+            / (thrust_max * thrust_max)
+    }
+
+    /// The larger of the two loads (largest thrust / f_max): the restoring
+    /// force's and the roll reserve's.
+    pub fn load(&self, thrust_max: f64) -> f64 {
+        self.restoring
+            .amax()
+            .max(UNLOAD_ROLL_RESERVE * self.roll.amax())
+            / thrust_max
+    }
+}
+
+/// Damping mu^2 of the hold thrusts' minimum-norm solve: the allocation's
+/// largest damping, so the straight body's roll singularity gives a large
+/// but finite load (at most 1 / (2 mu) = 50 N per N.m of roll) and a
+/// gradient that points away from it.
+pub const HOLD_DAMPING: f64 = 1e-4;
+
+/// Roll moment kappa [N.m] the unloading term keeps in reserve: the thrust a
+/// 1 N.m roll correction needs enters its cost and its load. In the
+/// scenario's bent start it is 19 N (load 0.38, below [`LEVEL_LOAD_ON`], so
+/// the term stays off in a current that loads the thrusters there); in
+/// shapes with little roll authority (the middle joints straight) it is
+/// 28-33 N. With 1.3 N.m the term came on in 0.6 m/s currents and lost 9
+/// more of 80 runs there.
+pub const UNLOAD_ROLL_RESERVE: f64 = 1.0;
 
 impl EndEffectorKinematics for Robot {
     fn ee_pose(&self, c: &Config) -> Isometry3<f64> {
@@ -67,6 +126,16 @@ impl EndEffectorKinematics for Robot {
     }
     fn restoring_force(&self, c: &Config) -> Option<Vec14> {
         Some(self.bias(&aiauv_dynamics::State::at_rest(*c), &Vector3::zeros()))
+    }
+    fn hold_thrust(&self, c: &Config) -> Option<HoldThrust> {
+        let (g, t) = self.restoring_and_thruster_matrix(c);
+        let tb: SMatrix<f64, 6, N_THRUSTERS> = t.fixed_rows::<6>(0).into_owned();
+        let chol = CholeskyFactor::new(&(gram(&tb) + Matrix6::identity() * HOLD_DAMPING))?;
+        let roll = Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
+        Some(HoldThrust {
+            restoring: tb.transpose() * chol.solve(&g.fixed_rows::<6>(0).into_owned()),
+            roll: tb.transpose() * chol.solve(&roll),
+        })
     }
     /// One pass of forward kinematics instead of two: the pose is read off
     /// the Jacobian's base block ([`ee_pose_from_jacobian`]), which the
@@ -151,6 +220,16 @@ pub struct ReferenceSettings {
     /// have little roll authority: 1.2 N.m of restoring roll moment
     /// saturated two thrusters at 50 N in a reachable-looking pose.
     pub level_gain: f64,
+    /// Gain k_u [1/s] of the null-space unloading term (0 = off): while the
+    /// thrusters are loaded and the reference's configuration is why (see
+    /// [`ReferenceState::clik_velocity`]), the reference descends the
+    /// thrust that configuration needs, H = (|f_g|^2 + kappa^2 |f_r|^2) /
+    /// (2 f_max^2) with f_g the thrusts that hold the restoring force and
+    /// f_r those of a [`UNLOAD_ROLL_RESERVE`] roll correction
+    /// ([`HoldThrust`]). Where the levelling descends the potential, which
+    /// near the straight body straightens it further (less roll authority),
+    /// this descends the load itself, which there bends the body.
+    pub unload_gain: f64,
 }
 
 /// Thrust load (largest |thrust| / thrust_max of the last output) at which
@@ -168,6 +247,39 @@ pub fn level_weight(load: f64) -> f64 {
     let x = ((load - LEVEL_LOAD_ON) / (LEVEL_LOAD_FULL - LEVEL_LOAD_ON)).clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
 }
+
+/// Coefficients of the null-space levelling and unloading terms for one
+/// step: the gains of [`ReferenceSettings::level_gain`] and
+/// [`ReferenceSettings::unload_gain`] times the load weight, over their
+/// scales.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Levelling {
+    /// k_l w / (W BG) [1/(N.m.s)], w the load weight.
+    pub potential: f64,
+    /// Thrust load of the last output (largest |thrust| / f_max).
+    pub load: f64,
+    /// The thrust limit f_max (N).
+    pub thrust_max: f64,
+}
+
+impl Levelling {
+    pub fn off() -> Self {
+        Self {
+            potential: 0.0,
+            load: 0.0,
+            thrust_max: 1.0,
+        }
+    }
+}
+
+/// Step [rad] of the unloading cost's forward differences (the cost is
+/// O(1) with O(10) derivatives: truncation ~1e-5, rounding ~1e-10 of it).
+const HOLD_STEP: f64 = 1e-6;
+
+/// Largest rate [norm of zeta, m/s and rad/s] of the unloading term: the
+/// bend barrier's [`BEND_RATE_MAX`], for the same reason (the base must be
+/// held while the body reshapes).
+const UNLOAD_RATE_MAX: f64 = 0.5;
 
 /// Largest bending rate of the barrier [rad/s, norm over the joints]: from
 /// the straight shape the body bends out over ~5 s, slowly enough for the
@@ -198,6 +310,7 @@ impl Default for ReferenceSettings {
             bend_min: BEND_MIN_DEFAULT,
             bend_shape: Joints::from_column_slice(&aiauv_dynamics::scenario::XI0[6..14]),
             level_gain: 0.0,
+            unload_gain: 0.0,
         }
     }
 }
@@ -233,6 +346,7 @@ impl ReferenceSettings {
             ("ik_nullspace_gain", self.nullspace_gain),
             ("ik_bend_gain", self.bend_gain),
             ("ik_level_gain", self.level_gain),
+            ("ik_unload_gain", self.unload_gain),
             ("ik_bend_min", self.bend_min),
         ];
         for (n, x) in nonneg {
@@ -351,7 +465,7 @@ impl ReferenceState {
         kin: &K,
         setpoint: &Isometry3<f64>,
         s: &ReferenceSettings,
-        level: f64,
+        level: Levelling,
     ) -> (Vec14, ReferenceStatus) {
         let config = self.config();
         let (ee, j) = kin.ee_pose_and_jacobian(&config);
@@ -441,12 +555,52 @@ impl ReferenceState {
         // null space, z0 += -level W^-1 g(xi_d) (g = dV/dzeta, the restoring
         // force of eq (1); the base's linear part is left out: it would only
         // move a robot that is not neutral up or down).
-        if level > 0.0
+        if level.potential > 0.0
             && let Some(g) = kin.restoring_force(&config)
         {
             for i in 3..N_DOF {
-                z0[i] -= level * w_inv[i] * g[i];
+                z0[i] -= level.potential * w_inv[i] * g[i];
             }
+        }
+        // Unloading: descend H(xi_d) (HoldThrust::cost) in the null space,
+        // z0 += -k_u w W^-1 dH/dzeta, limited in norm. Its weight w is that
+        // of the smaller of two loads: the last output's, and the larger of
+        // the restoring force's and the roll reserve's in the reference's
+        // configuration. So it is on while the thrusters are loaded and the
+        // shape is the reason, and off in a current that loads a well-bent
+        // body (moving the shape there only costs thrust). The gradient by
+        // forward differences in xi over the coordinates the loads depend on
+        // (roll, pitch, the joints; not the position, not the yaw), then
+        // dH/dzeta = J(eta2)^T dH/dxi.
+        if s.unload_gain > 0.0
+            && level.load > LEVEL_LOAD_ON
+            && let Some(f0) = kin.hold_thrust(&config)
+            && f0.load(level.thrust_max) > LEVEL_LOAD_ON
+        {
+            let w = level_weight(level.load.min(f0.load(level.thrust_max)));
+            let h0 = f0.cost(level.thrust_max);
+            let mut dh = Vec14::zeros();
+            for i in [3, 4, 6, 7, 8, 9, 10, 11, 12, 13] {
+                let mut xi = self.xi_d;
+                xi[i] += HOLD_STEP;
+                if let Some(f) = kin.hold_thrust(&config_from_xi(&xi)) {
+                    dh[i] = (f.cost(level.thrust_max) - h0) / HOLD_STEP;
+                }
+            }
+            let euler_rate_t =
+                aiauv_dynamics::kinematics::euler_rate(&self.xi_d.fixed_rows::<3>(3).into_owned())
+                    .transpose();
+            let dh_angular = euler_rate_t * dh.fixed_rows::<3>(3);
+            dh.fixed_rows_mut::<3>(3).copy_from(&dh_angular);
+            let mut dz = Vec14::zeros();
+            for i in 3..N_DOF {
+                dz[i] = -s.unload_gain * w * w_inv[i] * dh[i];
+            }
+            let n = dz.norm();
+            if n > UNLOAD_RATE_MAX {
+                dz *= UNLOAD_RATE_MAX / n;
+            }
+            z0 += dz;
         }
         // Zero (every joint below its activation angle, the usual case): so
         // is its projection, up to the sign of zero.
@@ -472,7 +626,7 @@ impl ReferenceState {
         kin: &K,
         setpoint: &Isometry3<f64>,
         s: &ReferenceSettings,
-        level: f64,
+        level: Levelling,
         h: f64,
     ) -> Result<ReferenceStatus, String> {
         let n = ((h / (0.05 * s.filter_time_constant)).ceil() as usize).clamp(1, 10_000);
@@ -532,6 +686,7 @@ fn clamp_norm(x: Vector3<f64>, max: f64) -> Vector3<f64> {
 mod tests {
     use super::*;
     use crate::testkit::EelumeChain;
+    use aiauv_dynamics::kinematics::apply_j;
     use nalgebra::Translation3;
 
     fn bent_xi() -> Vec14 {
@@ -610,7 +765,7 @@ mod tests {
             }
             // The kinematic robot moves with the reference velocity held over the step.
             robot.step(&r.zeta_d, h);
-            let st = r.advance(&chain, &target, s, 0.0, h).unwrap();
+            let st = r.advance(&chain, &target, s, Levelling::off(), h).unwrap();
             out.max_damping = out.max_damping.max(st.damping);
             let sig = r.signals();
             out.max_joint = out.max_joint.max(r.xi_d.fixed_rows::<8>(6).amax());
@@ -714,6 +869,78 @@ mod tests {
     }
 
     #[test]
+    fn unloading_descends_the_needed_thrust_in_the_null_space() {
+        // A nearly straight body rolled 0.13 rad (the start of the seeded
+        // combined offset the levelling alone lost, README "Large
+        // set-points"): its restoring roll moment needs thrust that the little
+        // roll authority gives dearly (load 0.78). The set-point is its own
+        // end-effector pose and the bend barrier is off, so the unloading term
+        // is the only one: its velocity is what it adds to the CLIK's.
+        let robot = Robot::new(&aiauv_dynamics::Params::default()).unwrap();
+        let mut xi0 = Vec14::zeros();
+        xi0[3] = 0.13;
+        xi0.fixed_rows_mut::<8>(6)
+            .copy_from_slice(&[0.05, -0.04, 0.06, 0.03, -0.05, 0.04, 0.02, -0.03]);
+        let sp = robot.end_effector_pose(&config_from_xi(&xi0));
+        let f_max = 50.0;
+        let hold = |xi: &Vec14| robot.hold_thrust(&config_from_xi(xi)).unwrap();
+        let h0 = hold(&xi0).cost(f_max);
+        assert!(hold(&xi0).load(f_max) > LEVEL_LOAD_ON + 0.2);
+        let plain = ReferenceSettings {
+            bend_gain: 0.0,
+            ..ReferenceSettings::default()
+        };
+        let unloading = ReferenceSettings {
+            unload_gain: 2.0,
+            ..plain
+        };
+        let term = |load: f64| {
+            let level = Levelling {
+                potential: 0.0,
+                load,
+                thrust_max: f_max,
+            };
+            let (with, _) = ReferenceState::new(&xi0).clik_velocity(&robot, &sp, &unloading, level);
+            let (without, _) = ReferenceState::new(&xi0).clik_velocity(&robot, &sp, &plain, level);
+            with - without
+        };
+        let dz = term(1.0);
+        // Limited in norm before the projection (the needed thrust is steep
+        // near the straight body: dH/dq_5 = -63 per rad); 0.35 after it.
+        assert!(
+            dz.norm() > 0.1 && dz.norm() <= UNLOAD_RATE_MAX,
+            "{}",
+            dz.norm()
+        );
+        // A descent direction of H along xi_dot = J(eta2) zeta (measured
+        // dH/ds = -18.7 per unit of s; forward difference of 1e-6 in s, the
+        // truncation error O(1e-5) relative)...
+        let xi_rate = apply_j(&xi0.fixed_rows::<3>(3).into_owned(), &dz);
+        let rate = (hold(&(xi0 + xi_rate * 1e-6)).cost(f_max) - h0) / 1e-6;
+        assert!(rate < -10.0, "dH/ds = {rate}");
+        // ...in the task's null space: the end effector's twist is zero to
+        // rounding (J_ee entries O(1 m)).
+        let twist = robot.end_effector_jacobian(&xi0.fixed_rows::<8>(6).into_owned()) * dz;
+        assert!(twist.amax() < 1e-12, "ee twist {}", twist.amax());
+        // Off below the load band: the term adds exactly nothing.
+        assert_eq!(term(LEVEL_LOAD_ON).amax(), 0.0);
+        // And off where the shape is not why the thrusters are loaded: the
+        // scenario's bent start needs 15 N to hold and 19 N per N.m of roll
+        // (load 0.38), whatever the last output's load.
+        let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
+        assert!(hold(&bent).load(f_max) < LEVEL_LOAD_ON);
+        let sp_bent = robot.end_effector_pose(&config_from_xi(&bent));
+        let level = Levelling {
+            potential: 0.0,
+            load: 1.0,
+            thrust_max: f_max,
+        };
+        let (a, _) = ReferenceState::new(&bent).clik_velocity(&robot, &sp_bent, &unloading, level);
+        let (b, _) = ReferenceState::new(&bent).clik_velocity(&robot, &sp_bent, &plain, level);
+        assert_eq!(a, b);
+    }
+
+    #[test]
     fn levelling_lowers_the_potential_and_keeps_the_end_effector() {
         // A bent, tilted shape where the thrusters must hold 1.2 N.m of
         // restoring roll moment; the set-point is its own end-effector pose,
@@ -734,8 +961,21 @@ mod tests {
         let mut still = ReferenceState::new(&xi0);
         let mut levelled = ReferenceState::new(&xi0);
         for _ in 0..2000 {
-            still.advance(&robot, &sp, &s, 0.0, 1e-3).unwrap();
-            levelled.advance(&robot, &sp, &s, level, 1e-3).unwrap();
+            still
+                .advance(&robot, &sp, &s, Levelling::off(), 1e-3)
+                .unwrap();
+            levelled
+                .advance(
+                    &robot,
+                    &sp,
+                    &s,
+                    Levelling {
+                        potential: level,
+                        ..Levelling::off()
+                    },
+                    1e-3,
+                )
+                .unwrap();
         }
         assert!((still.xi_d - xi0).amax() < 1e-12);
         let v = robot.potential_energy(&levelled.config());
@@ -750,7 +990,9 @@ mod tests {
         assert!(e.amax() < 5e-3, "ee strayed {}", e.amax());
         let shape = levelled.xi_d;
         for _ in 0..5000 {
-            levelled.advance(&robot, &sp, &s, 0.0, 1e-3).unwrap();
+            levelled
+                .advance(&robot, &sp, &s, Levelling::off(), 1e-3)
+                .unwrap();
         }
         let e = pose_error(&robot.end_effector_pose(&levelled.config()), &sp);
         assert!(e.amax() < 3.4e-4, "ee error {} after 5 s", e.amax());
@@ -803,7 +1045,7 @@ mod tests {
             ..ReferenceSettings::default()
         };
         let mut r = ReferenceState::new(&xi0);
-        let (zeta, st) = r.clik_velocity(&chain, &sp, &s, 0.0);
+        let (zeta, st) = r.clik_velocity(&chain, &sp, &s, Levelling::off());
         assert!(st.s2_min < 1e-9, "s2_min = {}", st.s2_min);
         assert!(st.damping > 0.9 * s.damping_max);
         assert!(zeta.iter().all(|x| x.is_finite()));

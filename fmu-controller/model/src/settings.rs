@@ -211,6 +211,7 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
     s.observer_bandwidth = v14(vr::OBSERVER_BANDWIDTH);
     s.sta_bandwidth = r[vr::STA_BANDWIDTH];
     s.reference.level_gain = r[vr::IK_LEVEL_GAIN];
+    s.reference.unload_gain = r[vr::IK_UNLOAD_GAIN];
     s.allocation = AllocationSettings {
         thrust_max: s.params.thrust_max,
         tau_q_max: Joints::from(s.params.tau_q_max),
@@ -336,6 +337,7 @@ pub(crate) fn values_of(s: &ControllerSettings, base: &Values) -> Values {
     r[vr::THRUSTER_TIME_CONSTANT] = s.thruster_time_constant;
     r[vr::STA_BANDWIDTH] = s.sta_bandwidth;
     r[vr::IK_LEVEL_GAIN] = s.reference.level_gain;
+    r[vr::IK_UNLOAD_GAIN] = s.reference.unload_gain;
     r[vr::IK_BEND_GAIN] = s.reference.bend_gain;
     r[vr::IK_BEND_MIN] = s.reference.bend_min;
     r[vr::IK_BEND_SHAPE..vr::IK_BEND_SHAPE + 8].copy_from_slice(s.reference.bend_shape.as_slice());

@@ -63,7 +63,9 @@ pub mod vr {
     pub const IK_LEVEL_GAIN: usize = STA_BANDWIDTH + 1;
     /// Output `thruster_effectiveness[1..7]` (crate::health).
     pub const THRUSTER_EFFECTIVENESS: usize = IK_LEVEL_GAIN + 1;
-    pub const N_REAL: usize = THRUSTER_EFFECTIVENESS + 7;
+    /// Reference unloading: `ik_unload_gain`, added at the end.
+    pub const IK_UNLOAD_GAIN: usize = THRUSTER_EFFECTIVENESS + 7;
+    pub const N_REAL: usize = IK_UNLOAD_GAIN + 1;
 
     /// Integer value references.
     pub const OBSERVER_SUBSTEPS: usize = 0;
@@ -578,6 +580,20 @@ pub(crate) fn build_info() -> ModelInfo {
             None,
         );
     }
+    b.expect_real_at(vr::IK_UNLOAD_GAIN, "ik_unload_gain");
+    b.real(
+        "ik_unload_gain".to_string(),
+        "Gain k_u of the IK null-space unloading term: while the largest thrust is above half of thrust_max \
+         and so is the thrust the reference's shape needs (to hold its gravity and buoyancy, or for a 1 N.m \
+         roll correction), the reference descends that needed thrust in the end-effector task's null space: \
+         the body takes the shape the thrusters hold most easily, which near the straight body means bending \
+         for roll authority. 0 (default) = off"
+            .to_string(),
+        Parameter,
+        Fixed,
+        Some(d.reference.unload_gain),
+        Some("1/s"),
+    );
     b.expect_real_at(vr::N_REAL, "end of Real variables");
 
     // Every Integer is a fixed parameter with a start value and a range.

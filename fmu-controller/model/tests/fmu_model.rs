@@ -49,7 +49,8 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
     assert_eq!(by_name("observer_bandwidth[14]"), vr::STA_BANDWIDTH - 1);
     assert_eq!(by_name("sta_bandwidth"), vr::IK_LEVEL_GAIN - 1);
     assert_eq!(by_name("ik_level_gain"), vr::THRUSTER_EFFECTIVENESS - 1);
-    assert_eq!(by_name("thruster_effectiveness[7]"), vr::N_REAL - 1);
+    assert_eq!(by_name("thruster_effectiveness[7]"), vr::IK_UNLOAD_GAIN - 1);
+    assert_eq!(by_name("ik_unload_gain"), vr::N_REAL - 1);
     assert_eq!(by_name("control_law"), vr::CONTROL_LAW);
     assert_eq!(by_name("anti_windup"), vr::ANTI_WINDUP);
     assert_eq!(by_name("observer_substeps"), vr::OBSERVER_SUBSTEPS);

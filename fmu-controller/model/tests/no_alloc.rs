@@ -9,7 +9,7 @@ use std::cell::Cell;
 use aiauv_controller_model::ControllerModel;
 use aiauv_controller_model::model::vr;
 use common::{Silent, start_values};
-use fmi2_export::Model;
+use fmi2_export::{Model, Values};
 
 struct Counting;
 
@@ -47,6 +47,15 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// The model initialised from `v`, its set-point then moved 3 m in y: the
+/// steps go through saturation and the warm-up of the first step.
+fn started_towards_a_far_set_point(v: &mut Values) -> ControllerModel {
+    let mut m = ControllerModel::new();
+    m.exit_initialization(v, &mut Silent).unwrap();
+    v.real[vr::EE_SP_POSITION + 1] = 3.0;
+    m
+}
+
 #[test]
 fn do_step_does_not_allocate() {
     let seen = allocations();
@@ -83,10 +92,7 @@ fn do_step_does_not_allocate() {
             v.real[vr::IK_LEVEL_GAIN] = 4.0;
             v.integer[vr::ANTI_WINDUP] = 2;
         }
-        let mut m = ControllerModel::new();
-        m.exit_initialization(&mut v, &mut Silent).unwrap();
-        // Also through saturation (a far set-point) and the warm-up of the first step.
-        v.real[vr::EE_SP_POSITION + 1] = 3.0;
+        let mut m = started_towards_a_far_set_point(&mut v);
         let before = allocations();
         let mut t = 0.0;
         for k in 0..1000 {
@@ -132,4 +138,31 @@ fn do_step_does_not_allocate() {
             after - before
         );
     }
+    // The real robot's unloading term: a nearly straight body rolled
+    // 0.13 rad (its restoring moment needs 0.78 of thrust_max) towards a far
+    // set-point that loads the thrusters. The term's path runs: the
+    // reference differs from the one without it.
+    let run = |unload_gain: f64| {
+        let mut v = start_values::<ControllerModel>();
+        v.real[vr::XI + 3] = 0.13;
+        let q = [0.05, -0.04, 0.06, 0.03, -0.05, 0.04, 0.02, -0.03];
+        v.real[vr::XI + 6..vr::XI + 14].copy_from_slice(&q);
+        v.real[vr::IK_LEVEL_GAIN] = 4.0;
+        v.real[vr::IK_UNLOAD_GAIN] = unload_gain;
+        v.integer[vr::ANTI_WINDUP] = 2;
+        let mut m = started_towards_a_far_set_point(&mut v);
+        let before = allocations();
+        let mut t = 0.0;
+        for _ in 0..1000 {
+            m.do_step(&mut v, t, 1e-3, &mut Silent).unwrap();
+            t += 1e-3;
+        }
+        let allocated = allocations() - before;
+        assert_eq!(
+            allocated, 0,
+            "unload_gain {unload_gain}: doStep allocated {allocated} times in 1000 steps"
+        );
+        v.real[vr::XI_D..vr::XI_D + 14].to_vec()
+    };
+    assert_ne!(run(2.0), run(0.0), "the unloading term did not act");
 }

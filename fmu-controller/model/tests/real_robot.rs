@@ -276,6 +276,8 @@ fn combined_offsets_that_need_the_levelling() {
     // little roll authority in these shapes, cannot hold (two at 50 N from
     // 8 s on, 0.1 rad off; the last one then lost the pose at 34 s). With
     // the levelling they settle at 13.7-37.0 s, largest command 35-50 N.
+    // The unloading alone (no levelling) settles the first one too, at
+    // 14.9 s; without either it is lost.
     let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
     let offsets = [
         ([-0.263, -0.015, 0.010], [-0.228, 0.296, 0.216]),
@@ -283,25 +285,35 @@ fn combined_offsets_that_need_the_levelling() {
         ([0.115, -0.204, -0.075], [-0.167, 0.158, 0.225]),
         ([0.574, 0.549, 0.456], [-0.128, 0.270, 0.307]),
     ];
-    let without = ControllerSettings {
+    let with_gains = |level_gain: f64, unload_gain: f64| ControllerSettings {
         reference: ReferenceSettings {
-            level_gain: 0.0,
+            level_gain,
+            unload_gain,
             ..real().reference
         },
         ..real()
     };
     let (dp, de) = offsets[0];
-    let e = run(
-        &bent,
-        &setpoint_offset(&bent, dp, de),
-        without,
-        &Params::default(),
-        H,
-        60.0,
-        false,
+    let first = |s: ControllerSettings| {
+        run(
+            &bent,
+            &setpoint_offset(&bent, dp, de),
+            s,
+            &Params::default(),
+            H,
+            60.0,
+            false,
+        )
+    };
+    let e = first(with_gains(0.0, 0.0));
+    show("without the levelling and the unloading", &e);
+    assert!(
+        e.t_s.is_none(),
+        "settled without the levelling and the unloading"
     );
-    show("without the levelling", &e);
-    assert!(e.t_s.is_none(), "settled without the levelling");
+    let e = first(with_gains(0.0, real().reference.unload_gain));
+    show("with the unloading alone", &e);
+    assert_settles("with the unloading alone", &e, 20.0);
     for jacobi in [false, true] {
         for (dp, de) in offsets {
             let e = run(
@@ -346,19 +358,19 @@ fn twenty_seeded_combined_offsets_from_each_start() {
     // where all 80 settle): 20 combined offsets, from the bent and the
     // straight start, both orderings, 60 s. Settled means 1 mm / 1 mrad,
     // forces within 50 N, joint torques within 20 N.m and joints within
-    // 65 deg (assert_settles). 78 of the 80 settle, the slowest at 42.8 s.
+    // 65 deg (assert_settles). All 80 settle, the slowest at 37.3 s.
     //
-    // The two that do not are offset 14 from the straight start, in both
-    // orderings: dp (-0.34, -0.46, -0.37) m, de (+0.24, -0.22, +0.35) rad.
-    // The roll offset needs the nearly straight body rolled 0.13 rad against
-    // its righting moment, where the thrusters have little roll authority:
-    // thruster 5 holds it at 50 N from 9.5 s, thrusters 3 and 4 reach their
-    // limits at 9.98 s, and the roll is lost (0.3 rad by 11 s). The
-    // levelling is what tips it: descending the hydrostatic potential moves
-    // joints 4 and 6 towards a shape with even less roll authority. With
-    // ik_level_gain = 0 it settles (2.2x Table 3 after), and with any gain
-    // from 1 to 6 it does not; the PD law settles it with the levelling on.
-    // Without the allocation's scaled fallback it is lost too.
+    // Without the unloading term (ik_unload_gain 0, the levelling alone)
+    // 78 settled, the slowest at 42.8 s: offset 14 from the straight start,
+    // dp (-0.34, -0.46, -0.37) m, de (+0.24, -0.22, +0.35) rad, was lost in
+    // both orderings. Its roll offset needs the nearly straight body rolled
+    // 0.13 rad against its righting moment, where the thrusters have little
+    // roll authority: thruster 5 held it at 50 N from 9.5 s, thrusters 3 and
+    // 4 reached their limits at 9.98 s, and the roll was lost (0.3 rad by
+    // 11 s). The levelling tipped it: descending the hydrostatic potential
+    // moved joints 4 and 6 towards a shape with even less roll authority.
+    // The unloading descends the needed thrust itself (README "Large
+    // set-points"); it settles at 27.9 s.
     let offsets = random_offsets(20, 20261218);
     let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
     let mut cases = Vec::new();
@@ -383,29 +395,18 @@ fn twenty_seeded_combined_offsets_from_each_start() {
         })
     };
     let results = run_all(&real(), &cases);
-    let known = [
-        "straight offset 14, jacobi false",
-        "straight offset 14, jacobi true",
-    ];
     let slowest = results.iter().filter_map(|r| r.1.t_s).fold(0.0, f64::max);
     println!("slowest t_s {slowest:.2} s");
     for (label, e) in &results {
         show(label, e);
         assert!(e.failed.is_none(), "{label}: {:?}", e.failed);
-        if known.contains(&label.as_str()) {
-            assert!(
-                e.t_s.is_none(),
-                "{label} settles now: update this test and the README"
-            );
-        } else {
-            assert_settles(label, e, 60.0);
-            assert_no_false_alarm(label, e);
-        }
+        assert_settles(label, e, 60.0);
+        assert_no_false_alarm(label, e);
     }
-    // The known case without the levelling.
+    // The case the levelling alone lost, without the unloading.
     let without = ControllerSettings {
         reference: ReferenceSettings {
-            level_gain: 0.0,
+            unload_gain: 0.0,
             ..real().reference
         },
         ..real()
@@ -416,8 +417,9 @@ fn twenty_seeded_combined_offsets_from_each_start() {
         .cloned()
         .collect();
     for (label, e) in run_all(&without, &straight_14) {
-        show(&format!("{label}, levelling off"), &e);
-        assert_settles(&label, &e, 60.0);
+        show(&format!("{label}, unloading off"), &e);
+        assert!(e.failed.is_none(), "{label}: {:?}", e.failed);
+        assert!(e.t_s.is_none(), "{label} settles without the unloading");
     }
 }
 
