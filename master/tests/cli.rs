@@ -606,3 +606,54 @@ fn after_a_set_point_beyond_the_thrusters_a_feasible_one_is_reached() {
         "{json}"
     );
 }
+
+/// Issue 10, item 6, through the packaged FMUs: the seeded combined offset
+/// the levelling alone lost (offset 14 of the Rust loop's seed 20261218, from
+/// the straight start: the nearly straight body must roll 0.13 rad against
+/// its righting moment, with little roll authority). With the real-robot
+/// settings, whose unloading term reshapes the body towards less needed
+/// thrust, it settles in both orderings (measured 27.86 s, at most 27.95 N
+/// and 5.47 N.m); without the term the thrusters and joint motors end at
+/// their limits and the end effector metres off (3.9 m Gauss-Seidel, 2.7 m
+/// Jacobi).
+#[test]
+fn the_unloading_term_settles_a_roll_offset_from_the_straight_start() {
+    let offset = "-0.33713647913874106,-0.4627893858006999,-0.37132131299835835,\
+                  0.24130734672901394,-0.22414507958054097,0.3521532679188307";
+    for ordering in ["gauss-seidel", "jacobi"] {
+        let run = |extra: &[&str]| {
+            let mut args: Vec<String> = [
+                "--preset",
+                "real-robot",
+                "--start",
+                "straight",
+                "--ordering",
+                ordering,
+            ]
+            .map(String::from)
+            .to_vec();
+            args.extend(extra.iter().map(|s| s.to_string()));
+            case_json("60", offset, &args)
+        };
+        let json = run(&[]);
+        let t_s = json_number(&json, "t_s");
+        assert!(
+            t_s > 20.0 && t_s < 35.0,
+            "{ordering}: settled at {t_s}: {json}"
+        );
+        assert!(
+            json_number(&json, "max_thrust") < 40.0,
+            "{ordering}: {json}"
+        );
+        assert!(
+            json_number(&json, "max_joint_torque") < 10.0,
+            "{ordering}: {json}"
+        );
+        let json = run(&["--set", "controller.ik_unload_gain=0"]);
+        assert!(json.contains("\"settled\": false"), "{ordering}: {json}");
+        assert!(
+            json_number(&json, "final_ee_position_error") > 0.1,
+            "{ordering}: {json}"
+        );
+    }
+}

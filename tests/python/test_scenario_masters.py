@@ -877,6 +877,43 @@ def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_sett
     assert end > 0.1, f"the defaults held the pose ({end} m)"
 
 
+def test_libcosim_settles_a_roll_offset_from_the_straight_start_with_the_unloading(ssp, master_bin):
+    """The seeded combined offset the levelling alone lost (the Rust loop's offset 14 of seed
+    20261218): from the straight start (plant xi0 and the controller's xi all 0, the end
+    effector at (2.99, 0, 0) m, level), the set-point moved by dp = (-0.337, -0.463, -0.371) m
+    and de = (+0.241, -0.224, +0.352) rad. 35 s at 1 ms in libcosim (Jacobi) from the shipped
+    .ssp. With the real-robot settings (their unloading term on; the Rust master settles it at
+    27.86 s in both orderings) the end effector is within 1 mm / 1 mrad over the last second;
+    with ik_unload_gain = 0 it is lost (more than 0.1 m off at the end)."""
+    ee = vec("ee_error", 6)
+    dp = [-0.33713647913874106, -0.4627893858006999, -0.37132131299835835]
+    de = [0.24130734672901394, -0.22414507958054097, 0.3521532679188307]
+    straight = {
+        **{f"ee_setpoint_position[{i + 1}]": [2.99, 0.0, 0.0][i] + dp[i] for i in range(3)},
+        **{f"ee_setpoint_euler[{i + 1}]": de[i] for i in range(3)},
+        **{f"xi[{i}]": 0.0 for i in range(1, 15)},
+    }
+    real_robot = preset(master_bin, "real-robot")
+    assert real_robot["ik_unload_gain"] > 0, real_robot
+    runs = {}
+    for label, unload in [("unloading", real_robot["ik_unload_gain"]), ("no unloading", 0.0)]:
+        initial = {
+            "plant": {f"xi0[{i}]": 0.0 for i in range(1, 15)},
+            "controller": {**real_robot, **straight, "ik_unload_gain": unload},
+        }
+        runs[label] = libcosim_run(ssp, H, 35.0, from_ssp=True, extra={"controller": ee}, initial=initial)
+    for label, run in runs.items():
+        assert all(np.all(np.isfinite(v)) for v in run.values()), label
+        assert max(np.max(np.abs(run[n])) for n in vec("tau_thr", 7)) <= 50.0 + 1e-9, label
+    run = runs["unloading"]
+    last = run["time"] >= 34.0
+    pos = np.sqrt(sum(run[n][last] ** 2 for n in ee[:3]))
+    ang = np.sqrt(sum(run[n][last] ** 2 for n in ee[3:]))
+    assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
+    end = np.sqrt(sum(runs["no unloading"][n][-1] ** 2 for n in ee[:3]))
+    assert end > 0.1, f"the settings held the pose without the unloading ({end} m)"
+
+
 def test_libcosim_finds_a_failed_thruster_and_settles_with_the_real_robot_settings(ssp, master_bin):
     """Thruster 1 dies at 5 s (the plant's thruster_failure_*), 16 s at 1 ms in libcosim
     (Jacobi) from the shipped .ssp. With the controller's real-robot settings, which include
