@@ -11,7 +11,7 @@
 //! e      = [R_ee^T (p_sp - p_ee); 2 sgn(w) vec(q_ee^-1 q_sp)]       pose error, ee frame
 //! zeta_ik = W^-1 J^T (J W^-1 J^T + mu^2 I)^-1 K e  +  (I - J# J) z0   damped least squares
 //! z0_i   = -k_ns W^-1 dH/dq_i + k_b max(0, b_min - |q_d|) d_i           joint limits, bend barrier
-//! z0    += -w (k_l W^-1 g(xi_d) / (W BG) + k_u W^-1 dH_u/dzeta)          levelling, unloading
+//! z0    += -w k_l W^-1 g(xi_d) / (W BG) - w_u k_u W^-1 dH_u/dzeta        levelling, unloading
 //! zeta_d_ddot = (zeta_ik - zeta_d) / T_f^2 - 2 zeta_d_dot / T_f          critically damped filter
 //! xi_d_dot = J(eta2_d) zeta_d                                           eq (5)
 //! ```
@@ -29,8 +29,10 @@
 //!   x1_d_dot = J(eta2_d) zeta_d and x2_d_dot = d/dt(J) zeta_d + J zeta_d_dot
 //!   needed by the control law (21) never step, even when the set-point does.
 //! - The levelling and unloading terms act only while the thrusters are loaded
-//!   (w, [`level_weight`]): the first descends the hydrostatic potential V, the
-//!   second the thrust the configuration needs, H_u ([`HoldThrust::cost`]).
+//!   (w, w_u: [`level_weight`] of the last output's thrust load, and for w_u
+//!   of the configuration's own load too): the first descends the hydrostatic
+//!   potential V, the second the thrust the configuration needs, H_u
+//!   ([`HoldThrust::cost`]).
 //! - K e is limited in norm (linear and angular separately), which bounds the
 //!   reference speeds for large set-point changes without a discontinuity.
 
@@ -248,10 +250,11 @@ pub fn level_weight(load: f64) -> f64 {
     x * x * (3.0 - 2.0 * x)
 }
 
-/// Coefficients of the null-space levelling and unloading terms for one
-/// step: the gains of [`ReferenceSettings::level_gain`] and
-/// [`ReferenceSettings::unload_gain`] times the load weight, over their
-/// scales.
+/// What the null-space levelling and unloading terms need of the step: the
+/// levelling's coefficient (its gain [`ReferenceSettings::level_gain`]
+/// times the load weight, over the righting moment scale), and the last
+/// output's thrust load with the thrust limit, from which the unloading
+/// (gain [`ReferenceSettings::unload_gain`]) finds its own weight.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Levelling {
     /// k_l w / (W BG) [1/(N.m.s)], w the load weight.
