@@ -478,21 +478,33 @@ impl Robot {
         self.thruster_matrix_at(&self.x_up(q))
     }
 
-    /// The restoring force g(q, eta2) of eq. (1) (gravity and buoyancy alone: [`Robot::bias`]
-    /// at rest in still water) and T(q), from one set of joint transforms. What a controller
-    /// needs to find the thrusts that hold a configuration, without the damping terms' strip
-    /// integrals, which are zero at rest.
+    /// The restoring force g(q, eta2) of eq. (1): gravity and buoyancy alone, [`Robot::bias`]
+    /// at rest in still water (equal to the bit) without the damping terms' strip integrals,
+    /// which are zero at rest.
+    pub fn restoring_force(&self, c: &Config) -> Vec14 {
+        self.restoring_force_at(&self.x_up(&c.q), c)
+    }
+
+    /// [`Robot::restoring_force`] and T(q) from one set of joint transforms: what a
+    /// controller needs to find the thrusts that hold a configuration.
     pub fn restoring_and_thruster_matrix(&self, c: &Config) -> (Vec14, Mat14x7) {
         let x_up = self.x_up(&c.q);
+        (
+            self.restoring_force_at(&x_up, c),
+            self.thruster_matrix_at(&x_up),
+        )
+    }
+
+    fn restoring_force_at(&self, x_up: &[JointTransform; N_JOINTS], c: &Config) -> Vec14 {
         let down_base = c
             .orientation
             .to_rotation_matrix()
             .matrix()
             .tr_mul(&Vector3::z());
-        let down = self.down_directions(&x_up, down_base);
+        let down = self.down_directions(x_up, down_base);
         // The inverse dynamics' link wrenches at rest: f_i = -f_ext,i.
         let f = std::array::from_fn(|i| Force(-self.hydrostatic_wrench(i, &down[i]).0));
-        (self.backward_pass(&x_up, f), self.thruster_matrix_at(&x_up))
+        self.backward_pass(x_up, f)
     }
 
     fn thruster_matrix_at(&self, x_up: &[JointTransform; N_JOINTS]) -> Mat14x7 {
@@ -723,9 +735,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn restoring_and_thruster_matrix_are_bias_at_rest_and_t() {
-        // The same arithmetic as bias() at rest in still water (whose damping and
-        // inertia terms are exactly zero there) and thruster_matrix(): equal to the bit,
+    fn the_restoring_force_and_thruster_matrix_are_bias_at_rest_and_t() {
+        // restoring_force() and restoring_and_thruster_matrix(): the same arithmetic as
+        // bias() at rest in still water (whose damping and inertia terms are exactly zero
+        // there) and thruster_matrix(), equal to the bit,
         // in the bent start, a rolled straight body and a pitched, yawed, twisted one.
         let robot = Robot::new(&Params::default()).unwrap();
         let configs = [
@@ -754,6 +767,7 @@ mod tests {
                 robot.bias(&State::at_rest(c), &Vector3::zeros()),
                 "{eta2:?}"
             );
+            assert_eq!(g, robot.restoring_force(&c), "{eta2:?}");
             assert_eq!(t, robot.thruster_matrix(&c.q), "{eta2:?}");
         }
     }

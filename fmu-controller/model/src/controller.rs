@@ -27,8 +27,8 @@ use crate::sta::{AdaptiveSuperTwisting, StaGains};
 use crate::types::Mat14;
 use crate::types::{Joints, N_DOF, N_THRUSTERS, Thrusts, Vec14};
 use aiauv_dynamics::kinematics::VelocityTransform;
-use aiauv_dynamics::{Params, Robot, State};
-use nalgebra::{Isometry3, Vector3, Vector6};
+use aiauv_dynamics::{Params, Robot};
+use nalgebra::{Isometry3, Vector6};
 use std::ops::AddAssign;
 
 /// How the observer and the super-twisting algorithm are discretised over a
@@ -777,9 +777,7 @@ impl Controller {
     ) -> ControllerState {
         let mut observer = SlidingModeObserver::new(xi);
         if self.settings.observer_start_from_model {
-            let g = self
-                .robot
-                .bias(&State::at_rest(config_from_xi(xi)), &Vector3::zeros());
+            let g = self.robot.restoring_force(&config_from_xi(xi));
             observer.x3_hat = -j.apply(&chol.solve(&g));
         }
         ControllerState {

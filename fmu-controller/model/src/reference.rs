@@ -127,7 +127,7 @@ impl EndEffectorKinematics for Robot {
         self.end_effector_jacobian(q)
     }
     fn restoring_force(&self, c: &Config) -> Option<Vec14> {
-        Some(self.bias(&aiauv_dynamics::State::at_rest(*c), &Vector3::zeros()))
+        Some(Robot::restoring_force(self, c))
     }
     fn hold_thrust(&self, c: &Config) -> Option<HoldThrust> {
         let (g, t) = self.restoring_and_thruster_matrix(c);
@@ -1003,7 +1003,7 @@ mod tests {
         let levelled = shape;
         // The base restoring moments the thrusters hold fall: roll, their
         // weak axis, -1.18 -> -0.96 N.m in these 2 s, pitch -2.49 -> -2.30.
-        let g = |xi: &Vec14| robot.restoring_force(&config_from_xi(xi)).unwrap();
+        let g = |xi: &Vec14| robot.restoring_force(&config_from_xi(xi));
         let (m0, m) = (g(&xi0), g(&levelled));
         assert!(
             m[3].abs() < 0.85 * m0[3].abs(),
