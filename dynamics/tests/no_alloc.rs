@@ -1,48 +1,15 @@
 //! `plant::advance` must not touch the heap (it runs inside fmi2DoStep at every communication
 //! step). A counting global allocator records every allocation made by this thread.
 //!
-//! This file is its own test binary so that no other test shares the allocator; the counter is
-//! thread-local so the test harness's own threads cannot disturb it. Implementing
-//! `GlobalAlloc` needs `unsafe`; the library itself forbids unsafe code.
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+//! This file is its own test binary so that no other test shares the allocator
+//! (tests/support/per_thread_allocations.rs: per thread, so the test harness's own threads
+//! cannot disturb it).
 
 use aiauv_dynamics::plant::{DEFAULT_DT_INTERNAL, PlantInputs, PlantState, advance};
 use aiauv_dynamics::{Config, Joints, Params, Robot, State, Thrusts, Vec14};
 use nalgebra::Vector3;
 
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-struct Counting;
-
-// SAFETY: forwards every call unchanged to the system allocator; the counter is a
-// thread-local Cell with a const initialiser, which needs no allocation to access.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
+include!("../../tests/support/per_thread_allocations.rs");
 
 #[test]
 fn advance_does_not_allocate() {
@@ -66,11 +33,7 @@ fn advance_does_not_allocate() {
         tau_q: Joints::from_fn(|i, _| (i as f64).sin()),
         current_ned: Vector3::new(0.3, 0.1, 0.0),
     };
-    // Sanity: the counter works.
-    let before = allocations();
-    let v = std::hint::black_box(vec![1u8; 16]);
-    assert!(allocations() > before);
-    drop(v);
+    assert_the_counter_counts();
 
     let before = allocations();
     for _ in 0..10 {

@@ -1,6 +1,6 @@
 //! fmi2DoStep (and the get/set calls around it) must not touch the heap: the
 //! backup is copied into preallocated buffers. Counted with a global allocator
-//! in this test binary, per thread.
+//! in this test binary, per thread (tests/support/per_thread_allocations.rs).
 
 include!("support/oscillator.rs");
 pub type FmuModel = Oscillator;
@@ -10,50 +10,11 @@ mod harness {
     include!("support/harness.rs");
 }
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
-struct Counting;
-
-thread_local! {
-    // Per thread, as in the dynamics crate's and the controller's no_alloc
-    // tests: the test harness's own threads may allocate meanwhile.
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn count() {
-    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-}
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+include!("../../tests/support/per_thread_allocations.rs");
 
 #[test]
 fn stepping_does_not_allocate() {
-    let seen = allocations();
-    drop(std::hint::black_box(vec![0u8; 64]));
-    assert!(
-        allocations() > seen,
-        "the counter sees this thread's allocations"
-    );
+    assert_the_counter_counts();
     let f = harness::Fmu::initialized(0.0);
     let mut x = [0.0; 3];
     let vr_out = [vr::X, vr::V, vr::ENERGY];

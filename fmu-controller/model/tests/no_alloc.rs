@@ -3,49 +3,12 @@
 
 mod common;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use aiauv_controller_model::ControllerModel;
 use aiauv_controller_model::model::vr;
 use common::{Silent, start_values};
 use fmi2_export::{Model, Values};
 
-struct Counting;
-
-thread_local! {
-    // Per thread: the test harness's own threads allocate while the test
-    // runs (seen: 4 allocations in 1 of ~10 runs on a loaded machine), and
-    // those are not doStep's. Const-initialised without a destructor, so
-    // reading it from the allocator allocates nothing.
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn count() {
-    // try_with: a thread being torn down may still free and allocate.
-    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-}
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+include!("../../../tests/support/per_thread_allocations.rs");
 
 /// The model initialised from `v`, its set-point then moved 3 m in y: the
 /// steps go through saturation and the warm-up of the first step.
@@ -58,12 +21,7 @@ fn started_towards_a_far_set_point(v: &mut Values) -> ControllerModel {
 
 #[test]
 fn do_step_does_not_allocate() {
-    let seen = allocations();
-    drop(std::hint::black_box(vec![0u8; 64]));
-    assert!(
-        allocations() > seen,
-        "the counter sees this thread's allocations"
-    );
+    assert_the_counter_counts();
     // Without and with the thruster lag model (whose path needs measured
     // forces: fed here as a lagging echo of the outputs), the PD baseline and
     // the measurement-noise settings (observer band, bandwidth-limited STA),
