@@ -29,7 +29,8 @@ use crate::linalg::{CholeskyFactor, DampedFactor, damped_factor, gram};
 use crate::types::{Joints, Mat14, Mat14x7, N_THRUSTERS, Thrusts, Vec14};
 use nalgebra::{Matrix6, SMatrix, Vector6};
 
-type Mat6x7 = SMatrix<f64, 6, 7>;
+/// The base rows T_b of the thruster matrix.
+pub type Mat6x7 = SMatrix<f64, 6, 7>;
 
 /// Settings of the allocation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -121,67 +122,17 @@ impl Allocator {
 
         // Step 1: all thrusters free.
         let gram_all = gram(&t_base);
-        let (mut tau_thr, s2_min, mu2) =
+        let (unconstrained, s2_min, mu2) =
             self.solve(&t_base, &gram_all, &tau_base, settings, true, false);
-        let unconstrained = tau_thr;
 
-        // Step 2: clamp and redistribute. Each pass fixes at least one more
-        // thruster at its limit, so N_THRUSTERS passes always terminate.
-        let mut fixed = [false; N_THRUSTERS];
-        let mut saturated = false;
-        for _ in 0..N_THRUSTERS {
-            let mut new_saturation = false;
-            for i in 0..N_THRUSTERS {
-                if !fixed[i] && tau_thr[i].abs() > f_max {
-                    fixed[i] = true;
-                    new_saturation = true;
-                    tau_thr[i] = f_max.copysign(tau_thr[i]);
-                }
-            }
-            if !new_saturation {
-                break;
-            }
-            saturated = true;
-            let mut t_free = t_base;
-            let mut f_fixed = Thrusts::zeros();
-            for i in 0..N_THRUSTERS {
-                if fixed[i] {
-                    t_free.column_mut(i).fill(0.0);
-                    f_fixed[i] = tau_thr[i];
-                }
-            }
-            let residual = tau_base - t_base * f_fixed;
-            let gram_free = gram(&t_free);
-            // Fewer than six free thrusters cannot span the 6-D base wrench:
-            // their Gram matrix is singular, fully damped without trying.
-            let n_free = fixed.iter().filter(|&&f| !f).count();
-            let (f_free, _, _) =
-                self.solve(&t_free, &gram_free, &residual, settings, false, n_free < 6);
-            // Zeroed columns give exactly zero entries in the minimum-norm
-            // solution, so the sum keeps the fixed thrusters at their limits.
-            tau_thr = f_fixed + f_free;
-        }
-        // Limits are never exceeded, whatever happened above (also guards the
-        // last pass when every thruster ended up fixed).
-        for f in tau_thr.iter_mut() {
-            *f = f.clamp(-f_max, f_max);
-        }
-        if saturated {
-            // Redistribution onto few remaining thrusters can do worse than
-            // scaling the unconstrained solution down into the limits (which
-            // keeps the direction of the base wrench): keep whichever leaves
-            // the smaller base-wrench residual.
-            let peak = unconstrained.amax();
-            if peak.is_finite() && peak > 0.0 {
-                let scaled = unconstrained * (f_max / peak);
-                let r_scaled = (t_base * scaled - tau_base).norm_squared();
-                let r_redis = (t_base * tau_thr - tau_base).norm_squared();
-                if r_scaled < r_redis {
-                    // The product can round a hair beyond f_max: clamp.
-                    tau_thr = scaled.map(|f| f.clamp(-f_max, f_max));
-                }
-            }
-        }
+        // Step 2: clamp and redistribute, or scale.
+        let (tau_thr, saturated) =
+            self.clamp_and_redistribute(&t_base, &tau_base, unconstrained, settings);
+        let tau_thr = if saturated {
+            scaled_if_better(&t_base, &tau_base, &unconstrained, tau_thr, f_max)
+        } else {
+            tau_thr
+        };
 
         // Step 3: joint motors take the joint rows, cancelling the thrusters'.
         let tau_joint = tau.fixed_rows::<8>(6).into_owned();
@@ -210,6 +161,61 @@ impl Allocator {
                 joint_saturated,
             },
         }
+    }
+
+    /// Step 2: thrusters beyond +-f_max clamped at their limit, the rest of
+    /// the base wrench redistributed over the free ones. Each pass fixes at
+    /// least one more thruster at its limit, so N_THRUSTERS passes always
+    /// terminate. Returns the thrusts and whether any was clamped.
+    fn clamp_and_redistribute(
+        &mut self,
+        t_base: &Mat6x7,
+        tau_base: &Vector6<f64>,
+        unconstrained: Thrusts,
+        settings: &AllocationSettings,
+    ) -> (Thrusts, bool) {
+        let f_max = settings.thrust_max;
+        let mut tau_thr = unconstrained;
+        let mut fixed = [false; N_THRUSTERS];
+        let mut saturated = false;
+        for _ in 0..N_THRUSTERS {
+            let mut new_saturation = false;
+            for i in 0..N_THRUSTERS {
+                if !fixed[i] && tau_thr[i].abs() > f_max {
+                    fixed[i] = true;
+                    new_saturation = true;
+                    tau_thr[i] = f_max.copysign(tau_thr[i]);
+                }
+            }
+            if !new_saturation {
+                break;
+            }
+            saturated = true;
+            let mut t_free = *t_base;
+            let mut f_fixed = Thrusts::zeros();
+            for i in 0..N_THRUSTERS {
+                if fixed[i] {
+                    t_free.column_mut(i).fill(0.0);
+                    f_fixed[i] = tau_thr[i];
+                }
+            }
+            let residual = tau_base - t_base * f_fixed;
+            let gram_free = gram(&t_free);
+            // Fewer than six free thrusters cannot span the 6-D base wrench:
+            // their Gram matrix is singular, fully damped without trying.
+            let n_free = fixed.iter().filter(|&&f| !f).count();
+            let (f_free, _, _) =
+                self.solve(&t_free, &gram_free, &residual, settings, false, n_free < 6);
+            // Zeroed columns give exactly zero entries in the minimum-norm
+            // solution, so the sum keeps the fixed thrusters at their limits.
+            tau_thr = f_fixed + f_free;
+        }
+        // Limits are never exceeded, whatever happened above (also guards the
+        // last pass when every thruster ended up fixed).
+        for f in tau_thr.iter_mut() {
+            *f = f.clamp(-f_max, f_max);
+        }
+        (tau_thr, saturated)
     }
 
     /// Damped minimum-norm solve of `a x = b` for a 6x7 `a` with Gram matrix
@@ -251,6 +257,56 @@ impl Allocator {
             None => Thrusts::zeros(),
         };
         (x, s2_min, mu2)
+    }
+}
+
+/// Redistribution onto few remaining thrusters can do worse than scaling
+/// the unconstrained solution down into the limits (which keeps the
+/// direction of the base wrench): whichever leaves the smaller base-wrench
+/// residual.
+fn scaled_if_better(
+    t_base: &Mat6x7,
+    tau_base: &Vector6<f64>,
+    unconstrained: &Thrusts,
+    redistributed: Thrusts,
+    f_max: f64,
+) -> Thrusts {
+    let peak = unconstrained.amax();
+    if peak.is_finite() && peak > 0.0 {
+        let scaled = unconstrained * (f_max / peak);
+        let r_scaled = (t_base * scaled - tau_base).norm_squared();
+        let r_redis = (t_base * redistributed - tau_base).norm_squared();
+        if r_scaled < r_redis {
+            // The product can round a hair beyond f_max: clamp.
+            return scaled.map(|f| f.clamp(-f_max, f_max));
+        }
+    }
+    redistributed
+}
+
+/// The damped minimum-norm thrusts of base wrenches,
+/// tau_thr = T_b^T (T_b T_b^T + mu^2 I)^-1 w: the allocation's first step
+/// as it solves it at a singular thruster configuration (fully damped,
+/// mu^2 = `alloc_damping_max`), for a configuration other than the
+/// measured one (the reference's unloading term).
+pub struct MinimumNorm {
+    t_base: Mat6x7,
+    factor: CholeskyFactor<6>,
+}
+
+impl MinimumNorm {
+    /// None when T_b T_b^T + mu^2 I is not positive definite (mu = 0 at a
+    /// singular configuration, or non-finite entries).
+    pub fn new(t_base: &Mat6x7, damping: f64) -> Option<Self> {
+        let factor = CholeskyFactor::new(&(gram(t_base) + Matrix6::identity() * damping))?;
+        Some(Self {
+            t_base: *t_base,
+            factor,
+        })
+    }
+
+    pub fn thrusts(&self, wrench: &Vector6<f64>) -> Thrusts {
+        self.t_base.transpose() * self.factor.solve(wrench)
     }
 }
 

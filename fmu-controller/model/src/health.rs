@@ -22,6 +22,7 @@
 //! plant's first order); the half-way threshold leaves room for a lag the
 //! controller has wrong by 2x.
 
+use crate::lag::{ThrusterLag, response_over};
 use crate::types::{N_THRUSTERS, Thrusts};
 
 /// Forgetting time T_e of the fit [s].
@@ -65,21 +66,16 @@ impl ThrusterHealth {
 
     /// One step: `commanded` the thrust command the plant applied over the
     /// step just ended, `measured` the force it reports at its end, `lag` the
-    /// controller's thruster time constant (0: none). Returns the thrusters
-    /// found failed on this step.
+    /// controller's thruster lag model (None: ideal thrusters). Returns the
+    /// thrusters found failed on this step.
     pub fn update(
         &mut self,
         commanded: &Thrusts,
         measured: &Thrusts,
-        lag: f64,
+        lag: Option<ThrusterLag>,
         h: f64,
     ) -> [bool; N_THRUSTERS] {
-        let a = if lag > 0.0 {
-            1.0 - (-h / lag).exp()
-        } else {
-            1.0
-        };
-        self.expected += (commanded - self.expected) * a;
+        self.expected += (commanded - self.expected) * response_over(lag, h);
         let forget = (-h / HEALTH_TIME_CONSTANT).exp();
         let mut found = [false; N_THRUSTERS];
         for k in 0..N_THRUSTERS {
@@ -132,13 +128,8 @@ mod tests {
             if k >= 100 {
                 target[2] *= factor;
             }
-            let a = if lag_plant > 0.0 {
-                1.0 - (-h / lag_plant).exp()
-            } else {
-                1.0
-            };
-            applied += (target - applied) * a;
-            if health.update(&c, &applied, lag_model, h)[2] && found_at.is_none() {
+            applied += (target - applied) * response_over(ThrusterLag::of(lag_plant), h);
+            if health.update(&c, &applied, ThrusterLag::of(lag_model), h)[2] && found_at.is_none() {
                 found_at = Some(k);
             }
         }

@@ -54,9 +54,12 @@
 //! later (Jacobi).
 
 pub mod allocation;
+pub mod conditioning;
+pub mod config;
 pub mod control_law;
 pub mod controller;
 pub mod health;
+pub mod lag;
 pub mod linalg;
 pub mod model;
 pub mod observer;

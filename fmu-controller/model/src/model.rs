@@ -77,7 +77,8 @@ impl ControllerModel {
                 r[vr::X1_HAT..vr::X1_HAT + 14].copy_from_slice(start.as_slice());
                 r[vr::X2_HAT..vr::X2_HAT + 14].fill(0.0);
                 r[vr::X3_HAT..vr::X3_HAT + 14].fill(0.0);
-                r[vr::ALPHA..vr::ALPHA + 14].copy_from_slice(controller.settings.alpha0.as_slice());
+                r[vr::ALPHA..vr::ALPHA + 14]
+                    .copy_from_slice(controller.settings().alpha0.as_slice());
                 r[vr::THRUSTER_EFFECTIVENESS..vr::THRUSTER_EFFECTIVENESS + 7].fill(1.0);
             }
         }
@@ -129,8 +130,9 @@ impl Model for ControllerModel {
             Severity::Info,
             "logController",
             format_args!(
-                "initialised: observer L = {:.3}, {} observer sub-step(s) per communication step, thrust limit {} N",
-                c.settings.observer_l[0], c.settings.observer_substeps, c.settings.allocation.thrust_max
+                "initialised: observer L = {:.3}, thrust limit {} N",
+                c.settings().observer_l[0],
+                c.settings().allocation.thrust_max
             ),
         );
         Self::write_outputs(&c, values);
@@ -188,7 +190,7 @@ impl Model for ControllerModel {
             }
         };
         let c = self.controller.as_ref().expect("checked above");
-        let gate = c.settings.measurement_gate;
+        let gate = c.settings().measurement_gate;
         match out.measurement {
             MeasurementStatus::Accepted => {}
             MeasurementStatus::Gated { index, jump } => log.log(
@@ -200,7 +202,7 @@ impl Model for ControllerModel {
                     index + 1,
                     xi[index],
                     c.state().map_or(0, |st| st.gated),
-                    c.settings.measurement_gate_samples
+                    c.settings().measurement_gate_samples
                 ),
             ),
             MeasurementStatus::Restarted { index, jump } => log.log(
@@ -212,7 +214,7 @@ impl Model for ControllerModel {
                      controller's xi start values match the plant)",
                     index + 1,
                     xi[index],
-                    c.settings.measurement_gate_samples
+                    c.settings().measurement_gate_samples
                 ),
             ),
         }
@@ -239,7 +241,7 @@ impl Model for ControllerModel {
             );
         }
         if out.measured_forces_unconnected && !self.unconnected_reported {
-            let (delay, when) = match c.settings.output_delay_steps {
+            let (delay, when) = match c.settings().output_delay_steps {
                 Some(1) => (1, "one step later"),
                 _ => (0, "at once"),
             };
@@ -265,7 +267,7 @@ impl Model for ControllerModel {
                 e[..3].iter().map(|x| x * x).sum::<f64>().sqrt(),
                 e[3..].iter().map(|x| x * x).sum::<f64>().sqrt(),
             ),
-            levelling: c.settings.reference.level_gain > 0.0,
+            levelling: c.settings().reference.level_gain > 0.0,
         };
         self.reported.report(&out, &step, log);
         Ok(())

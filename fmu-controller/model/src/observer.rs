@@ -22,6 +22,7 @@
 //! The implementation is element-wise over a fixed-size vector of any length N,
 //! so the same code serves the 14-DOF controller and scalar unit tests.
 
+use crate::config::Discretization;
 use nalgebra::SVector;
 
 /// Observer gains k1, k2, k3 of eq (11) for every channel, and the
@@ -71,6 +72,77 @@ impl<const N: usize> ObserverGains<N> {
         let d = self.band[i];
         let c = self.band_cbrt[i];
         (self.k1[i] / c, self.k2[i] / (c * c), self.k3[i] / d)
+    }
+}
+
+/// The half-width delta = L / omega_o^3 of the observer's linear band per
+/// channel (0 where omega_o is 0): the band in which the homogeneous
+/// injections (11), linearised through +-delta, give the characteristic
+/// polynomial s^3 + 6 omega_o s^2 + 11 L^(-1/6) omega_o^2 s + 6 omega_o^3
+/// ([`ObserverGains::band_gains`]), so omega_o sets the linear observer's
+/// bandwidth whatever L is.
+pub fn observer_band<const N: usize>(
+    l: &SVector<f64, N>,
+    omega_o: &SVector<f64, N>,
+) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| {
+        let w = omega_o[i];
+        if w > 0.0 { l[i] / (w * w * w) } else { 0.0 }
+    })
+}
+
+/// The observer stage of the controller's step: the gains with their band,
+/// the discretisation, and the channels whose band keeps their injections
+/// out of the control law, all fixed at construction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObserverStage<const N: usize> {
+    pub gains: ObserverGains<N>,
+    scheme: Discretization,
+    /// Channels with a linear band (omega_o > 0): there z1 and z2 are the
+    /// linear observer's corrections of measurement noise, which the law
+    /// (21) would pass straight into the thrust, so it leaves them out.
+    banded: [bool; N],
+}
+
+impl<const N: usize> ObserverStage<N> {
+    /// Gains L, bandwidths omega_o (0: the paper's observer on that channel).
+    pub fn new(l: &SVector<f64, N>, omega_o: &SVector<f64, N>, scheme: Discretization) -> Self {
+        Self {
+            gains: ObserverGains::with_band(l, &observer_band(l, omega_o)),
+            scheme,
+            banded: std::array::from_fn(|i| omega_o[i] > 0.0),
+        }
+    }
+
+    /// Advance `observer` over the step `dt` with the measurement `x1` and
+    /// the known input acceleration held, and return the injections z1, z2
+    /// at the end of the step, as the control law (21) takes them.
+    pub fn step(
+        &self,
+        observer: &mut SlidingModeObserver<N>,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        dt: f64,
+    ) -> (SVector<f64, N>, SVector<f64, N>) {
+        let z = match self.scheme {
+            // The implicit step solves for the end-of-step error, so it also
+            // gives the injections at the end of the step.
+            Discretization::Implicit => {
+                observer.step_implicit_injections(x1, known_accel, &self.gains, dt)
+            }
+            Discretization::Explicit => {
+                observer.step(x1, known_accel, &self.gains, dt);
+                observer.injections(x1, &self.gains)
+            }
+        };
+        let (mut z1, mut z2) = (z.z1, z.z2);
+        for i in 0..N {
+            if self.banded[i] {
+                z1[i] = 0.0;
+                z2[i] = 0.0;
+            }
+        }
+        (z1, z2)
     }
 }
 

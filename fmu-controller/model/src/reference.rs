@@ -36,16 +36,13 @@
 //! - K e is limited in norm (linear and angular separately), which bounds the
 //!   reference speeds for large set-point changes without a discontinuity.
 
-use crate::linalg::{
-    CholeskyFactor, DampedFactor, damped_factor, gram, reset_direction, symmetric_product,
-};
-use crate::types::{Joints, Mat6x14, N_DOF, N_THRUSTERS, Thrusts, Vec14};
+use crate::allocation::{AllocationSettings, MinimumNorm};
+use crate::linalg::{DampedFactor, damped_factor, reset_direction, symmetric_product};
+use crate::types::{Joints, Mat6x14, N_DOF, Thrusts, Vec14};
 use aiauv_dynamics::kinematics::VelocityTransform;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_dynamics::{Config, Robot};
-use nalgebra::{
-    Isometry3, Matrix6, Rotation3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6,
-};
+use nalgebra::{Isometry3, Matrix6, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
 
 /// What the reference generator needs from a kinematic model; implemented by
 /// the dynamics crate's [`Robot`] and, in tests, by independent models.
@@ -68,10 +65,10 @@ pub trait EndEffectorKinematics {
     }
     /// Thruster loads of the configuration `c`, for the unloading term:
     /// the thrusts that hold the base rows of the restoring force, and those
-    /// that produce a unit roll moment [N per N.m] (both damped minimum norm,
-    /// [`HOLD_DAMPING`]); None for a model without thrusters (the unloading
-    /// term is then off).
-    fn hold_thrust(&self, _c: &Config) -> Option<HoldThrust> {
+    /// that produce a unit roll moment [N per N.m] (both the allocation's
+    /// minimum-norm solve damped by `damping`, [`MinimumNorm`]); None for a
+    /// model without thrusters (the unloading term is then off).
+    fn hold_thrust(&self, _c: &Config, _damping: f64) -> Option<HoldThrust> {
         None
     }
 }
@@ -104,12 +101,6 @@ impl HoldThrust {
     }
 }
 
-/// Damping mu^2 of the hold thrusts' minimum-norm solve: the allocation's
-/// largest damping, so the straight body's roll singularity gives a large
-/// but finite load (at most 1 / (2 mu) = 50 N per N.m of roll) and a
-/// gradient that points away from it.
-pub const HOLD_DAMPING: f64 = 1e-4;
-
 /// Roll moment kappa [N.m] the unloading term keeps in reserve: the thrust a
 /// 1 N.m roll correction needs enters its cost and its load. In the
 /// scenario's bent start it is 19 N (load 0.38, below [`LEVEL_LOAD_ON`], so
@@ -129,14 +120,17 @@ impl EndEffectorKinematics for Robot {
     fn restoring_force(&self, c: &Config) -> Option<Vec14> {
         Some(Robot::restoring_force(self, c))
     }
-    fn hold_thrust(&self, c: &Config) -> Option<HoldThrust> {
+    /// The damping is the allocation's largest (`alloc_damping_max`), so the
+    /// straight body's roll singularity gives a large but finite load (at
+    /// most 1 / (2 mu) per N.m of roll: 50 N with the default 1e-4) and a
+    /// gradient that points away from it.
+    fn hold_thrust(&self, c: &Config, damping: f64) -> Option<HoldThrust> {
         let (g, t) = self.restoring_and_thruster_matrix(c);
-        let tb: SMatrix<f64, 6, N_THRUSTERS> = t.fixed_rows::<6>(0).into_owned();
-        let chol = CholeskyFactor::new(&(gram(&tb) + Matrix6::identity() * HOLD_DAMPING))?;
+        let solve = MinimumNorm::new(&t.fixed_rows::<6>(0).into_owned(), damping)?;
         let roll = Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         Some(HoldThrust {
-            restoring: tb.transpose() * chol.solve(&g.fixed_rows::<6>(0).into_owned()),
-            roll: tb.transpose() * chol.solve(&roll),
+            restoring: solve.thrusts(&g.fixed_rows::<6>(0).into_owned()),
+            roll: solve.thrusts(&roll),
         })
     }
     /// One pass of forward kinematics instead of two: the pose is read off
@@ -248,31 +242,6 @@ pub const LEVEL_LOAD_FULL: f64 = 0.8;
 pub fn level_weight(load: f64) -> f64 {
     let x = ((load - LEVEL_LOAD_ON) / (LEVEL_LOAD_FULL - LEVEL_LOAD_ON)).clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
-}
-
-/// What the null-space levelling and unloading terms need of the step: the
-/// levelling's coefficient (its gain [`ReferenceSettings::level_gain`]
-/// times the load weight, over the righting moment scale), and the last
-/// output's thrust load with the thrust limit, from which the unloading
-/// (gain [`ReferenceSettings::unload_gain`]) finds its own weight.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Levelling {
-    /// k_l w / (W BG) [1/(N.m.s)], w the load weight.
-    pub potential: f64,
-    /// Thrust load of the last output (largest |thrust| / f_max).
-    pub load: f64,
-    /// The thrust limit f_max (N).
-    pub thrust_max: f64,
-}
-
-impl Levelling {
-    pub fn off() -> Self {
-        Self {
-            potential: 0.0,
-            load: 0.0,
-            thrust_max: 1.0,
-        }
-    }
 }
 
 /// Step [rad] of the unloading cost's forward differences (the cost is
@@ -460,45 +429,22 @@ impl ReferenceState {
         }
     }
 
-    /// The damped least-squares CLIK velocity zeta_ik for the set-point;
-    /// `level` [1/(N.m.s)] is the levelling coefficient (the gain k_l, its
-    /// load weight, over the righting moment scale W BG; 0 = off).
+    /// The damped least-squares CLIK velocity zeta_ik for the set-point,
+    /// with the null-space terms of `cfg`; `load` is the thrust load of the
+    /// last output (largest |thrust| / f_max), which turns the levelling and
+    /// the unloading on.
     pub fn clik_velocity<K: EndEffectorKinematics>(
         &mut self,
         kin: &K,
         setpoint: &Isometry3<f64>,
-        s: &ReferenceSettings,
-        level: Levelling,
+        cfg: &ReferenceConfig,
+        load: f64,
     ) -> (Vec14, ReferenceStatus) {
+        let s = &cfg.settings;
         let config = self.config();
         let (ee, j) = kin.ee_pose_and_jacobian(&config);
-        let e = pose_error(&ee, setpoint);
-
-        // Task-space command K e, each half limited in norm.
-        let mut task = Vector6::zeros();
-        let vp = clamp_norm(
-            e.fixed_rows::<3>(0).into_owned() * s.gain_position,
-            s.max_speed,
-        );
-        let vo = clamp_norm(
-            e.fixed_rows::<3>(3).into_owned() * s.gain_orientation,
-            s.max_rate,
-        );
-        task.fixed_rows_mut::<3>(0).copy_from(&vp);
-        task.fixed_rows_mut::<3>(3).copy_from(&vo);
-
-        // W^-1 as a vector (W is diagonal).
-        let mut w_inv = Vec14::zeros();
-        let mut grad = Vec14::zeros();
-        for i in 0..3 {
-            w_inv[i] = 1.0 / s.weight_base_linear;
-            w_inv[3 + i] = 1.0 / s.weight_base_angular;
-        }
-        for i in 0..8 {
-            let g = s.barrier_gradient(self.xi_d[6 + i]);
-            grad[6 + i] = g;
-            w_inv[6 + i] = 1.0 / (s.weight_joint * (1.0 + g.abs()));
-        }
+        let task = task_command(&pose_error(&ee, setpoint), s);
+        let (w_inv, barrier) = self.weights(s);
 
         // J W^-1 and the Gram matrix A = J W^-1 J^T (6x6).
         let mut jw = j;
@@ -512,7 +458,7 @@ impl ReferenceState {
         let DampedFactor {
             factor,
             s2_min,
-            damping: mu2,
+            damping,
         } = damped_factor(
             &a,
             false,
@@ -521,117 +467,64 @@ impl ReferenceState {
             s.singular_threshold,
             s.damping_max,
         );
+        let status = ReferenceStatus { s2_min, damping };
         let Some(chol) = factor else {
             // Only with non-finite kinematics, which the caller has excluded.
-            return (
-                Vec14::zeros(),
-                ReferenceStatus {
-                    s2_min,
-                    damping: mu2,
-                },
-            );
+            return (Vec14::zeros(), status);
         };
 
         // Primary task: W^-1 J^T A^-1 K e.
         let zeta_task = jw.transpose() * chol.solve(&task);
-        // Secondary: z0 = -k_ns W^-1 g, projected on the (W-weighted) null space
-        // of the task: z0 - W^-1 J^T A^-1 J z0.
-        let mut z0 = grad.component_mul(&w_inv) * (-s.nullspace_gain);
-        // Bend barrier: H = k_b (b_min - |q_d|)^2 / 2 while |q_d| < b_min,
-        // descended radially at a limited rate,
-        // z0_q = min(k_b (b_min - |q_d|), BEND_RATE_MAX) d with d the
-        // direction of the present shape (of `bend_shape` when straight):
-        // the body bends out to |q| = b_min in its own shape, without
-        // reconfiguring, and the base, in the null space, keeps the end
-        // effector on its task.
-        let q_d = self.xi_d.fixed_rows::<8>(6).into_owned();
-        let deficit = s.bend_min - q_d.norm();
-        if s.bend_gain > 0.0 && deficit > 0.0 {
-            let d = q_d + s.bend_shape * (BEND_DIRECTION_BLEND / s.bend_shape.norm());
-            let d = d / d.norm();
-            let rate = (s.bend_gain * deficit).min(BEND_RATE_MAX);
-            for i in 0..8 {
-                z0[6 + i] += rate * d[i];
-            }
-        }
-        // Levelling: descend the hydrostatic potential V(xi_d) in the task's
-        // null space, z0 += -level W^-1 g(xi_d) (g = dV/dzeta, the restoring
-        // force of eq (1); the base's linear part is left out: it would only
-        // move a robot that is not neutral up or down).
-        if level.potential > 0.0
-            && let Some(g) = kin.restoring_force(&config)
-        {
-            for i in 3..N_DOF {
-                z0[i] -= level.potential * w_inv[i] * g[i];
-            }
-        }
-        // Unloading: descend H(xi_d) (HoldThrust::cost) in the null space,
-        // z0 += -k_u w W^-1 dH/dzeta, limited in norm. Its weight w is that
-        // of the smaller of two loads: the last output's, and the larger of
-        // the restoring force's and the roll reserve's in the reference's
-        // configuration. So it is on while the thrusters are loaded and the
-        // shape is the reason, and off in a current that loads a well-bent
-        // body (moving the shape there only costs thrust). The gradient by
-        // forward differences in xi over the coordinates the loads depend on
-        // (roll, pitch, the joints; not the position, not the yaw), then
-        // dH/dzeta = J(eta2)^T dH/dxi.
-        if s.unload_gain > 0.0
-            && level.load > LEVEL_LOAD_ON
-            && let Some(f0) = kin.hold_thrust(&config)
-            && f0.load(level.thrust_max) > LEVEL_LOAD_ON
-        {
-            let w = level_weight(level.load.min(f0.load(level.thrust_max)));
-            let h0 = f0.cost(level.thrust_max);
-            let mut dh = Vec14::zeros();
-            for i in [3, 4, 6, 7, 8, 9, 10, 11, 12, 13] {
-                let mut xi = self.xi_d;
-                xi[i] += HOLD_STEP;
-                if let Some(f) = kin.hold_thrust(&config_from_xi(&xi)) {
-                    dh[i] = (f.cost(level.thrust_max) - h0) / HOLD_STEP;
-                }
-            }
-            let euler_rate_t =
-                aiauv_dynamics::kinematics::euler_rate(&self.xi_d.fixed_rows::<3>(3).into_owned())
-                    .transpose();
-            let dh_angular = euler_rate_t * dh.fixed_rows::<3>(3);
-            dh.fixed_rows_mut::<3>(3).copy_from(&dh_angular);
-            let mut dz = Vec14::zeros();
-            for i in 3..N_DOF {
-                dz[i] = -s.unload_gain * w * w_inv[i] * dh[i];
-            }
-            let n = dz.norm();
-            if n > UNLOAD_RATE_MAX {
-                dz *= UNLOAD_RATE_MAX / n;
-            }
-            z0 += dz;
-        }
-        // Zero (every joint below its activation angle, the usual case): so
-        // is its projection, up to the sign of zero.
+        // Secondary: the null-space terms' z0, projected on the (W-weighted)
+        // null space of the task: z0 - W^-1 J^T A^-1 J z0.
+        let at = NullSpacePoint {
+            kin,
+            xi_d: &self.xi_d,
+            config: &config,
+            w_inv: &w_inv,
+            barrier: &barrier,
+            load,
+        };
+        let z0 = cfg.terms.sum(&at);
+        // Zero (every term off, the usual case): so is its projection, up to
+        // the sign of zero.
         let zeta_ns = if z0.iter().all(|&x| x == 0.0) {
             Vec14::zeros()
         } else {
             z0 - jw.transpose() * chol.solve(&(j * z0))
         };
-        (
-            zeta_task + zeta_ns,
-            ReferenceStatus {
-                s2_min,
-                damping: mu2,
-            },
-        )
+        (zeta_task + zeta_ns, status)
+    }
+
+    /// W^-1 as a vector (W is diagonal), and the joint-limit barrier
+    /// gradient g(q_d) that raises each joint's weight (zero on the base).
+    fn weights(&self, s: &ReferenceSettings) -> (Vec14, Vec14) {
+        let mut w_inv = Vec14::zeros();
+        let mut grad = Vec14::zeros();
+        for i in 0..3 {
+            w_inv[i] = 1.0 / s.weight_base_linear;
+            w_inv[3 + i] = 1.0 / s.weight_base_angular;
+        }
+        for i in 0..8 {
+            let g = s.barrier_gradient(self.xi_d[6 + i]);
+            grad[6 + i] = g;
+            w_inv[6 + i] = 1.0 / (s.weight_joint * (1.0 + g.abs()));
+        }
+        (w_inv, grad)
     }
 
     /// Advance the reference over `h` (sub-stepped so that every sub-step is at
-    /// most T_f / 20, which keeps the explicit filter accurate); `level` as
+    /// most T_f / 20, which keeps the explicit filter accurate); `load` as
     /// in [`Self::clik_velocity`], held over the step.
     pub fn advance<K: EndEffectorKinematics>(
         &mut self,
         kin: &K,
         setpoint: &Isometry3<f64>,
-        s: &ReferenceSettings,
-        level: Levelling,
+        cfg: &ReferenceConfig,
+        load: f64,
         h: f64,
     ) -> Result<ReferenceStatus, String> {
+        let s = &cfg.settings;
         let n = ((h / (0.05 * s.filter_time_constant)).ceil() as usize).clamp(1, 10_000);
         let dt = h / n as f64;
         let wf = 1.0 / s.filter_time_constant;
@@ -645,7 +538,7 @@ impl ReferenceState {
                     eta2_d[1]
                 ));
             }
-            let (zeta_ik, st) = self.clik_velocity(kin, setpoint, s, level);
+            let (zeta_ik, st) = self.clik_velocity(kin, setpoint, cfg, load);
             status = st;
             let acc = (zeta_ik - self.zeta_d) * (wf * wf) - self.zeta_d_dot * (2.0 * wf);
             // Semi-implicit Euler: stable for wf dt < 2, here wf dt <= 0.05.
@@ -655,6 +548,245 @@ impl ReferenceState {
             self.xi_d += xi_rate * dt;
         }
         Ok(status)
+    }
+}
+
+/// The task-space command K e, its position and orientation halves each
+/// limited in norm.
+fn task_command(e: &Vector6<f64>, s: &ReferenceSettings) -> Vector6<f64> {
+    let mut task = Vector6::zeros();
+    let vp = clamp_norm(
+        e.fixed_rows::<3>(0).into_owned() * s.gain_position,
+        s.max_speed,
+    );
+    let vo = clamp_norm(
+        e.fixed_rows::<3>(3).into_owned() * s.gain_orientation,
+        s.max_rate,
+    );
+    task.fixed_rows_mut::<3>(0).copy_from(&vp);
+    task.fixed_rows_mut::<3>(3).copy_from(&vo);
+    task
+}
+
+/// The reference generator's configuration: its settings and the
+/// null-space terms they switch on, built once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceConfig {
+    pub settings: ReferenceSettings,
+    pub terms: NullSpaceTerms,
+}
+
+impl ReferenceConfig {
+    /// `righting` is the model's righting moment scale W BG [N.m] (the
+    /// levelling's unit of potential; <= 0 leaves the levelling off), and
+    /// `limits` the allocation's thrust limit and damping, which the
+    /// unloading's hold thrusts use.
+    pub fn new(settings: ReferenceSettings, righting: f64, limits: &AllocationSettings) -> Self {
+        Self {
+            settings,
+            terms: NullSpaceTerms::new(&settings, righting, limits),
+        }
+    }
+}
+
+/// Where the null-space terms are evaluated: the reference's configuration
+/// and what the CLIK has computed there.
+pub struct NullSpacePoint<'a, K> {
+    pub kin: &'a K,
+    pub xi_d: &'a Vec14,
+    pub config: &'a Config,
+    /// W^-1 (diagonal).
+    pub w_inv: &'a Vec14,
+    /// The joint-limit barrier gradient g(q_d) (zero on the base).
+    pub barrier: &'a Vec14,
+    /// Thrust load of the last output.
+    pub load: f64,
+}
+
+/// A secondary task of the CLIK: a velocity z0 that is projected on the
+/// end-effector task's null space, so the end effector keeps its pose.
+pub trait NullSpaceTerm {
+    /// Adds this term's z0 (W^-1-weighted, before the projection).
+    fn add_to<K: EndEffectorKinematics>(&self, z0: &mut Vec14, at: &NullSpacePoint<'_, K>);
+}
+
+/// The CLIK's null-space terms, each present only when its gain is not 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NullSpaceTerms {
+    pub joint_limits: JointLimits,
+    pub bend: Option<BendBarrier>,
+    pub level: Option<Levelling>,
+    pub unload: Option<Unloading>,
+}
+
+impl NullSpaceTerms {
+    pub fn new(s: &ReferenceSettings, righting: f64, limits: &AllocationSettings) -> Self {
+        Self {
+            joint_limits: JointLimits {
+                gain: s.nullspace_gain,
+            },
+            bend: (s.bend_gain > 0.0).then(|| BendBarrier {
+                gain: s.bend_gain,
+                min: s.bend_min,
+                blend: s.bend_shape * (BEND_DIRECTION_BLEND / s.bend_shape.norm()),
+            }),
+            level: (s.level_gain > 0.0 && righting > 0.0).then_some(Levelling {
+                coefficient: s.level_gain / righting,
+            }),
+            unload: (s.unload_gain > 0.0).then_some(Unloading {
+                gain: s.unload_gain,
+                thrust_max: limits.thrust_max,
+                damping: limits.damping_max,
+            }),
+        }
+    }
+
+    /// z0: the sum of the terms that are on, in a fixed order.
+    pub fn sum<K: EndEffectorKinematics>(&self, at: &NullSpacePoint<'_, K>) -> Vec14 {
+        // -0 is the identity of floating-point addition (0 + -0 would be +0),
+        // so the first term's z0 is its own to the bit.
+        let mut z0 = Vec14::repeat(-0.0);
+        self.joint_limits.add_to(&mut z0, at);
+        if let Some(t) = &self.bend {
+            t.add_to(&mut z0, at);
+        }
+        if let Some(t) = &self.level {
+            t.add_to(&mut z0, at);
+        }
+        if let Some(t) = &self.unload {
+            t.add_to(&mut z0, at);
+        }
+        z0
+    }
+}
+
+/// Joint limits: z0 = -k_ns W^-1 g(q_d), the barrier's gradient descended
+/// (zero while every joint is below its activation angle).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    /// k_ns [1/s].
+    pub gain: f64,
+}
+
+impl NullSpaceTerm for JointLimits {
+    fn add_to<K: EndEffectorKinematics>(&self, z0: &mut Vec14, at: &NullSpacePoint<'_, K>) {
+        for i in 0..N_DOF {
+            z0[i] += at.barrier[i] * at.w_inv[i] * (-self.gain);
+        }
+    }
+}
+
+/// Bend barrier: H = k_b (b_min - |q_d|)^2 / 2 while |q_d| < b_min,
+/// descended radially at a limited rate,
+/// z0_q = min(k_b (b_min - |q_d|), [`BEND_RATE_MAX`]) d with d the direction
+/// of the present shape (of `bend_shape` when straight): the body bends out
+/// to |q| = b_min in its own shape, without reconfiguring, and the base, in
+/// the null space, keeps the end effector on its task.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BendBarrier {
+    /// k_b [1/s].
+    pub gain: f64,
+    /// b_min [rad].
+    pub min: f64,
+    /// `bend_shape` scaled to [`BEND_DIRECTION_BLEND`].
+    pub blend: Joints,
+}
+
+impl NullSpaceTerm for BendBarrier {
+    fn add_to<K: EndEffectorKinematics>(&self, z0: &mut Vec14, at: &NullSpacePoint<'_, K>) {
+        let q_d = at.xi_d.fixed_rows::<8>(6).into_owned();
+        let deficit = self.min - q_d.norm();
+        if deficit > 0.0 {
+            let d = q_d + self.blend;
+            let d = d / d.norm();
+            let rate = (self.gain * deficit).min(BEND_RATE_MAX);
+            for i in 0..8 {
+                z0[6 + i] += rate * d[i];
+            }
+        }
+    }
+}
+
+/// Levelling: descend the hydrostatic potential V(xi_d) while the thrusters
+/// are loaded, z0 += -w k_l / (W BG) W^-1 g(xi_d), w = [`level_weight`] of
+/// the load (g = dV/dzeta, the restoring force of eq (1); the base's linear
+/// part is left out: it would only move a robot that is not neutral up or
+/// down).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Levelling {
+    /// k_l / (W BG) [1/(N.m.s)].
+    pub coefficient: f64,
+}
+
+impl NullSpaceTerm for Levelling {
+    fn add_to<K: EndEffectorKinematics>(&self, z0: &mut Vec14, at: &NullSpacePoint<'_, K>) {
+        let potential = self.coefficient * level_weight(at.load);
+        if potential > 0.0
+            && let Some(g) = at.kin.restoring_force(at.config)
+        {
+            for i in 3..N_DOF {
+                z0[i] -= potential * at.w_inv[i] * g[i];
+            }
+        }
+    }
+}
+
+/// Unloading: descend H(xi_d) ([`HoldThrust::cost`]) in the null space,
+/// z0 += -k_u w W^-1 dH/dzeta, limited in norm to [`UNLOAD_RATE_MAX`]. Its
+/// weight w is that of the smaller of two loads: the last output's, and the
+/// larger of the restoring force's and the roll reserve's in the
+/// reference's configuration. So it is on while the thrusters are loaded
+/// and the shape is the reason, and off in a current that loads a well-bent
+/// body (moving the shape there only costs thrust). The gradient is taken by
+/// forward differences in xi over the coordinates the loads depend on
+/// (roll, pitch, the joints; not the position, not the yaw), then
+/// dH/dzeta = J(eta2)^T dH/dxi.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Unloading {
+    /// k_u [1/s].
+    pub gain: f64,
+    /// f_max [N].
+    pub thrust_max: f64,
+    /// mu^2 of the hold thrusts' minimum-norm solve (the allocation's).
+    pub damping: f64,
+}
+
+impl NullSpaceTerm for Unloading {
+    fn add_to<K: EndEffectorKinematics>(&self, z0: &mut Vec14, at: &NullSpacePoint<'_, K>) {
+        let f_max = self.thrust_max;
+        if !(at.load > LEVEL_LOAD_ON) {
+            return;
+        }
+        let Some(f0) = at.kin.hold_thrust(at.config, self.damping) else {
+            return;
+        };
+        if !(f0.load(f_max) > LEVEL_LOAD_ON) {
+            return;
+        }
+        let w = level_weight(at.load.min(f0.load(f_max)));
+        let h0 = f0.cost(f_max);
+        let mut dh = Vec14::zeros();
+        for i in [3, 4, 6, 7, 8, 9, 10, 11, 12, 13] {
+            let mut xi = *at.xi_d;
+            xi[i] += HOLD_STEP;
+            if let Some(f) = at.kin.hold_thrust(&config_from_xi(&xi), self.damping) {
+                dh[i] = (f.cost(f_max) - h0) / HOLD_STEP;
+            }
+        }
+        let euler_rate_t =
+            aiauv_dynamics::kinematics::euler_rate(&at.xi_d.fixed_rows::<3>(3).into_owned())
+                .transpose();
+        let dh_angular = euler_rate_t * dh.fixed_rows::<3>(3);
+        dh.fixed_rows_mut::<3>(3).copy_from(&dh_angular);
+        let mut dz = Vec14::zeros();
+        for i in 3..N_DOF {
+            dz[i] = -self.gain * w * at.w_inv[i] * dh[i];
+        }
+        let n = dz.norm();
+        if n > UNLOAD_RATE_MAX {
+            dz *= UNLOAD_RATE_MAX / n;
+        }
+        *z0 += dz;
     }
 }
 
@@ -691,6 +823,12 @@ mod tests {
     use crate::testkit::EelumeChain;
     use aiauv_dynamics::kinematics::apply_j;
     use nalgebra::Translation3;
+
+    /// The reference's configuration without levelling (no righting moment)
+    /// and with the default allocation's limits.
+    fn cfg(s: ReferenceSettings) -> ReferenceConfig {
+        ReferenceConfig::new(s, 0.0, &AllocationSettings::default())
+    }
 
     fn bent_xi() -> Vec14 {
         let mut xi = Vec14::zeros();
@@ -768,7 +906,7 @@ mod tests {
             }
             // The kinematic robot moves with the reference velocity held over the step.
             robot.step(&r.zeta_d, h);
-            let st = r.advance(&chain, &target, s, Levelling::off(), h).unwrap();
+            let st = r.advance(&chain, &target, &cfg(*s), 0.0, h).unwrap();
             out.max_damping = out.max_damping.max(st.damping);
             let sig = r.signals();
             out.max_joint = out.max_joint.max(r.xi_d.fixed_rows::<8>(6).amax());
@@ -886,7 +1024,8 @@ mod tests {
             .copy_from_slice(&[0.05, -0.04, 0.06, 0.03, -0.05, 0.04, 0.02, -0.03]);
         let sp = robot.end_effector_pose(&config_from_xi(&xi0));
         let f_max = 50.0;
-        let hold = |xi: &Vec14| robot.hold_thrust(&config_from_xi(xi)).unwrap();
+        let damping = AllocationSettings::default().damping_max;
+        let hold = |xi: &Vec14| robot.hold_thrust(&config_from_xi(xi), damping).unwrap();
         let h0 = hold(&xi0).cost(f_max);
         assert!(hold(&xi0).load(f_max) > LEVEL_LOAD_ON + 0.2);
         let plain = ReferenceSettings {
@@ -897,14 +1036,11 @@ mod tests {
             unload_gain: 2.0,
             ..plain
         };
+        let (unloading, plain) = (cfg(unloading), cfg(plain));
+        assert!(unloading.terms.unload.is_some() && plain.terms.unload.is_none());
         let term = |load: f64| {
-            let level = Levelling {
-                potential: 0.0,
-                load,
-                thrust_max: f_max,
-            };
-            let (with, _) = ReferenceState::new(&xi0).clik_velocity(&robot, &sp, &unloading, level);
-            let (without, _) = ReferenceState::new(&xi0).clik_velocity(&robot, &sp, &plain, level);
+            let (with, _) = ReferenceState::new(&xi0).clik_velocity(&robot, &sp, &unloading, load);
+            let (without, _) = ReferenceState::new(&xi0).clik_velocity(&robot, &sp, &plain, load);
             with - without
         };
         let dz = term(1.0);
@@ -933,13 +1069,8 @@ mod tests {
         let bent = Vec14::from_row_slice(&aiauv_dynamics::scenario::XI0);
         assert!(hold(&bent).load(f_max) < LEVEL_LOAD_ON);
         let sp_bent = robot.end_effector_pose(&config_from_xi(&bent));
-        let level = Levelling {
-            potential: 0.0,
-            load: 1.0,
-            thrust_max: f_max,
-        };
-        let (a, _) = ReferenceState::new(&bent).clik_velocity(&robot, &sp_bent, &unloading, level);
-        let (b, _) = ReferenceState::new(&bent).clik_velocity(&robot, &sp_bent, &plain, level);
+        let (a, _) = ReferenceState::new(&bent).clik_velocity(&robot, &sp_bent, &unloading, 1.0);
+        let (b, _) = ReferenceState::new(&bent).clik_velocity(&robot, &sp_bent, &plain, 1.0);
         assert_eq!(a, b);
     }
 
@@ -957,28 +1088,23 @@ mod tests {
         xi0.fixed_rows_mut::<8>(6)
             .copy_from_slice(&[0.233, -0.426, 0.505, 0.421, -0.297, -0.237, 0.516, 0.438]);
         let sp = robot.end_effector_pose(&config_from_xi(&xi0));
-        let s = ReferenceSettings::default();
         let p = robot.params();
-        let level = 4.0 / (robot.total_mass() * p.gravity * p.cg_below_cb);
+        let righting = robot.total_mass() * p.gravity * p.cg_below_cb;
+        let s = ReferenceConfig::new(
+            ReferenceSettings {
+                level_gain: 4.0,
+                ..ReferenceSettings::default()
+            },
+            righting,
+            &AllocationSettings::default(),
+        );
         let v0 = robot.potential_energy(&config_from_xi(&xi0));
         let mut still = ReferenceState::new(&xi0);
         let mut levelled = ReferenceState::new(&xi0);
         for _ in 0..2000 {
-            still
-                .advance(&robot, &sp, &s, Levelling::off(), 1e-3)
-                .unwrap();
-            levelled
-                .advance(
-                    &robot,
-                    &sp,
-                    &s,
-                    Levelling {
-                        potential: level,
-                        ..Levelling::off()
-                    },
-                    1e-3,
-                )
-                .unwrap();
+            // Load 0: the levelling's weight is 0; load 1: its full gain.
+            still.advance(&robot, &sp, &s, 0.0, 1e-3).unwrap();
+            levelled.advance(&robot, &sp, &s, 1.0, 1e-3).unwrap();
         }
         assert!((still.xi_d - xi0).amax() < 1e-12);
         let v = robot.potential_energy(&levelled.config());
@@ -993,9 +1119,7 @@ mod tests {
         assert!(e.amax() < 5e-3, "ee strayed {}", e.amax());
         let shape = levelled.xi_d;
         for _ in 0..5000 {
-            levelled
-                .advance(&robot, &sp, &s, Levelling::off(), 1e-3)
-                .unwrap();
+            levelled.advance(&robot, &sp, &s, 0.0, 1e-3).unwrap();
         }
         let e = pose_error(&robot.end_effector_pose(&levelled.config()), &sp);
         assert!(e.amax() < 3.4e-4, "ee error {} after 5 s", e.amax());
@@ -1048,7 +1172,7 @@ mod tests {
             ..ReferenceSettings::default()
         };
         let mut r = ReferenceState::new(&xi0);
-        let (zeta, st) = r.clik_velocity(&chain, &sp, &s, Levelling::off());
+        let (zeta, st) = r.clik_velocity(&chain, &sp, &cfg(s), 0.0);
         assert!(st.s2_min < 1e-9, "s2_min = {}", st.s2_min);
         assert!(st.damping > 0.9 * s.damping_max);
         assert!(zeta.iter().all(|x| x.is_finite()));

@@ -218,7 +218,6 @@ pub(crate) fn settings_from(values: &Values) -> ControllerSettings {
         ..s.allocation
     };
     // A negative integer maps to 0, which validation rejects with its value.
-    s.observer_substeps = values.integer[vr::OBSERVER_SUBSTEPS].max(0) as usize;
     s.discretization = match values.integer[vr::DISCRETIZATION] {
         0 => Discretization::Explicit,
         _ => Discretization::Implicit,
@@ -342,7 +341,7 @@ pub(crate) fn values_of(s: &ControllerSettings, base: &Values) -> Values {
     r[vr::IK_BEND_MIN] = s.reference.bend_min;
     r[vr::IK_BEND_SHAPE..vr::IK_BEND_SHAPE + 8].copy_from_slice(s.reference.bend_shape.as_slice());
     let i = &mut v.integer;
-    i[vr::OBSERVER_SUBSTEPS] = s.observer_substeps as i32;
+    i[vr::OBSERVER_SUBSTEPS] = 1;
     i[vr::DISCRETIZATION] = match s.discretization {
         Discretization::Explicit => 0,
         Discretization::Implicit => 1,

@@ -13,9 +13,12 @@
 //! The paper does not give the initial alpha: it is a parameter here
 //! (`alpha0`). As in the paper, alpha never decreases.
 //!
-//! Discretisation: explicit Euler at the communication step. `u_sta` of a step
-//! uses the states (alpha, v) at the start of the step, which are then advanced
-//! with the same sigma, so the algorithm is causal and allocation-free.
+//! Discretisations, per channel: the implicit one of Brogliato, Polyakov and
+//! Efimov (the controller's default, [`AdaptiveSuperTwisting::step_implicit`]),
+//! forward Euler (the paper's equations sampled, [`AdaptiveSuperTwisting::step`]),
+//! and the boundary-layer forms for a lagging actuator or a noisy
+//! measurement ([`AdaptiveSuperTwisting::step_limited`]). Every channel is
+//! independent, so a law may step each channel with its own form.
 
 use crate::observer::sgn;
 use nalgebra::SVector;
@@ -48,36 +51,50 @@ impl<const N: usize> AdaptiveSuperTwisting<N> {
 
     /// beta of eq (18) for the current alpha.
     pub fn beta(&self, gains: &StaGains<N>) -> SVector<f64, N> {
-        let mut beta = SVector::zeros();
-        for i in 0..N {
-            let eps = gains.epsilon[i];
-            beta[i] = 2.0 * eps * self.alpha[i] + gains.lambda[i] + 4.0 * eps * eps;
-        }
-        beta
+        SVector::from_fn(|i, _| self.beta_of(i, gains))
     }
 
-    /// u_sta of eq (16) for `sigma`, then advance alpha (19) and v (16) over `dt`.
+    /// beta of eq (18) of channel `i`.
+    fn beta_of(&self, i: usize, gains: &StaGains<N>) -> f64 {
+        let eps = gains.epsilon[i];
+        2.0 * eps * self.alpha[i] + gains.lambda[i] + 4.0 * eps * eps
+    }
+
+    /// alpha of channel `i` advanced by (19) over `dt`.
+    fn adapt(&mut self, i: usize, sigma: f64, gains: &StaGains<N>, dt: f64) {
+        if sigma.abs() > gains.alpha_m[i] {
+            self.alpha[i] += gains.omega1[i] * (0.5 * gains.gamma1[i]).sqrt() * dt;
+        }
+    }
+
+    /// u_sta of eq (16) for `sigma`, then advance alpha (19) and v (16) over
+    /// `dt`: forward Euler at the communication step (u uses the states at
+    /// the start of the step).
     pub fn step(
         &mut self,
         sigma: &SVector<f64, N>,
         gains: &StaGains<N>,
         dt: f64,
     ) -> SVector<f64, N> {
-        let beta = self.beta(gains);
-        let mut u = SVector::zeros();
-        for i in 0..N {
-            let s = sgn(sigma[i]);
-            u[i] = -self.alpha[i] * sigma[i].abs().sqrt() * s + self.v[i];
-            self.v[i] -= beta[i] * s * dt;
-            if sigma[i].abs() > gains.alpha_m[i] {
-                self.alpha[i] += gains.omega1[i] * (0.5 * gains.gamma1[i]).sqrt() * dt;
-            }
-        }
+        SVector::from_fn(|i, _| self.step_explicit_channel(i, sigma[i], gains, dt))
+    }
+
+    /// Channel `i` of [`Self::step`].
+    pub fn step_explicit_channel(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+    ) -> f64 {
+        let beta = self.beta_of(i, gains);
+        let s = sgn(sigma);
+        let u = -self.alpha[i] * sigma.abs().sqrt() * s + self.v[i];
+        self.v[i] -= beta * s * dt;
+        self.adapt(i, sigma, gains, dt);
         u
     }
-}
 
-impl<const N: usize> AdaptiveSuperTwisting<N> {
     /// u_sta by the implicit discretization of the super-twisting algorithm
     /// (Brogliato, Polyakov, Efimov, 2020): u is the value that brings the
     /// predicted sigma(t + dt) = sigma + dt u onto the implicit STA, with
@@ -95,76 +112,55 @@ impl<const N: usize> AdaptiveSuperTwisting<N> {
         gains: &StaGains<N>,
         dt: f64,
     ) -> SVector<f64, N> {
-        let beta = self.beta(gains);
-        let mut u = SVector::zeros();
-        for i in 0..N {
-            let a = self.alpha[i];
-            let r = sigma[i] + dt * self.v[i];
-            let thr = dt * dt * beta[i];
-            let (c, s) = if r.abs() <= thr {
-                (0.0, if thr > 0.0 { r / thr } else { 0.0 })
-            } else {
-                let rhs = r.abs() - thr;
-                let h_a = dt * a;
-                // Positive root of c^2 + h_a c - rhs, in the cancellation-free form.
-                (2.0 * rhs / (h_a + (h_a * h_a + 4.0 * rhs).sqrt()), sgn(r))
-            };
-            self.v[i] -= dt * beta[i] * s;
-            u[i] = self.v[i] - a * c * s;
-            if sigma[i].abs() > gains.alpha_m[i] {
-                self.alpha[i] += gains.omega1[i] * (0.5 * gains.gamma1[i]).sqrt() * dt;
-            }
-        }
+        SVector::from_fn(|i, _| self.step_implicit_channel(i, sigma[i], gains, dt))
+    }
+
+    /// Channel `i` of [`Self::step_implicit`].
+    pub fn step_implicit_channel(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+    ) -> f64 {
+        let beta = self.beta_of(i, gains);
+        let a = self.alpha[i];
+        let r = sigma + dt * self.v[i];
+        let thr = dt * dt * beta;
+        let (c, s) = if r.abs() <= thr {
+            (0.0, if thr > 0.0 { r / thr } else { 0.0 })
+        } else {
+            let rhs = r.abs() - thr;
+            let h_a = dt * a;
+            // Positive root of c^2 + h_a c - rhs, in the cancellation-free form.
+            (2.0 * rhs / (h_a + (h_a * h_a + 4.0 * rhs).sqrt()), sgn(r))
+        };
+        self.v[i] -= dt * beta * s;
+        let u = self.v[i] - a * c * s;
+        self.adapt(i, sigma, gains, dt);
         u
     }
-}
 
-impl<const N: usize> AdaptiveSuperTwisting<N> {
-    /// Channel `i` of the STA with its gain limited to `omega_c` [1/s], for a
-    /// loop whose actuator lags (`thruster_time_constant` > 0; README,
-    /// "Thruster lag"). Inside the boundary layer |sigma| < phi, with
-    /// phi = (alpha / omega_c)^2, |sigma|^(1/2) sgn(sigma) is replaced by its
-    /// secant sigma / phi^(1/2) and sgn(sigma) by sigma / phi; outside it the
-    /// algorithm is (16). Both replacements are continuous at phi. So near the
-    /// sliding surface u_sta = -k_p sigma + v, v_dot = -k_i sigma, a PI with
-    /// k_p = alpha / phi^(1/2) = omega_c and k_i = beta / phi =
-    /// beta omega_c^2 / alpha^2, instead of the unbounded gain
+    /// Channel `i` of the STA with a boundary layer of width
+    /// phi = (alpha / omega_c)^2 [1/s]: outside it the algorithm is (16);
+    /// inside it |sigma|^(1/2) sgn(sigma) is replaced by its secant
+    /// sigma / phi^(1/2) and sgn(sigma) by sigma / phi (both continuous at
+    /// phi), so near the sliding surface u_sta = -k_p sigma + v,
+    /// v_dot = -k_i sigma: a PI with k_p = alpha / phi^(1/2) = omega_c and
+    /// k_i = max(beta / phi, `ki_min`), instead of the unbounded gain
     /// alpha / (2 |sigma|^(1/2)) of (16) near 0. alpha is held: raising the
-    /// gain until sigma slides is what a lagging actuator cannot follow.
-    /// v is advanced first (explicit Euler, k_p dt << 1) and u uses the new v,
-    /// as [`Self::step_implicit`] does.
-    pub fn step_gain_limited(
-        &mut self,
-        i: usize,
-        sigma: f64,
-        gains: &StaGains<N>,
-        dt: f64,
-        omega_c: f64,
-    ) -> f64 {
-        self.step_limited(i, sigma, gains, dt, omega_c, 0.0)
-    }
-
-    /// [`Self::step_gain_limited`] with the integral gain of the boundary
-    /// layer raised to omega_c^2 / 4 where beta / phi is below it: the PI
-    /// near the surface then has a double pole at omega_c / 2 instead of a
-    /// slow one at about beta / (alpha^2 / omega_c) (0.4 rad/s on the base
-    /// channels at omega_c = 4 with the paper's lambda = 0.1). The
-    /// measurement-noise mode's STA (`sta_bandwidth`; README, "Measurement
-    /// noise").
-    pub fn step_bandwidth_limited(
-        &mut self,
-        i: usize,
-        sigma: f64,
-        gains: &StaGains<N>,
-        dt: f64,
-        omega_c: f64,
-    ) -> f64 {
-        self.step_limited(i, sigma, gains, dt, omega_c, 0.25 * omega_c * omega_c)
-    }
-
-    /// The boundary-layer STA of both: integral gain inside the layer
-    /// max(beta / phi, `ki_min`).
-    fn step_limited(
+    /// gain until sigma slides is what a lagging actuator or a noisy
+    /// measurement cannot follow. v is advanced first (explicit Euler,
+    /// k_p dt << 1) and u uses the new v, as [`Self::step_implicit`] does.
+    ///
+    /// With `ki_min` = 0 it is gain-limited: for a loop whose actuator lags
+    /// (`thruster_time_constant` > 0; README, "Thruster lag"). With
+    /// `ki_min` = omega_c^2 / 4 it is bandwidth-limited: the PI then has a
+    /// double pole at omega_c / 2 at least, instead of a slow one at about
+    /// beta / (alpha^2 / omega_c) (0.4 rad/s on the base channels at
+    /// omega_c = 4 with the paper's lambda = 0.1); `sta_bandwidth`
+    /// (README, "Measurement noise").
+    pub fn step_limited(
         &mut self,
         i: usize,
         sigma: f64,
@@ -174,8 +170,7 @@ impl<const N: usize> AdaptiveSuperTwisting<N> {
         ki_min: f64,
     ) -> f64 {
         let a = self.alpha[i];
-        let eps = gains.epsilon[i];
-        let beta = 2.0 * eps * a + gains.lambda[i] + 4.0 * eps * eps;
+        let beta = self.beta_of(i, gains);
         let phi = (a / omega_c).powi(2);
         let (psi, rate) = if sigma.abs() >= phi {
             (sigma.abs().sqrt() * sgn(sigma), beta * sgn(sigma))
@@ -187,6 +182,35 @@ impl<const N: usize> AdaptiveSuperTwisting<N> {
         self.v[i] -= rate * dt;
         self.v[i] - a * psi
     }
+
+    /// [`Self::step_limited`] gain-limited (`ki_min` = 0).
+    pub fn step_gain_limited(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+        omega_c: f64,
+    ) -> f64 {
+        self.step_limited(i, sigma, gains, dt, omega_c, 0.0)
+    }
+
+    /// [`Self::step_limited`] bandwidth-limited (`ki_min` = omega_c^2 / 4).
+    pub fn step_bandwidth_limited(
+        &mut self,
+        i: usize,
+        sigma: f64,
+        gains: &StaGains<N>,
+        dt: f64,
+        omega_c: f64,
+    ) -> f64 {
+        self.step_limited(i, sigma, gains, dt, omega_c, bandwidth_ki_min(omega_c))
+    }
+}
+
+/// The least integral gain of the bandwidth-limited STA, omega_c^2 / 4.
+pub fn bandwidth_ki_min(omega_c: f64) -> f64 {
+    0.25 * omega_c * omega_c
 }
 
 #[cfg(test)]

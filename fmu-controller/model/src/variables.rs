@@ -4,8 +4,7 @@
 //! [`crate::settings`].
 
 use crate::controller::{
-    ALPHA0_DEFAULT, ControllerSettings, MEASUREMENT_GATE_SAMPLES_DEFAULT,
-    OBSERVER_SUBSTEPS_DEFAULT, paper_sta_gains,
+    ALPHA0_DEFAULT, ControllerSettings, MEASUREMENT_GATE_SAMPLES_DEFAULT, paper_sta_gains,
 };
 use crate::settings::{MODEL_PARAMS, SETTINGS};
 use crate::types::{N_DOF, Vec14};
@@ -623,7 +622,7 @@ pub(crate) fn build_info() -> ModelInfo {
         "observer_substeps",
         "Forward-Euler sub-steps of the sliding-mode observer per communication step \
          (measurement held; the paper ran everything at 1e-5 s)",
-        OBSERVER_SUBSTEPS_DEFAULT as i32,
+        1,
         1,
         10_000,
     );

@@ -110,7 +110,11 @@ fn the_switch_changes_only_the_law() {
     let before = *ctl.state().unwrap();
     let mut sta = ctl.clone();
     let mut pd = ctl.clone();
-    pd.settings.control_law = ControlLaw::Pd;
+    pd.reconfigure(ControllerSettings {
+        control_law: ControlLaw::Pd,
+        ..pd.settings().clone()
+    })
+    .unwrap();
     let o_sta = *sta.step_with(&xi, &sp, Some(&f), h).unwrap();
     let o_pd = *pd.step_with(&xi, &sp, Some(&f), h).unwrap();
     let (a, b) = (sta.state().unwrap(), pd.state().unwrap());
@@ -123,9 +127,9 @@ fn the_switch_changes_only_the_law() {
     let r = before.reference.signals();
     let e1 = a.observer.x1_hat - r.x1_d;
     let e2 = a.observer.x2_hat - r.x2_d;
-    let u_pd = pd_term(&e1, &e2, &pd.settings.pd_kp, &pd.settings.pd_kd);
+    let u_pd = pd_term(&e1, &e2, &pd.settings().pd_kp, &pd.settings().pd_kd);
     let mut st = before.sta;
-    let u_sta = st.step_implicit(&o_sta.sigma, &sta.settings.sta, h);
+    let u_sta = st.step_implicit(&o_sta.sigma, &sta.settings().sta, h);
     let q: Joints = xi.fixed_rows::<8>(6).into_owned();
     let eta2 = xi.fixed_rows::<3>(3).into_owned();
     let expected = generalized_force(&robot.mass_matrix(&q), &eta2, &(u_sta - u_pd));
@@ -141,7 +145,7 @@ fn the_switch_changes_only_the_law() {
     let t = robot.thruster_matrix(&q);
     for (o, c) in [(&o_sta, &sta), (&o_pd, &pd)] {
         let mut alloc = before.allocator;
-        let a = alloc.allocate(&t, &o.tau, &c.settings.allocation);
+        let a = alloc.allocate(&t, &o.tau, &c.settings().allocation);
         assert_eq!((a.tau_thr, a.tau_q), (o.tau_thr, o.tau_q));
     }
 }
