@@ -14,7 +14,7 @@ use crate::variables::build_info;
 use fmi2_export::{Log, Model, ModelError, ModelInfo, Severity, Values};
 use nalgebra::Isometry3;
 
-pub use crate::settings::{MODEL_PARAMS, SETTINGS};
+pub use crate::settings::fmu_defaults;
 pub use crate::variables::{ee_setpoint_default, vr};
 
 /// The HTML body of documentation/index.html (the packaging tool appends the
@@ -167,106 +167,19 @@ impl Model for ControllerModel {
         let c = self.controller.as_mut().ok_or_else(|| {
             ModelError::Error("doStep before the controller was initialised".to_string())
         })?;
-        let r = &values.real;
-        let measured = MeasuredForces {
-            thrust: Thrusts::from_column_slice(&r[vr::THRUST_MEASURED..vr::THRUST_MEASURED + 7]),
-            tau_q: Joints::from_column_slice(&r[vr::TAU_Q_MEASURED..vr::TAU_Q_MEASURED + 8]),
-        };
-        let out = match c.step_with(&xi, &sp, Some(&measured), h) {
+        let out = match c.step_with(&xi, &sp, Some(&measured_forces(values)), h) {
             Ok(out) => *out,
-            Err(e) => {
-                let msg = format!(
-                    "step from t = {t} s to t = {} s refused: {e}; the outputs keep their previous values",
-                    t + h
-                );
-                return Err(match e {
-                    StepError::NonFinite { .. } | StepError::EulerSingularity { .. } => {
-                        ModelError::Discard(msg)
-                    }
-                    _ => ModelError::Error(msg),
-                });
-            }
+            Err(e) => return Err(refused(&e, t, h)),
         };
         let c = self.controller.as_ref().expect("checked above");
-        let gate = c.settings.measurement_gate;
-        match out.measurement {
-            MeasurementStatus::Accepted => {}
-            MeasurementStatus::Gated { index, jump } => log.log(
-                Severity::Warning,
-                "logController",
-                format_args!(
-                    "step at t = {t} s: xi[{}] = {} is {jump:.3e} from the observer's prediction, beyond \
-                     measurement_gate = {gate}: sample replaced by the prediction ({} of at most {} in a row)",
-                    index + 1,
-                    xi[index],
-                    c.state().map_or(0, |st| st.gated),
-                    c.settings.measurement_gate_samples
-                ),
-            ),
-            MeasurementStatus::Restarted { index, jump } => log.log(
-                Severity::Warning,
-                "logController",
-                format_args!(
-                    "step at t = {t} s: xi[{}] = {} is still {jump:.3e} from the observer's prediction after {} \
-                     replaced samples: observer and reference restarted at the measurement (check that the \
-                     controller's xi start values match the plant)",
-                    index + 1,
-                    xi[index],
-                    c.settings.measurement_gate_samples
-                ),
-            ),
-        }
-        for (k, _) in out
-            .thrusters_found_failed
-            .iter()
-            .enumerate()
-            .filter(|f| *f.1)
-        {
-            let st = c.state().expect("a step was made");
-            log.log(
-                Severity::Warning,
-                "logController",
-                format_args!(
-                    "t = {:.3} s: thruster {} delivers {:.2} of its command (thrust_measured[{}] against the \
-                     command, fitted over the last 0.2 s): it counts as failed, and the allocation uses it at \
-                     its estimated effectiveness from now on (thruster_effectiveness[{}]; 0 = left out)",
-                    t + h,
-                    k + 1,
-                    st.health.effectiveness[k],
-                    k + 1,
-                    k + 1
-                ),
-            );
-        }
+        log_measurement(c, &out.measurement, &xi, t, log);
+        log_failed_thrusters(c, &out.thrusters_found_failed, t + h, log);
         if out.measured_forces_unconnected && !self.unconnected_reported {
-            let (delay, when) = match c.settings.output_delay_steps {
-                Some(1) => (1, "one step later"),
-                _ => (0, "at once"),
-            };
-            log.log(
-                Severity::Warning,
-                "logController",
-                format_args!(
-                    "step at t = {t} s: thrust_measured and tau_q_measured are all exactly 0 while the controller \
-                     commands non-zero forces, so they look unconnected (connect them from the plant's \
-                     thrust_applied and tau_q_applied): the observer uses the controller's own output as applied \
-                     {when} (output_delay_steps = {delay}; 0 suits a Gauss-Seidel master that steps the controller \
-                     first, 1 a Jacobi master)"
-                ),
-            );
+            log_unconnected(c, t, log);
             self.unconnected_reported = true;
         }
         Self::write_outputs_for(c, values, &xi, &sp);
-        let e = &values.real[vr::EE_ERROR..vr::EE_ERROR + 6];
-        let step = StepContext {
-            t_end: t + h,
-            h,
-            ee_error: (
-                e[..3].iter().map(|x| x * x).sum::<f64>().sqrt(),
-                e[3..].iter().map(|x| x * x).sum::<f64>().sqrt(),
-            ),
-            levelling: c.settings.reference.level_gain > 0.0,
-        };
+        let step = step_context(c, values, t, h);
         self.reported.report(&out, &step, log);
         Ok(())
     }
@@ -280,5 +193,120 @@ impl Model for ControllerModel {
         self.controller = controller;
         self.reported = reported;
         Ok(())
+    }
+}
+
+/// The forces the plant reports it applied over the last step.
+fn measured_forces(values: &Values) -> MeasuredForces {
+    let r = &values.real;
+    MeasuredForces {
+        thrust: Thrusts::from_column_slice(&r[vr::THRUST_MEASURED..vr::THRUST_MEASURED + 7]),
+        tau_q: Joints::from_column_slice(&r[vr::TAU_Q_MEASURED..vr::TAU_Q_MEASURED + 8]),
+    }
+}
+
+/// A refused step as the FMI status: discard for a non-finite or singular
+/// result, error otherwise.
+fn refused(e: &StepError, t: f64, h: f64) -> ModelError {
+    let msg = format!(
+        "step from t = {t} s to t = {} s refused: {e}; the outputs keep their previous values",
+        t + h
+    );
+    match e {
+        StepError::NonFinite { .. } | StepError::EulerSingularity { .. } => {
+            ModelError::Discard(msg)
+        }
+        _ => ModelError::Error(msg),
+    }
+}
+
+/// A measurement the gate replaced, or the restart after too many.
+fn log_measurement(
+    c: &Controller,
+    status: &MeasurementStatus,
+    xi: &Vec14,
+    t: f64,
+    log: &mut dyn Log,
+) {
+    let gate = c.settings.measurement_gate;
+    match *status {
+        MeasurementStatus::Accepted => {}
+        MeasurementStatus::Gated { index, jump } => log.log(
+            Severity::Warning,
+            "logController",
+            format_args!(
+                "step at t = {t} s: xi[{}] = {} is {jump:.3e} from the observer's prediction, beyond \
+                 measurement_gate = {gate}: sample replaced by the prediction ({} of at most {} in a row)",
+                index + 1,
+                xi[index],
+                c.state().map_or(0, |st| st.gated),
+                c.settings.measurement_gate_samples
+            ),
+        ),
+        MeasurementStatus::Restarted { index, jump } => log.log(
+            Severity::Warning,
+            "logController",
+            format_args!(
+                "step at t = {t} s: xi[{}] = {} is still {jump:.3e} from the observer's prediction after {} \
+                 replaced samples: observer and reference restarted at the measurement (check that the \
+                 controller's xi start values match the plant)",
+                index + 1,
+                xi[index],
+                c.settings.measurement_gate_samples
+            ),
+        ),
+    }
+}
+
+/// Each thruster the health monitor found failed in the step ending at `t_end`.
+fn log_failed_thrusters(c: &Controller, failed: &[bool], t_end: f64, log: &mut dyn Log) {
+    for k in (0..failed.len()).filter(|&k| failed[k]) {
+        let st = c.state().expect("a step was made");
+        log.log(
+            Severity::Warning,
+            "logController",
+            format_args!(
+                "t = {:.3} s: thruster {} delivers {:.2} of its command (thrust_measured[{}] against the \
+                 command, fitted over the last 0.2 s): it counts as failed, and the allocation uses it at \
+                 its estimated effectiveness from now on (thruster_effectiveness[{}]; 0 = left out)",
+                t_end,
+                k + 1,
+                st.health.effectiveness[k],
+                k + 1,
+                k + 1
+            ),
+        );
+    }
+}
+
+/// The measured-force inputs look unconnected: what the observer uses instead.
+fn log_unconnected(c: &Controller, t: f64, log: &mut dyn Log) {
+    let (delay, when) = match c.settings.output_delay_steps {
+        Some(1) => (1, "one step later"),
+        _ => (0, "at once"),
+    };
+    log.log(
+        Severity::Warning,
+        "logController",
+        format_args!(
+            "step at t = {t} s: thrust_measured and tau_q_measured are all exactly 0 while the controller \
+             commands non-zero forces, so they look unconnected (connect them from the plant's \
+             thrust_applied and tau_q_applied): the observer uses the controller's own output as applied \
+             {when} (output_delay_steps = {delay}; 0 suits a Gauss-Seidel master that steps the controller \
+             first, 1 a Jacobi master)"
+        ),
+    );
+}
+
+/// What the status report needs besides the step's output: the end-effector
+/// error norms from the outputs just written.
+fn step_context(c: &Controller, values: &Values, t: f64, h: f64) -> StepContext {
+    let e = &values.real[vr::EE_ERROR..vr::EE_ERROR + 6];
+    let norm = |x: &[f64]| x.iter().map(|x| x * x).sum::<f64>().sqrt();
+    StepContext {
+        t_end: t + h,
+        h,
+        ee_error: (norm(&e[..3]), norm(&e[3..])),
+        levelling: c.settings.reference.level_gain > 0.0,
     }
 }

@@ -46,119 +46,141 @@ pub(crate) struct StepContext {
 impl Reported {
     /// Logs the conditions of `out` that started or ended with it.
     pub(crate) fn report(&mut self, out: &ControllerOutput, step: &StepContext, log: &mut dyn Log) {
-        let ik = out.reference_status.damping > 0.0;
-        if ik != self.ik_damped {
-            if ik {
-                log.log(
-                    Severity::Warning,
-                    "logController",
-                    format_args!(
-                        "inverse kinematics near a singular configuration (smallest eigenvalue of J W^-1 J^T = {:.3e}): \
-                         damping mu^2 = {:.3e} applied, the end-effector reference is approximate",
-                        out.reference_status.s2_min, out.reference_status.damping
-                    ),
-                );
-            } else {
-                log.log(
-                    Severity::Info,
-                    "logController",
-                    format_args!("inverse kinematics regular again, damping off"),
-                );
-            }
-            self.ik_damped = ik;
-        }
-        let al = out.allocation_status.damping > 0.0;
-        if al != self.alloc_damped {
-            if al {
-                log.log(
-                    Severity::Warning,
-                    "logController",
-                    format_args!(
-                        "thruster configuration near singular (smallest eigenvalue of T_base T_base^T = {:.3e}, e.g. a \
-                         straight body cannot roll with its thrusters): damped allocation mu^2 = {:.3e}, the base wrench \
-                         is realised approximately",
-                        out.allocation_status.s2_min, out.allocation_status.damping
-                    ),
-                );
-            } else {
-                log.log(
-                    Severity::Info,
-                    "logController",
-                    format_args!("thruster configuration regular again, damping off"),
-                );
-            }
-            self.alloc_damped = al;
-        }
+        self.report_ik(out, log);
+        self.report_allocation(out, log);
+        self.report_measured(out, step, log);
+        self.report_saturation(out, log);
+        self.report_sustained_saturation(out, step, log);
+    }
+
+    fn report_ik(&mut self, out: &ControllerOutput, log: &mut dyn Log) {
+        let st = &out.reference_status;
+        log_change(
+            &mut self.ik_damped,
+            st.damping > 0.0,
+            log,
+            format_args!(
+                "inverse kinematics near a singular configuration (smallest eigenvalue of J W^-1 J^T = {:.3e}): \
+                 damping mu^2 = {:.3e} applied, the end-effector reference is approximate",
+                st.s2_min, st.damping
+            ),
+            "inverse kinematics regular again, damping off",
+        );
+    }
+
+    fn report_allocation(&mut self, out: &ControllerOutput, log: &mut dyn Log) {
+        let st = &out.allocation_status;
+        log_change(
+            &mut self.alloc_damped,
+            st.damping > 0.0,
+            log,
+            format_args!(
+                "thruster configuration near singular (smallest eigenvalue of T_base T_base^T = {:.3e}, e.g. a \
+                 straight body cannot roll with its thrusters): damped allocation mu^2 = {:.3e}, the base wrench \
+                 is realised approximately",
+                st.s2_min, st.damping
+            ),
+            "thruster configuration regular again, damping off",
+        );
+    }
+
+    fn report_measured(&mut self, out: &ControllerOutput, step: &StepContext, log: &mut dyn Log) {
         let implausible = out.measured_forces_implausible;
-        if implausible.is_some() != self.measured_implausible {
-            match implausible {
-                Some(f) => log.log(
-                    Severity::Warning,
-                    "logController",
-                    format_args!(
-                        "t = {:.3} s: {}[{}] = {:e} is beyond {} ({} x its actuator's limit, which the plant \
-                         never exceeds): the measured forces are taken as faulty and ignored until they are \
-                         plausible again, the observer taking the controller's own output meanwhile",
-                        step.t_end,
-                        f.name,
-                        f.index + 1,
-                        f.value,
-                        f.limit,
-                        crate::controller::MEASURED_FORCE_PLAUSIBLE
-                    ),
-                ),
-                None => log.log(
-                    Severity::Info,
-                    "logController",
-                    format_args!(
-                        "t = {:.3} s: the measured forces are plausible again and used",
-                        step.t_end
-                    ),
-                ),
-            }
-            self.measured_implausible = implausible.is_some();
+        if implausible.is_some() == self.measured_implausible {
+            return;
         }
+        match implausible {
+            Some(f) => log.log(
+                Severity::Warning,
+                "logController",
+                format_args!(
+                    "t = {:.3} s: {}[{}] = {:e} is beyond {} ({} x its actuator's limit, which the plant \
+                     never exceeds): the measured forces are taken as faulty and ignored until they are \
+                     plausible again, the observer taking the controller's own output meanwhile",
+                    step.t_end,
+                    f.name,
+                    f.index + 1,
+                    f.value,
+                    f.limit,
+                    crate::controller::MEASURED_FORCE_PLAUSIBLE
+                ),
+            ),
+            None => log.log(
+                Severity::Info,
+                "logController",
+                format_args!(
+                    "t = {:.3} s: the measured forces are plausible again and used",
+                    step.t_end
+                ),
+            ),
+        }
+        self.measured_implausible = implausible.is_some();
+    }
+
+    fn report_saturation(&mut self, out: &ControllerOutput, log: &mut dyn Log) {
+        log_change(
+            &mut self.saturated,
+            out.allocation_status.saturated,
+            log,
+            format_args!(
+                "thrust demand beyond thrust_max: thrusters clamped and the rest redistributed"
+            ),
+            "thrusters back within their limits",
+        );
+    }
+
+    fn report_sustained_saturation(
+        &mut self,
+        out: &ControllerOutput,
+        step: &StepContext,
+        log: &mut dyn Log,
+    ) {
         let sat = out.allocation_status.saturated;
-        if sat != self.saturated {
-            if sat {
-                log.log(
-                    Severity::Warning,
-                    "logController",
-                    format_args!("thrust demand beyond thrust_max: thrusters clamped and the rest redistributed"),
-                );
-            } else {
-                log.log(
-                    Severity::Info,
-                    "logController",
-                    format_args!("thrusters back within their limits"),
-                );
-            }
-            self.saturated = sat;
-        }
         let before = self.saturated_for;
         self.saturated_for = if sat { before + step.h } else { 0.0 };
         // (A microsecond of slack: the sum of 10 000 steps of 1 ms is not 10.0.)
         let at = SUSTAINED_SATURATION - 1e-6;
-        if sat && before < at && self.saturated_for >= at {
-            let (p, a) = step.ee_error;
-            let hint = if step.levelling {
-                ""
-            } else {
-                "; if the pose's own gravity and buoyancy moments are what the thrusters hold, ik_level_gain > 0 \
-                 (preset real-robot) lets the body take a shape they can hold"
-            };
-            log.log(
-                Severity::Warning,
-                "logController",
-                format_args!(
-                    "t = {:.3} s: thrusters at their limits for {:.1} s without a break, the end effector {p:.3e} m \
-                     and {a:.3e} rad from its set-point: the set-point, in this shape, or the disturbance may be \
-                     beyond what the thrusters can hold{hint}",
-                    step.t_end, self.saturated_for
-                ),
-            );
+        if !(sat && before < at && self.saturated_for >= at) {
+            return;
         }
+        let (p, a) = step.ee_error;
+        let hint = if step.levelling {
+            ""
+        } else {
+            "; if the pose's own gravity and buoyancy moments are what the thrusters hold, ik_level_gain > 0 \
+             (preset real-robot) lets the body take a shape they can hold"
+        };
+        log.log(
+            Severity::Warning,
+            "logController",
+            format_args!(
+                "t = {:.3} s: thrusters at their limits for {:.1} s without a break, the end effector {p:.3e} m \
+                 and {a:.3e} rad from its set-point: the set-point, in this shape, or the disturbance may be \
+                 beyond what the thrusters can hold{hint}",
+                step.t_end, self.saturated_for
+            ),
+        );
     }
+}
+
+/// A condition that starts (`now` and not `*was`: `started` as a warning)
+/// or ends (`ended` as info); nothing while it stays as it was.
+fn log_change(
+    was: &mut bool,
+    now: bool,
+    log: &mut dyn Log,
+    started: std::fmt::Arguments<'_>,
+    ended: &str,
+) {
+    if now == *was {
+        return;
+    }
+    if now {
+        log.log(Severity::Warning, "logController", started);
+    } else {
+        log.log(Severity::Info, "logController", format_args!("{ended}"));
+    }
+    *was = now;
 }
 
 #[cfg(test)]
