@@ -311,10 +311,10 @@ system = ["default", "sensed", "sensed"]
 BAD = [
     ("unknown variable", '[group.vary]\n"plant.added_mass_cx" = [1.0]', 7,
      "aiauv_plant.fmu has no variable 'added_mass_cx' (close: added_mass_ca"),
-    ("out of range", '[group.vary]\n"controller.discretization" = [0, 5]', 7,
+    ("out of range", '[group.vary]\n"controller.control_law" = [0, 5]', 7,
      "expected a value in the FMU's range [0.0, 1.0]"),
     ("wrong type", '[group.set]\n"plant.added_mass_ca" = "big"', 7, "expected a finite number (Real)"),
-    ("integer expected", '[group.vary]\n"controller.observer_substeps" = [1.5]', 7, "expected an integer"),
+    ("integer expected", '[group.vary]\n"controller.measurement_gate_samples" = [1.5]', 7, "expected an integer"),
     ("empty grid", '[group.vary]\n"plant.added_mass_ca" = []', 7, "empty list: a grid axis needs at least one value"),
     ("typo in a group key", '[group.vray]\n"plant.added_mass_ca" = [1.0]', 6, "unknown key 'vray' (did you mean 'vary'?)"),
     ("unknown setting", '[group.vary]\nordring = ["jacobi"]', 7, "unknown setting 'ordring' (did you mean 'ordering'?)"),

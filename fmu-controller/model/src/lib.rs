@@ -39,19 +39,19 @@
 //! and the STA are discretised by implicit Euler by default (forward Euler,
 //! the paper's continuous-time equations sampled at 1 ms, chatters enough to
 //! saturate the thrusters and diverge, in the closed-loop step study at every
-//! step tried down to 1e-4 s (the paper used 1e-5 s); it is kept as
-//! `discretization = 0`), the implicit observer predicting its own model
-//! exactly over the held step (plain backward Euler fed half of every change
-//! of the command back through x3_hat: 170 Hz thrust chatter at rest); an
-//! anti-windup on the STA integrator when the
-//! thrusters saturate; the observer's x3_hat started at the model's
-//! acceleration at rest (gravity and buoyancy) instead of 0; the start at
-//! fmi2ExitInitializationMode with a measurement gate (a master's placeholder
-//! 0.0 on the first doStep is replaced by the prediction); the measured
-//! forces of the plant for the observer, and the output delay of the master's
-//! ordering (configured, or detected from the measured forces) with sigma
-//! predicted one step ahead by (22) when the master applies the output a step
-//! later (Jacobi).
+//! step tried down to 1e-4 s (the paper used 1e-5 s); it is kept, for the
+//! tests only, as [`controller::Discretization::Explicit`]), the implicit
+//! observer predicting its own model exactly over the held step (plain
+//! backward Euler fed half of every change of the command back through
+//! x3_hat: 170 Hz thrust chatter at rest); an anti-windup on the STA
+//! integrator when the thrusters saturate; the observer's x3_hat started at
+//! the model's acceleration at rest (gravity and buoyancy) instead of 0; the
+//! start at fmi2ExitInitializationMode with a measurement gate (a master's
+//! placeholder 0.0 on the first doStep is replaced by the prediction); the
+//! measured forces of the plant for the observer, and the output delay of the
+//! master's ordering (configured, or detected from the measured forces) with
+//! sigma predicted one step ahead by (22) when the master applies the output
+//! a step later (Jacobi).
 
 pub mod allocation;
 pub mod control_law;

@@ -129,8 +129,8 @@ impl Model for ControllerModel {
             Severity::Info,
             "logController",
             format_args!(
-                "initialised: observer L = {:.3}, {} observer sub-step(s) per communication step, thrust limit {} N",
-                c.settings.observer_l[0], c.settings.observer_substeps, c.settings.allocation.thrust_max
+                "initialised: observer L = {:.3}, thrust limit {} N",
+                c.settings.observer_l[0], c.settings.allocation.thrust_max
             ),
         );
         Self::write_outputs(&c, values);

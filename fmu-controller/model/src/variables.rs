@@ -10,7 +10,7 @@
 //! type, so that no value reference in users' scripts moves) plus the stage
 //! that uses the field.
 
-use crate::controller::{AntiWindup, ControlLaw, ControllerSettings, Discretization, ForceSource};
+use crate::controller::{AntiWindup, ControlLaw, ControllerSettings, ForceSource};
 use crate::settings::fmu_defaults;
 use aiauv_dynamics::{names, scenario};
 use fmi2_export::{
@@ -65,16 +65,15 @@ pub mod vr {
     pub const IK_UNLOAD_GAIN: usize = 364;
     pub const N_REAL: usize = 365;
 
-    /// Integer value references.
-    pub const OBSERVER_SUBSTEPS: usize = 0;
-    pub const DISCRETIZATION: usize = 1;
-    pub const OUTPUT_DELAY_STEPS: usize = 2;
-    pub const OBSERVER_FORCE_SOURCE: usize = 3;
-    pub const MEASUREMENT_GATE_SAMPLES: usize = 4;
-    pub const CONTROL_LAW: usize = 5;
-    pub const ANTI_WINDUP: usize = 6;
-    pub const THRUSTER_FAULT_DETECTION: usize = 7;
-    pub const N_INTEGER: usize = 8;
+    /// Integer value references (the export layer numbers each base type
+    /// from 0 without gaps).
+    pub const OUTPUT_DELAY_STEPS: usize = 0;
+    pub const OBSERVER_FORCE_SOURCE: usize = 1;
+    pub const MEASUREMENT_GATE_SAMPLES: usize = 2;
+    pub const CONTROL_LAW: usize = 3;
+    pub const ANTI_WINDUP: usize = 4;
+    pub const THRUSTER_FAULT_DETECTION: usize = 5;
+    pub const N_INTEGER: usize = 6;
 
     /// Boolean value references.
     pub const OBSERVER_START_FROM_MODEL: usize = 0;
@@ -716,40 +715,6 @@ pub(crate) static VARIABLES: &[Row] = &[
          the body takes the shape the thrusters hold most easily, which near the straight body means bending \
          for roll authority. 0 (default) = off",
         |s| one(&mut s.reference.unload_gain),
-    ),
-    integer(
-        "observer_substeps",
-        vr::OBSERVER_SUBSTEPS,
-        "Forward-Euler sub-steps of the sliding-mode observer per communication step \
-         (measurement held; the paper ran everything at 1e-5 s)",
-        IntegerField {
-            get: |s| s.observer_substeps as i32,
-            // A negative integer maps to 0, which validation rejects with its value.
-            set: |s, v| s.observer_substeps = v.max(0) as usize,
-            min: 1,
-            max: 10_000,
-        },
-    ),
-    integer(
-        "discretization",
-        vr::DISCRETIZATION,
-        "Discretisation of the observer (10) and the super-twisting algorithm (16): 1 = implicit Euler with \
-         set-valued sgn (default, no numerical chattering), 0 = forward Euler (the paper's equations sampled at \
-         the step; diverges in the closed-loop step study at every step tried, down to 1e-4 s; the paper used 1e-5 s)",
-        IntegerField {
-            get: |s| match s.discretization {
-                Discretization::Explicit => 0,
-                Discretization::Implicit => 1,
-            },
-            set: |s, v| {
-                s.discretization = match v {
-                    0 => Discretization::Explicit,
-                    _ => Discretization::Implicit,
-                }
-            },
-            min: 0,
-            max: 1,
-        },
     ),
     integer(
         "output_delay_steps",

@@ -53,7 +53,8 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
     assert_eq!(by_name("ik_unload_gain"), vr::N_REAL - 1);
     assert_eq!(by_name("control_law"), vr::CONTROL_LAW);
     assert_eq!(by_name("anti_windup"), vr::ANTI_WINDUP);
-    assert_eq!(by_name("observer_substeps"), vr::OBSERVER_SUBSTEPS);
+    assert!(info.variable("observer_substeps").is_none());
+    assert!(info.variable("discretization").is_none());
     assert_eq!(by_name("output_delay_steps"), vr::OUTPUT_DELAY_STEPS);
     assert_eq!(by_name("observer_force_source"), vr::OBSERVER_FORCE_SOURCE);
     assert_eq!(
@@ -313,7 +314,7 @@ fn invalid_parameters_are_rejected_by_name() {
         .unwrap_err();
     assert!(format!("{err:?}").contains("L[4]"), "{err:?}");
     let mut v = start_values::<ControllerModel>();
-    v.integer[vr::OBSERVER_SUBSTEPS] = 0;
+    v.integer[vr::OUTPUT_DELAY_STEPS] = 2;
     assert!(
         ControllerModel::new()
             .exit_initialization(&mut v, &mut log)
