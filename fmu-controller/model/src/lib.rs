@@ -2,32 +2,37 @@
 //!
 //! The control chain of Borlaug, Pettersen & Gravdahl, *Trajectory tracking for
 //! an articulated intervention AUV using a super-twisting algorithm in 6 DOF*,
-//! as an FMI 2.0 Co-Simulation FMU (modelIdentifier `aiauv_controller`):
+//! as an FMI 2.0 Co-Simulation FMU (modelIdentifier `aiauv_controller`).
+//! [`controller`] runs one communication step as a fixed pipeline of stages,
+//! one module each, each configured once from the settings ([`config`]):
 //!
-//! 1. [`reference`]: closed-loop inverse kinematics from the end-effector
-//!    set-point to zeta_d (eq 6) by damped least squares on the 6x14 Jacobian,
-//!    base weighted, joint limits +-65 deg kept by weighting and a null-space
-//!    term, filtered so x1_d_dot and x2_d_dot are continuous, integrated into
-//!    xi_d from the first measured state (Section 4.2: zero initial base error).
-//! 2. [`observer`]: the third-order sliding-mode observer of eqs (10)-(11)
+//! 1. [`conditioning`]: the measurement gate, the measured forces (dropped
+//!    when unconnected or implausible), the output delay of the master's
+//!    ordering (configured or detected).
+//! 2. [`health`]: each thruster's effectiveness from the measured thrust, so
+//!    the allocation leaves a failed one out (off by default).
+//! 3. [`observer`]: the third-order sliding-mode observer of eqs (10)-(11)
 //!    with the corrected input term J(eta2) M(q)^-1 tau (erratum 3).
-//! 3. [`sta`]: the adaptive super-twisting algorithm of eqs (16)-(19), beta
-//!    with alpha (erratum 4).
-//! 4. [`control_law`]: eq (21) in the corrected order tau = M(q) J(eta2)^-1 (..)
-//!    (erratum 3), so that sigma_hat_dot = u_sta (22).
-//! 5. [`allocation`]: tau onto 7 thrusters (+-50 N) and 8 joint motors through
+//! 4. [`reference`]: closed-loop inverse kinematics from the end-effector
+//!    set-point to zeta_d (eq 6) by damped least squares on the 6x14 Jacobian,
+//!    base weighted, with the null-space terms (joint limits +-65 deg, the
+//!    bend barrier, and the levelling and unloading of the real-robot
+//!    settings), filtered so x1_d_dot and x2_d_dot are continuous, integrated
+//!    into xi_d from the first measured state (Section 4.2: zero initial base
+//!    error).
+//! 5. [`control_law`]: sigma (15), u_sta of the adaptive super-twisting
+//!    algorithm of eqs (16)-(19) ([`sta`], beta with alpha: erratum 4) or of
+//!    the PD baseline, with the anti-windup; eq (21) in the corrected order
+//!    tau = M(q) J(eta2)^-1 (..) (erratum 3), so that sigma_hat_dot = u_sta (22).
+//! 6. [`allocation`]: tau onto 7 thrusters (+-50 N) and 8 joint motors through
 //!    the (6+8)x7 T(q) (erratum 2), the joint motors cancelling the thrusters'
-//!    joint torques.
+//!    joint torques; with lagging thrusters ([`lag`]) the joint torques for
+//!    the thrust the plant will apply.
 //!
-//! Off by default (the paper's controller), on in the real-robot settings:
-//! [`health`] finds a failed thruster from the measured thrust so the
-//! allocation leaves it out; the reference's levelling and unloading terms
-//! ([`crate::reference::ReferenceSettings::level_gain`],
-//! [`crate::reference::ReferenceSettings::unload_gain`]) reshape the body while the
-//! thrusters are loaded. [`presets`] gives those settings, and the
-//! measurement-noise ones, as FMU parameter values.
+//! [`presets`] gives the real-robot and measurement-noise settings as FMU
+//! parameter values.
 //!
-//! [`controller`] runs the chain for one communication step; [`model`] maps it
+//! [`model`] maps the controller
 //! onto FMI variables (its variable table, parameter mapping, status logging and
 //! FMU state are the private modules `variables`, `settings`, `status` and
 //! `state`). The physics (M(q), T(q), kinematics) is the shared
