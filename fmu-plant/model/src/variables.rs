@@ -3,14 +3,17 @@
 //! modelDescription.xml and the GUID).
 
 use aiauv_dynamics::names::{self, Coordinate};
-use aiauv_dynamics::{Params, plant, scenario};
-use fmi2_export::{
-    Capabilities, Causality, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType, Variability,
+use aiauv_dynamics::{
+    MAX_QUADRATURE_POINTS, N_DOF, N_JOINTS, N_LINKS, N_THRUSTERS, Params, plant, scenario,
 };
+use fmi2_export::Causality::{self, Input, Output, Parameter};
+use fmi2_export::Variability::{self, Continuous, Fixed};
+use fmi2_export::{Capabilities, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType};
 
-/// Value references of the Real variables, in table order. The table built in
-/// [`build_info`] pushes the variables in exactly this order and checks each
-/// offset as it goes, so these constants cannot drift from the XML.
+/// Value references of the Real variables, in table order. Each row of
+/// [`REALS`] and [`INTEGERS`] names the constant of its first variable and
+/// [`build_info`] checks it against the value reference the variable gets, so
+/// these constants cannot drift from the XML.
 pub mod vr {
     pub const TAU_THR: usize = 0;
     pub const TAU_Q: usize = TAU_THR + 7;
@@ -174,275 +177,501 @@ fn units() -> Vec<Unit> {
     ])
 }
 
-pub(crate) fn build_info() -> ModelInfo {
-    let defaults = Params::default();
-    let mut b = TableBuilder::new();
-    use Causality::*;
-    use Variability::*;
+/// The description of an element, from its 0-based index in the row.
+type Describe = fn(usize) -> String;
+/// The start value of an element, from the dynamics library's defaults and the
+/// element's index; `None` for an output, which the model calculates.
+type StartOf = fn(&Params, usize) -> Option<f64>;
+/// The unit of an element, from its index.
+type UnitOf = fn(usize) -> Option<&'static str>;
 
-    b.expect_real_at(vr::TAU_THR, "tau_thr");
-    for (j, name) in names::THRUSTERS.iter().enumerate() {
-        b.real(
-            format!("tau_thr[{}]", j + 1),
-            format!("Commanded force of {name}; saturated at thrust_max"),
-            Input,
-            Continuous,
-            Some(0.0),
-            Some("N"),
-        );
-    }
-    b.expect_real_at(vr::TAU_Q, "tau_q");
-    for i in 0..8 {
-        b.real(
-            format!("tau_q[{}]", i + 1),
+/// Which variables a row of [`REALS`] stands for.
+enum Names {
+    /// One variable.
+    One(&'static str),
+    /// The array `name[1]`..`name[n]`.
+    Array(&'static str, usize),
+    /// One variable per row of [`SCALAR_PARAMS`], named as there.
+    ScalarParams,
+}
+
+/// A row of [`REALS`]: one Real variable, or an array of them that differ only
+/// in their index.
+struct Real {
+    /// The `vr` constant of the row's first variable, checked against the value
+    /// reference it gets.
+    at: usize,
+    names: Names,
+    causality: Causality,
+    variability: Variability,
+    description: Describe,
+    start: StartOf,
+    unit: UnitOf,
+    /// `min` and `max`.
+    bounds: (Option<f64>, Option<f64>),
+}
+
+/// A row of [`INTEGERS`]: one Integer variable.
+struct Integer {
+    at: usize,
+    name: &'static str,
+    causality: Causality,
+    variability: Variability,
+    description: &'static str,
+    start: fn(&Params) -> i32,
+    bounds: (Option<i32>, Option<i32>),
+}
+
+const NO_START: StartOf = |_, _| None;
+const ZERO: StartOf = |_, _| Some(0.0);
+const XI_UNIT: UnitOf = |i| Some(names::XI[i].unit);
+const ZETA_UNIT: UnitOf = |i| Some(names::ZETA[i].unit);
+const UNBOUNDED: (Option<f64>, Option<f64>) = (None, None);
+const NON_NEGATIVE: (Option<f64>, Option<f64>) = (Some(0.0), None);
+const FRACTION: (Option<f64>, Option<f64>) = (Some(0.0), Some(1.0));
+const NED: [&str; 3] = ["north", "east", "down"];
+const EULER: [&str; 3] = ["roll phi", "pitch theta", "yaw psi (continuous)"];
+
+/// The Real variables, in value-reference order: modelDescription.xml's
+/// ModelVariables are these rows, then [`INTEGERS`].
+static REALS: &[Real] = &[
+    Real {
+        at: vr::TAU_THR,
+        names: Names::Array("tau_thr", N_THRUSTERS),
+        causality: Input,
+        variability: Continuous,
+        description: |j| {
+            let name = names::THRUSTERS[j];
+            format!("Commanded force of {name}; saturated at thrust_max")
+        },
+        start: ZERO,
+        unit: |_| Some("N"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::TAU_Q,
+        names: Names::Array("tau_q", N_JOINTS),
+        causality: Input,
+        variability: Continuous,
+        description: |i| {
+            let n = i + 1;
+            format!("Commanded torque of the motor of joint {n}; saturated at tau_q_max[{n}]")
+        },
+        start: ZERO,
+        unit: |_| Some("N.m"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::CURRENT,
+        names: Names::Array("current_ned", NED.len()),
+        causality: Input,
+        variability: Continuous,
+        description: |k| {
+            let axis = NED[k];
+            format!("Ocean current velocity, {axis} component (NED), constant and irrotational")
+        },
+        start: ZERO,
+        unit: |_| Some("m/s"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::XI,
+        names: Names::Array("xi", N_DOF),
+        causality: Output,
+        variability: Continuous,
+        description: |i| describe(&names::XI[i]),
+        start: NO_START,
+        unit: XI_UNIT,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::ZETA,
+        names: Names::Array("zeta", N_DOF),
+        causality: Output,
+        variability: Continuous,
+        description: |i| describe(&names::ZETA[i]),
+        start: NO_START,
+        unit: ZETA_UNIT,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::EE_POSITION,
+        names: Names::Array("ee_position", NED.len()),
+        causality: Output,
+        variability: Continuous,
+        description: |k| format!("End-effector (head tip) position, {} (NED)", NED[k]),
+        start: NO_START,
+        unit: |_| Some("m"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::EE_EULER,
+        names: Names::Array("ee_euler", EULER.len()),
+        causality: Output,
+        variability: Continuous,
+        description: |k| format!("End-effector orientation, {}", EULER[k]),
+        start: NO_START,
+        unit: |_| Some("rad"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::THRUST_APPLIED,
+        names: Names::Array("thrust_applied", N_THRUSTERS),
+        causality: Output,
+        variability: Continuous,
+        description: |j| {
+            let name = names::THRUSTERS[j];
+            format!("Force {name} applies now (after saturation and lag)")
+        },
+        start: NO_START,
+        unit: |_| Some("N"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::TAU_Q_APPLIED,
+        names: Names::Array("tau_q_applied", N_JOINTS),
+        causality: Output,
+        variability: Continuous,
+        description: |i| {
+            let n = i + 1;
             format!(
-                "Commanded torque of the motor of joint {}; saturated at tau_q_max[{}]",
-                i + 1,
-                i + 1
-            ),
-            Input,
-            Continuous,
-            Some(0.0),
-            Some("N.m"),
-        );
-    }
-    b.expect_real_at(vr::CURRENT, "current_ned");
-    for (k, axis) in ["north", "east", "down"].iter().enumerate() {
-        b.real(
-            format!("current_ned[{}]", k + 1),
-            format!("Ocean current velocity, {axis} component (NED), constant and irrotational"),
-            Input,
-            Continuous,
-            Some(0.0),
-            Some("m/s"),
-        );
-    }
-    b.expect_real_at(vr::XI, "xi");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.real(
-            format!("xi[{}]", i + 1),
-            describe(c),
-            Output,
-            Continuous,
-            None,
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::ZETA, "zeta");
-    for (i, c) in names::ZETA.iter().enumerate() {
-        b.real(
-            format!("zeta[{}]", i + 1),
-            describe(c),
-            Output,
-            Continuous,
-            None,
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::EE_POSITION, "ee_position");
-    for (k, axis) in ["north", "east", "down"].iter().enumerate() {
-        b.real(
-            format!("ee_position[{}]", k + 1),
-            format!("End-effector (head tip) position, {axis} (NED)"),
-            Output,
-            Continuous,
-            None,
-            Some("m"),
-        );
-    }
-    b.expect_real_at(vr::EE_EULER, "ee_euler");
-    for (k, angle) in ["roll phi", "pitch theta", "yaw psi (continuous)"]
-        .iter()
-        .enumerate()
-    {
-        b.real(
-            format!("ee_euler[{}]", k + 1),
-            format!("End-effector orientation, {angle}"),
-            Output,
-            Continuous,
-            None,
-            Some("rad"),
-        );
-    }
-    b.expect_real_at(vr::THRUST_APPLIED, "thrust_applied");
-    for (j, name) in names::THRUSTERS.iter().enumerate() {
-        b.real(
-            format!("thrust_applied[{}]", j + 1),
-            format!("Force {name} applies now (after saturation and lag)"),
-            Output,
-            Continuous,
-            None,
-            Some("N"),
-        );
-    }
-    b.expect_real_at(vr::TAU_Q_APPLIED, "tau_q_applied");
-    for i in 0..8 {
-        b.real(
-            format!("tau_q_applied[{}]", i + 1),
-            format!(
-                "Torque joint {} motor applies now (the input tau_q[{}] saturated at tau_q_max[{}]; with \
-                 thrust_applied, what a controller's observer needs whatever the master's ordering)",
-                i + 1,
-                i + 1,
-                i + 1
-            ),
-            Output,
-            Continuous,
-            None,
-            Some("N.m"),
-        );
-    }
-    b.expect_real_at(vr::ENERGY, "energy");
-    b.real(
-        "energy",
-        "Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy",
-        Output,
-        Continuous,
-        None,
-        Some("J"),
-    );
+                "Torque joint {n} motor applies now (the input tau_q[{n}] saturated at tau_q_max[{n}]; \
+                 with thrust_applied, what a controller's observer needs whatever the master's ordering)"
+            )
+        },
+        start: NO_START,
+        unit: |_| Some("N.m"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::ENERGY,
+        names: Names::One("energy"),
+        causality: Output,
+        variability: Continuous,
+        description: |_| {
+            "Kinetic energy (rigid body + added mass) plus potential energy of gravity and buoyancy"
+                .into()
+        },
+        start: NO_START,
+        unit: |_| Some("J"),
+        bounds: UNBOUNDED,
+    },
     // Default: the paper's scenario (aiauv_dynamics::scenario::XI0, the bent
     // start the system files bind too), so that the FMUs with nothing but
     // their connections run it.
-    b.expect_real_at(vr::XI0, "xi0");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.real(
-            format!("xi0[{}]", i + 1),
-            format!("Initial value of {}", describe(c)),
-            Parameter,
-            Fixed,
-            Some(scenario::XI0[i]),
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::ZETA0, "zeta0");
-    for (i, c) in names::ZETA.iter().enumerate() {
-        b.real(
-            format!("zeta0[{}]", i + 1),
-            format!("Initial value of {}", describe(c)),
-            Parameter,
-            Fixed,
-            Some(0.0),
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::LINK_LENGTH, "link_length");
-    for (i, l) in defaults.link_length.iter().enumerate() {
-        b.real(
-            format!("link_length[{}]", i + 1),
-            format!("Length of link {} (paper Table 1)", i + 1),
-            Parameter,
-            Fixed,
-            Some(*l),
-            Some("m"),
-        );
-    }
-    b.expect_real_at(vr::LINK_VOLUME, "link_volume");
-    for (i, v) in defaults.link_volume.iter().enumerate() {
-        b.real(
-            format!("link_volume[{}]", i + 1),
+    Real {
+        at: vr::XI0,
+        names: Names::Array("xi0", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| format!("Initial value of {}", describe(&names::XI[i])),
+        start: |_, i| Some(scenario::XI0[i]),
+        unit: XI_UNIT,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::ZETA0,
+        names: Names::Array("zeta0", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| format!("Initial value of {}", describe(&names::ZETA[i])),
+        start: ZERO,
+        unit: ZETA_UNIT,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::LINK_LENGTH,
+        names: Names::Array("link_length", N_LINKS),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| format!("Length of link {} (paper Table 1)", i + 1),
+        start: |p, i| Some(p.link_length[i]),
+        unit: |_| Some("m"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::LINK_VOLUME,
+        names: Names::Array("link_volume", N_LINKS),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let n = i + 1;
             format!(
-                "Displaced volume of link {} (paper Table 1 corrected: its volumes are 10x too large)",
-                i + 1
-            ),
-            Parameter,
-            Fixed,
-            Some(*v),
-            Some("m3"),
-        );
-    }
-    b.expect_real_at(vr::SCALARS, "scalar parameters");
-    for (name, unit, desc, field) in SCALAR_PARAMS {
-        let mut p = defaults.clone();
-        let start = *field(&mut p);
-        b.real(
-            name.to_string(),
-            desc.to_string(),
-            Parameter,
-            Fixed,
-            Some(start),
-            *unit,
-        );
-    }
-    b.expect_real_at(vr::DT_INTERNAL, "dt_internal");
-    b.push(
-        "dt_internal",
-        "Largest internal RK4 step; each communication step is split into equal sub-steps no longer than this",
-        Parameter,
-        Fixed,
-        VarType::Real {
-            start: Some(plant::DEFAULT_DT_INTERNAL),
-            unit: Some("s"),
-            min: Some(DT_INTERNAL_MIN),
-            max: None,
+                "Displaced volume of link {n} (paper Table 1 corrected: its volumes are 10x too large)"
+            )
         },
-    );
-    b.expect_real_at(vr::ENERGY_RELATIVE, "energy_relative");
-    b.real(
-        "energy_relative",
-        "Energy of the motion relative to the water: 1/2 nu_r^T M nu_r (rigid body + added mass, \
-         nu_r the velocity relative to the current of the last step, or the initial current_ned) plus \
-         the same potential energy as energy; constant without dissipation and inputs in a constant \
-         current (energy is not: it uses absolute velocities)",
-        Output,
-        Continuous,
-        None,
-        Some("J"),
-    );
-    b.expect_real_at(vr::TAU_Q_MAX, "tau_q_max");
-    for (i, m) in defaults.tau_q_max.iter().enumerate() {
-        b.real(
-            format!("tau_q_max[{}]", i + 1),
+        start: |p, i| Some(p.link_volume[i]),
+        unit: |_| Some("m3"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::SCALARS,
+        names: Names::ScalarParams,
+        causality: Parameter,
+        variability: Fixed,
+        description: |k| SCALAR_PARAMS[k].2.into(),
+        start: |p, k| Some(*(SCALAR_PARAMS[k].3)(&mut p.clone())),
+        unit: |k| SCALAR_PARAMS[k].1,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::DT_INTERNAL,
+        names: Names::One("dt_internal"),
+        causality: Parameter,
+        variability: Fixed,
+        description: |_| {
+            "Largest internal RK4 step; each communication step is split into equal sub-steps no \
+             longer than this"
+                .into()
+        },
+        start: |_, _| Some(plant::DEFAULT_DT_INTERNAL),
+        unit: |_| Some("s"),
+        bounds: (Some(DT_INTERNAL_MIN), None),
+    },
+    Real {
+        at: vr::ENERGY_RELATIVE,
+        names: Names::One("energy_relative"),
+        causality: Output,
+        variability: Continuous,
+        description: |_| {
+            "Energy of the motion relative to the water: 1/2 nu_r^T M nu_r (rigid body + added mass, \
+             nu_r the velocity relative to the current of the last step, or the initial current_ned) \
+             plus the same potential energy as energy; constant without dissipation and inputs in a \
+             constant current (energy is not: it uses absolute velocities)"
+                .into()
+        },
+        start: NO_START,
+        unit: |_| Some("J"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::TAU_Q_MAX,
+        names: Names::Array("tau_q_max", N_JOINTS),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let n = i + 1;
             format!(
-                "Torque limit of the motor of joint {}: the applied torque saturates at +-tau_q_max",
-                i + 1
-            ),
-            Parameter,
-            Fixed,
-            Some(*m),
-            Some("N.m"),
-        );
-    }
-    sensor_and_failure_reals(&mut b);
-    b.expect_real_at(vr::N_REAL, "end of Real variables");
+                "Torque limit of the motor of joint {n}: the applied torque saturates at +-tau_q_max"
+            )
+        },
+        start: |p, i| Some(p.tau_q_max[i]),
+        unit: |_| Some("N.m"),
+        bounds: UNBOUNDED,
+    },
+    // The sensor model (see crate::sensor) and the thruster failure.
+    Real {
+        at: vr::XI_MEASURED,
+        names: Names::Array("xi_measured", N_DOF),
+        causality: Output,
+        variability: Continuous,
+        description: |i| {
+            let (what, n) = (describe(&names::XI[i]), i + 1);
+            format!(
+                "Measured {what}: xi[{n}] + xi_bias[{n}] + white noise of std xi_noise_std[{n}], \
+                 rounded to xi_quantum[{n}], sampled once per step (a dropped sample holds the last \
+                 value); equal to xi[{n}] with the default (zero) noise parameters"
+            )
+        },
+        start: NO_START,
+        unit: XI_UNIT,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::XI_NOISE_STD,
+        names: Names::Array("xi_noise_std", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let (n, symbol) = (i + 1, names::XI[i].symbol);
+            format!("Standard deviation of the white Gaussian noise on xi_measured[{n}] ({symbol})")
+        },
+        start: ZERO,
+        unit: XI_UNIT,
+        bounds: NON_NEGATIVE,
+    },
+    Real {
+        at: vr::XI_BIAS,
+        names: Names::Array("xi_bias", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let (n, symbol) = (i + 1, names::XI[i].symbol);
+            format!("Constant bias of xi_measured[{n}] ({symbol})")
+        },
+        start: ZERO,
+        unit: XI_UNIT,
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::XI_QUANTUM,
+        names: Names::Array("xi_quantum", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let (n, symbol) = (i + 1, names::XI[i].symbol);
+            format!(
+                "Quantisation step of xi_measured[{n}] ({symbol}): the value is rounded to the \
+                 nearest multiple; 0 = none"
+            )
+        },
+        start: ZERO,
+        unit: XI_UNIT,
+        bounds: NON_NEGATIVE,
+    },
+    Real {
+        at: vr::XI_DROPOUT_PROBABILITY,
+        names: Names::One("xi_dropout_probability"),
+        causality: Parameter,
+        variability: Fixed,
+        description: |_| {
+            "Probability that a sample of xi_measured is dropped: every element then holds the last \
+             measured value (the initial sample is never dropped)"
+                .into()
+        },
+        start: ZERO,
+        unit: |_| None,
+        bounds: FRACTION,
+    },
+    Real {
+        at: vr::THRUSTER_FAILURE_TIME,
+        names: Names::One("thruster_failure_time"),
+        causality: Parameter,
+        variability: Fixed,
+        description: |_| {
+            "Time from which thruster thruster_failure_index delivers only thruster_failure_factor x \
+             its force (a step that contains it is split there)"
+                .into()
+        },
+        start: ZERO,
+        unit: |_| Some("s"),
+        bounds: UNBOUNDED,
+    },
+    Real {
+        at: vr::THRUSTER_FAILURE_FACTOR,
+        names: Names::One("thruster_failure_factor"),
+        causality: Parameter,
+        variability: Fixed,
+        description: |_| {
+            "Fraction of its (saturated, lagged) force the failed thruster delivers: 0 = stuck at \
+             zero force, 0.5 = half; thrust_applied shows it, the controller is not told"
+                .into()
+        },
+        start: ZERO,
+        unit: |_| None,
+        bounds: FRACTION,
+    },
+];
 
-    b.expect_integer_at(vr::QUADRATURE_POINTS, "quadrature_points");
-    b.push(
-        "quadrature_points",
-        "Gauss-Legendre points per link for the cross-flow drag integral",
-        Parameter,
-        Fixed,
-        VarType::Integer {
-            start: Some(defaults.quadrature_points as i32),
-            min: Some(1),
-            max: Some(aiauv_dynamics::MAX_QUADRATURE_POINTS as i32),
-        },
-    );
-    b.expect_integer_at(vr::NOISE_SEED, "noise_seed");
-    b.push(
-        "noise_seed",
-        "Seed of the sensor-noise generator (SplitMix64 started at the seed's 32 bits): the same seed \
-         gives the same xi_measured sequence",
-        Parameter,
-        Fixed,
-        VarType::Integer {
-            start: Some(0),
-            min: None,
-            max: None,
-        },
-    );
-    b.expect_integer_at(vr::THRUSTER_FAILURE_INDEX, "thruster_failure_index");
-    b.push(
-        "thruster_failure_index",
-        "Thruster that fails at thruster_failure_time (1..7, the order of tau_thr); 0 = none",
-        Parameter,
-        Fixed,
-        VarType::Integer {
-            start: Some(0),
-            min: Some(0),
-            max: Some(aiauv_dynamics::N_THRUSTERS as i32),
-        },
-    );
+/// The Integer variables, in value-reference order (after [`REALS`] in the XML).
+static INTEGERS: &[Integer] = &[
+    Integer {
+        at: vr::QUADRATURE_POINTS,
+        name: "quadrature_points",
+        causality: Parameter,
+        variability: Fixed,
+        description: "Gauss-Legendre points per link for the cross-flow drag integral",
+        start: |p| p.quadrature_points as i32,
+        bounds: (Some(1), Some(MAX_QUADRATURE_POINTS as i32)),
+    },
+    Integer {
+        at: vr::NOISE_SEED,
+        name: "noise_seed",
+        causality: Parameter,
+        variability: Fixed,
+        description: "Seed of the sensor-noise generator (SplitMix64 started at the seed's 32 bits): \
+                      the same seed gives the same xi_measured sequence",
+        start: |_| 0,
+        bounds: (None, None),
+    },
+    Integer {
+        at: vr::THRUSTER_FAILURE_INDEX,
+        name: "thruster_failure_index",
+        causality: Parameter,
+        variability: Fixed,
+        description: "Thruster that fails at thruster_failure_time (1..7, the order of tau_thr); \
+                      0 = none",
+        start: |_| 0,
+        bounds: (Some(0), Some(N_THRUSTERS as i32)),
+    },
+];
+
+impl Names {
+    /// What the layout check calls the row, and how many variables it stands for.
+    fn what_and_len(&self) -> (&'static str, usize) {
+        match *self {
+            Names::One(name) => (name, 1),
+            Names::Array(name, n) => (name, n),
+            Names::ScalarParams => ("scalar parameters", SCALAR_PARAMS.len()),
+        }
+    }
+
+    /// The name of the row's variable `i` (0-based).
+    fn name(&self, i: usize) -> String {
+        match *self {
+            Names::One(name) => name.to_string(),
+            Names::Array(name, _) => format!("{name}[{}]", i + 1),
+            Names::ScalarParams => SCALAR_PARAMS[i].0.to_string(),
+        }
+    }
+}
+
+impl Real {
+    /// The row's variables, with the next value references of `b` (the first
+    /// checked against [`Real::at`]).
+    fn push(&self, b: &mut TableBuilder, defaults: &Params) {
+        let (what, len) = self.names.what_and_len();
+        b.expect_real_at(self.at, what);
+        let (min, max) = self.bounds;
+        for i in 0..len {
+            let var_type = VarType::Real {
+                start: (self.start)(defaults, i),
+                unit: (self.unit)(i),
+                min,
+                max,
+            };
+            b.push(
+                self.names.name(i),
+                (self.description)(i),
+                self.causality,
+                self.variability,
+                var_type,
+            );
+        }
+    }
+}
+
+impl Integer {
+    /// The variable, with the next Integer value reference of `b` (checked
+    /// against [`Integer::at`]).
+    fn push(&self, b: &mut TableBuilder, defaults: &Params) {
+        b.expect_integer_at(self.at, self.name);
+        let (min, max) = self.bounds;
+        let var_type = VarType::Integer {
+            start: Some((self.start)(defaults)),
+            min,
+            max,
+        };
+        b.push(
+            self.name,
+            self.description,
+            self.causality,
+            self.variability,
+            var_type,
+        );
+    }
+}
+
+pub(crate) fn build_info() -> ModelInfo {
+    let defaults = Params::default();
+    let mut b = TableBuilder::new();
+    for row in REALS {
+        row.push(&mut b, &defaults);
+    }
+    b.expect_real_at(vr::N_REAL, "end of Real variables");
+    for row in INTEGERS {
+        row.push(&mut b, &defaults);
+    }
     b.expect_integer_at(vr::N_INTEGER, "end of Integer variables");
 
     ModelInfo {
@@ -473,110 +702,6 @@ pub(crate) fn build_info() -> ModelInfo {
         },
         variables: b.finish(),
     }
-}
-
-/// The Reals added with the sensor model and the thruster failure (value references
-/// [`vr::XI_MEASURED`] .. [`vr::N_REAL`]).
-fn sensor_and_failure_reals(b: &mut TableBuilder) {
-    use Causality::*;
-    use Variability::*;
-    let bounded = |start: f64, unit: Option<&'static str>, min: Option<f64>, max: Option<f64>| {
-        VarType::Real {
-            start: Some(start),
-            unit,
-            min,
-            max,
-        }
-    };
-    b.expect_real_at(vr::XI_MEASURED, "xi_measured");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.real(
-            format!("xi_measured[{}]", i + 1),
-            format!(
-                "Measured {}: xi[{}] + xi_bias[{}] + white noise of std xi_noise_std[{}], rounded to \
-                 xi_quantum[{}], sampled once per step (a dropped sample holds the last value); \
-                 equal to xi[{}] with the default (zero) noise parameters",
-                describe(c),
-                i + 1,
-                i + 1,
-                i + 1,
-                i + 1,
-                i + 1
-            ),
-            Output,
-            Continuous,
-            None,
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::XI_NOISE_STD, "xi_noise_std");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.push(
-            format!("xi_noise_std[{}]", i + 1),
-            format!(
-                "Standard deviation of the white Gaussian noise on xi_measured[{}] ({})",
-                i + 1,
-                c.symbol
-            ),
-            Parameter,
-            Fixed,
-            bounded(0.0, Some(c.unit), Some(0.0), None),
-        );
-    }
-    b.expect_real_at(vr::XI_BIAS, "xi_bias");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.real(
-            format!("xi_bias[{}]", i + 1),
-            format!("Constant bias of xi_measured[{}] ({})", i + 1, c.symbol),
-            Parameter,
-            Fixed,
-            Some(0.0),
-            Some(c.unit),
-        );
-    }
-    b.expect_real_at(vr::XI_QUANTUM, "xi_quantum");
-    for (i, c) in names::XI.iter().enumerate() {
-        b.push(
-            format!("xi_quantum[{}]", i + 1),
-            format!(
-                "Quantisation step of xi_measured[{}] ({}): the value is rounded to the nearest \
-                 multiple; 0 = none",
-                i + 1,
-                c.symbol
-            ),
-            Parameter,
-            Fixed,
-            bounded(0.0, Some(c.unit), Some(0.0), None),
-        );
-    }
-    b.expect_real_at(vr::XI_DROPOUT_PROBABILITY, "xi_dropout_probability");
-    b.push(
-        "xi_dropout_probability",
-        "Probability that a sample of xi_measured is dropped: every element then holds the last \
-         measured value (the initial sample is never dropped)",
-        Parameter,
-        Fixed,
-        bounded(0.0, None, Some(0.0), Some(1.0)),
-    );
-    b.expect_real_at(vr::THRUSTER_FAILURE_TIME, "thruster_failure_time");
-    b.real(
-        "thruster_failure_time",
-        "Time from which thruster thruster_failure_index delivers only thruster_failure_factor x its \
-         force (a step that contains it is split there)",
-        Parameter,
-        Fixed,
-        Some(0.0),
-        Some("s"),
-    );
-    b.expect_real_at(vr::THRUSTER_FAILURE_FACTOR, "thruster_failure_factor");
-    b.push(
-        "thruster_failure_factor",
-        "Fraction of its (saturated, lagged) force the failed thruster delivers: 0 = stuck at zero \
-         force, 0.5 = half; thrust_applied shows it, the controller is not told",
-        Parameter,
-        Fixed,
-        bounded(0.0, None, Some(0.0), Some(1.0)),
-    );
 }
 
 #[cfg(test)]
