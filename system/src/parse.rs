@@ -43,49 +43,72 @@ fn local(name: &str) -> &str {
     name.rsplit(':').next().unwrap_or(name)
 }
 
-struct Attrs(Vec<(String, String)>);
+/// A start tag: its local name, its attributes and the line it is on.
+struct Tag {
+    name: String,
+    attrs: Vec<(String, String)>,
+    line: usize,
+}
 
-impl Attrs {
-    fn of(e: &BytesStart<'_>, line: usize) -> Result<Attrs, SsdError> {
-        let mut v = Vec::new();
+impl Tag {
+    fn of(e: &BytesStart<'_>, line: usize) -> Result<Tag, SsdError> {
+        let mut attrs = Vec::new();
         for a in e.attributes() {
-            let a = a.map_err(|err| SsdError {
-                line: Some(line),
-                message: format!("bad attribute: {err}"),
-            })?;
+            let a = a.map_err(|err| at(line, format!("bad attribute: {err}")))?;
             let key = a.key.as_ref().to_owned();
             let value = a
                 .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                .map_err(|err| SsdError {
-                    line: Some(line),
-                    message: format!("bad attribute value: {err}"),
-                })?
+                .map_err(|err| at(line, format!("bad attribute value: {err}")))?
                 .into_owned();
-            v.push((key, value));
+            attrs.push((key, value));
         }
-        Ok(Attrs(v))
+        let name = local(e.name().as_ref()).to_owned();
+        Ok(Tag { name, attrs, line })
     }
 
     fn get(&self, key: &str) -> Option<&str> {
-        self.0
+        self.attrs
             .iter()
             .find(|(k, _)| k == key)
             .map(|(_, v)| v.as_str())
     }
 
-    fn required(&self, element: &str, key: &str, line: usize) -> Result<String, SsdError> {
-        self.get(key).map(str::to_owned).ok_or_else(|| SsdError {
-            line: Some(line),
-            message: format!("<{element}> without the required attribute '{key}'"),
+    fn required(&self, key: &str) -> Result<String, SsdError> {
+        self.get(key).map(str::to_owned).ok_or_else(|| {
+            let element = &self.name;
+            self.error(format!(
+                "<{element}> without the required attribute '{key}'"
+            ))
         })
+    }
+
+    /// The attribute `key`, whose value is `text`, as a number.
+    fn number(&self, key: &str, text: &str) -> Result<f64, SsdError> {
+        let element = &self.name;
+        text.trim()
+            .parse::<f64>()
+            .map_err(|_| self.error(format!("<{element} {key}=\"{text}\">: not a number")))
+    }
+
+    fn error(&self, message: String) -> SsdError {
+        at(self.line, message)
     }
 }
 
-fn parse_f64(element: &str, key: &str, text: &str, line: usize) -> Result<f64, SsdError> {
-    text.trim().parse::<f64>().map_err(|_| SsdError {
+fn at(line: usize, message: String) -> SsdError {
+    SsdError {
         line: Some(line),
-        message: format!("<{element} {key}=\"{text}\">: not a number"),
-    })
+        message,
+    }
+}
+
+/// The 1-based line of byte offset `pos` of `xml`.
+fn line_of(xml: &str, pos: usize) -> usize {
+    xml.as_bytes()[..pos.min(xml.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
 /// Parses an .ssd document and checks its internal consistency (every
@@ -95,239 +118,281 @@ fn parse_f64(element: &str, key: &str, text: &str, line: usize) -> Result<f64, S
 pub fn parse_ssd(xml: &str) -> Result<SystemDescription, SsdError> {
     let mut reader = Reader::from_str(xml);
     reader.config_mut().trim_text(true);
-
-    let mut sys = SystemDescription {
-        name: String::new(),
-        components: Vec::new(),
-        connections: Vec::new(),
-        start_time: 0.0,
-        stop_time: f64::NAN,
-        step_size: f64::NAN,
-    };
-    // Open elements by local name.
-    let mut stack: Vec<String> = Vec::new();
-    let mut current_param: Option<String> = None;
-    let mut seen_root = false;
-    let mut system_depth: Option<usize> = None;
-    let mut annotation_is_osp = false;
-
+    let mut parser = SsdParser::default();
     loop {
-        let pos = reader.buffer_position() as usize;
-        let line = xml.as_bytes()[..pos.min(xml.len())]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count()
-            + 1;
-        let err = |message: String| SsdError {
-            line: Some(line),
-            message,
-        };
+        let line = line_of(xml, reader.buffer_position() as usize);
         let event = reader
             .read_event()
-            .map_err(|e| err(format!("not well-formed XML: {e}")))?;
-        let (e, empty) = match &event {
-            Event::Start(e) => (e, false),
-            Event::Empty(e) => (e, true),
-            Event::End(_) => {
-                let closed = stack.pop();
-                if closed.as_deref() == Some("Parameter") {
-                    current_param = None;
-                }
-                if closed.as_deref() == Some("Annotation") {
-                    annotation_is_osp = false;
-                }
-                continue;
-            }
+            .map_err(|e| at(line, format!("not well-formed XML: {e}")))?;
+        match &event {
+            Event::Start(e) => parser.open(Tag::of(e, line)?, false)?,
+            Event::Empty(e) => parser.open(Tag::of(e, line)?, true)?,
+            Event::End(_) => parser.close(),
             Event::Eof => break,
-            _ => continue,
-        };
-        let name = local(e.name().as_ref()).to_owned();
-        let attrs = Attrs::of(e, line)?;
-        let parent = stack.last().map(String::as_str);
-        let depth = stack.len();
-
-        match name.as_str() {
-            "SystemStructureDescription" if depth == 0 => {
-                seen_root = true;
-                sys.name = attrs.required(&name, "name", line)?;
-                let version = attrs.required(&name, "version", line)?;
-                if !version.starts_with("1.") {
-                    return Err(err(format!(
-                        "SSD version {version} is not supported (expected 1.x)"
-                    )));
-                }
-            }
-            "System" => {
-                if system_depth.is_some() {
-                    return Err(err(
-                        "nested <ssd:System> elements are not supported: put every component in the top-level system"
-                            .into(),
-                    ));
-                }
-                system_depth = Some(depth);
-            }
-            "Component" => {
-                let cname = attrs.required(&name, "name", line)?;
-                let source = attrs.required(&name, "source", line)?;
-                if let Some(ty) = attrs.get("type")
-                    && ty != "application/x-fmu-sharedlibrary"
-                {
-                    return Err(err(format!(
-                        "component '{cname}' has type '{ty}': only FMUs are supported"
-                    )));
-                }
-                if sys.component(&cname).is_some() {
-                    return Err(err(format!("two components are named '{cname}'")));
-                }
-                sys.components.push(Component {
-                    name: cname,
-                    source,
-                    connectors: Vec::new(),
-                    parameters: Vec::new(),
-                });
-            }
-            "SignalDictionaryReference" => {
-                return Err(err("signal dictionaries are not supported".into()));
-            }
-            "Connector" => {
-                let in_component = stack.iter().any(|s| s == "Component");
-                let cname = attrs.required(&name, "name", line)?;
-                if !in_component {
-                    return Err(err(format!(
-                        "system-level connector '{cname}' is not supported: connect component connectors directly"
-                    )));
-                }
-                let kind = match attrs.required(&name, "kind", line)?.as_str() {
-                    "input" => ConnectorKind::Input,
-                    "output" => ConnectorKind::Output,
-                    "parameter" => ConnectorKind::Parameter,
-                    other => {
-                        return Err(err(format!(
-                            "connector '{cname}' has kind '{other}': expected input, output or parameter"
-                        )));
-                    }
-                };
-                let comp = sys.components.last_mut().expect("inside a component");
-                comp.connectors.push(Connector { name: cname, kind });
-            }
-            "Real" | "Integer" | "Boolean" | "String" | "Enumeration" | "Binary"
-                if parent == Some("Parameter") =>
-            {
-                let pname = current_param.clone().expect("inside a parameter");
-                let v = attrs.required(&name, "value", line)?;
-                let value = match name.as_str() {
-                    "Real" => ParamValue::Real(parse_f64(&name, "value", &v, line)?),
-                    "Integer" => ParamValue::Integer(v.trim().parse().map_err(|_| {
-                        err(format!("parameter '{pname}': '{v}' is not an integer"))
-                    })?),
-                    "Boolean" => ParamValue::Boolean(match v.trim() {
-                        "true" | "1" => true,
-                        "false" | "0" => false,
-                        _ => {
-                            return Err(err(format!(
-                                "parameter '{pname}': '{v}' is not a boolean"
-                            )));
-                        }
-                    }),
-                    other => {
-                        return Err(err(format!(
-                            "parameter '{pname}' of type {other} is not supported"
-                        )));
-                    }
-                };
-                let Some(comp) = stack
-                    .iter()
-                    .any(|s| s == "Component")
-                    .then(|| sys.components.last_mut())
-                    .flatten()
-                else {
-                    return Err(err(format!(
-                        "system-level parameter '{pname}' is not supported: bind it in its component"
-                    )));
-                };
-                if comp.parameters.iter().any(|(n, _)| *n == pname) {
-                    return Err(err(format!(
-                        "parameter '{pname}' of '{}' is bound twice",
-                        comp.name
-                    )));
-                }
-                comp.parameters.push((pname, value));
-            }
-            "ParameterBinding" => {
-                if let Some(src) = attrs.get("source") {
-                    return Err(err(format!(
-                        "ParameterBinding source=\"{src}\": external parameter files are not supported, put the \
-                         values inline (ssd:ParameterValues)"
-                    )));
-                }
-                if let Some(prefix) = attrs.get("prefix")
-                    && !prefix.is_empty()
-                {
-                    return Err(err(format!(
-                        "ParameterBinding prefix=\"{prefix}\" is not supported"
-                    )));
-                }
-            }
-            "ParameterMapping" => {
-                return Err(err("parameter mappings are not supported".into()));
-            }
-            "Parameter" if parent == Some("Parameters") => {
-                current_param = Some(attrs.required(&name, "name", line)?);
-            }
-            "Connection" => {
-                let get = |k: &str| attrs.required(&name, k, line);
-                let (Some(_), Some(_)) = (attrs.get("startElement"), attrs.get("endElement"))
-                else {
-                    return Err(err(
-                        "a connection without startElement/endElement (to a system connector) is not supported".into(),
-                    ));
-                };
-                sys.connections.push(Connection {
-                    start_element: get("startElement")?,
-                    start_connector: get("startConnector")?,
-                    end_element: get("endElement")?,
-                    end_connector: get("endConnector")?,
-                });
-            }
-            "LinearTransformation"
-            | "BooleanMappingTransformation"
-            | "IntegerMappingTransformation"
-            | "EnumerationMappingTransformation"
-                if stack.iter().any(|s| s == "Connection") =>
-            {
-                return Err(err(format!("<{name}> on a connection is not supported")));
-            }
-            "DefaultExperiment" => {
-                if let Some(t) = attrs.get("startTime") {
-                    sys.start_time = parse_f64(&name, "startTime", t, line)?;
-                }
-                if let Some(t) = attrs.get("stopTime") {
-                    sys.stop_time = parse_f64(&name, "stopTime", t, line)?;
-                }
-            }
-            "Annotation" => {
-                annotation_is_osp = attrs.get("type") == Some(OSP_ANNOTATION_TYPE);
-            }
-            "FixedStepAlgorithm"
-                if annotation_is_osp && stack.iter().any(|s| s == "DefaultExperiment") =>
-            {
-                let s = attrs.required(&name, "baseStepSize", line)?;
-                sys.step_size = parse_f64(&name, "baseStepSize", &s, line)?;
-            }
             _ => {}
         }
-        if !empty {
-            stack.push(name);
-        }
     }
-    if !seen_root {
+    if !parser.seen_root {
         return Err(SsdError {
             line: None,
             message: "no <ssd:SystemStructureDescription> root element".into(),
         });
     }
-    check_consistency(&sys)?;
-    Ok(sys)
+    check_consistency(&parser.sys)?;
+    Ok(parser.sys)
+}
+
+/// The system read so far and where in the document the reader is.
+struct SsdParser {
+    sys: SystemDescription,
+    /// Open elements by local name.
+    stack: Vec<String>,
+    /// The name of the open `ssv:Parameter`.
+    current_param: Option<String>,
+    seen_root: bool,
+    system_depth: Option<usize>,
+    /// Whether the open `ssc:Annotation` is OSP's (its `FixedStepAlgorithm`
+    /// gives the step size).
+    annotation_is_osp: bool,
+}
+
+impl Default for SsdParser {
+    fn default() -> Self {
+        SsdParser {
+            sys: SystemDescription {
+                name: String::new(),
+                components: Vec::new(),
+                connections: Vec::new(),
+                start_time: 0.0,
+                stop_time: f64::NAN,
+                step_size: f64::NAN,
+            },
+            stack: Vec::new(),
+            current_param: None,
+            seen_root: false,
+            system_depth: None,
+            annotation_is_osp: false,
+        }
+    }
+}
+
+impl SsdParser {
+    fn inside(&self, element: &str) -> bool {
+        self.stack.iter().any(|s| s == element)
+    }
+
+    /// A start (or empty) tag: what it adds to the system, or why it is refused.
+    fn open(&mut self, tag: Tag, empty: bool) -> Result<(), SsdError> {
+        let parent = self.stack.last().map(String::as_str);
+        match tag.name.as_str() {
+            "SystemStructureDescription" if self.stack.is_empty() => self.root(&tag)?,
+            "System" => self.system(&tag)?,
+            "Component" => self.component(&tag)?,
+            "SignalDictionaryReference" => {
+                return Err(tag.error("signal dictionaries are not supported".into()));
+            }
+            "Connector" => self.connector(&tag)?,
+            "Real" | "Integer" | "Boolean" | "String" | "Enumeration" | "Binary"
+                if parent == Some("Parameter") =>
+            {
+                self.parameter_value(&tag)?
+            }
+            "ParameterBinding" => parameter_binding(&tag)?,
+            "ParameterMapping" => {
+                return Err(tag.error("parameter mappings are not supported".into()));
+            }
+            "Parameter" if parent == Some("Parameters") => {
+                self.current_param = Some(tag.required("name")?);
+            }
+            "Connection" => self.connection(&tag)?,
+            "LinearTransformation"
+            | "BooleanMappingTransformation"
+            | "IntegerMappingTransformation"
+            | "EnumerationMappingTransformation"
+                if self.inside("Connection") =>
+            {
+                let name = &tag.name;
+                return Err(tag.error(format!("<{name}> on a connection is not supported")));
+            }
+            "DefaultExperiment" => self.default_experiment(&tag)?,
+            "Annotation" => {
+                self.annotation_is_osp = tag.get("type") == Some(OSP_ANNOTATION_TYPE);
+            }
+            "FixedStepAlgorithm" if self.annotation_is_osp && self.inside("DefaultExperiment") => {
+                let s = tag.required("baseStepSize")?;
+                self.sys.step_size = tag.number("baseStepSize", &s)?;
+            }
+            _ => {}
+        }
+        if !empty {
+            self.stack.push(tag.name);
+        }
+        Ok(())
+    }
+
+    /// An end tag: the element it closes no longer applies.
+    fn close(&mut self) {
+        match self.stack.pop().as_deref() {
+            Some("Parameter") => self.current_param = None,
+            Some("Annotation") => self.annotation_is_osp = false,
+            _ => {}
+        }
+    }
+
+    fn root(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        self.seen_root = true;
+        self.sys.name = tag.required("name")?;
+        let version = tag.required("version")?;
+        if !version.starts_with("1.") {
+            return Err(tag.error(format!(
+                "SSD version {version} is not supported (expected 1.x)"
+            )));
+        }
+        Ok(())
+    }
+
+    fn system(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        if self.system_depth.is_some() {
+            return Err(tag.error(
+                "nested <ssd:System> elements are not supported: put every component in the top-level system"
+                    .into(),
+            ));
+        }
+        self.system_depth = Some(self.stack.len());
+        Ok(())
+    }
+
+    fn component(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        let cname = tag.required("name")?;
+        let source = tag.required("source")?;
+        if let Some(ty) = tag.get("type")
+            && ty != "application/x-fmu-sharedlibrary"
+        {
+            return Err(tag.error(format!(
+                "component '{cname}' has type '{ty}': only FMUs are supported"
+            )));
+        }
+        if self.sys.component(&cname).is_some() {
+            return Err(tag.error(format!("two components are named '{cname}'")));
+        }
+        self.sys.components.push(Component {
+            name: cname,
+            source,
+            connectors: Vec::new(),
+            parameters: Vec::new(),
+        });
+        Ok(())
+    }
+
+    fn connector(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        let in_component = self.inside("Component");
+        let cname = tag.required("name")?;
+        if !in_component {
+            return Err(tag.error(format!(
+                "system-level connector '{cname}' is not supported: connect component connectors directly"
+            )));
+        }
+        let kind = match tag.required("kind")?.as_str() {
+            "input" => ConnectorKind::Input,
+            "output" => ConnectorKind::Output,
+            "parameter" => ConnectorKind::Parameter,
+            other => {
+                return Err(tag.error(format!(
+                    "connector '{cname}' has kind '{other}': expected input, output or parameter"
+                )));
+            }
+        };
+        let comp = self.sys.components.last_mut().expect("inside a component");
+        comp.connectors.push(Connector { name: cname, kind });
+        Ok(())
+    }
+
+    /// The typed value (`ssv:Real` and co.) of the open `ssv:Parameter`, bound
+    /// in the component it is inside.
+    fn parameter_value(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        let pname = self.current_param.clone().expect("inside a parameter");
+        let v = tag.required("value")?;
+        let value = match tag.name.as_str() {
+            "Real" => ParamValue::Real(tag.number("value", &v)?),
+            "Integer" => {
+                ParamValue::Integer(v.trim().parse().map_err(|_| {
+                    tag.error(format!("parameter '{pname}': '{v}' is not an integer"))
+                })?)
+            }
+            "Boolean" => ParamValue::Boolean(match v.trim() {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => {
+                    return Err(tag.error(format!("parameter '{pname}': '{v}' is not a boolean")));
+                }
+            }),
+            other => {
+                return Err(tag.error(format!(
+                    "parameter '{pname}' of type {other} is not supported"
+                )));
+            }
+        };
+        let Some(comp) = self
+            .inside("Component")
+            .then(|| self.sys.components.last_mut())
+            .flatten()
+        else {
+            return Err(tag.error(format!(
+                "system-level parameter '{pname}' is not supported: bind it in its component"
+            )));
+        };
+        if comp.parameters.iter().any(|(n, _)| *n == pname) {
+            return Err(tag.error(format!(
+                "parameter '{pname}' of '{}' is bound twice",
+                comp.name
+            )));
+        }
+        comp.parameters.push((pname, value));
+        Ok(())
+    }
+
+    fn connection(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        let (Some(_), Some(_)) = (tag.get("startElement"), tag.get("endElement")) else {
+            return Err(tag.error(
+                "a connection without startElement/endElement (to a system connector) is not supported".into(),
+            ));
+        };
+        self.sys.connections.push(Connection {
+            start_element: tag.required("startElement")?,
+            start_connector: tag.required("startConnector")?,
+            end_element: tag.required("endElement")?,
+            end_connector: tag.required("endConnector")?,
+        });
+        Ok(())
+    }
+
+    fn default_experiment(&mut self, tag: &Tag) -> Result<(), SsdError> {
+        if let Some(t) = tag.get("startTime") {
+            self.sys.start_time = tag.number("startTime", t)?;
+        }
+        if let Some(t) = tag.get("stopTime") {
+            self.sys.stop_time = tag.number("stopTime", t)?;
+        }
+        Ok(())
+    }
+}
+
+/// Inline values are supported, an external .ssv file or a prefix is not.
+fn parameter_binding(tag: &Tag) -> Result<(), SsdError> {
+    if let Some(src) = tag.get("source") {
+        return Err(tag.error(format!(
+            "ParameterBinding source=\"{src}\": external parameter files are not supported, put the \
+             values inline (ssd:ParameterValues)"
+        )));
+    }
+    if let Some(prefix) = tag.get("prefix")
+        && !prefix.is_empty()
+    {
+        return Err(tag.error(format!(
+            "ParameterBinding prefix=\"{prefix}\" is not supported"
+        )));
+    }
+    Ok(())
 }
 
 /// Every connection joins an output connector of one component to an input
