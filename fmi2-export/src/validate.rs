@@ -127,6 +127,14 @@ fn check_range<T: PartialOrd + Copy + std::fmt::Debug>(
 /// Checks a model description against the FMI 2.0 rules; the message names the
 /// first offending item and the rule.
 pub fn validate(info: &ModelInfo) -> Result<(), String> {
+    check_model_attributes(info)?;
+    let unit_names = declared_units(info)?;
+    check_log_categories(info)?;
+    check_variables(info, &unit_names)
+}
+
+/// The attributes of fmiModelDescription, CoSimulation and DefaultExperiment.
+fn check_model_attributes(info: &ModelInfo) -> Result<(), String> {
     if !is_identifier(info.model_identifier) {
         return Err(format!(
             "modelIdentifier `{}` is not a C identifier (it names the shared library and may prefix its functions)",
@@ -152,13 +160,23 @@ pub fn validate(info: &ModelInfo) -> Result<(), String> {
     if info.capabilities.can_serialize_fmu_state && !info.capabilities.can_get_and_set_fmu_state {
         return Err("canSerializeFMUstate requires canGetAndSetFMUstate".into());
     }
+    Ok(())
+}
 
+/// The names of UnitDefinitions, each non-empty and declared once.
+fn declared_units(info: &ModelInfo) -> Result<HashSet<&'static str>, String> {
     let mut unit_names = HashSet::new();
     for u in &info.units {
         if u.name.is_empty() || !unit_names.insert(u.name) {
             return Err(format!("unit `{}` is empty or declared twice", u.name));
         }
     }
+    Ok(unit_names)
+}
+
+/// The model's log categories and the standard ones the export layer adds:
+/// each non-empty and declared once.
+fn check_log_categories(info: &ModelInfo) -> Result<(), String> {
     let mut categories = HashSet::new();
     for (name, _) in info
         .log_categories
@@ -172,9 +190,15 @@ pub fn validate(info: &ModelInfo) -> Result<(), String> {
             ));
         }
     }
+    Ok(())
+}
 
+/// Every ModelVariable, in table order, then the table as a whole (at most one
+/// independent variable).
+fn check_variables(info: &ModelInfo, unit_names: &HashSet<&str>) -> Result<(), String> {
     let mut names = HashSet::new();
-    let (mut n_real, mut n_integer, mut n_boolean) = (0u32, 0u32, 0u32);
+    // The value reference the next Real, Integer and Boolean must have.
+    let mut next = [0u32; 3];
     let mut independent = 0;
     for var in &info.variables {
         let name = var.name.as_str();
@@ -189,99 +213,119 @@ pub fn validate(info: &ModelInfo) -> Result<(), String> {
         if var.description.trim().is_empty() {
             return Err(format!("variable `{name}` has no description"));
         }
-        let (next, type_name) = match var.var_type {
-            VarType::Real { .. } => (&mut n_real, "Real"),
-            VarType::Integer { .. } => (&mut n_integer, "Integer"),
-            VarType::Boolean { .. } => (&mut n_boolean, "Boolean"),
-        };
-        if var.value_reference != *next {
-            return Err(format!(
-                "variable `{name}`: {type_name} value references must be contiguous from 0 in table order; expected {}, got {}",
-                *next, var.value_reference
-            ));
-        }
-        *next += 1;
-
-        if !legal_combination(var.causality, var.variability) {
-            return Err(format!(
-                "variable `{name}`: causality {:?} with variability {:?} is not allowed by FMI 2.0",
-                var.causality, var.variability
-            ));
-        }
-        if var.variability == Variability::Continuous
-            && !matches!(var.var_type, VarType::Real { .. })
-        {
-            return Err(format!(
-                "variable `{name}`: only Real variables can be continuous"
-            ));
-        }
+        check_value_reference(var, &mut next)?;
+        check_causality(var)?;
         if var.causality == Causality::Independent {
             independent += 1;
-            if !matches!(var.var_type, VarType::Real { start: None, .. }) || var.initial.is_some() {
-                return Err(format!(
-                    "variable `{name}`: the independent variable must be Real, without start or initial"
-                ));
-            }
         }
-        if let Some(initial) = var.initial {
-            let allowed = allowed_initials(var.causality, var.variability);
-            if !allowed.contains(&initial) {
-                return Err(format!(
-                    "variable `{name}`: initial {initial:?} not allowed for causality {:?}, variability {:?}; allowed: {allowed:?}",
-                    var.causality, var.variability
-                ));
-            }
-        }
-        let has_start = match &var.var_type {
-            VarType::Real {
-                start,
-                unit,
-                min,
-                max,
-            } => {
-                for (what, v) in [("start", start), ("min", min), ("max", max)] {
-                    if v.is_some_and(|v| !v.is_finite()) {
-                        return Err(format!("variable `{name}`: {what} must be finite"));
-                    }
-                }
-                if let Some(u) = unit
-                    && !unit_names.contains(u)
-                {
-                    return Err(format!(
-                        "variable `{name}`: unit `{u}` is not declared in UnitDefinitions"
-                    ));
-                }
-                check_range(name, *start, *min, *max)?;
-                start.is_some()
-            }
-            VarType::Integer { start, min, max } => {
-                check_range(name, *start, *min, *max)?;
-                start.is_some()
-            }
-            VarType::Boolean { start } => start.is_some(),
-        };
-        match start_required(var) {
-            Some(true) if !has_start => {
-                return Err(format!(
-                    "variable `{name}` ({:?}, initial {:?}) needs a start value",
-                    var.causality,
-                    effective_initial(var)
-                ));
-            }
-            Some(false) if has_start => {
-                return Err(format!(
-                    "variable `{name}` ({:?}, initial {:?}) must not have a start value",
-                    var.causality,
-                    effective_initial(var)
-                ));
-            }
-            _ => {}
-        }
+        let has_start = check_type(var, unit_names)?;
+        check_start(var, has_start)?;
     }
     if independent > 1 {
         return Err("at most one variable can be independent".into());
     }
     Ok(())
+}
+
+/// Value references are contiguous from 0 per base type in table order (what
+/// [`crate::Values`] is indexed by); `next` holds the next one of each type.
+fn check_value_reference(var: &Variable, next: &mut [u32; 3]) -> Result<(), String> {
+    let (next, type_name) = match var.var_type {
+        VarType::Real { .. } => (&mut next[0], "Real"),
+        VarType::Integer { .. } => (&mut next[1], "Integer"),
+        VarType::Boolean { .. } => (&mut next[2], "Boolean"),
+    };
+    if var.value_reference != *next {
+        return Err(format!(
+            "variable `{}`: {type_name} value references must be contiguous from 0 in table order; expected {}, got {}",
+            var.name, *next, var.value_reference
+        ));
+    }
+    *next += 1;
+    Ok(())
+}
+
+/// Causality, variability and initial together (the FMI 2.0 tables of
+/// combinations and of initial).
+fn check_causality(var: &Variable) -> Result<(), String> {
+    let name = var.name.as_str();
+    if !legal_combination(var.causality, var.variability) {
+        return Err(format!(
+            "variable `{name}`: causality {:?} with variability {:?} is not allowed by FMI 2.0",
+            var.causality, var.variability
+        ));
+    }
+    if var.variability == Variability::Continuous && !matches!(var.var_type, VarType::Real { .. }) {
+        return Err(format!(
+            "variable `{name}`: only Real variables can be continuous"
+        ));
+    }
+    if var.causality == Causality::Independent
+        && (!matches!(var.var_type, VarType::Real { start: None, .. }) || var.initial.is_some())
+    {
+        return Err(format!(
+            "variable `{name}`: the independent variable must be Real, without start or initial"
+        ));
+    }
+    if let Some(initial) = var.initial {
+        let allowed = allowed_initials(var.causality, var.variability);
+        if !allowed.contains(&initial) {
+            return Err(format!(
+                "variable `{name}`: initial {initial:?} not allowed for causality {:?}, variability {:?}; allowed: {allowed:?}",
+                var.causality, var.variability
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The type element's attributes: finite Real values, a declared unit, start
+/// within [min, max]. Returns whether the variable has a start value.
+fn check_type(var: &Variable, unit_names: &HashSet<&str>) -> Result<bool, String> {
+    let name = var.name.as_str();
+    match &var.var_type {
+        VarType::Real {
+            start,
+            unit,
+            min,
+            max,
+        } => {
+            for (what, v) in [("start", start), ("min", min), ("max", max)] {
+                if v.is_some_and(|v| !v.is_finite()) {
+                    return Err(format!("variable `{name}`: {what} must be finite"));
+                }
+            }
+            if let Some(u) = unit
+                && !unit_names.contains(u)
+            {
+                return Err(format!(
+                    "variable `{name}`: unit `{u}` is not declared in UnitDefinitions"
+                ));
+            }
+            check_range(name, *start, *min, *max)?;
+            Ok(start.is_some())
+        }
+        VarType::Integer { start, min, max } => {
+            check_range(name, *start, *min, *max)?;
+            Ok(start.is_some())
+        }
+        VarType::Boolean { start } => Ok(start.is_some()),
+    }
+}
+
+/// A start value exactly where the standard requires one ([`start_required`]).
+fn check_start(var: &Variable, has_start: bool) -> Result<(), String> {
+    let problem = match start_required(var) {
+        Some(true) if !has_start => "needs a start value",
+        Some(false) if has_start => "must not have a start value",
+        _ => return Ok(()),
+    };
+    Err(format!(
+        "variable `{}` ({:?}, initial {:?}) {problem}",
+        var.name,
+        var.causality,
+        effective_initial(var)
+    ))
 }
 
 #[cfg(test)]
