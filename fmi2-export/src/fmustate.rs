@@ -56,15 +56,9 @@ impl<M: Model> Snapshot<M> {
     /// Overwrites an existing snapshot, reusing its buffers.
     pub(crate) fn store(&mut self, run: &Run<M>) {
         let dst = &mut self.run;
-        dst.state = run.state;
         dst.model.clone_from(&run.model);
         copy_values(&mut dst.values, &run.values);
-        dst.dirty = run.dirty;
-        dst.time = run.time;
-        dst.start_time = run.start_time;
-        dst.stop_time = run.stop_time;
-        dst.last_successful_time = run.last_successful_time;
-        dst.fixed_step = run.fixed_step;
+        Clock::of(run).restore(dst);
     }
 
     /// Validates a pointer the master hands back.
@@ -205,6 +199,49 @@ impl<'a> Cursor<'a> {
     }
 }
 
+/// The counts of the header: Real, Integer and Boolean values, model state words.
+struct Counts {
+    real: usize,
+    integer: usize,
+    boolean: usize,
+    model: usize,
+}
+
+/// The state-machine state, the dirty flag and the clock of a [`Run`].
+struct Clock {
+    state: State,
+    dirty: bool,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    fixed_step: Option<f64>,
+}
+
+impl Clock {
+    fn of<M: Model>(run: &Run<M>) -> Clock {
+        Clock {
+            state: run.state,
+            dirty: run.dirty,
+            time: run.time,
+            start_time: run.start_time,
+            stop_time: run.stop_time,
+            last_successful_time: run.last_successful_time,
+            fixed_step: run.fixed_step,
+        }
+    }
+
+    fn restore<M: Model>(self, run: &mut Run<M>) {
+        run.state = self.state;
+        run.dirty = self.dirty;
+        run.time = self.time;
+        run.start_time = self.start_time;
+        run.stop_time = self.stop_time;
+        run.last_successful_time = self.last_successful_time;
+        run.fixed_step = self.fixed_step;
+    }
+}
+
 /// Parses serialized bytes back into a [`Run`] of a fresh model.
 pub(crate) fn deserialize<M: Model>(
     data: &[u8],
@@ -212,6 +249,28 @@ pub(crate) fn deserialize<M: Model>(
     start_values: &Values,
 ) -> Result<Run<M>, String> {
     let mut c = Cursor { data, pos: 0 };
+    let counts = read_header(&mut c, guid, start_values)?;
+    // Total length follows from the header; check it and the checksum before
+    // interpreting the payload.
+    check_length_and_checksum(data, c.pos, &counts)?;
+    let clock = read_clock(&mut c)?;
+
+    let mut run = Run::<M>::fresh(start_values);
+    read_values(&mut c, &mut run.values)?;
+    let mut words = Vec::with_capacity(counts.model);
+    for _ in 0..counts.model {
+        words.push(c.f64("a model state word")?);
+    }
+    run.model
+        .deserialize_state(&words, &run.values)
+        .map_err(|e| format!("the model rejected its state: {e:?}"))?;
+    clock.restore(&mut run);
+    Ok(run)
+}
+
+/// Magic, format version, GUID and counts: the data is a state of this FMU
+/// with as many values as this model has.
+fn read_header(c: &mut Cursor<'_>, guid: &str, start_values: &Values) -> Result<Counts, String> {
     if c.array::<8>("the magic")? != SERIAL_MAGIC {
         return Err("not a serialized FMU state of this export layer (wrong magic)".into());
     }
@@ -229,12 +288,13 @@ pub(crate) fn deserialize<M: Model>(
             String::from_utf8_lossy(their_guid)
         ));
     }
-    let (n_r, n_i, n_b, n_m) = (
-        c.u32("the Real count")?,
-        c.u32("the Integer count")?,
-        c.u32("the Boolean count")?,
-        c.u32("the model state count")?,
-    );
+    let counts = Counts {
+        real: c.u32("the Real count")?,
+        integer: c.u32("the Integer count")?,
+        boolean: c.u32("the Boolean count")?,
+        model: c.u32("the model state count")?,
+    };
+    let (n_r, n_i, n_b) = (counts.real, counts.integer, counts.boolean);
     let expected = (
         start_values.real.len(),
         start_values.integer.len(),
@@ -245,17 +305,22 @@ pub(crate) fn deserialize<M: Model>(
             "the state holds {n_r}/{n_i}/{n_b} Real/Integer/Boolean values, this model has {expected:?}"
         ));
     }
-    // Total length follows from the header; check it and the checksum before
-    // interpreting the payload.
-    let body = n_r
+    Ok(counts)
+}
+
+/// The data is exactly as long as a header of `header_len` bytes with these
+/// counts describes, and its checksum matches.
+fn check_length_and_checksum(data: &[u8], header_len: usize, n: &Counts) -> Result<(), String> {
+    let body = n
+        .real
         .checked_mul(8)
-        .zip(n_i.checked_mul(4))
-        .zip(n_m.checked_mul(8))
+        .zip(n.integer.checked_mul(4))
+        .zip(n.model.checked_mul(8))
         .and_then(|((r, i), m)| {
-            (c.pos + 4 + 40)
+            (header_len + 4 + 40)
                 .checked_add(r)?
                 .checked_add(i)?
-                .checked_add(n_b)?
+                .checked_add(n.boolean)?
                 .checked_add(m)
         });
     let Some(total) = body.and_then(|b| b.checked_add(CHECKSUM_LEN)) else {
@@ -276,7 +341,11 @@ pub(crate) fn deserialize<M: Model>(
     if Sha256::digest(payload).as_slice() != checksum {
         return Err("checksum mismatch: the data is corrupted".into());
     }
+    Ok(())
+}
 
+/// The state byte, the flags and the five times.
+fn read_clock(c: &mut Cursor<'_>) -> Result<Clock, String> {
     let state_byte = c.array::<1>("the state")?[0];
     let state =
         State::from_byte(state_byte).ok_or_else(|| format!("invalid state byte {state_byte}"))?;
@@ -291,30 +360,27 @@ pub(crate) fn deserialize<M: Model>(
     let stop_time = c.f64("stopTime")?;
     let last_successful_time = c.f64("lastSuccessfulTime")?;
     let fixed_step = c.f64("the fixed step")?;
+    Ok(Clock {
+        state,
+        dirty,
+        time,
+        start_time,
+        stop_time: stop_defined.then_some(stop_time),
+        last_successful_time,
+        fixed_step: fixed_defined.then_some(fixed_step),
+    })
+}
 
-    let mut run = Run::<M>::fresh(start_values);
-    for x in run.values.real.iter_mut() {
+/// The Real, Integer and Boolean values, into `values` (sized by the model).
+fn read_values(c: &mut Cursor<'_>, values: &mut Values) -> Result<(), String> {
+    for x in values.real.iter_mut() {
         *x = c.f64("a Real value")?;
     }
-    for x in run.values.integer.iter_mut() {
+    for x in values.integer.iter_mut() {
         *x = i32::from_le_bytes(c.array("an Integer value")?);
     }
-    for x in run.values.boolean.iter_mut() {
+    for x in values.boolean.iter_mut() {
         *x = c.flag("a Boolean value")?;
     }
-    let mut words = Vec::with_capacity(n_m);
-    for _ in 0..n_m {
-        words.push(c.f64("a model state word")?);
-    }
-    run.model
-        .deserialize_state(&words, &run.values)
-        .map_err(|e| format!("the model rejected its state: {e:?}"))?;
-    run.state = state;
-    run.dirty = dirty;
-    run.time = time;
-    run.start_time = start_time;
-    run.stop_time = stop_defined.then_some(stop_time);
-    run.last_successful_time = last_successful_time;
-    run.fixed_step = fixed_defined.then_some(fixed_step);
-    Ok(run)
+    Ok(())
 }
