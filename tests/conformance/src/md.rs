@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use quick_xml::events::Event;
+use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -71,7 +71,8 @@ impl ModelDescription {
             log_categories: Vec::new(),
             variables: Vec::new(),
         };
-        let mut current: Option<BTreeMap<String, String>> = None;
+        // The attributes of the open ScalarVariable.
+        let mut current: Option<Attrs> = None;
         loop {
             let event = reader
                 .read_event()
@@ -88,89 +89,49 @@ impl ModelDescription {
                 Event::Eof => break,
                 _ => continue,
             };
-            let mut attrs = BTreeMap::new();
-            for a in e.attributes() {
-                let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
-                let value = a
-                    .normalized_value(XmlVersion::Explicit1_0)
-                    .map_err(|e| format!("bad escape: {e}"))?
-                    .into_owned();
-                attrs.insert(a.key.as_ref().to_string(), value);
-            }
-            let get = |k: &str| attrs.get(k).cloned();
-            let num = |k: &str| -> Result<Option<f64>, String> {
-                attrs
-                    .get(k)
-                    .map(|v| {
-                        v.parse::<f64>()
-                            .map_err(|e| format!("attribute {k}={v}: {e}"))
-                    })
-                    .transpose()
-            };
+            let attrs = attributes(&e)?;
             match e.name().as_ref() {
-                "fmiModelDescription" => md.guid = get("guid").ok_or("no guid")?,
-                "CoSimulation" => {
-                    md.model_identifier = get("modelIdentifier").ok_or("no modelIdentifier")?;
-                    md.co_simulation = attrs.clone();
-                }
-                "ModelExchange" => md.has_model_exchange = true,
-                "DefaultExperiment" => {
-                    md.start_time = num("startTime")?.unwrap_or(0.0);
-                    md.stop_time = num("stopTime")?.unwrap_or(f64::NAN);
-                    md.step_size = num("stepSize")?.unwrap_or(f64::NAN);
-                }
-                "Category" => md
-                    .log_categories
-                    .push(get("name").ok_or("Category without name")?),
                 "ScalarVariable" => {
                     if empty {
                         return Err("ScalarVariable without a type element".into());
                     }
-                    current = Some(attrs.clone());
+                    current = Some(attrs);
                 }
                 t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
-                    let Some(sv) = current.as_ref() else { continue };
-                    let base = match t {
-                        "Real" => BaseType::Real,
-                        "Integer" | "Enumeration" => BaseType::Integer,
-                        "Boolean" => BaseType::Boolean,
-                        _ => BaseType::String,
-                    };
-                    let name = sv
-                        .get("name")
-                        .cloned()
-                        .ok_or("ScalarVariable without name")?;
-                    let vr = sv
-                        .get("valueReference")
-                        .ok_or_else(|| format!("{name}: no valueReference"))?
-                        .parse::<u32>()
-                        .map_err(|e| format!("{name}: valueReference: {e}"))?;
-                    md.variables.push(Variable {
-                        name,
-                        value_reference: vr,
-                        base,
-                        causality: sv
-                            .get("causality")
-                            .cloned()
-                            .unwrap_or_else(|| "local".into()),
-                        variability: sv
-                            .get("variability")
-                            .cloned()
-                            .unwrap_or_else(|| "continuous".into()),
-                        initial: sv.get("initial").cloned(),
-                        start: get("start"),
-                        unit: get("unit"),
-                        min: num("min")?,
-                        max: num("max")?,
-                    });
+                    if let Some(sv) = &current {
+                        md.variables.push(variable(sv, t, &attrs)?);
+                    }
                 }
-                _ => {}
+                element => md.read(element, attrs)?,
             }
         }
         if md.guid.is_empty() || md.model_identifier.is_empty() {
             return Err("no guid or no CoSimulation element".into());
         }
         Ok(md)
+    }
+
+    /// What an element outside ModelVariables says about the FMU.
+    fn read(&mut self, element: &str, attrs: Attrs) -> Result<(), String> {
+        let get = |k: &str| attrs.get(k).cloned();
+        match element {
+            "fmiModelDescription" => self.guid = get("guid").ok_or("no guid")?,
+            "CoSimulation" => {
+                self.model_identifier = get("modelIdentifier").ok_or("no modelIdentifier")?;
+                self.co_simulation = attrs;
+            }
+            "ModelExchange" => self.has_model_exchange = true,
+            "DefaultExperiment" => {
+                self.start_time = num(&attrs, "startTime")?.unwrap_or(0.0);
+                self.stop_time = num(&attrs, "stopTime")?.unwrap_or(f64::NAN);
+                self.step_size = num(&attrs, "stepSize")?.unwrap_or(f64::NAN);
+            }
+            "Category" => self
+                .log_categories
+                .push(get("name").ok_or("Category without name")?),
+            _ => {}
+        }
+        Ok(())
     }
 
     /// A CoSimulation flag; FMI's default (false) when absent.
@@ -211,4 +172,69 @@ impl ModelDescription {
             .map(|v| v.value_reference)
             .collect()
     }
+}
+
+type Attrs = BTreeMap<String, String>;
+
+/// The attributes of a start tag, unescaped.
+fn attributes(e: &BytesStart<'_>) -> Result<Attrs, String> {
+    let mut attrs = BTreeMap::new();
+    for a in e.attributes() {
+        let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
+        let value = a
+            .normalized_value(XmlVersion::Explicit1_0)
+            .map_err(|e| format!("bad escape: {e}"))?
+            .into_owned();
+        attrs.insert(a.key.as_ref().to_string(), value);
+    }
+    Ok(attrs)
+}
+
+/// The attribute `k` as a number, if present.
+fn num(attrs: &Attrs, k: &str) -> Result<Option<f64>, String> {
+    attrs
+        .get(k)
+        .map(|v| {
+            v.parse::<f64>()
+                .map_err(|e| format!("attribute {k}={v}: {e}"))
+        })
+        .transpose()
+}
+
+/// A ScalarVariable from its attributes `sv` and those of its type element
+/// `base` (`ty`), with FMI's defaults for causality and variability.
+fn variable(sv: &Attrs, base: &str, ty: &Attrs) -> Result<Variable, String> {
+    let base = match base {
+        "Real" => BaseType::Real,
+        "Integer" | "Enumeration" => BaseType::Integer,
+        "Boolean" => BaseType::Boolean,
+        _ => BaseType::String,
+    };
+    let name = sv
+        .get("name")
+        .cloned()
+        .ok_or("ScalarVariable without name")?;
+    let vr = sv
+        .get("valueReference")
+        .ok_or_else(|| format!("{name}: no valueReference"))?
+        .parse::<u32>()
+        .map_err(|e| format!("{name}: valueReference: {e}"))?;
+    Ok(Variable {
+        name,
+        value_reference: vr,
+        base,
+        causality: sv
+            .get("causality")
+            .cloned()
+            .unwrap_or_else(|| "local".into()),
+        variability: sv
+            .get("variability")
+            .cloned()
+            .unwrap_or_else(|| "continuous".into()),
+        initial: sv.get("initial").cloned(),
+        start: ty.get("start").cloned(),
+        unit: ty.get("unit").cloned(),
+        min: num(ty, "min")?,
+        max: num(ty, "max")?,
+    })
 }
