@@ -137,9 +137,24 @@ fn type_element<W: io::Write>(w: &mut Writer<W>, var: &Variable) -> io::Result<(
     }
 }
 
+/// The document: fmiModelDescription's children in the order the FMI 2.0
+/// schema requires.
 fn write_document<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo, guid: &str) -> io::Result<()> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let root: Attrs = vec![
+    element(w, "fmiModelDescription", &root_attrs(info, guid), |w| {
+        empty(w, "CoSimulation", &co_simulation_attrs(info))?;
+        if !info.units.is_empty() {
+            unit_definitions(w, info)?;
+        }
+        log_categories(w, info)?;
+        default_experiment(w, info)?;
+        model_variables(w, info)?;
+        model_structure(w, info)
+    })
+}
+
+fn root_attrs(info: &ModelInfo, guid: &str) -> Attrs<'static> {
+    vec![
         ("fmiVersion", "2.0".into()),
         ("modelName", info.model_name.into()),
         ("guid", guid.into()),
@@ -151,111 +166,119 @@ fn write_document<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo, guid: &str)
         ("generationTool", GENERATION_TOOL.into()),
         ("variableNamingConvention", "structured".into()),
         ("numberOfEventIndicators", "0".into()),
-    ];
-    element(w, "fmiModelDescription", &root, |w| {
-        let caps = &info.capabilities;
-        let cs: Attrs = vec![
-            ("modelIdentifier", info.model_identifier.into()),
-            ("needsExecutionTool", "false".into()),
-            (
-                "canHandleVariableCommunicationStepSize",
-                flag(caps.can_handle_variable_communication_step_size).into(),
-            ),
-            ("canInterpolateInputs", "false".into()),
-            ("maxOutputDerivativeOrder", "0".into()),
-            ("canRunAsynchronuously", "false".into()),
-            ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
-            ("canNotUseMemoryManagementFunctions", "true".into()),
-            (
-                "canGetAndSetFMUstate",
-                flag(caps.can_get_and_set_fmu_state).into(),
-            ),
-            (
-                "canSerializeFMUstate",
-                flag(caps.can_serialize_fmu_state).into(),
-            ),
-            ("providesDirectionalDerivative", "false".into()),
-        ];
-        empty(w, "CoSimulation", &cs)?;
+    ]
+}
 
-        if !info.units.is_empty() {
-            element(w, "UnitDefinitions", &vec![], |w| {
-                for u in &info.units {
-                    element(w, "Unit", &vec![("name", u.name.into())], |w| {
-                        empty(w, "BaseUnit", &unit_attrs(u))
-                    })?;
-                }
-                Ok(())
+fn co_simulation_attrs(info: &ModelInfo) -> Attrs<'static> {
+    let caps = &info.capabilities;
+    vec![
+        ("modelIdentifier", info.model_identifier.into()),
+        ("needsExecutionTool", "false".into()),
+        (
+            "canHandleVariableCommunicationStepSize",
+            flag(caps.can_handle_variable_communication_step_size).into(),
+        ),
+        ("canInterpolateInputs", "false".into()),
+        ("maxOutputDerivativeOrder", "0".into()),
+        ("canRunAsynchronuously", "false".into()),
+        ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
+        ("canNotUseMemoryManagementFunctions", "true".into()),
+        (
+            "canGetAndSetFMUstate",
+            flag(caps.can_get_and_set_fmu_state).into(),
+        ),
+        (
+            "canSerializeFMUstate",
+            flag(caps.can_serialize_fmu_state).into(),
+        ),
+        ("providesDirectionalDerivative", "false".into()),
+    ]
+}
+
+fn unit_definitions<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    element(w, "UnitDefinitions", &vec![], |w| {
+        for u in &info.units {
+            element(w, "Unit", &vec![("name", u.name.into())], |w| {
+                empty(w, "BaseUnit", &unit_attrs(u))
             })?;
         }
+        Ok(())
+    })
+}
 
-        element(w, "LogCategories", &vec![], |w| {
-            for (name, description) in all_log_categories(info) {
-                empty(
-                    w,
-                    "Category",
-                    &vec![("name", name.into()), ("description", description.into())],
-                )?;
-            }
-            Ok(())
-        })?;
+fn log_categories<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    element(w, "LogCategories", &vec![], |w| {
+        for (name, description) in all_log_categories(info) {
+            empty(
+                w,
+                "Category",
+                &vec![("name", name.into()), ("description", description.into())],
+            )?;
+        }
+        Ok(())
+    })
+}
 
-        let de = &info.default_experiment;
-        empty(
-            w,
-            "DefaultExperiment",
-            &vec![
-                ("startTime", real(de.start_time)),
-                ("stopTime", real(de.stop_time)),
-                ("stepSize", real(de.step_size)),
-            ],
-        )?;
+fn default_experiment<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    let de = &info.default_experiment;
+    empty(
+        w,
+        "DefaultExperiment",
+        &vec![
+            ("startTime", real(de.start_time)),
+            ("stopTime", real(de.stop_time)),
+            ("stepSize", real(de.step_size)),
+        ],
+    )
+}
 
-        element(w, "ModelVariables", &vec![], |w| {
-            for var in &info.variables {
-                let mut a: Attrs = vec![
-                    ("name", var.name.clone()),
-                    ("valueReference", var.value_reference.to_string()),
-                    ("description", var.description.clone()),
-                    ("causality", var.causality.as_str().into()),
-                    ("variability", var.variability.as_str().into()),
-                ];
-                if let Some(i) = var.initial {
-                    a.push(("initial", initial_attr(i).into()));
-                }
-                element(w, "ScalarVariable", &a, |w| type_element(w, var))?;
+fn model_variables<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    element(w, "ModelVariables", &vec![], |w| {
+        for var in &info.variables {
+            let mut a: Attrs = vec![
+                ("name", var.name.clone()),
+                ("valueReference", var.value_reference.to_string()),
+                ("description", var.description.clone()),
+                ("causality", var.causality.as_str().into()),
+                ("variability", var.variability.as_str().into()),
+            ];
+            if let Some(i) = var.initial {
+                a.push(("initial", initial_attr(i).into()));
             }
-            Ok(())
-        })?;
+            element(w, "ScalarVariable", &a, |w| type_element(w, var))?;
+        }
+        Ok(())
+    })
+}
 
-        // 1-based indices into ModelVariables, ascending.
-        let indices = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> {
-            info.variables
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| pred(v))
-                .map(|(i, _)| i + 1)
-                .collect()
-        };
-        let outputs = indices(&|v| v.causality == Causality::Output);
-        let initial_unknowns = indices(&is_initial_unknown);
-        element(w, "ModelStructure", &vec![], |w| {
-            if !outputs.is_empty() {
-                element(w, "Outputs", &vec![], |w| {
-                    outputs
-                        .iter()
-                        .try_for_each(|i| empty(w, "Unknown", &vec![("index", i.to_string())]))
-                })?;
-            }
-            if !initial_unknowns.is_empty() {
-                element(w, "InitialUnknowns", &vec![], |w| {
-                    initial_unknowns
-                        .iter()
-                        .try_for_each(|i| empty(w, "Unknown", &vec![("index", i.to_string())]))
-                })?;
-            }
-            Ok(())
-        })
+/// `Outputs` and `InitialUnknowns`, without `dependencies` ("depends on all").
+fn model_structure<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    // 1-based indices into ModelVariables, ascending.
+    let indices = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> {
+        info.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| pred(v))
+            .map(|(i, _)| i + 1)
+            .collect()
+    };
+    let outputs = indices(&|v| v.causality == Causality::Output);
+    let initial_unknowns = indices(&is_initial_unknown);
+    element(w, "ModelStructure", &vec![], |w| {
+        unknowns(w, "Outputs", &outputs)?;
+        unknowns(w, "InitialUnknowns", &initial_unknowns)
+    })
+}
+
+/// A list of ModelStructure (`Outputs`, `InitialUnknowns`), left out when empty.
+fn unknowns<W: io::Write>(w: &mut Writer<W>, list: &str, indices: &[usize]) -> io::Result<()> {
+    if indices.is_empty() {
+        return Ok(());
+    }
+    element(w, list, &vec![], |w| {
+        indices
+            .iter()
+            .try_for_each(|i| empty(w, "Unknown", &vec![("index", i.to_string())]))
     })
 }
 
