@@ -163,39 +163,14 @@ impl Params {
 
     /// Checks every field; the error names the parameter, what was expected and what was found.
     pub fn validate(&self) -> Result<(), ParamError> {
-        fn check(
-            ok: bool,
-            parameter: String,
-            expected: &'static str,
-            actual: f64,
-        ) -> Result<(), ParamError> {
-            if ok {
-                Ok(())
-            } else {
-                Err(ParamError {
-                    parameter,
-                    expected,
-                    actual: format!("{actual}"),
-                })
-            }
-        }
-        let positive = |name: &str, x: f64| {
-            check(
-                x.is_finite() && x > 0.0,
-                name.to_string(),
-                "a finite value > 0",
-                x,
-            )
-        };
-        let non_negative = |name: &str, x: f64| {
-            check(
-                x.is_finite() && x >= 0.0,
-                name.to_string(),
-                "a finite value >= 0",
-                x,
-            )
-        };
+        self.validate_bodies()?;
+        self.validate_hydrodynamics()?;
+        self.validate_thrusters()?;
+        self.validate_joints_and_quadrature()
+    }
 
+    /// The water, gravity and the links' geometry, mass and buoyancy.
+    fn validate_bodies(&self) -> Result<(), ParamError> {
         positive("rho", self.rho)?;
         non_negative("gravity", self.gravity)?;
         positive("radius", self.radius)?;
@@ -211,7 +186,11 @@ impl Params {
             "cg_below_cb".to_string(),
             "a finite value with |z_g| < radius",
             self.cg_below_cb,
-        )?;
+        )
+    }
+
+    /// Added mass, drag and damping coefficients: none may be negative.
+    fn validate_hydrodynamics(&self) -> Result<(), ParamError> {
         non_negative("added_mass_axial", self.added_mass_axial)?;
         non_negative("added_mass_ca", self.added_mass_ca)?;
         non_negative("drag_cross_cd", self.drag_cross_cd)?;
@@ -219,7 +198,11 @@ impl Params {
         non_negative("skin_friction_cf", self.skin_friction_cf)?;
         non_negative("axial_form_cd", self.axial_form_cd)?;
         non_negative("roll_damping_quadratic", self.roll_damping_quadratic)?;
-        non_negative("roll_damping_linear", self.roll_damping_linear)?;
+        non_negative("roll_damping_linear", self.roll_damping_linear)
+    }
+
+    /// Each thruster's link, position and direction, then the force limit and the lag.
+    fn validate_thrusters(&self) -> Result<(), ParamError> {
         for (k, t) in self.thrusters.iter().enumerate() {
             check(
                 t.link < N_LINKS,
@@ -227,22 +210,8 @@ impl Params {
                 "a 0-based link index < 9",
                 t.link as f64,
             )?;
-            for (c, &x) in t.position.iter().enumerate() {
-                check(
-                    x.is_finite(),
-                    format!("thrusters[{k}].position[{c}]"),
-                    "a finite value",
-                    x,
-                )?;
-            }
-            for (c, &x) in t.direction.iter().enumerate() {
-                check(
-                    x.is_finite(),
-                    format!("thrusters[{k}].direction[{c}]"),
-                    "a finite value",
-                    x,
-                )?;
-            }
+            finite_elements(&format!("thrusters[{k}].position"), &t.position)?;
+            finite_elements(&format!("thrusters[{k}].direction"), &t.direction)?;
             let norm = t.direction.iter().map(|x| x * x).sum::<f64>().sqrt();
             check(
                 norm > 1e-12,
@@ -252,7 +221,11 @@ impl Params {
             )?;
         }
         positive("thrust_max", self.thrust_max)?;
-        non_negative("thruster_time_constant", self.thruster_time_constant)?;
+        non_negative("thruster_time_constant", self.thruster_time_constant)
+    }
+
+    /// The joint motors' torque limits and the drag quadrature.
+    fn validate_joints_and_quadrature(&self) -> Result<(), ParamError> {
         for (j, &m) in self.tau_q_max.iter().enumerate() {
             positive(&format!("tau_q_max[{j}]"), m)?;
         }
@@ -261,9 +234,52 @@ impl Params {
             "quadrature_points".to_string(),
             "an integer in 1..=8",
             self.quadrature_points as f64,
-        )?;
-        Ok(())
+        )
     }
+}
+
+/// `Ok` if `ok`, else the error naming `parameter`, what was `expected` and the `actual` value.
+fn check(
+    ok: bool,
+    parameter: String,
+    expected: &'static str,
+    actual: f64,
+) -> Result<(), ParamError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(ParamError {
+            parameter,
+            expected,
+            actual: format!("{actual}"),
+        })
+    }
+}
+
+fn positive(name: &str, x: f64) -> Result<(), ParamError> {
+    check(
+        x.is_finite() && x > 0.0,
+        name.to_string(),
+        "a finite value > 0",
+        x,
+    )
+}
+
+fn non_negative(name: &str, x: f64) -> Result<(), ParamError> {
+    check(
+        x.is_finite() && x >= 0.0,
+        name.to_string(),
+        "a finite value >= 0",
+        x,
+    )
+}
+
+/// Every element of `v` finite; the error names the element, `name[c]`.
+fn finite_elements(name: &str, v: &[f64]) -> Result<(), ParamError> {
+    for (c, &x) in v.iter().enumerate() {
+        check(x.is_finite(), format!("{name}[{c}]"), "a finite value", x)?;
+    }
+    Ok(())
 }
 
 /// A parameter that [`crate::Robot::new`] rejected.
