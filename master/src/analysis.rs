@@ -21,10 +21,19 @@
 //! its communication point on; so the criterion does not depend on the
 //! controller's own diagnostics. "Before settling" is t < t_s, "after
 //! settling" t >= t_s.
+//!
+//! Computed as the run goes ([`OnlineAnalysis`], a [`crate::cosim::Observer`]):
+//! t_s is the time of the last entry into the band, the after-settling
+//! maxima are running maxima restarted at every exit from it, everything
+//! else a running maximum, minimum or sum; so the memory does not grow with
+//! the run's length. [`analyse`] replays a recorded outcome through it.
+
+use std::collections::{HashMap, VecDeque};
 
 use nalgebra::{Rotation3, Vector3};
 
-use crate::cosim::RunOutcome;
+use crate::cosim::{Observer, RunOutcome, RunStart, replay};
+use crate::schedule::AppliedChange;
 use aiauv_system::{CONTROLLER, ParamValue};
 
 /// The paper's Table 3, kept with the scenario's other paper data.
@@ -91,13 +100,35 @@ pub struct ThrusterRow {
     pub max_applied: Option<f64>,
 }
 
+/// The end-effector around the last timed change (`--set-at`), applied at
+/// the communication point `at`.
+#[derive(Clone, Debug)]
+pub struct AroundChange {
+    pub at: f64,
+    /// Largest errors (position [m], orientation [rad]) over the rows with
+    /// at - [`LAST_WINDOW`] <= t <= at (the row at `at` is the last without
+    /// the change); None without end-effector errors.
+    pub before: Option<(f64, f64)>,
+    /// Largest errors over the rows with t >= at.
+    pub after: Option<(f64, f64)>,
+    /// The settling time counted from `at`: the first recorded time t >= at
+    /// from which the end-effector stays within the band to the end (`at`
+    /// itself if it never leaves it); None if it does not, or the run stopped
+    /// early.
+    pub t_s: Option<f64>,
+}
+
 #[derive(Clone, Debug)]
 pub struct Analysis {
     pub settling: Option<Settling>,
     pub errors: Vec<ErrorRow>,
     pub thrusters: Vec<ThrusterRow>,
-    /// End-effector errors per recorded row: (time, position, orientation).
-    pub ee_error: Vec<(f64, f64, f64)>,
+    /// Largest end-effector errors over the run (position, orientation; a
+    /// NaN counts as infinite); None when they are not known.
+    pub ee_max: Option<(f64, f64)>,
+    /// Around the last timed change, if every change was applied (None
+    /// without changes, or when the last one was never reached).
+    pub last_change: Option<AroundChange>,
 }
 
 impl Analysis {
@@ -107,67 +138,466 @@ impl Analysis {
             .map(|t| t.max_commanded.max(t.max_applied.unwrap_or(0.0)))
             .fold(0.0, f64::max)
     }
+}
 
-    /// The rows of `ee_error` with from <= t < to.
-    fn ee_window(&self, from: f64, to: f64) -> &[(f64, f64, f64)] {
-        let a = self.ee_error.partition_point(|e| e.0 < from);
-        let b = self.ee_error.partition_point(|e| e.0 < to);
-        &self.ee_error[a..b.max(a)]
+/// Length of the window before a change, and at the end of the run for the
+/// case's "last 5 s" metrics [s].
+pub const LAST_WINDOW: f64 = 5.0;
+
+/// |x| with NaN as infinity: a NaN is never a small value.
+pub(crate) fn abs_or_inf(x: f64) -> f64 {
+    if x.is_nan() { f64::INFINITY } else { x.abs() }
+}
+
+/// The running maxima of (position, orientation) errors, folded from (0, 0).
+fn fold_max(m: Option<(f64, f64)>, p: f64, a: f64) -> Option<(f64, f64)> {
+    let inf = |x: f64| if x.is_nan() { f64::INFINITY } else { x };
+    let (mp, ma) = m.unwrap_or((0.0, 0.0));
+    Some((mp.max(inf(p)), ma.max(inf(a))))
+}
+
+/// "The first time from which every sample stays in the band to the end",
+/// kept as the samples arrive: the time of the sample after the last one
+/// outside (the last entry into the band).
+#[derive(Clone, Copy, Debug, Default)]
+struct SettleTrack {
+    first: Option<f64>,
+    ever_out: bool,
+    last_out: bool,
+    entry: Option<f64>,
+}
+
+impl SettleTrack {
+    fn push(&mut self, t: f64, inside: bool) {
+        self.first.get_or_insert(t);
+        if inside {
+            if self.last_out {
+                self.entry = Some(t);
+            }
+        } else {
+            self.ever_out = true;
+            self.entry = None;
+        }
+        self.last_out = !inside;
     }
 
-    /// Largest end-effector position and orientation errors [m], [rad] over
-    /// the recorded rows with from <= t < to (a NaN counts as infinite);
-    /// None when no row is there.
-    pub fn ee_error_max(&self, from: f64, to: f64) -> Option<(f64, f64)> {
-        let w = self.ee_window(from, to);
-        let inf = |x: f64| if x.is_nan() { f64::INFINITY } else { x };
-        (!w.is_empty()).then(|| {
-            w.iter().fold((0.0f64, 0.0f64), |(p, a), e| {
-                (p.max(inf(e.1)), a.max(inf(e.2)))
-            })
-        })
-    }
-
-    /// The settling time counted from `from` on: the first recorded time
-    /// t >= from from which the end-effector stays within the band of the
-    /// analysis until the end of the run (`from` itself if it never leaves
-    /// it); None if it does not, or the run stopped early (`complete` false).
-    pub fn settle_time_from(&self, from: f64, complete: bool) -> Option<f64> {
-        let criterion = self.settling.as_ref()?.criterion;
-        settle_time(self.ee_window(from, f64::INFINITY), criterion, complete)
+    /// The first time if no sample left the band; None if the last one is
+    /// outside or the run was cut short (`complete` false).
+    fn t_s(&self, complete: bool) -> Option<f64> {
+        if !self.ever_out {
+            return self.first;
+        }
+        if self.last_out || !complete {
+            return None;
+        }
+        self.entry
     }
 }
 
-/// The first time of `ee_error` (time, position, orientation errors) from
-/// which every error stays within `criterion` to the end (a NaN counts as
-/// outside); None if the last sample is outside, or the run was cut short.
-fn settle_time(
-    ee_error: &[(f64, f64, f64)],
-    criterion: SettleCriterion,
-    complete: bool,
+/// Start value `name` of `component` as a number.
+fn start_real(
+    start_values: &HashMap<String, Vec<(String, ParamValue)>>,
+    component: &str,
+    name: &str,
 ) -> Option<f64> {
-    let (bp, ba) = (criterion.position, criterion.orientation);
-    // Scan back from the end for the last sample outside the band.
-    let outside = ee_error
-        .iter()
-        .rposition(|&(_, p, a)| !(p <= bp && a <= ba));
-    match outside {
-        None => ee_error.first().map(|e| e.0),
-        Some(i) if i + 1 < ee_error.len() && complete => Some(ee_error[i + 1].0),
-        _ => None,
-    }
-}
-
-fn start_real(o: &RunOutcome, component: &str, name: &str) -> Option<f64> {
-    o.start_values
+    start_values
         .get(component)?
         .iter()
         .find(|(n, _)| n == name)
-        .and_then(|(_, v)| match v {
-            ParamValue::Real(x) => Some(*x),
-            ParamValue::Integer(i) => Some(*i as f64),
-            ParamValue::Boolean(_) => None,
+        .and_then(|(_, v)| number(*v))
+}
+
+fn number(v: ParamValue) -> Option<f64> {
+    match v {
+        ParamValue::Real(x) => Some(x),
+        ParamValue::Integer(i) => Some(i as f64),
+        ParamValue::Boolean(_) => None,
+    }
+}
+
+/// Indices of the columns `name[1..=n]`, None if one is missing.
+pub(crate) fn columns_of(columns: &[String], name: &str, n: usize) -> Option<Vec<usize>> {
+    (1..=n)
+        .map(|k| {
+            let c = format!("{name}[{k}]");
+            columns.iter().position(|x| *x == c)
         })
+        .collect()
+}
+
+/// The end-effector's errors to the controller's set-point, row by row: the
+/// set-point is the start value, changed by a timed change from the step
+/// after its communication point on (the row at that point is the last
+/// without it).
+struct EeError {
+    /// Columns of ee_position[1..3], ee_euler[1..3].
+    pose: Vec<usize>,
+    /// Set-point position, then Euler angles.
+    sp: [f64; 6],
+    p_sp: Vector3<f64>,
+    r_sp: Rotation3<f64>,
+    /// Changes applied, not yet acting: (communication point, index in sp, value).
+    pending: VecDeque<(f64, usize, f64)>,
+}
+
+impl EeError {
+    fn new(run: &RunStart<'_>) -> Option<EeError> {
+        let name = |k: usize| setpoint_name(k);
+        let sp: Vec<f64> = (0..6)
+            .map(|k| start_real(run.start_values, CONTROLLER, &name(k)))
+            .collect::<Option<_>>()?;
+        let mut pose = columns_of(run.columns, "ee_position", 3)?;
+        pose.extend(columns_of(run.columns, "ee_euler", 3)?);
+        let sp: [f64; 6] = sp.try_into().ok()?;
+        Some(EeError {
+            pose,
+            p_sp: Vector3::new(sp[0], sp[1], sp[2]),
+            r_sp: rotation([sp[3], sp[4], sp[5]]),
+            sp,
+            pending: VecDeque::new(),
+        })
+    }
+
+    fn change(&mut self, c: &AppliedChange) {
+        if c.set.component != CONTROLLER {
+            return;
+        }
+        let (Some(at), Some(value)) = (c.applied_at, number(c.set.value)) else {
+            return;
+        };
+        if let Some(k) = (0..6).find(|&k| c.set.variable == setpoint_name(k)) {
+            self.pending.push_back((at, k, value));
+        }
+    }
+
+    /// (position error [m], orientation error [rad]) of one row.
+    fn error(&mut self, row: &[f64]) -> (f64, f64) {
+        let mut changed = false;
+        while let Some(&(at, k, x)) = self.pending.front()
+            && at < row[0]
+        {
+            self.sp[k] = x;
+            self.pending.pop_front();
+            changed = true;
+        }
+        if changed {
+            let sp = &self.sp;
+            self.p_sp = Vector3::new(sp[0], sp[1], sp[2]);
+            self.r_sp = rotation([sp[3], sp[4], sp[5]]);
+        }
+        let c = &self.pose;
+        let p = Vector3::new(row[c[0]], row[c[1]], row[c[2]]);
+        let rot = rotation([row[c[3]], row[c[4]], row[c[5]]]);
+        (
+            (self.p_sp - p).norm(),
+            rotation_angle(&(self.r_sp * rot.inverse())),
+        )
+    }
+}
+
+/// `ee_setpoint_position[1..3]` for k = 0..3, `ee_setpoint_euler[1..3]` for 3..6.
+fn setpoint_name(k: usize) -> String {
+    if k < 3 {
+        format!("ee_setpoint_position[{}]", k + 1)
+    } else {
+        format!("ee_setpoint_euler[{}]", k - 2)
+    }
+}
+
+/// One DOF of Table 3: the largest error before the current candidate for
+/// t_s (`before`) and since it (`segment`, restarted at every exit from the
+/// band), and the ranges of xi and xi_d.
+#[derive(Clone, Copy, Debug)]
+struct DofTrack {
+    before: f64,
+    segment: f64,
+    lo: f64,
+    hi: f64,
+    lo_d: f64,
+    hi_d: f64,
+}
+
+impl DofTrack {
+    const START: DofTrack = DofTrack {
+        before: 0.0,
+        segment: 0.0,
+        lo: f64::INFINITY,
+        hi: f64::NEG_INFINITY,
+        lo_d: f64::INFINITY,
+        hi_d: f64::NEG_INFINITY,
+    };
+
+    fn push(&mut self, x: f64, x_d: f64, inside: bool) {
+        let e = abs_or_inf(x - x_d);
+        if inside {
+            self.segment = self.segment.max(e);
+        } else {
+            self.before = self.before.max(self.segment).max(e);
+            self.segment = 0.0;
+        }
+        self.lo = self.lo.min(x);
+        self.hi = self.hi.max(x);
+        self.lo_d = self.lo_d.min(x_d);
+        self.hi_d = self.hi_d.max(x_d);
+    }
+
+    fn row(&self, paper: PaperRow, settled: bool) -> ErrorRow {
+        let (before, after) = if settled {
+            (self.before, Some(self.segment))
+        } else {
+            (self.before.max(self.segment), None)
+        };
+        ErrorRow {
+            paper,
+            before,
+            after,
+            range: self.hi - self.lo,
+            range_reference: self.hi_d - self.lo_d,
+        }
+    }
+}
+
+/// The columns the analysis needs.
+struct Cols {
+    xi: Vec<usize>,
+    xi_d: Vec<usize>,
+    thr: Vec<usize>,
+    applied: Option<Vec<usize>>,
+}
+
+impl Cols {
+    fn of(columns: &[String]) -> Result<Cols, String> {
+        let need = |name: &str, n: usize| {
+            columns_of(columns, name, n).ok_or_else(|| {
+                let k = (1..=n)
+                    .find(|k| !columns.contains(&format!("{name}[{k}]")))
+                    .unwrap_or(1);
+                format!("the run did not record {name}[{k}]")
+            })
+        };
+        Ok(Cols {
+            xi: need("xi", 14)?,
+            xi_d: need("xi_d", 14)?,
+            thr: need("tau_thr", 7)?,
+            applied: columns_of(columns, "thrust_applied", 7),
+        })
+    }
+}
+
+/// The end-effector from the last timed change on.
+#[derive(Clone, Debug)]
+struct ChangeTrack {
+    at: f64,
+    before: Option<(f64, f64)>,
+    after: Option<(f64, f64)>,
+    settle: SettleTrack,
+}
+
+/// The analysis computed as the run goes, in memory bounded by the
+/// [`LAST_WINDOW`] of end-effector errors kept when timed changes are due
+/// (none otherwise), whatever the run's length.
+pub struct OnlineAnalysis {
+    criterion: SettleCriterion,
+    cols: Result<Cols, String>,
+    ee: Option<EeError>,
+    rows: u64,
+    dofs: [DofTrack; 14],
+    thrusters: Vec<(f64, Option<f64>)>,
+    settle: SettleTrack,
+    /// First and last end-effector errors, and the run's largest.
+    first_ee: Option<(f64, f64)>,
+    last_ee: Option<(f64, f64, f64)>,
+    ee_max: Option<(f64, f64)>,
+    /// The end-effector errors (t, position, orientation) of the last
+    /// [`LAST_WINDOW`], kept when timed changes are due.
+    recent: Option<VecDeque<(f64, f64, f64)>>,
+    change: Option<ChangeTrack>,
+    planned: usize,
+    applied: usize,
+}
+
+impl OnlineAnalysis {
+    pub fn new(criterion: SettleCriterion) -> OnlineAnalysis {
+        OnlineAnalysis {
+            criterion,
+            cols: Err("the run did not start".into()),
+            ee: None,
+            rows: 0,
+            dofs: [DofTrack::START; 14],
+            thrusters: Vec::new(),
+            settle: SettleTrack::default(),
+            first_ee: None,
+            last_ee: None,
+            ee_max: None,
+            recent: None,
+            change: None,
+            planned: 0,
+            applied: 0,
+        }
+    }
+
+    fn inside(&self, p: f64, a: f64) -> bool {
+        p <= self.criterion.position && a <= self.criterion.orientation
+    }
+
+    /// Tracks one row's end-effector errors; returns whether they are in the band.
+    fn push_ee(&mut self, t: f64, p: f64, a: f64) -> bool {
+        let inside = self.inside(p, a);
+        self.first_ee.get_or_insert((p, a));
+        self.last_ee = Some((t, p, a));
+        self.ee_max = fold_max(self.ee_max, p, a);
+        self.settle.push(t, inside);
+        if let Some(c) = self.change.as_mut() {
+            c.after = fold_max(c.after, p, a);
+            c.settle.push(t, inside);
+        }
+        if let Some(r) = self.recent.as_mut() {
+            while r.front().is_some_and(|e| e.0 < t - LAST_WINDOW) {
+                r.pop_front();
+            }
+            r.push_back((t, p, a));
+        }
+        inside
+    }
+
+    /// The analysis at the end of the run; `complete` false when the run
+    /// stopped early (then it has not settled unless it never left the band).
+    pub fn finish(&self, complete: bool) -> Result<Analysis, String> {
+        if self.rows == 0 {
+            return Err("no samples were recorded".into());
+        }
+        self.cols.as_ref().map_err(Clone::clone)?;
+        let settling = self
+            .first_ee
+            .zip(self.last_ee)
+            .map(|((p0, a0), (_, pf, af))| Settling {
+                criterion: self.criterion,
+                initial_position: p0,
+                initial_orientation: a0,
+                final_position: pf,
+                final_orientation: af,
+                t_s: self.settle.t_s(complete),
+            });
+        let settled = settling.as_ref().is_some_and(|s| s.t_s.is_some());
+        let errors = TABLE3
+            .iter()
+            .zip(&self.dofs)
+            .map(|(paper, d)| d.row(*paper, settled))
+            .collect();
+        let thrusters = self
+            .thrusters
+            .iter()
+            .map(|&(c, a)| ThrusterRow {
+                max_commanded: c,
+                max_applied: a,
+            })
+            .collect();
+        let last_change = self
+            .change
+            .as_ref()
+            .filter(|_| self.applied == self.planned);
+        Ok(Analysis {
+            settling,
+            errors,
+            thrusters,
+            ee_max: self.ee_max,
+            last_change: last_change.map(|c| AroundChange {
+                at: c.at,
+                before: c.before,
+                after: c.after,
+                t_s: c.settle.t_s(complete),
+            }),
+        })
+    }
+}
+
+impl Observer for OnlineAnalysis {
+    fn start(&mut self, run: &RunStart<'_>) {
+        self.cols = Cols::of(run.columns);
+        self.ee = EeError::new(run);
+        self.planned = run.changes.len();
+        self.recent = (self.planned > 0 && self.ee.is_some()).then(VecDeque::new);
+        let applied = self.cols.as_ref().ok().map(|c| c.applied.is_some());
+        self.thrusters = vec![(0.0, applied.unwrap_or(false).then_some(0.0)); 7];
+    }
+
+    fn change(&mut self, c: &AppliedChange) {
+        if let Some(ee) = self.ee.as_mut() {
+            ee.change(c);
+        }
+        self.applied += 1;
+        let Some(at) = c.applied_at else { return };
+        // The row at the change's point is the last without it, and the
+        // first of the rows from it on.
+        let mut track = ChangeTrack {
+            at,
+            before: None,
+            after: None,
+            settle: SettleTrack::default(),
+        };
+        if let Some((t, p, a)) = self.last_ee {
+            track.before = self.recent.as_ref().and_then(|r| {
+                r.iter()
+                    .filter(|e| e.0 >= at - LAST_WINDOW)
+                    .fold(None, |m, e| fold_max(m, e.1, e.2))
+            });
+            track.after = fold_max(None, p, a);
+            track.settle.push(t, self.inside(p, a));
+        }
+        self.change = Some(track);
+    }
+
+    fn row(&mut self, row: &[f64]) {
+        self.rows += 1;
+        if self.cols.is_err() {
+            return;
+        }
+        let ee = self.ee.as_mut().map(|e| e.error(row));
+        let inside = ee.is_none_or(|(p, a)| self.push_ee(row[0], p, a));
+        let Ok(cols) = &self.cols else { return };
+        for (i, d) in self.dofs.iter_mut().enumerate() {
+            d.push(row[cols.xi[i]], row[cols.xi_d[i]], inside);
+        }
+        for (j, (c, a)) in self.thrusters.iter_mut().enumerate() {
+            *c = c.max(abs_or_inf(row[cols.thr[j]]));
+            if let (Some(m), Some(cols)) = (a.as_mut(), cols.applied.as_ref()) {
+                *m = m.max(abs_or_inf(row[cols[j]]));
+            }
+        }
+    }
+}
+
+/// Computes the analysis of a recorded outcome with the settling thresholds
+/// `criterion` (the same numbers as [`OnlineAnalysis`] during the run).
+pub fn analyse(o: &RunOutcome, criterion: SettleCriterion) -> Result<Analysis, String> {
+    let mut a = OnlineAnalysis::new(criterion);
+    replay(o, &mut a);
+    a.finish(o.failure.is_none())
+}
+
+/// The end-effector errors of a recorded outcome, row by row: (time,
+/// position [m], orientation [rad]); empty without the pose or the set-point.
+pub fn ee_errors(o: &RunOutcome) -> Vec<(f64, f64, f64)> {
+    struct Collect(Option<EeError>, Vec<(f64, f64, f64)>);
+    impl Observer for Collect {
+        fn start(&mut self, run: &RunStart<'_>) {
+            self.0 = EeError::new(run);
+        }
+        fn change(&mut self, c: &AppliedChange) {
+            if let Some(e) = self.0.as_mut() {
+                e.change(c);
+            }
+        }
+        fn row(&mut self, row: &[f64]) {
+            if let Some(e) = self.0.as_mut() {
+                let (p, a) = e.error(row);
+                self.1.push((row[0], p, a));
+            }
+        }
+    }
+    let mut c = Collect(None, Vec::new());
+    replay(o, &mut c);
+    c.1
 }
 
 fn rotation(e: [f64; 3]) -> Rotation3<f64> {
@@ -175,174 +605,30 @@ fn rotation(e: [f64; 3]) -> Rotation3<f64> {
     Rotation3::from_euler_angles(e[0], e[1], e[2])
 }
 
-/// Computes the analysis with the settling thresholds `criterion`.
-pub fn analyse(o: &RunOutcome, criterion: SettleCriterion) -> Result<Analysis, String> {
-    let rows = o.rows();
-    if rows == 0 {
-        return Err("no samples were recorded".into());
-    }
-    let col = |name: &str| {
-        o.column(name)
-            .ok_or_else(|| format!("the run did not record {name}"))
-    };
-    let xi: Vec<usize> = (1..=14)
-        .map(|i| col(&format!("xi[{i}]")))
-        .collect::<Result<_, _>>()?;
-    let xi_d: Vec<usize> = (1..=14)
-        .map(|i| col(&format!("xi_d[{i}]")))
-        .collect::<Result<_, _>>()?;
-    let time = |r: usize| o.row(r)[0];
+/// Largest end-effector errors (position, orientation) over the rows of
+/// `ee` ([`ee_errors`]) with from <= t < to (a NaN counts as infinite);
+/// None when no row is there.
+pub fn ee_error_max(ee: &[(f64, f64, f64)], from: f64, to: f64) -> Option<(f64, f64)> {
+    ee.iter()
+        .filter(|e| e.0 >= from && e.0 < to)
+        .fold(None, |m, e| fold_max(m, e.1, e.2))
+}
 
-    // End-effector error from the plant's pose and the controller's set-point.
-    let mut ee_error = Vec::with_capacity(rows);
-    let sp_p: Option<Vec<f64>> = (1..=3)
-        .map(|k| start_real(o, CONTROLLER, &format!("ee_setpoint_position[{k}]")))
-        .collect();
-    let sp_e: Option<Vec<f64>> = (1..=3)
-        .map(|k| start_real(o, CONTROLLER, &format!("ee_setpoint_euler[{k}]")))
-        .collect();
-    let ee_p: Option<Vec<usize>> = (1..=3)
-        .map(|k| o.column(&format!("ee_position[{k}]")))
-        .collect();
-    let ee_e: Option<Vec<usize>> = (1..=3)
-        .map(|k| o.column(&format!("ee_euler[{k}]")))
-        .collect();
-    if let (Some(mut sp_p), Some(mut sp_e), Some(ee_p), Some(ee_e)) = (sp_p, sp_e, ee_p, ee_e) {
-        // Timed changes of the set-point (`--set-at T:controller.ee_setpoint_*`)
-        // in the order applied: each acts from the step after its
-        // communication point, so the row at that point is the last without it.
-        let mut changes: Vec<(f64, usize, f64)> = o
-            .changes
-            .iter()
-            .filter(|c| c.set.component == CONTROLLER)
-            .filter_map(|c| {
-                let at = c.applied_at?;
-                let value = match c.set.value {
-                    ParamValue::Real(x) => x,
-                    ParamValue::Integer(i) => i as f64,
-                    ParamValue::Boolean(_) => return None,
-                };
-                (1..=3).find_map(|k| {
-                    if c.set.variable == format!("ee_setpoint_position[{k}]") {
-                        Some((at, k - 1, value))
-                    } else if c.set.variable == format!("ee_setpoint_euler[{k}]") {
-                        Some((at, k + 2, value))
-                    } else {
-                        None
-                    }
-                })
-            })
-            .collect();
-        changes.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut next = 0;
-        let mut p_sp = Vector3::new(sp_p[0], sp_p[1], sp_p[2]);
-        let mut r_sp = rotation([sp_e[0], sp_e[1], sp_e[2]]);
-        for r in 0..rows {
-            let row = o.row(r);
-            let mut changed = false;
-            while next < changes.len() && changes[next].0 < row[0] {
-                let (_, k, x) = changes[next];
-                if k < 3 {
-                    sp_p[k] = x;
-                } else {
-                    sp_e[k - 3] = x;
-                }
-                next += 1;
-                changed = true;
-            }
-            if changed {
-                p_sp = Vector3::new(sp_p[0], sp_p[1], sp_p[2]);
-                r_sp = rotation([sp_e[0], sp_e[1], sp_e[2]]);
-            }
-            let p = Vector3::new(row[ee_p[0]], row[ee_p[1]], row[ee_p[2]]);
-            let rot = rotation([row[ee_e[0]], row[ee_e[1]], row[ee_e[2]]]);
-            ee_error.push((
-                row[0],
-                (p_sp - p).norm(),
-                rotation_angle(&(r_sp * rot.inverse())),
-            ));
-        }
+/// The settling time counted from `from` over the rows of `ee`: the first
+/// time t >= from from which the errors stay within `criterion` to the end
+/// (`from`'s row if they never leave it); None if they do not, or the run
+/// stopped early (`complete` false).
+pub fn settle_time_from(
+    ee: &[(f64, f64, f64)],
+    from: f64,
+    criterion: SettleCriterion,
+    complete: bool,
+) -> Option<f64> {
+    let mut s = SettleTrack::default();
+    for &(t, p, a) in ee.iter().filter(|e| e.0 >= from) {
+        s.push(t, p <= criterion.position && a <= criterion.orientation);
     }
-
-    let settling = (!ee_error.is_empty()).then(|| {
-        let (_, p0, a0) = ee_error[0];
-        let (_, pf, af) = *ee_error.last().expect("non-empty");
-        let t_s = settle_time(&ee_error, criterion, o.failure.is_none());
-        Settling {
-            criterion,
-            initial_position: p0,
-            initial_orientation: a0,
-            final_position: pf,
-            final_orientation: af,
-            t_s,
-        }
-    });
-    let t_s = settling.as_ref().and_then(|s| s.t_s);
-
-    let mut errors = Vec::new();
-    for (i, paper) in TABLE3.iter().enumerate() {
-        let (mut before, mut after) = (0.0f64, None::<f64>);
-        let (mut lo, mut hi, mut lo_d, mut hi_d) = (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for r in 0..rows {
-            let row = o.row(r);
-            let e = (row[xi[i]] - row[xi_d[i]]).abs();
-            // NaN counts as an infinite error, never as a small one.
-            let e = if e.is_nan() { f64::INFINITY } else { e };
-            match t_s {
-                Some(ts) if time(r) >= ts => after = Some(after.unwrap_or(0.0).max(e)),
-                _ => before = before.max(e),
-            }
-            lo = lo.min(row[xi[i]]);
-            hi = hi.max(row[xi[i]]);
-            lo_d = lo_d.min(row[xi_d[i]]);
-            hi_d = hi_d.max(row[xi_d[i]]);
-        }
-        errors.push(ErrorRow {
-            paper: *paper,
-            before,
-            after,
-            range: hi - lo,
-            range_reference: hi_d - lo_d,
-        });
-    }
-
-    let mut thrusters = Vec::new();
-    for j in 1..=7 {
-        let c = col(&format!("tau_thr[{j}]"))?;
-        let a = o.column(&format!("thrust_applied[{j}]"));
-        let mut max_c = 0.0f64;
-        let mut max_a = a.map(|_| 0.0f64);
-        for r in 0..rows {
-            let row = o.row(r);
-            max_c = max_c.max(if row[c].is_nan() {
-                f64::INFINITY
-            } else {
-                row[c].abs()
-            });
-            if let (Some(a), Some(m)) = (a, max_a.as_mut()) {
-                *m = m.max(if row[a].is_nan() {
-                    f64::INFINITY
-                } else {
-                    row[a].abs()
-                });
-            }
-        }
-        thrusters.push(ThrusterRow {
-            max_commanded: max_c,
-            max_applied: max_a,
-        });
-    }
-    Ok(Analysis {
-        settling,
-        errors,
-        thrusters,
-        ee_error,
-    })
+    s.t_s(complete)
 }
 
 /// The angle of a rotation [rad], 0..pi. nalgebra's `angle()` is

@@ -2,7 +2,9 @@
 //! no CSV and no figures and prints these metrics as one JSON object (the
 //! robustness-study runner in `study/` runs one such process per case).
 //!
-//! Everything but the wall times is a function of the recorded doubles, so
+//! Computed as the run goes ([`CaseStats`] and the online analysis), so a
+//! case's memory does not grow with its length. Everything but the wall
+//! times is a function of the recorded doubles, so
 //! the same case gives the same JSON text run to run, bit for bit (floats in
 //! Rust's shortest round-trip form; a non-finite value is `null`).
 //!
@@ -27,14 +29,13 @@
 //!   `t_s_after_last_change`, the first time >= t_c from which the
 //!   end-effector stays within the settling band to the end.
 
+use std::collections::VecDeque;
 use std::fmt::Write as _;
 
-use crate::analysis::{Analysis, TABLE3};
-use crate::cosim::RunOutcome;
+pub use crate::analysis::LAST_WINDOW;
+use crate::analysis::{Analysis, Settling, TABLE3, abs_or_inf, columns_of};
+use crate::cosim::{Observer, RunOutcome, RunStart};
 use crate::error::MasterError;
-
-/// Length of the window at the end of the run for the "last 5 s" metrics [s].
-pub const LAST_WINDOW: f64 = 5.0;
 
 /// Wall-clock times of a case [s] (the only numbers that vary run to run).
 #[derive(Clone, Copy, Debug, Default)]
@@ -128,40 +129,153 @@ fn array(values: &[f64]) -> String {
     format!("[{}]", v.join(", "))
 }
 
-/// Columns `name[1..=n]` of the outcome, or None if one is missing.
-fn columns(o: &RunOutcome, name: &str, n: usize) -> Option<Vec<usize>> {
-    (1..=n).map(|k| o.column(&format!("{name}[{k}]"))).collect()
+/// The commanded thrusts of one row: (time, tau_thr[1..7]).
+type ThrustRow = (f64, [f64; 7]);
+
+/// The case's own metrics, computed as the run goes: sums and maxima, and
+/// the commanded thrusts of the last [`LAST_WINDOW`] (a ring buffer), so the
+/// memory does not grow with the run's length.
+#[derive(Debug, Default)]
+pub struct CaseStats {
+    step: f64,
+    xi: Option<(Vec<usize>, Vec<usize>)>,
+    tau_q: Option<Vec<usize>>,
+    thr: Option<Vec<usize>>,
+    /// `thrust_applied`, else the commanded thrust.
+    applied: Vec<usize>,
+    rows: u64,
+    squares: [f64; 14],
+    max_tau_q: f64,
+    first: Option<f64>,
+    prev: Option<ThrustRow>,
+    tv: f64,
+    energy: f64,
+    recent: VecDeque<ThrustRow>,
 }
 
-/// |x| with NaN as infinity: a NaN is never a small value.
-fn abs(x: f64) -> f64 {
-    if x.is_nan() { f64::INFINITY } else { x.abs() }
+/// The case's metrics at the end of the run.
+#[derive(Clone, Debug, Default)]
+pub struct CaseMetrics {
+    /// RMS of xi_i - xi_d,i per DOF over every recorded row.
+    pub rms: Vec<Option<f64>>,
+    pub max_joint_torque: Option<f64>,
+    pub thrust_tv_run: Option<f64>,
+    pub thrust_tv_last: Option<f64>,
+    pub thrust_p2p_last: Option<f64>,
+    pub thrust_energy: Option<f64>,
 }
 
-/// The thrust metrics over rows `from..rows` of the columns `cols`:
-/// (total variation per second, largest peak-to-peak of one thruster).
-fn thrust_window(o: &RunOutcome, cols: &[usize], from: usize) -> (Option<f64>, Option<f64>) {
-    let rows = o.rows();
-    if rows < from + 2 {
+impl CaseStats {
+    pub fn new() -> CaseStats {
+        CaseStats::default()
+    }
+
+    /// The metrics of the rows seen.
+    pub fn finish(&self) -> CaseMetrics {
+        let rms = match &self.xi {
+            Some(_) if self.rows > 0 => self
+                .squares
+                .iter()
+                .map(|s| Some((s / self.rows as f64).sqrt()))
+                .collect(),
+            _ => vec![None; 14],
+        };
+        let mut m = CaseMetrics {
+            rms,
+            max_joint_torque: self.tau_q.as_ref().map(|_| self.max_tau_q),
+            ..CaseMetrics::default()
+        };
+        if let (Some(_), Some(first), Some((t_end, _))) = (&self.thr, self.first, self.prev)
+            && self.rows > 1
+        {
+            m.thrust_tv_run = Some(self.tv / (t_end - first));
+            let from = t_end - LAST_WINDOW - 1e-9 * self.step;
+            let start = self.recent.iter().position(|r| r.0 >= from).unwrap_or(0);
+            (m.thrust_tv_last, m.thrust_p2p_last) = thrust_window(self.recent.range(start..));
+            m.thrust_energy = Some(self.energy);
+        }
+        m
+    }
+}
+
+/// The thrust metrics over `rows`: (total variation per second, largest
+/// peak-to-peak of one thruster); None for fewer than two rows.
+fn thrust_window<'a>(
+    rows: impl ExactSizeIterator<Item = &'a ThrustRow> + Clone,
+) -> (Option<f64>, Option<f64>) {
+    if rows.len() < 2 {
         return (None, None);
     }
-    let span = o.row(rows - 1)[0] - o.row(from)[0];
-    let mut tv = 0.0;
-    for r in from + 1..rows {
-        let (a, b) = (o.row(r - 1), o.row(r));
-        tv += cols.iter().map(|&c| abs(b[c] - a[c])).sum::<f64>();
-    }
-    let mut p2p = 0.0f64;
-    for &c in cols {
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for r in from..rows {
-            let x = o.row(r)[c];
-            lo = lo.min(x);
-            hi = hi.max(x);
+    let (mut tv, mut prev) = (0.0, None::<&ThrustRow>);
+    let (mut lo, mut hi) = ([f64::INFINITY; 7], [f64::NEG_INFINITY; 7]);
+    let (mut first, mut last) = (0.0, 0.0);
+    for r in rows {
+        match prev {
+            Some(p) => tv += variation(&p.1, &r.1),
+            None => first = r.0,
         }
-        p2p = p2p.max(hi - lo);
+        for c in 0..7 {
+            lo[c] = lo[c].min(r.1[c]);
+            hi[c] = hi[c].max(r.1[c]);
+        }
+        (last, prev) = (r.0, Some(r));
     }
-    (Some(tv / span), Some(p2p))
+    let p2p = (0..7).fold(0.0f64, |m, c| m.max(hi[c] - lo[c]));
+    (Some(tv / (last - first)), Some(p2p))
+}
+
+/// sum_j |F_j(b) - F_j(a)| (a NaN as infinity).
+fn variation(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    (0..7).map(|c| abs_or_inf(b[c] - a[c])).sum::<f64>()
+}
+
+impl Observer for CaseStats {
+    fn start(&mut self, run: &RunStart<'_>) {
+        let cols = |name: &str, n: usize| columns_of(run.columns, name, n);
+        self.step = run.step;
+        self.xi = cols("xi", 14).zip(cols("xi_d", 14));
+        self.tau_q = cols("tau_q", 8);
+        self.thr = cols("tau_thr", 7);
+        if let Some(thr) = &self.thr {
+            self.applied = cols("thrust_applied", 7).unwrap_or_else(|| thr.clone());
+        }
+        let window = (LAST_WINDOW / run.step).ceil() as usize + 2;
+        self.recent = VecDeque::with_capacity(window.min(run.rows()));
+    }
+
+    fn row(&mut self, row: &[f64]) {
+        self.rows += 1;
+        if let Some((xi, xd)) = &self.xi {
+            for i in 0..14 {
+                let e = row[xi[i]] - row[xd[i]];
+                self.squares[i] += e * e;
+            }
+        }
+        if let Some(c) = &self.tau_q {
+            self.max_tau_q = c
+                .iter()
+                .fold(self.max_tau_q, |m, &k| m.max(abs_or_inf(row[k])));
+        }
+        let Some(thr) = &self.thr else { return };
+        let t = row[0];
+        let now: ThrustRow = (t, std::array::from_fn(|j| row[thr[j]]));
+        self.first.get_or_insert(t);
+        if let Some((t_prev, f)) = self.prev {
+            self.tv += variation(&f, &now.1);
+            let applied = self
+                .applied
+                .iter()
+                .map(|&c| abs_or_inf(row[c]))
+                .sum::<f64>();
+            self.energy += (t - t_prev) * applied;
+        }
+        self.prev = Some(now);
+        let from = t - LAST_WINDOW - 1e-9 * self.step;
+        while self.recent.front().is_some_and(|r| r.0 < from) {
+            self.recent.pop_front();
+        }
+        self.recent.push_back(now);
+    }
 }
 
 /// The case's metrics as a JSON object. `error` is a failure before the
@@ -169,11 +283,49 @@ fn thrust_window(o: &RunOutcome, cols: &[usize], from: usize) -> (Option<f64>, O
 pub fn case_json(
     o: Option<&RunOutcome>,
     a: Option<&Analysis>,
+    m: Option<&CaseMetrics>,
     error: Option<&MasterError>,
     wall: CaseWall,
 ) -> String {
     let mut j = Json::new();
     j.raw("schema", "1");
+    run_json(&mut j, o, a, error);
+    table3_json(&mut j, a, m);
+    let settling = a.and_then(|a| a.settling.as_ref());
+    let ee: [(&str, fn(&Settling) -> f64); 4] = [
+        ("initial_ee_position_error", |s| s.initial_position),
+        ("initial_ee_orientation_error", |s| s.initial_orientation),
+        ("final_ee_position_error", |s| s.final_position),
+        ("final_ee_orientation_error", |s| s.final_orientation),
+    ];
+    for (key, value) in ee {
+        j.num(key, settling.map(value));
+    }
+    j.ee_max("", a.and_then(|a| a.ee_max));
+    j.num("max_thrust", a.map(|a| a.max_thrust()));
+    j.num("max_joint_torque", m.and_then(|m| m.max_joint_torque));
+    j.num("thrust_tv_run", m.and_then(|m| m.thrust_tv_run));
+    j.num("thrust_tv_last5", m.and_then(|m| m.thrust_tv_last));
+    j.num("thrust_p2p_last5", m.and_then(|m| m.thrust_p2p_last));
+    j.num("thrust_energy", m.and_then(|m| m.thrust_energy));
+    setpoint_json(&mut j, o);
+    changes_json(&mut j, o, a);
+    let warnings: Vec<String> = o
+        .map(|o| o.warnings.iter().map(|w| string(w)).collect())
+        .unwrap_or_default();
+    j.raw("warnings", &format!("[{}]", warnings.join(", ")));
+    j.num("wall_time", Some(wall.total));
+    j.num("loop_time", o.map(|o| o.timing.lp.as_secs_f64()));
+    j.finish()
+}
+
+/// How the run went: failure, settling, steps and times.
+fn run_json(
+    j: &mut Json,
+    o: Option<&RunOutcome>,
+    a: Option<&Analysis>,
+    error: Option<&MasterError>,
+) {
     let failure = error.or(o.and_then(|o| o.failure.as_ref()));
     j.raw("failed", if failure.is_some() { "true" } else { "false" });
     j.raw(
@@ -185,8 +337,7 @@ pub fn case_json(
         _ => o.map_or(f64::NAN, |o| o.start + o.steps_done as f64 * o.step),
     });
     j.num("failure_time", t_fail);
-    let settling = a.and_then(|a| a.settling.as_ref());
-    let t_s = settling.and_then(|s| s.t_s);
+    let t_s = a.and_then(|a| a.settling.as_ref()).and_then(|s| s.t_s);
     j.raw("settled", if t_s.is_some() { "true" } else { "false" });
     j.num("t_s", t_s);
     j.raw("steps", &o.map_or("0".into(), |o| o.steps_done.to_string()));
@@ -196,11 +347,15 @@ pub fn case_json(
     );
     j.num("step", o.map(|o| o.step));
     j.num("stop", o.map(|o| o.stop));
+    // The last row is at the last communication point reached.
     j.num(
         "end_time",
-        o.filter(|o| o.rows() > 0).map(|o| o.row(o.rows() - 1)[0]),
+        o.map(|o| o.start + o.steps_done as f64 * o.step),
     );
+}
 
+/// Table 3's maxima and the RMS error, per DOF.
+fn table3_json(j: &mut Json, a: Option<&Analysis>, m: Option<&CaseMetrics>) {
     let errors = a.map(|a| a.errors.as_slice()).unwrap_or(&[]);
     let get = |f: &dyn Fn(&crate::analysis::ErrorRow) -> Option<f64>| -> Vec<Option<f64>> {
         (0..14).map(|i| errors.get(i).and_then(f)).collect()
@@ -208,86 +363,12 @@ pub fn case_json(
     j.per_dof("after_max", get(&|e| e.after).into_iter());
     j.per_dof("after_ratio", get(&|e| e.ratio_after()).into_iter());
     j.per_dof("before_max", get(&|e| Some(e.before)).into_iter());
+    let rms = (0..14).map(|i| m.and_then(|m| m.rms.get(i).copied().flatten()));
+    j.per_dof("rms_error", rms);
+}
 
-    // RMS tracking error per DOF over every recorded row.
-    let rms: Vec<Option<f64>> = match (
-        o,
-        o.and_then(|o| columns(o, "xi", 14)),
-        o.and_then(|o| columns(o, "xi_d", 14)),
-    ) {
-        (Some(o), Some(xi), Some(xd)) if o.rows() > 0 => (0..14)
-            .map(|i| {
-                let sum: f64 = (0..o.rows())
-                    .map(|r| {
-                        let row = o.row(r);
-                        let e = row[xi[i]] - row[xd[i]];
-                        e * e
-                    })
-                    .sum();
-                Some((sum / o.rows() as f64).sqrt())
-            })
-            .collect(),
-        _ => vec![None; 14],
-    };
-    j.per_dof("rms_error", rms.into_iter());
-
-    j.num(
-        "initial_ee_position_error",
-        settling.map(|s| s.initial_position),
-    );
-    j.num(
-        "initial_ee_orientation_error",
-        settling.map(|s| s.initial_orientation),
-    );
-    j.num(
-        "final_ee_position_error",
-        settling.map(|s| s.final_position),
-    );
-    j.num(
-        "final_ee_orientation_error",
-        settling.map(|s| s.final_orientation),
-    );
-    j.ee_max(
-        "",
-        a.and_then(|a| a.ee_error_max(f64::NEG_INFINITY, f64::INFINITY)),
-    );
-    j.num("max_thrust", a.map(|a| a.max_thrust()));
-
-    let thr = o.and_then(|o| columns(o, "tau_thr", 7));
-    let max_tau_q = o.and_then(|o| {
-        let c = columns(o, "tau_q", 8)?;
-        Some(
-            (0..o.rows())
-                .flat_map(|r| c.iter().map(move |&k| abs(o.row(r)[k])))
-                .fold(0.0, f64::max),
-        )
-    });
-    j.num("max_joint_torque", max_tau_q);
-    let (mut tv_run, mut tv_last, mut p2p_last, mut energy) = (None, None, None, None);
-    if let (Some(o), Some(thr)) = (o, thr.as_ref())
-        && o.rows() > 1
-    {
-        tv_run = thrust_window(o, thr, 0).0;
-        let t_end = o.row(o.rows() - 1)[0];
-        let from = (0..o.rows())
-            .find(|&r| o.row(r)[0] >= t_end - LAST_WINDOW - 1e-9 * o.step)
-            .unwrap_or(0);
-        (tv_last, p2p_last) = thrust_window(o, thr, from);
-        let applied = columns(o, "thrust_applied", 7).unwrap_or_else(|| thr.clone());
-        energy = Some(
-            (1..o.rows())
-                .map(|r| {
-                    let dt = o.row(r)[0] - o.row(r - 1)[0];
-                    dt * applied.iter().map(|&c| abs(o.row(r)[c])).sum::<f64>()
-                })
-                .sum(),
-        );
-    }
-    j.num("thrust_tv_run", tv_run);
-    j.num("thrust_tv_last5", tv_last);
-    j.num("thrust_p2p_last5", p2p_last);
-    j.num("thrust_energy", energy);
-
+/// The controller's set-point as run and the start pose it was offset from.
+fn setpoint_json(j: &mut Json, o: Option<&RunOutcome>) {
     let sp: Option<Vec<f64>> = o.and_then(|o| {
         let list = o.start_values.get(aiauv_system::CONTROLLER)?;
         let find = |n: String| {
@@ -310,21 +391,11 @@ pub fn case_json(
         &o.and_then(|o| o.ee_start)
             .map_or("null".into(), |v| array(&v)),
     );
-    changes_json(&mut j, o, a);
-    let warnings: Vec<String> = o
-        .map(|o| o.warnings.iter().map(|w| string(w)).collect())
-        .unwrap_or_default();
-    j.raw("warnings", &format!("[{}]", warnings.join(", ")));
-    j.num("wall_time", Some(wall.total));
-    j.num("loop_time", o.map(|o| o.timing.lp.as_secs_f64()));
-    j.finish()
 }
 
 /// The timed changes (`--set-at`) as run, and the end-effector around the
-/// last one applied at t_c: its largest errors over the 5 s up to t_c (the
-/// row at t_c included: the change acts from the step after it) and from t_c
-/// on, and the settling time counted from t_c (t_c itself if it stays in the
-/// band). All null without a change.
+/// last one applied at t_c ([`crate::analysis::AroundChange`]). All null
+/// without a change.
 fn changes_json(j: &mut Json, o: Option<&RunOutcome>, a: Option<&Analysis>) {
     let changes = o.map(|o| o.changes.as_slice()).unwrap_or(&[]);
     let list: Vec<String> = changes
@@ -346,15 +417,12 @@ fn changes_json(j: &mut Json, o: Option<&RunOutcome>, a: Option<&Analysis>) {
     j.raw("set_at", &format!("[{}]", list.join(", ")));
     let last = changes.last().and_then(|c| c.applied_at);
     j.num("last_change_time", last);
-    let around = a.zip(last).zip(o);
-    let before = around.and_then(|((a, t), o)| a.ee_error_max(t - LAST_WINDOW, t + 0.5 * o.step));
-    let after = around.and_then(|((a, t), _)| a.ee_error_max(t, f64::INFINITY));
-    j.ee_max("_before_last_change", before);
-    j.ee_max("_after_last_change", after);
-    j.num(
-        "t_s_after_last_change",
-        around.and_then(|((a, t), o)| a.settle_time_from(t, o.failure.is_none())),
-    );
+    let around = a
+        .and_then(|a| a.last_change.as_ref())
+        .filter(|_| last.is_some());
+    j.ee_max("_before_last_change", around.and_then(|c| c.before));
+    j.ee_max("_after_last_change", around.and_then(|c| c.after));
+    j.num("t_s_after_last_change", around.and_then(|c| c.t_s));
 }
 
 #[cfg(test)]

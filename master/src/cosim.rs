@@ -37,8 +37,11 @@
 //! .ssd order, read with one fmi2GetReal per component. The row at t_{k+1}
 //! holds the plant's state at t_{k+1}, the controller's outputs after its step
 //! to t_{k+1} (its reference xi_d(t_{k+1})), and tau_thr/tau_q as they were
-//! applied over [t_k, t_{k+1}]. All rows stay in memory (preallocated, so the
-//! loop does not allocate); a failed run keeps the rows it reached.
+//! applied over [t_k, t_{k+1}]. Each row goes to the run's [`Observer`]s as
+//! it is read (the CSV writer, the online analysis, the figures' decimated
+//! record), so a run of any length needs the same memory; [`run`] keeps
+//! every row in memory instead (preallocated, so the loop does not allocate).
+//! A failed run delivers the rows it reached.
 //!
 //! Time is t_k = start + k h (no accumulated sum), so the last communication
 //! point is the stop time to within one rounding.
@@ -107,6 +110,8 @@ pub struct RunOptions {
     pub ee_offset: Option<[f64; 6]>,
     /// Print the set-up warnings on stderr (they are in the outcome either way).
     pub print_warnings: bool,
+    /// Keep the wall time of every doStep ([`Timing::latencies`]).
+    pub record_latencies: bool,
 }
 
 /// The master's stepping order.
@@ -134,6 +139,7 @@ impl RunOptions {
             ordering: Ordering::GaussSeidel,
             ee_offset: None,
             print_warnings: true,
+            record_latencies: false,
         }
     }
 }
@@ -149,6 +155,9 @@ pub struct Timing {
     pub lp: Duration,
     /// Per component: time inside its doStep/get/set calls during the loop.
     pub slaves: Vec<(String, SlaveTiming)>,
+    /// Per component, with [`RunOptions::record_latencies`]: the wall time
+    /// of each doStep [ns].
+    pub latencies: Vec<(String, Vec<u32>)>,
 }
 
 impl Timing {
@@ -169,7 +178,8 @@ pub struct RunOutcome {
     pub system: SystemDescription,
     /// Column names: `time`, then the recorded outputs.
     pub columns: Vec<String>,
-    /// Row-major samples, `columns.len()` values per row.
+    /// Row-major samples, `columns.len()` values per row (empty when the
+    /// rows went to observers only, [`run_observed`]).
     pub data: Vec<f64>,
     pub step: f64,
     pub start: f64,
@@ -211,6 +221,77 @@ impl RunOutcome {
     pub fn real_time_factor(&self) -> f64 {
         let simulated = self.steps_done as f64 * self.step;
         simulated / self.timing.lp.as_secs_f64().max(1e-12)
+    }
+}
+
+/// What an [`Observer`] learns before the first row.
+#[derive(Clone, Copy, Debug)]
+pub struct RunStart<'a> {
+    /// Column names: `time`, then the recorded outputs.
+    pub columns: &'a [String],
+    /// Start values of every component as finally set.
+    pub start_values: &'a HashMap<String, Vec<(String, ParamValue)>>,
+    /// The timed changes in time order, none applied yet.
+    pub changes: &'a [AppliedChange],
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+}
+
+impl RunStart<'_> {
+    /// Rows of the complete run: one after initialisation, one per step.
+    pub fn rows(&self) -> usize {
+        ((self.stop - self.start) / self.step).round() as usize + 1
+    }
+}
+
+/// Receives the run as it goes: rows are not kept unless an observer keeps them.
+pub trait Observer {
+    /// Once, before the first row.
+    fn start(&mut self, run: &RunStart<'_>);
+    /// A timed change, applied at its communication point: after the row
+    /// there, which is the last without it.
+    fn change(&mut self, _change: &AppliedChange) {}
+    /// One recorded row: time, then the recorded outputs.
+    fn row(&mut self, row: &[f64]);
+}
+
+/// Keeps every row (row-major), preallocated for the whole run.
+#[derive(Debug, Default)]
+pub struct KeepRows {
+    pub data: Vec<f64>,
+}
+
+impl Observer for KeepRows {
+    fn start(&mut self, run: &RunStart<'_>) {
+        self.data.reserve(run.rows() * run.columns.len());
+    }
+    fn row(&mut self, row: &[f64]) {
+        self.data.extend_from_slice(row);
+    }
+}
+
+/// Feeds a recorded outcome to `observer` as the run fed it: each row, then
+/// the timed changes applied at its communication point.
+pub fn replay(o: &RunOutcome, observer: &mut dyn Observer) {
+    observer.start(&RunStart {
+        columns: &o.columns,
+        start_values: &o.start_values,
+        changes: &o.changes,
+        start: o.start,
+        stop: o.stop,
+        step: o.step,
+    });
+    let mut next = 0;
+    for r in 0..o.rows() {
+        let row = o.row(r);
+        observer.row(row);
+        while let Some(c) = o.changes.get(next)
+            && c.applied_at.is_some_and(|t| t <= row[0])
+        {
+            observer.change(c);
+            next += 1;
+        }
     }
 }
 
@@ -393,16 +474,47 @@ fn step_once(
 
 /// What the stepping loop gives back.
 struct Stepped {
-    data: Vec<f64>,
     steps_done: u64,
     failure: Option<MasterError>,
     lp: Duration,
 }
 
+/// Reads the row at `t` and hands it to every observer.
+fn observe_row(
+    recording: &Recording,
+    slaves: &mut [Slave],
+    row: &mut [f64],
+    t: f64,
+    observers: &mut [&mut dyn Observer],
+) -> Result<(), MasterError> {
+    record(recording, slaves, row, t)?;
+    for o in observers.iter_mut() {
+        o.row(row);
+    }
+    Ok(())
+}
+
+/// Applies the timed changes due at `t` and tells every observer.
+fn apply_changes(
+    schedule: &mut Schedule,
+    slaves: &mut [Slave],
+    span: Span,
+    k: u64,
+    observers: &mut [&mut dyn Observer],
+) -> Result<(), MasterError> {
+    for c in schedule.apply_due(slaves, span.t(k), span.h)? {
+        for o in observers.iter_mut() {
+            o.change(c);
+        }
+    }
+    Ok(())
+}
+
 /// Steps to the stop time, recording a row after initialisation and after
-/// every step; a failed step ends the loop and keeps the rows reached. The
-/// timed changes due at a communication point are applied first, before the
-/// ordering's exchange, so both orderings apply them at the same point.
+/// every step; a failed step ends the loop, the observers having had the
+/// rows reached. The timed changes due at a communication point are applied
+/// first, before the ordering's exchange, so both orderings apply them at
+/// the same point.
 fn step_all(
     slaves: &mut [Slave],
     transfers: &mut [Transfer],
@@ -410,20 +522,19 @@ fn step_all(
     recording: &Recording,
     span: Span,
     opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
 ) -> Result<Stepped, MasterError> {
-    let rows = span.steps as usize + 1;
-    let mut data: Vec<f64> = Vec::with_capacity(rows * recording.ncols);
-    record(recording, slaves, &mut data, span.start)?;
+    let mut row = vec![0.0; recording.ncols];
+    observe_row(recording, slaves, &mut row, span.start, observers)?;
 
     let mut failure = None;
     let mut steps_done = 0u64;
     let progress = Progress::new(opts.progress, span.start, span.h, span.steps);
     let t_loop = Instant::now();
     for k in 0..span.steps {
-        let step = schedule
-            .apply_due(slaves, span.t(k), span.h)
+        let step = apply_changes(schedule, slaves, span, k, observers)
             .and_then(|()| step_once(opts.ordering, slaves, transfers, span.t(k), span.h))
-            .and_then(|()| record(recording, slaves, &mut data, span.t(k + 1)));
+            .and_then(|()| observe_row(recording, slaves, &mut row, span.t(k + 1), observers));
         if let Err(e) = step {
             failure = Some(e);
             break;
@@ -435,10 +546,7 @@ fn step_all(
     }
     let lp = t_loop.elapsed();
     progress.finish(steps_done, lp, failure.is_none());
-    // A row may be half written if a get failed inside `record`.
-    data.truncate((data.len() / recording.ncols) * recording.ncols);
     Ok(Stepped {
-        data,
         steps_done,
         failure,
         lp,
@@ -512,21 +620,31 @@ impl OffsetSetpoint {
     }
 }
 
-/// Runs the system; a failure before the loop is an `Err`, a failure during
-/// the loop is an `Ok` outcome with `failure` set and the rows reached.
-pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
-    install_logger(opts.fmu_logging);
+/// Everything resolved before any FMU code runs.
+struct Setup {
+    sys: SystemDescription,
+    span: Span,
+    fmus: Vec<Fmu>,
+    transfers: Vec<Transfer>,
+    columns: Vec<String>,
+    recording: Recording,
+    start_values: HashMap<String, Vec<(String, ParamValue)>>,
+    settable: Vec<StartValues>,
+    schedule: Schedule,
+    offset: Option<OffsetSetpoint>,
+    warnings: Vec<String>,
+}
 
-    // Set-up: files, FMUs, and every name resolved before any FMU code runs.
-    let t_load = Instant::now();
+/// Reads the files, loads the FMUs and resolves every name.
+fn set_up(opts: &RunOptions) -> Result<Setup, MasterError> {
     let (sys, files) = read_system_files(&opts.system)?;
     let span = Span::of(&sys, opts, &files.ssd_label)?;
     let fmus = load_fmus(&sys, &files, opts.check_fresh)?;
-    let mut transfers = wiring::transfers(&sys, &fmus)?;
+    let transfers = wiring::transfers(&sys, &fmus)?;
     let (columns, recording) = wiring::recording(&sys, &fmus)?;
     let (mut start_values, mut warnings) = wiring::merged_start_values(&sys, &opts.overrides)?;
     let settable = wiring::start_values(&sys, &fmus, &mut start_values)?;
-    let mut schedule = Schedule::resolve(&sys, &fmus, &opts.set_at)?;
+    let schedule = Schedule::resolve(&sys, &fmus, &opts.set_at)?;
     for s in opts
         .set_at
         .iter()
@@ -546,6 +664,73 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
             eprintln!("aiauv-master: warning: {w}");
         }
     }
+    Ok(Setup {
+        sys,
+        span,
+        fmus,
+        transfers,
+        columns,
+        recording,
+        start_values,
+        settable,
+        schedule,
+        offset,
+        warnings,
+    })
+}
+
+/// Replaces the controller's set-point start values by the offset set-point
+/// as set, where the analysis and the report look for it.
+fn record_offset_setpoint(
+    start_values: &mut HashMap<String, Vec<(String, ParamValue)>>,
+    controller: &str,
+    sp: [f64; 6],
+) {
+    let list = start_values
+        .get_mut(controller)
+        .expect("every component has a list");
+    list.retain(|(n, _)| !n.starts_with("ee_setpoint_"));
+    for (i, x) in sp.iter().enumerate() {
+        let name = if i < 3 {
+            format!("ee_setpoint_position[{}]", i + 1)
+        } else {
+            format!("ee_setpoint_euler[{}]", i - 2)
+        };
+        list.push((name, ParamValue::Real(*x)));
+    }
+}
+
+/// Runs the system keeping every row in `data`; a failure before the loop
+/// is an `Err`, a failure during the loop is an `Ok` outcome with `failure`
+/// set and the rows reached.
+pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
+    let mut keep = KeepRows::default();
+    let mut o = run_observed(opts, &mut [&mut keep])?;
+    o.data = keep.data;
+    Ok(o)
+}
+
+/// Runs the system handing every row to `observers` as it is read; the
+/// outcome's `data` is empty. Failures as in [`run`].
+pub fn run_observed(
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<RunOutcome, MasterError> {
+    install_logger(opts.fmu_logging);
+    let t_load = Instant::now();
+    let Setup {
+        sys,
+        span,
+        fmus,
+        mut transfers,
+        columns,
+        recording,
+        mut start_values,
+        settable,
+        mut schedule,
+        offset,
+        warnings,
+    } = set_up(opts)?;
     let load = t_load.elapsed();
 
     let t_init = Instant::now();
@@ -554,23 +739,26 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
     if let Some(off) = &offset {
         let (pose, sp) = off.apply(&mut slaves, span.start)?;
         ee_start = Some(pose);
-        // The set-point as set, where the analysis and the report look for it.
-        let list = start_values
-            .get_mut(&sys.components[off.controller].name)
-            .expect("every component has a list");
-        list.retain(|(n, _)| !n.starts_with("ee_setpoint_"));
-        for (i, x) in sp.iter().enumerate() {
-            let name = if i < 3 {
-                format!("ee_setpoint_position[{}]", i + 1)
-            } else {
-                format!("ee_setpoint_euler[{}]", i - 2)
-            };
-            list.push((name, ParamValue::Real(*x)));
+        record_offset_setpoint(&mut start_values, &sys.components[off.controller].name, sp);
+    }
+    if opts.record_latencies {
+        for s in slaves.iter_mut() {
+            s.record_latencies(span.steps as usize);
         }
     }
     let init = t_init.elapsed();
 
-    // Stepping and recording.
+    let start = RunStart {
+        columns: &columns,
+        start_values: &start_values,
+        changes: schedule.record(),
+        start: span.start,
+        stop: span.stop,
+        step: span.h,
+    };
+    for o in observers.iter_mut() {
+        o.start(&start);
+    }
     let mut stepped = step_all(
         &mut slaves,
         &mut transfers,
@@ -578,6 +766,7 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
         &recording,
         span,
         opts,
+        observers,
     )?;
     crate::fmu::report_repeats();
     if stepped.failure.is_none() {
@@ -597,12 +786,16 @@ pub fn run(opts: &RunOptions) -> Result<RunOutcome, MasterError> {
             .iter()
             .map(|s| (s.name().to_string(), s.timing))
             .collect(),
+        latencies: slaves
+            .iter_mut()
+            .map(|s| (s.name().to_string(), std::mem::take(&mut s.latencies)))
+            .collect(),
     };
     drop(slaves);
     Ok(RunOutcome {
         system: sys,
         columns,
-        data: stepped.data,
+        data: Vec::new(),
         step: span.h,
         start: span.start,
         stop: span.stop,

@@ -202,6 +202,7 @@ impl Fmu {
             instance,
             fmu: self,
             timing: SlaveTiming::default(),
+            latencies: Vec::new(),
         })
     }
 }
@@ -249,6 +250,9 @@ pub struct Slave {
     instance: InstanceCS,
     pub fmu: Fmu,
     pub timing: SlaveTiming,
+    /// Wall time of each fmi2DoStep [ns], up to the capacity given by
+    /// [`Slave::record_latencies`] (none by default).
+    pub latencies: Vec<u32>,
 }
 
 fn status_text(e: &Fmi2Error) -> String {
@@ -325,11 +329,22 @@ impl Slave {
     }
 
     /// fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true).
+    /// Keeps the wall time of each of the next `calls` doSteps, preallocated
+    /// so that the loop does not allocate.
+    pub fn record_latencies(&mut self, calls: usize) {
+        self.latencies = Vec::with_capacity(calls);
+    }
+
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
         let t0 = Instant::now();
         let r = self.instance.do_step(t, h, true);
-        self.timing.do_step += t0.elapsed();
+        let dt = t0.elapsed();
+        self.timing.do_step += dt;
         self.timing.do_step_calls += 1;
+        if self.latencies.len() < self.latencies.capacity() {
+            self.latencies
+                .push(dt.as_nanos().min(u32::MAX as u128) as u32);
+        }
         r.map(|_| ()).map_err(|e| self.fail("fmi2DoStep", t, e))
     }
 }

@@ -14,6 +14,9 @@
 //!   system's names against their model descriptions.
 //! - [`cosim`]: the fixed-step master (Gauss-Seidel or Jacobi ordering), with
 //!   timing of every FMU call.
+//! - [`cosim::Observer`]s see the rows as the run goes: the online
+//!   [`analysis`], the case's statistics, the CSV writer and the figures'
+//!   decimated [`record`], so a run's memory does not grow with its length.
 //! - `analysis`, `report`, `plot`, `scenario`: the report's Table 3 (maximum
 //!   tracking errors of eq. 7 before and after settling, beside the paper's),
 //!   thruster forces against the 50 N limit, wall time and real-time factor,
@@ -28,8 +31,10 @@ pub mod cosim;
 pub mod error;
 pub mod files;
 pub mod fmu;
+pub mod latency;
 pub mod plot;
 mod progress;
+pub mod record;
 pub mod report;
 pub mod scenario;
 pub mod schedule;

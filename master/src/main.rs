@@ -9,8 +9,9 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use aiauv_controller_model::presets::Preset;
-use aiauv_master::analysis::SettleCriterion;
-use aiauv_master::cosim::{Ordering, RunOptions, preset_overrides};
+use aiauv_master::analysis::{OnlineAnalysis, SettleCriterion};
+use aiauv_master::case::{CaseStats, CaseWall, case_json};
+use aiauv_master::cosim::{Ordering, RunOptions, preset_overrides, run_observed};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
 use aiauv_master::schedule::TimedSet;
@@ -38,6 +39,12 @@ enum Command {
     Case(CaseCmd),
     /// Run the scenario for several communication steps; write step_study.md.
     StepStudy(StepStudyCmd),
+    /// Benchmark: time every FMU's doStep in the closed loop; print the mean,
+    /// p50, p99, p99.9 and the maximum as a markdown table.
+    ///
+    /// Wall clock per call, pinned to one CPU where possible. The stop time
+    /// is --steps communication steps (--stop is ignored).
+    Latency(LatencyCmd),
     /// List the controller's settings presets and the FMU parameters each sets.
     ///
     /// With NAME, only that preset's parameters, one component.variable=value
@@ -144,6 +151,24 @@ struct CaseCmd {
     /// Write the JSON to FILE instead of stdout.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct LatencyCmd {
+    /// Communication steps to time.
+    #[arg(long, value_name = "N", default_value_t = 1_000_000)]
+    steps: u64,
+    /// Communication step [s] [default: 0.001].
+    #[arg(long, value_name = "H", value_parser = number)]
+    step: Option<f64>,
+    /// Pin to this CPU [default: the last one].
+    #[arg(long, value_name = "K")]
+    cpu: Option<usize>,
+    /// Do not pin to a CPU.
+    #[arg(long)]
+    no_pin: bool,
+    #[command(flatten)]
+    run: RunArgs,
 }
 
 #[derive(Args)]
@@ -424,7 +449,9 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
     run.ee_offset = a.ee_offset;
     // Into the JSON instead (the start shape's own are dropped below).
     run.print_warnings = false;
-    let (outcome, error) = match aiauv_master::cosim::run(&run) {
+    let mut online = OnlineAnalysis::new(settle);
+    let mut stats = CaseStats::new();
+    let (outcome, error) = match run_observed(&run, &mut [&mut online, &mut stats]) {
         Ok(o) => (Some(o), None),
         // The FMUs refused something before the first step (a start value
         // out of their range): a failed case, not bad input.
@@ -439,12 +466,18 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
     }
     let analysis = outcome
         .as_ref()
-        .and_then(|o| aiauv_master::analysis::analyse(o, settle).ok());
-    let wall = aiauv_master::case::CaseWall {
+        .and_then(|o| online.finish(o.failure.is_none()).ok());
+    let metrics = outcome.as_ref().map(|_| stats.finish());
+    let wall = CaseWall {
         total: t0.elapsed().as_secs_f64(),
     };
-    let text =
-        aiauv_master::case::case_json(outcome.as_ref(), analysis.as_ref(), error.as_ref(), wall);
+    let text = case_json(
+        outcome.as_ref(),
+        analysis.as_ref(),
+        metrics.as_ref(),
+        error.as_ref(),
+        wall,
+    );
     match &a.json {
         Some(path) => std::fs::write(path, &text).map_err(|error| MasterError::Io {
             path: path.clone(),
@@ -482,6 +515,28 @@ fn cmd_step_study(a: StepStudyCmd) -> Result<(), MasterError> {
         "aiauv-master: wrote {}",
         a.out.join("step_study.md").display()
     );
+    Ok(())
+}
+
+fn cmd_latency(a: LatencyCmd, command: &str) -> Result<(), MasterError> {
+    use aiauv_master::latency::{latency, latency_markdown, machine, pin_to_cpu};
+    let (mut run, _) = a.run.options()?;
+    run.step = a.step;
+    run.progress = false;
+    let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let pinned = if a.no_pin {
+        "not pinned".to_string()
+    } else {
+        let cpu = a.cpu.unwrap_or(cpus - 1);
+        match pin_to_cpu(cpu) {
+            Ok(()) => format!("pinned to CPU {cpu}"),
+            Err(e) => format!("not pinned ({e})"),
+        }
+    };
+    eprintln!("aiauv-master: timing {} steps ({pinned})", a.steps);
+    let rows = latency(&run, a.steps)?;
+    println!("`{command}`: {}; {pinned}.\n", machine());
+    print!("{}", latency_markdown(&rows));
     Ok(())
 }
 
@@ -533,6 +588,7 @@ fn main() -> ExitCode {
         },
         Command::Scenario(a) => cmd_scenario(a, command),
         Command::StepStudy(a) => cmd_step_study(a),
+        Command::Latency(a) => cmd_latency(a, &command),
         Command::Presets { name } => cmd_presets(name),
         Command::System { fmu_dir } => cmd_system(fmu_dir),
     };

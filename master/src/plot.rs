@@ -9,9 +9,10 @@
 //! (`/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf`), else the copy that
 //! `cargo xtask setup` puts in `.tools/font/`.
 //!
-//! Long series are reduced to at most [`MAX_POINTS`] points per line by keeping
-//! the minimum and the maximum of each bucket, so chattering or a spike stays
-//! visible (plain striding would hide it).
+//! The figures are drawn from the run's [`PlotRecord`]: each line at most
+//! [`MAX_POINTS`] points, the minimum and the maximum of each time bucket, so
+//! chattering or a spike stays visible (plain striding would hide it) and a
+//! run of any length costs the same memory.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -22,10 +23,8 @@ use plotters::prelude::*;
 use plotters::style::{FontStyle, register_font};
 
 use crate::analysis::{Analysis, THRUST_LIMIT};
-use crate::cosim::RunOutcome;
-
-/// Largest number of points drawn per line.
-pub const MAX_POINTS: usize = 4000;
+pub use crate::record::MAX_POINTS;
+use crate::record::{LOG_FLOOR, PlotRecord};
 
 /// Width of data lines: 1 px. plotters draws wider polylines as polygons with
 /// unbounded miter joins, which at the sharp corners of a chattering signal
@@ -64,54 +63,6 @@ fn ensure_font() -> Result<(), String> {
                 .map_err(|_| format!("{} is not a usable TrueType font", path.display()))
         })
         .clone()
-}
-
-/// Min/max decimation of (t, y) to at most about `max_points` points.
-pub fn decimate(t: &[f64], y: &[f64], max_points: usize) -> Vec<(f64, f64)> {
-    let n = t.len().min(y.len());
-    if n <= max_points {
-        return (0..n).map(|i| (t[i], y[i])).collect();
-    }
-    let buckets = (max_points / 2).max(1);
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(2 * buckets + 2);
-    // The first and the last sample are always kept, so the curve spans the run.
-    out.push((t[0], y[0]));
-    for b in 0..buckets {
-        let (lo, hi) = (
-            b * n / buckets,
-            ((b + 1) * n / buckets).max(b * n / buckets + 1),
-        );
-        let (mut imin, mut imax) = (lo, lo);
-        for i in lo..hi {
-            if y[i] < y[imin] {
-                imin = i;
-            }
-            if y[i] > y[imax] {
-                imax = i;
-            }
-        }
-        for i in [imin.min(imax), imin.max(imax)] {
-            if out.last().is_none_or(|p| p.0 < t[i]) {
-                out.push((t[i], y[i]));
-            }
-        }
-    }
-    if out.last().map(|p| p.0) != Some(t[n - 1]) {
-        out.push((t[n - 1], y[n - 1]));
-    }
-    out
-}
-
-fn column(o: &RunOutcome, name: &str) -> Option<Vec<f64>> {
-    let j = o.column(name)?;
-    Some((0..o.rows()).map(|r| o.row(r)[j]).collect())
-}
-
-/// The time column and the time of its last row.
-fn time(o: &RunOutcome) -> Result<(Vec<f64>, f64), String> {
-    let t = column(o, "time").ok_or("no time column")?;
-    let t_end = *t.last().unwrap_or(&1.0);
-    Ok((t, t_end))
 }
 
 fn y_range(series: &[&[(f64, f64)]]) -> (f64, f64) {
@@ -285,21 +236,19 @@ fn panel_pair(
 }
 
 fn figure_pairs(
-    o: &RunOutcome,
+    o: &PlotRecord,
     path: &Path,
     title: &str,
     dofs: &[(usize, &str, &str)],
     grid: (usize, usize),
     size: (u32, u32),
 ) -> Result<(), String> {
-    let (t, t_end) = time(o)?;
+    let (_, t_end) = o.span();
     let root = figure(path, size, title)?;
     let areas = root.split_evenly(grid);
     for (area, &(i, name, unit)) in areas.iter().zip(dofs) {
-        let xi = column(o, &format!("xi[{i}]")).ok_or_else(|| format!("no xi[{i}]"))?;
-        let xd = column(o, &format!("xi_d[{i}]")).ok_or_else(|| format!("no xi_d[{i}]"))?;
-        let m = decimate(&t, &xi, MAX_POINTS);
-        let r = decimate(&t, &xd, MAX_POINTS);
+        let m = o.series(&format!("xi[{i}]"))?;
+        let r = o.series(&format!("xi_d[{i}]"))?;
         panel_pair(area, name, unit, &m, &r, t_end)?;
     }
     root.present().map_err(err)
@@ -333,14 +282,10 @@ struct Lines<'a> {
     limit: Option<f64>,
 }
 
-fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String> {
-    let (t, t_end) = time(o)?;
+fn figure_lines(o: &PlotRecord, path: &Path, f: &Lines<'_>) -> Result<(), String> {
+    let (t0, t_end) = o.span();
     let series: Vec<Vec<(f64, f64)>> = (1..=f.n)
-        .map(|j| {
-            column(o, &format!("{}[{j}]", f.array))
-                .map(|y| decimate(&t, &y, MAX_POINTS))
-                .ok_or_else(|| format!("no {}[{j}]", f.array))
-        })
+        .map(|j| o.series(&format!("{}[{j}]", f.array)))
         .collect::<Result<_, _>>()?;
     let refs: Vec<&[(f64, f64)]> = series.iter().map(Vec::as_slice).collect();
     let (lo, hi) = y_range(&refs);
@@ -357,7 +302,7 @@ fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String
         .margin_right(32)
         .x_label_area_size(36)
         .y_label_area_size(70)
-        .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), lo..hi)
+        .build_cartesian_2d(t0..t_end.max(t0 + 1e-9), lo..hi)
         .map_err(err)?;
     draw_mesh(&mut chart, f.y_desc, 14, None)?;
     for (j, s) in series.iter().enumerate() {
@@ -367,7 +312,7 @@ fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String
         && (hi >= limit || lo <= -limit)
     {
         for lim in [limit, -limit] {
-            draw_dashed(&mut chart, [(t[0], lim), (t_end, lim)], (10, 6), BLACK)?;
+            draw_dashed(&mut chart, [(t0, lim), (t_end, lim)], (10, 6), BLACK)?;
         }
     }
     draw_legend(&mut chart, 13, SeriesLabelPosition::UpperRight)?;
@@ -376,31 +321,14 @@ fn figure_lines(o: &RunOutcome, path: &Path, f: &Lines<'_>) -> Result<(), String
 
 /// The end-effector pose error of the controller's `ee_error` (set-point minus
 /// pose, position and rotation vector), as magnitudes on a log scale.
-fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String> {
-    let (t, t_end) = time(o)?;
-    let floor = 1e-10;
-    let e: Vec<Vec<f64>> = (1..=6)
-        .map(|k| column(o, &format!("ee_error[{k}]")).ok_or_else(|| format!("no ee_error[{k}]")))
-        .collect::<Result<_, _>>()?;
-    let norm = |r: std::ops::Range<usize>| -> Vec<f64> {
-        (0..t.len())
-            .map(|i| {
-                r.clone()
-                    .map(|k| e[k][i] * e[k][i])
-                    .sum::<f64>()
-                    .sqrt()
-                    .max(floor)
-            })
-            .collect()
-    };
+fn figure_ee_error(o: &PlotRecord, a: &Analysis, path: &Path) -> Result<(), String> {
+    let (t0, t_end) = o.span();
+    let floor = LOG_FLOOR;
     let series = [
-        (
-            "|position error| [m]",
-            decimate(&t, &norm(0..3), MAX_POINTS),
-        ),
+        ("|position error| [m]", o.series("ee_position_error")?),
         (
             "|orientation error| [rad]",
-            decimate(&t, &norm(3..6), MAX_POINTS),
+            o.series("ee_orientation_error")?,
         ),
     ];
     let hi = series
@@ -419,7 +347,7 @@ fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), Stri
         .margin_right(32)
         .x_label_area_size(36)
         .y_label_area_size(80)
-        .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), (floor..hi * 2.0).log_scale())
+        .build_cartesian_2d(t0..t_end.max(t0 + 1e-9), (floor..hi * 2.0).log_scale())
         .map_err(err)?;
     draw_mesh(&mut chart, "error [m], [rad]", 14, Some(&power_of_ten))?;
     for (j, (label, s)) in series.iter().enumerate() {
@@ -429,7 +357,7 @@ fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), Stri
         for (j, level) in [c.position, c.orientation].into_iter().enumerate() {
             draw_dashed(
                 &mut chart,
-                [(t[0], level), (t_end, level)],
+                [(t0, level), (t_end, level)],
                 (4, 4),
                 PALETTE[j],
             )?;
@@ -442,9 +370,9 @@ fn figure_ee_error(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), Stri
     root.present().map_err(err)
 }
 
-fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String> {
-    let (t, t_end) = time(o)?;
-    let floor = 1e-10;
+fn figure_errors(o: &PlotRecord, a: &Analysis, path: &Path) -> Result<(), String> {
+    let (t0, t_end) = o.span();
+    let floor = LOG_FLOOR;
     let names = [
         "x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8",
     ];
@@ -461,19 +389,13 @@ fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String
         let mut series = Vec::new();
         let mut hi = floor * 10.0;
         for i in range.clone() {
-            let xi = column(o, &format!("xi[{}]", i + 1)).ok_or("no xi")?;
-            let xd = column(o, &format!("xi_d[{}]", i + 1)).ok_or("no xi_d")?;
-            let e: Vec<f64> = xi
-                .iter()
-                .zip(&xd)
-                .map(|(a, b)| (a - b).abs().max(floor))
-                .collect();
+            let e = o.series(&format!("error[{}]", i + 1))?;
             hi = e
                 .iter()
-                .copied()
+                .map(|p| p.1)
                 .filter(|x| x.is_finite())
                 .fold(hi, f64::max);
-            series.push((i, decimate(&t, &e, MAX_POINTS)));
+            series.push((i, e));
         }
         let mut chart = ChartBuilder::on(h)
             .caption(what, (FONT, 18))
@@ -481,7 +403,7 @@ fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String
             .margin_right(28)
             .x_label_area_size(36)
             .y_label_area_size(80)
-            .build_cartesian_2d(t[0]..t_end.max(t[0] + 1e-9), (floor..hi * 2.0).log_scale())
+            .build_cartesian_2d(t0..t_end.max(t0 + 1e-9), (floor..hi * 2.0).log_scale())
             .map_err(err)?;
         draw_mesh(&mut chart, "|error|", 13, Some(&power_of_ten))?;
         for (i, s) in &series {
@@ -497,7 +419,7 @@ fn figure_errors(o: &RunOutcome, a: &Analysis, path: &Path) -> Result<(), String
 
 /// Writes the figures into `dir`; returns (file name, what it shows).
 pub fn write_plots(
-    o: &RunOutcome,
+    o: &PlotRecord,
     a: &Analysis,
     dir: &Path,
 ) -> Result<Vec<(String, String)>, String> {
@@ -578,37 +500,4 @@ pub fn write_plots(
         &|p| figure_lines(o, p, &torques),
     )?;
     Ok(written)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::decimate;
-
-    /// Decimation keeps only samples of the series, in time order, and keeps
-    /// the extremes of every bucket (so of the whole series).
-    #[test]
-    fn decimation_keeps_extremes_and_only_real_samples() {
-        let n = 20_001;
-        let t: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
-        // A chattering signal with one spike.
-        let mut y: Vec<f64> = (0..n)
-            .map(|i| if i % 3 == 0 { 1.0 } else { -1.0 } * (1.0 + (i as f64 * 1e-3).sin()))
-            .collect();
-        y[12_345] = 40.0;
-        let d = decimate(&t, &y, 4000);
-        assert!(d.len() <= 4002);
-        assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "time order");
-        for &(ti, yi) in &d {
-            let i = (ti * 1e3).round() as usize;
-            assert_eq!((t[i], y[i]), (ti, yi), "a sample of the series");
-        }
-        let max = d.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-        let min = d.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-        assert_eq!(max, 40.0);
-        assert_eq!(min, y.iter().copied().fold(f64::INFINITY, f64::min));
-        assert_eq!(d.first().unwrap().0, 0.0);
-        assert_eq!(d.last().unwrap().0, t[n - 1]);
-        // Short series pass through unchanged.
-        assert_eq!(decimate(&t[..10], &y[..10], 4000).len(), 10);
-    }
 }

@@ -1,40 +1,140 @@
-//! The run's files: the time series as CSV and the markdown report.
+//! The run's files: the time series as CSV (written as the run goes) and
+//! the markdown report.
 
 use std::fmt::Write as _;
+use std::fs::File;
 use std::io::{BufWriter, Write as _};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 use crate::analysis::{Analysis, THRUST_LIMIT};
-use crate::cosim::RunOutcome;
+use crate::cosim::{Observer, RunOutcome, RunStart, replay};
 use crate::error::MasterError;
 
-/// Writes the recorded time series: a header with the column names, then
-/// one row per recorded communication point (every `every`-th, and always the
-/// last). Values use Rust's shortest round-trip formatting, so a reader gets
-/// back the exact f64 the FMU returned.
-pub fn write_csv(o: &RunOutcome, path: &Path, every: usize) -> Result<(), MasterError> {
-    let io = |error| MasterError::Io {
-        path: path.to_path_buf(),
-        error,
-    };
-    let f = std::fs::File::create(path).map_err(io)?;
-    let mut w = BufWriter::with_capacity(1 << 20, f);
-    writeln!(w, "{}", o.columns.join(",")).map_err(io)?;
-    let rows = o.rows();
-    let every = every.max(1);
-    let mut line = String::with_capacity(o.columns.len() * 24);
-    for r in (0..rows).filter(|r| r % every == 0 || *r + 1 == rows) {
-        line.clear();
-        for (j, x) in o.row(r).iter().enumerate() {
-            if j > 0 {
-                line.push(',');
-            }
-            let _ = write!(line, "{x:?}");
+/// Time between CSV rows when no interval is given [s].
+pub const CSV_DEFAULT_INTERVAL: f64 = 0.01;
+
+/// Writes the time series as the run goes: a header with the column names,
+/// then one row per recorded communication point (every `every`-th, and
+/// always the last), through a 1 MB buffer. Values use Rust's shortest
+/// round-trip formatting, so a reader gets back the exact f64 the FMU
+/// returned. The file (and its folder) is created when the run starts, so
+/// bad input writes nothing.
+pub struct CsvWriter {
+    path: PathBuf,
+    w: Option<BufWriter<File>>,
+    every: Option<usize>,
+    rows: usize,
+    line: String,
+    /// The last row, kept until the next one arrives when it was not written.
+    last: Vec<f64>,
+    last_written: bool,
+    error: Option<std::io::Error>,
+    busy: Duration,
+}
+
+impl CsvWriter {
+    /// Every `every`-th row; `None`: rows [`CSV_DEFAULT_INTERVAL`] apart.
+    pub fn new(path: &Path, every: Option<usize>) -> CsvWriter {
+        CsvWriter {
+            path: path.to_path_buf(),
+            w: None,
+            every: every.map(|n| n.max(1)),
+            rows: 0,
+            line: String::new(),
+            last: Vec::new(),
+            last_written: true,
+            error: None,
+            busy: Duration::ZERO,
         }
-        line.push('\n');
-        w.write_all(line.as_bytes()).map_err(io)?;
     }
-    w.flush().map_err(io)
+
+    /// Rows apart of the written rows (known once the run started).
+    pub fn every(&self) -> usize {
+        self.every.unwrap_or(1)
+    }
+
+    fn open(&mut self) -> std::io::Result<()> {
+        if let Some(dir) = self.path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)?;
+        }
+        self.w = Some(BufWriter::with_capacity(1 << 20, File::create(&self.path)?));
+        Ok(())
+    }
+
+    fn write_line(&mut self, values: &[f64]) {
+        self.line.clear();
+        for (j, x) in values.iter().enumerate() {
+            if j > 0 {
+                self.line.push(',');
+            }
+            let _ = write!(self.line, "{x:?}");
+        }
+        self.line.push('\n');
+        self.put();
+    }
+
+    /// Writes `line`, keeping the first error (nothing more is written after it).
+    fn put(&mut self) {
+        if self.error.is_none()
+            && let Some(w) = self.w.as_mut()
+            && let Err(e) = w.write_all(self.line.as_bytes())
+        {
+            self.error = Some(e);
+        }
+    }
+
+    /// Writes the last row if it was not, and flushes; returns the time
+    /// spent writing [s].
+    pub fn finish(mut self) -> Result<f64, MasterError> {
+        let t0 = Instant::now();
+        if !self.last_written {
+            let last = std::mem::take(&mut self.last);
+            self.write_line(&last);
+        }
+        let flushed = self.w.as_mut().map_or(Ok(()), |w| w.flush());
+        let error = self.error.take().map_or(flushed, Err);
+        error.map_err(|error| MasterError::Io {
+            path: self.path.clone(),
+            error,
+        })?;
+        Ok((self.busy + t0.elapsed()).as_secs_f64())
+    }
+}
+
+impl Observer for CsvWriter {
+    fn start(&mut self, run: &RunStart<'_>) {
+        if let Err(e) = self.open() {
+            self.error = Some(e);
+        }
+        let default = ((CSV_DEFAULT_INTERVAL / run.step).round() as usize).max(1);
+        self.every = Some(self.every.unwrap_or(default));
+        self.line = run.columns.join(",");
+        self.line.push('\n');
+        self.put();
+        self.line.reserve(run.columns.len() * 24);
+        self.last = vec![0.0; run.columns.len()];
+    }
+
+    fn row(&mut self, row: &[f64]) {
+        let t0 = Instant::now();
+        if self.rows % self.every() == 0 {
+            self.write_line(row);
+            self.last_written = true;
+        } else {
+            self.last.copy_from_slice(row);
+            self.last_written = false;
+        }
+        self.rows += 1;
+        self.busy += t0.elapsed();
+    }
+}
+
+/// Writes the rows of a recorded outcome as [`CsvWriter`] does during a run.
+pub fn write_csv(o: &RunOutcome, path: &Path, every: usize) -> Result<(), MasterError> {
+    let mut w = CsvWriter::new(path, Some(every));
+    replay(o, &mut w);
+    w.finish().map(|_| ())
 }
 
 fn sci(x: f64) -> String {
@@ -63,7 +163,7 @@ pub struct ReportContext<'a> {
     pub scenario: &'a str,
     /// Files written beside the report: (file name, what it shows).
     pub files: &'a [(String, String)],
-    /// Time spent writing the CSV [s], measured by the caller.
+    /// Time spent writing the CSV [s], measured by the writer.
     pub csv_seconds: Option<f64>,
 }
 
@@ -72,6 +172,25 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
     let mut s = String::new();
     let _ = writeln!(s, "# AIAUV tracking scenario: report\n");
     let _ = writeln!(s, "Command: `{}`\n", ctx.command);
+    run_status(&mut s, o);
+    let _ = writeln!(s, "## Scenario\n\n{}", ctx.scenario);
+
+    let Some(a) = a else {
+        let _ = writeln!(s, "No analysis: not enough data was recorded.");
+        return s;
+    };
+    let _ = writeln!(s, "## Tracking errors (Table 3 of the paper)\n");
+    settling_text(&mut s, a);
+    error_table(&mut s, a);
+    thruster_table(&mut s, a);
+    motion_table(&mut s, a);
+    timing_table(&mut s, o, ctx.csv_seconds);
+    files_list(&mut s, ctx.files);
+    s
+}
+
+/// Whether the run completed, or where it failed.
+fn run_status(s: &mut String, o: &RunOutcome) {
     match &o.failure {
         None => {
             let _ = writeln!(
@@ -90,50 +209,44 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
             );
         }
     }
-    let _ = writeln!(s, "## Scenario\n\n{}", ctx.scenario);
+}
 
-    let Some(a) = a else {
-        let _ = writeln!(s, "No analysis: not enough data was recorded.");
-        return s;
+/// The settling criterion and t_s.
+fn settling_text(s: &mut String, a: &Analysis) {
+    let Some(st) = &a.settling else {
+        let _ = writeln!(
+            s,
+            "No settling time: the run did not record the end-effector pose or the controller has no set-point start value.\n"
+        );
+        return;
     };
-
-    let _ = writeln!(s, "## Tracking errors (Table 3 of the paper)\n");
-    match &a.settling {
-        Some(st) => {
+    let _ = writeln!(
+        s,
+        "Settling criterion: t_s is the first time from which the end-effector stays within {} m of its set-point position and within {} rad of its set-point orientation until the end of the run (initial errors {} m, {} rad). End-effector pose from the plant's `ee_position`/`ee_euler`, set-point from the controller's start values.\n",
+        sci(st.criterion.position),
+        sci(st.criterion.orientation),
+        sci(st.initial_position),
+        sci(st.initial_orientation),
+    );
+    let (pf, af) = (sci(st.final_position), sci(st.final_orientation));
+    match st.t_s {
+        Some(t) => {
             let _ = writeln!(
                 s,
-                "Settling criterion: t_s is the first time from which the end-effector stays within {} m of its set-point position and within {} rad of its set-point orientation until the end of the run (initial errors {} m, {} rad). End-effector pose from the plant's `ee_position`/`ee_euler`, set-point from the controller's start values.\n",
-                sci(st.criterion.position),
-                sci(st.criterion.orientation),
-                sci(st.initial_position),
-                sci(st.initial_orientation),
+                "**t_s = {t:.3} s.** Final end-effector error: {pf} m, {af} rad.\n"
             );
-            match st.t_s {
-                Some(t) => {
-                    let _ = writeln!(
-                        s,
-                        "**t_s = {t:.3} s.** Final end-effector error: {} m, {} rad.\n",
-                        sci(st.final_position),
-                        sci(st.final_orientation)
-                    );
-                }
-                None => {
-                    let _ = writeln!(
-                        s,
-                        "**The end-effector did not settle** by the end of the run (final error {} m, {} rad): every sample counts as before settling.\n",
-                        sci(st.final_position),
-                        sci(st.final_orientation)
-                    );
-                }
-            }
         }
         None => {
             let _ = writeln!(
                 s,
-                "No settling time: the run did not record the end-effector pose or the controller has no set-point start value.\n"
+                "**The end-effector did not settle** by the end of the run (final error {pf} m, {af} rad): every sample counts as before settling.\n"
             );
         }
     }
+}
+
+/// Table 3 beside the paper's, and how many rows come near it.
+fn error_table(s: &mut String, a: &Analysis) {
     let _ = writeln!(
         s,
         "Maximum absolute tracking error |xi - xi_d| (eq. 7), angles in rad:\n"
@@ -158,18 +271,14 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
             ratio
         );
     }
-    let within: Vec<&str> = a
-        .errors
-        .iter()
-        .filter(|r| r.ratio_after().is_some_and(|x| x <= 10.0))
-        .map(|r| r.paper.name)
-        .collect();
-    let beat: Vec<&str> = a
-        .errors
-        .iter()
-        .filter(|r| r.ratio_after().is_some_and(|x| x <= 1.0))
-        .map(|r| r.paper.name)
-        .collect();
+    let rows_within = |limit: f64| -> Vec<&str> {
+        a.errors
+            .iter()
+            .filter(|r| r.ratio_after().is_some_and(|x| x <= limit))
+            .map(|r| r.paper.name)
+            .collect()
+    };
+    let (within, beat) = (rows_within(10.0), rows_within(1.0));
     let _ = writeln!(
         s,
         "\nAfter settling, {} of 14 rows are within 10x of the paper's value and {} match or beat it ({}).\n",
@@ -181,7 +290,10 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
             beat.join(", ")
         }
     );
+}
 
+/// The largest thruster forces against the real robot's limit.
+fn thruster_table(s: &mut String, a: &Analysis) {
     let _ = writeln!(s, "## Thruster forces\n");
     let _ = writeln!(
         s,
@@ -208,7 +320,10 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
         s,
         "\nLargest thruster force: {m:.2} N, {verdict} the {THRUST_LIMIT} N limit of the real robot (paper, Section 4.3: the forces stay below it).\n"
     );
+}
 
+/// How far each DOF and its reference moved.
+fn motion_table(s: &mut String, a: &Analysis) {
     let _ = writeln!(s, "## Motion of each DOF\n");
     let _ = writeln!(
         s,
@@ -226,7 +341,10 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
             sci(r.range_reference)
         );
     }
+}
 
+/// Wall time of the run's parts and the real-time factor.
+fn timing_table(s: &mut String, o: &RunOutcome, csv_seconds: Option<f64>) {
     let t = &o.timing;
     let simulated = o.steps_done as f64 * o.step;
     let _ = writeln!(s, "\n## Timing\n");
@@ -261,11 +379,14 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
     }
     let _ = writeln!(
         s,
-        "| - master (exchange, recording, progress) | {} |",
+        "| - master (exchange, recording, analysis, CSV, progress) | {} |",
         secs(t.in_master())
     );
-    if let Some(c) = ctx.csv_seconds {
-        let _ = writeln!(s, "| writing the CSV (after the loop) | {c:.3} s |");
+    if let Some(c) = csv_seconds {
+        let _ = writeln!(
+            s,
+            "| - of which writing the CSV (buffered, during the loop) | {c:.3} s |"
+        );
     }
     let fmu_share = t.in_fmus().as_secs_f64() / t.lp.as_secs_f64().max(1e-12);
     let _ = writeln!(
@@ -275,9 +396,11 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
         100.0 * fmu_share,
         100.0 * (1.0 - fmu_share)
     );
+}
 
-    let figures: Vec<&(String, String)> = ctx
-        .files
+/// The figures inline, then every file written.
+fn files_list(s: &mut String, files: &[(String, String)]) {
+    let figures: Vec<&(String, String)> = files
         .iter()
         .filter(|(name, _)| name.ends_with(".png"))
         .collect();
@@ -287,13 +410,12 @@ pub fn report_markdown(o: &RunOutcome, a: Option<&Analysis>, ctx: &ReportContext
             let _ = writeln!(s, "### {what}\n\n![{what}]({name})\n");
         }
     }
-    if !ctx.files.is_empty() {
+    if !files.is_empty() {
         let _ = writeln!(s, "## Files\n");
-        for (name, what) in ctx.files {
+        for (name, what) in files {
             let _ = writeln!(s, "- [{name}]({name}): {what}");
         }
     }
-    s
 }
 
 /// A ratio with three significant digits, in plain or scientific notation

@@ -3,16 +3,14 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
-use crate::analysis::{Analysis, SettleCriterion, analyse};
-use crate::cosim::{RunOptions, RunOutcome, run};
+use crate::analysis::{Analysis, OnlineAnalysis, SettleCriterion};
+use crate::cosim::{Observer, RunOptions, RunOutcome, run_observed};
 use crate::error::MasterError;
-use crate::report::{ReportContext, report_markdown, write_csv};
+use crate::record::PlotRecord;
+pub use crate::report::CSV_DEFAULT_INTERVAL;
+use crate::report::{CsvWriter, ReportContext, report_markdown};
 use aiauv_system::{Scenario, describe_scenario};
-
-/// Time between CSV rows when `--csv-every` is not given [s].
-pub const CSV_DEFAULT_INTERVAL: f64 = 0.01;
 
 /// Everything `aiauv-master scenario` does.
 #[derive(Clone, Debug)]
@@ -138,38 +136,42 @@ fn scenario_text(o: &RunOutcome) -> String {
     s
 }
 
-/// Runs the scenario and writes `timeseries.csv`, `report.md` and the
-/// figures into `args.out`. A run that fails part-way still writes what it
-/// reached (the report says where it stopped); `Err` only when nothing ran.
+/// Runs the scenario and writes `timeseries.csv` (as the run goes),
+/// `report.md` and the figures into `args.out`. A run that fails part-way
+/// still writes what it reached (the report says where it stopped); `Err`
+/// only when nothing ran.
 pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> {
-    // Bad input fails in `run`, before anything is written.
-    let outcome = run(&args.run)?;
+    let csv = "timeseries.csv";
+    // Default: rows 10 ms apart (2001 rows for the 20 s scenario, enough for
+    // plots and post-processing; the analysis sees every step). `--csv-every
+    // 1` writes every step.
+    let mut writer = CsvWriter::new(&args.out.join(csv), args.csv_every);
+    let mut online = OnlineAnalysis::new(args.settle);
+    let mut record = PlotRecord::new();
+    // Bad input fails in `run_observed`, before anything is written.
+    let outcome = {
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut writer, &mut online];
+        if args.plots {
+            observers.push(&mut record);
+        }
+        run_observed(&args.run, &mut observers)?
+    };
     std::fs::create_dir_all(&args.out).map_err(|error| MasterError::Io {
         path: args.out.clone(),
         error,
     })?;
-    let mut files = Vec::new();
-
-    // Default: rows 10 ms apart (2001 rows for the 20 s scenario, enough for
-    // plots and post-processing; the analysis uses every step in memory).
-    // `--csv-every 1` writes every step.
-    let every = args
-        .csv_every
-        .unwrap_or_else(|| ((CSV_DEFAULT_INTERVAL / outcome.step).round() as usize).max(1));
-    let csv = "timeseries.csv";
-    let t0 = Instant::now();
-    write_csv(&outcome, &args.out.join(csv), every)?;
-    let csv_seconds = t0.elapsed().as_secs_f64();
-    files.push((
+    let every = writer.every();
+    let csv_seconds = writer.finish()?;
+    let mut files = vec![(
         csv.to_string(),
         format!(
             "time series, {} columns, every {} communication step(s)",
             outcome.columns.len(),
             every
         ),
-    ));
+    )];
 
-    let (analysis, analysis_error) = match analyse(&outcome, args.settle) {
+    let (analysis, analysis_error) = match online.finish(outcome.failure.is_none()) {
         Ok(a) => (Some(a), None),
         Err(e) => (None, Some(e)),
     };
@@ -177,7 +179,7 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
     if args.plots
         && let Some(a) = &analysis
     {
-        match crate::plot::write_plots(&outcome, a, &args.out) {
+        match crate::plot::write_plots(&record, a, &args.out) {
             Ok(names) => files.extend(names),
             Err(e) => plot_error = Some(e),
         }
@@ -235,8 +237,9 @@ pub fn step_study(
         let mut opts = base.clone();
         opts.step = Some(h);
         eprintln!("step study: h = {h} s");
-        let o = run(&opts)?;
-        let a = analyse(&o, settle).ok();
+        let mut online = OnlineAnalysis::new(settle);
+        let o = run_observed(&opts, &mut [&mut online])?;
+        let a = online.finish(o.failure.is_none()).ok();
         rows.push(StudyRow {
             step: h,
             t_s: a

@@ -96,13 +96,15 @@ impl Schedule {
         })
     }
 
-    /// Applies every change due at the communication point `t` (step `h`).
+    /// Applies every change due at the communication point `t` (step `h`);
+    /// returns the changes applied.
     pub(crate) fn apply_due(
         &mut self,
         slaves: &mut [Slave],
         t: f64,
         h: f64,
-    ) -> Result<(), MasterError> {
+    ) -> Result<&[AppliedChange], MasterError> {
+        let first = self.next;
         while let Some(c) = self.changes.get(self.next)
             && c.time <= t + 0.5 * h
         {
@@ -115,7 +117,12 @@ impl Schedule {
             self.record[self.next].applied_at = Some(t);
             self.next += 1;
         }
-        Ok(())
+        Ok(&self.record[first..self.next])
+    }
+
+    /// The changes in time order, as applied so far.
+    pub(crate) fn record(&self) -> &[AppliedChange] {
+        &self.record
     }
 
     /// The changes in time order, with where they were applied.

@@ -252,23 +252,19 @@ pub(crate) fn apply_transfers_into(
     Ok(())
 }
 
-/// Appends one row at time `t`.
+/// Reads one row at time `t` into `row` (`rec.ncols` values).
 pub(crate) fn record(
     rec: &Recording,
     slaves: &mut [Slave],
-    data: &mut Vec<f64>,
+    row: &mut [f64],
     t: f64,
 ) -> Result<(), MasterError> {
-    let base = data.len();
-    // Within the preallocated capacity: no reallocation in the loop.
-    data.resize(base + rec.ncols, 0.0);
-    data[base] = t;
+    row[0] = t;
     for (i, vrs, first) in &rec.per_slave {
         if vrs.is_empty() {
             continue;
         }
-        let row = &mut data[base + first..base + first + vrs.len()];
-        slaves[*i].get_real(vrs, row, t)?;
+        slaves[*i].get_real(vrs, &mut row[*first..first + vrs.len()], t)?;
     }
     Ok(())
 }

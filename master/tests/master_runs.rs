@@ -614,7 +614,9 @@ fn current_switched_off(stop: f64, speed: f64, deg: f64, off: f64) -> RunOptions
 /// forces at most 50 N, every output finite.
 #[test]
 fn a_current_switched_off_at_20_s_settles_again() {
-    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::analysis::{
+        SettleCriterion, analyse, ee_error_max, ee_errors, settle_time_from,
+    };
     use aiauv_master::cosim::Ordering;
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
         let mut o = current_switched_off(40.0, 0.3, 90.0, 20.0);
@@ -629,17 +631,19 @@ fn a_current_switched_off_at_20_s_settles_again() {
             assert!((c.applied_at.unwrap() - 20.0).abs() < 1e-9);
         }
         let an = analyse(&out, SettleCriterion::default()).unwrap();
-        let (p, a) = an.ee_error_max(15.0, 20.0).unwrap();
+        let ee = ee_errors(&out);
+        let (p, a) = ee_error_max(&ee, 15.0, 20.0).unwrap();
         assert!(p < 1e-3 && a < 1e-3, "{ordering:?}: 15-20 s {p} m, {a} rad");
-        let (p, a) = an.ee_error_max(15.0, 41.0).unwrap();
+        let (p, a) = ee_error_max(&ee, 15.0, 41.0).unwrap();
         assert!(
             p < 0.1 && a < 0.1,
             "{ordering:?}: after 15 s {p} m, {a} rad"
         );
-        let t = an.settle_time_from(20.0, true);
+        let t = settle_time_from(&ee, 20.0, SettleCriterion::default(), true);
+        assert_eq!(an.last_change.as_ref().and_then(|c| c.t_s), t);
         eprintln!(
             "{ordering:?}: 0.3 m/s east off at 20 s: settled again at {t:?} s, max ee error after 20 s {:?}, max thrust {:.2} N",
-            an.ee_error_max(20.0, 41.0),
+            ee_error_max(&ee, 20.0, 41.0),
             an.max_thrust()
         );
         assert!(t.is_some_and(|t| t < 20.0 + 20.0), "{ordering:?}: {t:?}");
@@ -697,7 +701,9 @@ fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
 /// orderings, with every force within its limit.
 #[test]
 fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
-    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::analysis::{
+        SettleCriterion, analyse, ee_error_max, ee_errors, settle_time_from,
+    };
     use aiauv_master::cosim::Ordering;
     // The FMU parameters of the settings the Rust loop tests.
     let settings = preset_overrides(Preset::RealRobot);
@@ -718,8 +724,9 @@ fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
             assert!(out.failure.is_none(), "{name}: {:?}", out.failure);
             assert!(out.data.iter().all(|x| x.is_finite()), "{name}");
             let an = analyse(&out, SettleCriterion::default()).unwrap();
-            let (p, a) = an.ee_error_max(15.0, 20.0).unwrap();
-            let again = an.settle_time_from(20.0, true);
+            let ee = ee_errors(&out);
+            let (p, a) = ee_error_max(&ee, 15.0, 20.0).unwrap();
+            let again = settle_time_from(&ee, 20.0, SettleCriterion::default(), true);
             eprintln!(
                 "{name}: 15-20 s {p:.2e} m {a:.2e} rad, settled again at {again:?}, max thrust {:.2} N",
                 an.max_thrust()
@@ -727,7 +734,7 @@ fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
             assert!(an.max_thrust() <= 50.0 + 1e-9, "{name}");
             if with_settings {
                 assert!(p < 1e-3 && a < 1e-3, "{name}: 15-20 s {p} m, {a} rad");
-                let (p, a) = an.ee_error_max(15.0, 41.0).unwrap();
+                let (p, a) = ee_error_max(&ee, 15.0, 41.0).unwrap();
                 assert!(p < 0.1 && a < 0.1, "{name}: after 15 s {p} m, {a} rad");
                 assert!(again.is_some_and(|t| t < 40.0), "{name}: {again:?}");
             } else {
