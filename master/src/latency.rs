@@ -75,6 +75,28 @@ pub fn pin_to_cpu(cpu: usize) -> Result<(), String> {
     }
 }
 
+/// Context switches of the process so far: (voluntary, involuntary). An
+/// involuntary one is a preemption by another process, which shows in the
+/// latency's tail.
+pub fn context_switches() -> Option<(i64, i64)> {
+    // struct rusage of Linux x86_64: two timevals, then 14 longs.
+    #[repr(C)]
+    struct Rusage {
+        times: [i64; 4],
+        rest: [i64; 14],
+    }
+    unsafe extern "C" {
+        fn getrusage(who: i32, usage: *mut Rusage) -> i32;
+    }
+    let mut u = Rusage {
+        times: [0; 4],
+        rest: [0; 14],
+    };
+    // SAFETY: `u` is a live struct rusage; RUSAGE_SELF is 0.
+    let r = unsafe { getrusage(0, &mut u) };
+    (r == 0).then_some((u.rest[12], u.rest[13]))
+}
+
 /// The machine as /proc/cpuinfo names its processor.
 pub fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
@@ -107,6 +129,36 @@ pub fn latency(opts: &RunOptions, steps: u64) -> Result<Vec<LatencyRow>, MasterE
         .into_iter()
         .map(|(name, ns)| summarise(&name, ns))
         .collect())
+}
+
+/// A fixed computation of `n` dependent multiply-adds, the same work every call.
+fn fixed_work(n: u32) -> f64 {
+    let mut x = std::hint::black_box(1.0f64);
+    for _ in 0..n {
+        x = x.mul_add(1.000_000_1, 1e-9);
+    }
+    std::hint::black_box(x)
+}
+
+/// The machine's own jitter: a fixed computation about as long as `target_us`,
+/// timed `calls` times as doStep is. Its p99.9 / p50 is what this machine
+/// adds to any call of that length.
+pub fn machine_jitter(calls: usize, target_us: f64) -> LatencyRow {
+    let time = |n: u32| {
+        let t0 = std::time::Instant::now();
+        fixed_work(n);
+        t0.elapsed()
+    };
+    // Iterations for the target length, from the median of a few trials.
+    let mut trials: Vec<f64> = (0..101).map(|_| time(10_000).as_secs_f64()).collect();
+    trials.sort_by(f64::total_cmp);
+    let per_iteration = trials[50] / 10_000.0;
+    let n = ((target_us * 1e-6 / per_iteration).round() as u32).max(1);
+    let mut ns = Vec::with_capacity(calls);
+    for _ in 0..calls {
+        ns.push(time(n).as_nanos().min(u32::MAX as u128) as u32);
+    }
+    summarise(&format!("fixed {target_us:.1} us computation"), ns)
 }
 
 /// The rows as a markdown table [us].

@@ -43,7 +43,9 @@ enum Command {
     /// p50, p99, p99.9 and the maximum as a markdown table.
     ///
     /// Wall clock per call, pinned to one CPU where possible. The stop time
-    /// is --steps communication steps (--stop is ignored).
+    /// is --steps communication steps (--stop is ignored). A last row times a
+    /// fixed computation as long as the faster FMU's median: the machine's
+    /// own jitter at that length.
     Latency(LatencyCmd),
     /// List the controller's settings presets and the FMU parameters each sets.
     ///
@@ -519,11 +521,15 @@ fn cmd_step_study(a: StepStudyCmd) -> Result<(), MasterError> {
 }
 
 fn cmd_latency(a: LatencyCmd, command: &str) -> Result<(), MasterError> {
-    use aiauv_master::latency::{latency, latency_markdown, machine, pin_to_cpu};
+    use aiauv_master::latency::{
+        context_switches, latency, latency_markdown, machine, machine_jitter, pin_to_cpu,
+    };
     let (mut run, _) = a.run.options()?;
     run.step = a.step;
     run.progress = false;
     let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+    // Before pinning, which leaves one CPU available to the process.
+    let machine = machine();
     let pinned = if a.no_pin {
         "not pinned".to_string()
     } else {
@@ -534,8 +540,21 @@ fn cmd_latency(a: LatencyCmd, command: &str) -> Result<(), MasterError> {
         }
     };
     eprintln!("aiauv-master: timing {} steps ({pinned})", a.steps);
-    let rows = latency(&run, a.steps)?;
-    println!("`{command}`: {}; {pinned}.\n", machine());
+    let before = context_switches();
+    let mut rows = latency(&run, a.steps)?;
+    if let Some(p50) = rows.iter().map(|r| r.p50).reduce(f64::min) {
+        rows.push(machine_jitter(a.steps as usize, p50));
+    }
+    let switches = context_switches()
+        .zip(before)
+        .map_or("unknown".into(), |(b, a)| {
+            format!("{} involuntary, {} voluntary", b.1 - a.1, b.0 - a.0)
+        });
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load = load.split(' ').take(3).collect::<Vec<_>>().join(" ");
+    println!(
+        "`{command}`: {machine}; {pinned}; load average {load}; context switches during the run: {switches}.\n"
+    );
     print!("{}", latency_markdown(&rows));
     Ok(())
 }
