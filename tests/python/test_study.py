@@ -282,6 +282,47 @@ mode = "zip"
     assert "failed at t = " in (tmp_path / "out" / "report.md").read_text()
 
 
+#: Runs one case through the worker in a fresh process, then the master's command line of
+#: that case under /usr/bin/time (a child forked from Python would count Python's pages);
+#: prints the peak memory of the worker process and of the master's process [kB].
+_CASE_MEMORY = r"""
+import json, resource, subprocess, sys, tempfile
+from pathlib import Path
+sys.path.insert(0, sys.argv[1])
+from aiauv_study import load_assets, worker
+assets = load_assets(Path(sys.argv[2]), Path(sys.argv[3]))
+args = ["--stop", sys.argv[4]]
+r = worker.run_case({"case_id": "memory", "args": args}, assets)
+root = worker.install(assets)
+with tempfile.NamedTemporaryFile("r") as f:
+    cmd = ["/usr/bin/time", "-f", "%M", "-o", f.name, str(root / worker.MASTER), "case",
+           "--system", str(root / worker.SSPS["default"]), *args]
+    subprocess.run(cmd, capture_output=True, check=True)
+    master = int(f.read().split()[-1])
+print(json.dumps({"exit": r["exit"], "master": master,
+                  "worker": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}))
+"""
+
+
+@pytest.mark.skipif(not Path("/usr/bin/time").is_file(), reason="needs /usr/bin/time (Debian: apt-get install time)")
+def test_a_case_costs_no_more_memory_the_longer_it_runs(fmu_dir, master):
+    """A 600 s case at most 2x the memory of a 20 s one, in the master's process and in the
+    worker's (study/README.md gives the measured numbers)."""
+    import json
+
+    def peak(stop: str) -> dict:
+        p = subprocess.run([sys.executable, "-c", _CASE_MEMORY, str(REPO / "study"), str(master), str(fmu_dir), stop],
+                           capture_output=True, text=True, timeout=900)  # fmt: skip
+        assert p.returncode == 0, p.stderr[-3000:]
+        return json.loads(p.stdout.strip().splitlines()[-1])
+
+    short, long = peak("20"), peak("600")
+    print(f"memory of a case, 20 s vs 600 s [kB]: {short} vs {long}")
+    assert short["exit"] == 0 and long["exit"] == 0, (short, long)
+    assert long["master"] <= 2 * short["master"], (short, long)
+    assert long["worker"] <= 2 * short["worker"], (short, long)
+
+
 def test_the_sensed_system_runs_the_measured_loop(fmu_dir, master, tmp_path):
     # system = "sensed" runs aiauv_tracking_sensed.ssp (plant.xi_measured -> controller.xi):
     # without noise the measured xi is the true one bit for bit, so every metric equals the
