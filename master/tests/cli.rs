@@ -657,3 +657,34 @@ fn the_unloading_term_settles_a_roll_offset_from_the_straight_start() {
         );
     }
 }
+
+/// `latency` times every doStep of each FMU and prints one table row per FMU
+/// and the fixed computation's, each with all its calls counted and its
+/// percentiles in order (a smoke test: the numbers are the machine's).
+#[test]
+fn latency_prints_the_percentiles_of_each_fmu() {
+    let p = master()
+        .args(["latency", "--steps", "2000", "--no-pin", "--system"])
+        .arg(common::ssp())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&p.stdout);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    assert!(
+        stdout.contains("not pinned") && stdout.contains("context switches"),
+        "{stdout}"
+    );
+    for name in ["controller", "plant", "fixed"] {
+        let row = stdout
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name}")))
+            .unwrap_or_else(|| panic!("no row {name}: {stdout}"));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        assert_eq!(cells[2], "2000", "{row}");
+        let v: Vec<f64> = cells[4..8].iter().map(|c| c.parse().unwrap()).collect();
+        assert!(
+            v.windows(2).all(|w| w[0] <= w[1]) && v[0] > 0.0,
+            "p50 <= p99 <= p99.9 <= max: {row}"
+        );
+    }
+}
