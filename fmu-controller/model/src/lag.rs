@@ -85,10 +85,11 @@ mod tests {
         // on its way.
         let way = Thrusts::repeat(1.0);
         let delayed = lag.mean_thrust(&x0, &way, &c, 1, h);
-        let x1 = 1.0 + (2.0 - 1.0) * (-0.1f64).exp();
+        let x1 = 1.0 + (2.0 - 1.0) * lag.decay(h);
         let direct = lag.mean_thrust(&Thrusts::repeat(x1), &way, &c, 0, h);
         assert_eq!(delayed, direct);
+        assert!((lag.decay(h) - (-0.1f64).exp()).abs() < 1e-15);
         assert_eq!(response_over(None, h), 1.0);
-        assert_eq!(response_over(Some(lag), h), 1.0 - (-0.1f64).exp());
+        assert_eq!(response_over(Some(lag), h), 1.0 - lag.decay(h));
     }
 }
