@@ -37,6 +37,11 @@ pub struct Episode {
     pub max_joint_torque: f64,
     /// Largest |q_i| of the plant [rad].
     pub max_joint_angle: f64,
+    /// Steps on which the controller's allocation clipped a thrust or a
+    /// joint torque (its demand beyond the limit, counted before the clamp),
+    /// and the time of the last one [s].
+    pub saturated_steps: usize,
+    pub last_saturated: Option<f64>,
     /// Per thruster, over the last 5 s: peak-to-peak [N] and total variation [N/s].
     pub p2p_last5: Thrusts,
     pub tv_last5: Thrusts,
@@ -63,6 +68,11 @@ pub struct Episode {
 }
 
 impl Episode {
+    /// Seconds of saturated steps at the step `h`.
+    pub fn saturated_time(&self, h: f64) -> f64 {
+        self.saturated_steps as f64 * h
+    }
+
     /// Worst after-settling error over Table 3's, across the 14 DOFs.
     pub fn worst_table3_ratio(&self) -> Option<f64> {
         self.err_after
@@ -142,6 +152,8 @@ pub fn run_with(
         max_commanded: 0.0,
         max_joint_torque: 0.0,
         max_joint_angle: 0.0,
+        saturated_steps: 0,
+        last_saturated: None,
         p2p_last5: Thrusts::zeros(),
         tv_last5: Thrusts::zeros(),
         p2p_commanded_last5: Thrusts::zeros(),
@@ -188,6 +200,10 @@ pub fn run_with(
                 break;
             }
         };
+        if out.allocation_status.saturated || out.allocation_status.joint_saturated {
+            ep.saturated_steps += 1;
+            ep.last_saturated = Some(k as f64 * h);
+        }
         let st = ctl.state().expect("started");
         if k >= 2 {
             ep.delay_range = (
