@@ -285,9 +285,7 @@ fn tracking_converges_from_a_bent_start() {
     );
     print("bent start, Gauss-Seidel, h = 1 ms", &r);
     // Measured 1.83e-8 m (base), 6.8e-9 rad (base angles), 1.57e-8 rad
-    // (joints) over the last 5 s (before the observer predicted the held
-    // input exactly: 4e-8 m, 1.4e-8 rad, 3.7e-7 rad, with the thrusters
-    // chattering at 170 Hz); the paper's Table 3 reports 4e-4 m / 2e-3 rad /
+    // (joints) over the last 5 s; the paper's Table 3 reports 4e-4 m / 2e-3 rad /
     // 3e-7 rad after settling. The bounds leave a factor ~30 for other
     // machines' and model revisions' rounding.
     assert_tracks_bent_case(&r);
@@ -495,8 +493,6 @@ fn anti_windup_keeps_the_saturated_loop_tracking() {
     // tested), whole-run error 0.75 rad, final end-effector error 4.0 m.
     // Bounds: 1.5x the levels with it; for the run without it, half the
     // measured ratios (alpha 2.6x, torque 860x, error 4.1x, ee 7.5x).
-    // (Before the observer predicted the held input exactly, the chattering
-    // thrust gave up roll instead of yaw: 6.96e-3 rad with it, 0.555 without.)
     let (xi0, sp) = bent_case();
     let limited = |anti_windup: bool| {
         let mut s = ControllerSettings {
@@ -565,9 +561,7 @@ fn anti_windup_keeps_the_saturated_loop_tracking() {
 /// thrust, never saturating; forward Euler must diverge, detected by the
 /// loop's bound, within 1 s at every step (measured: 0.04 s at 4 ms, 0.17,
 /// 0.16, 0.33, 0.36 s, and 0.66 s at 0.1 ms).
-/// (Before the observer predicted the held input exactly: 5.7e-6, 1.09e-6,
-/// 3.7e-7, 8.9e-8, 1.6e-8, 5.4e-9 at 39-43 N; now the error is first order
-/// in h, 1.8e-5 h.)
+/// The error is first order in h, 1.8e-5 h.
 const STEP_STUDY: [(f64, f64, f64); 6] = [
     (4e-3, 7.396e-8, 39.31),
     (2e-3, 3.668e-8, 39.30),

@@ -1,4 +1,4 @@
-//! Large set-points (issue "The controller for the real robot", item 6): the
+//! Large set-points: the
 //! end-effector set-point offset from the bent start (the scenario's xi0)
 //! and from the straight start, one axis at a time, +-0.5 and +-1.0 m in x,
 //! y, z and +-0.3 and +-0.5 rad in roll, pitch, yaw, in both orderings at

@@ -353,7 +353,7 @@ type CombinedCase = (String, Vec14, [f64; 3], [f64; 3], bool);
 
 #[test]
 fn twenty_seeded_combined_offsets_from_each_start() {
-    // Issue 10, item 6, in the Rust loop with offsets of its own (seed
+    // The Rust loop with offsets of its own (seed
     // 20261218; the study's seed 20261217 draws others, through the FMUs,
     // where all 80 settle): 20 combined offsets, from the bent and the
     // straight start, both orderings, 60 s. Settled means 1 mm / 1 mrad,

@@ -119,7 +119,8 @@ fn thruster_steadiness(t: &Trace) -> [(f64, f64); 7] {
     std::array::from_fn(|i| pp_tv(t.thrust[n0..].iter().map(|f| f[i]), WINDOW))
 }
 
-/// The required steadiness (issue 10, item 2).
+/// The required steadiness at rest: every thruster within 0.5 N peak to
+/// peak and 20 N/s total variation (a real thruster follows that).
 const PP_MAX: f64 = 0.5;
 const TV_MAX: f64 = 20.0;
 /// Bounds of the_loop_signals_are_steady_after_settling [unit per second]:

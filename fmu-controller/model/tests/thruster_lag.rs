@@ -1,4 +1,4 @@
-//! Thruster lag (issue 10, item 3): the default scenario (the system files'
+//! Thruster lag: the default scenario (the system files'
 //! scenario and controller settings, as in `smooth_thrust.rs`) against the
 //! dynamics crate's plant with a first-order thruster lag, 30 s at 1 ms, in
 //! both master orderings: without the controller's lag model (the paper's
@@ -129,12 +129,12 @@ fn without_the_lag_model() {
     }
 }
 
-/// The requirement (issue 10, item 3): with the plant's thruster lag at 50,
+/// The requirement: with the plant's thruster lag at 50,
 /// 100 and 200 ms and the controller's `thruster_time_constant` equal to it,
 /// half of it or twice it, in both orderings, the end-effector settles
 /// within 1 mm and 1 mrad within 30 s with every thruster force within 50 N.
 ///
-/// Measured (18 runs, this revision): t_s 9.339-9.363 s in every case but the
+/// Measured (18 runs): t_s 9.339-9.363 s in every case but the
 /// slowest loop (plant 200 ms, controller 400 ms: 9.398 s Gauss-Seidel,
 /// 9.481 s Jacobi; no lag: 9.339 s); largest command 26.85 N (plant 100 ms,
 /// controller 50 ms, Jacobi; no lag: 24.6 N), largest applied force 18.57 N;
