@@ -61,6 +61,10 @@ fn show(label: &str, e: &Episode) {
         e.err_last5.fixed_rows::<8>(6).amax(),
         e.failed
     );
+    println!(
+        "{label}: saturated {} steps, last at {:?} s",
+        e.saturated_steps, e.last_saturated
+    );
 }
 
 #[test]
@@ -76,7 +80,14 @@ fn the_paper_controller_loses_the_set_point_under_micro_noise() {
             "the paper's controller settled under noise: {:?}",
             e.t_s
         );
-        assert!(e.max_commanded <= 50.0 && e.max_commanded.is_finite());
+        // It does not settle because the noise drives its commands to the
+        // limits: the allocation clips on 95 % of the steps (measured 28 449
+        // and 28 494 of 30 000).
+        assert!(
+            e.saturated_steps as f64 >= 0.8 * 30.0 / H,
+            "{} clipped steps",
+            e.saturated_steps
+        );
     }
 }
 
@@ -95,7 +106,10 @@ fn the_noise_mode_settles_under_white_noise() {
             let t_s = e.t_s.expect("settles");
             assert!(t_s <= 11.5, "t_s = {t_s}");
             assert!(e.ee_last5.0 <= 1e-3 && e.ee_last5.1 <= 1e-3);
-            assert!(e.max_thrust <= 50.0 + 1e-9);
+            // The thrust noise stays inside the limits: no step clipped
+            // (counted before the clamp; measured 0 at every sigma, the
+            // largest command 49.9 N at 1e-3).
+            assert_eq!(e.saturated_steps, 0, "clipped steps");
             assert!(e.max_joint_angle <= 65f64.to_radians());
             assert!(
                 e.p2p_last5.amax() <= p2p_max,

@@ -83,6 +83,10 @@ fn show(label: &str, o: &Outcome) {
             .map(|f| format!(" FAILED {f}"))
             .unwrap_or_default()
     );
+    println!(
+        "{label}: saturated {} steps, last at {:?} s",
+        o.saturated_steps, o.last_saturated
+    );
 }
 
 /// Without the lag model (`thruster_time_constant` = 0, the default): the
@@ -92,8 +96,8 @@ fn show(label: &str, o: &Outcome) {
 /// Table 3 after settling (1.7e-4 rad); 50 and 200 ms do not settle, the
 /// commands sit at the 50 N limit and the errors over the last 5 s are
 /// 1.6-4.1 rad or m. What this test pins: the cases that settle keep settling
-/// within 0.1 s of those times, and the cases that do not stay safe: no
-/// failure, every force finite and within thrust_max.
+/// within 0.1 s of those times without a clipped command, and the cases that
+/// do not settle stay unsettled, clipped on most steps, and finite.
 #[test]
 fn without_the_lag_model() {
     let cases = [0.0, 0.002, 0.05, 0.2];
@@ -109,11 +113,8 @@ fn without_the_lag_model() {
         let ord = if jacobi { "Jacobi" } else { "Gauss-Seidel" };
         show(&format!("no lag model, plant lag {tp} s, {ord}"), &o);
         assert!(o.failed.is_none(), "lag {tp} {ord}: {:?}", o.failed);
-        assert!(
-            o.max_commanded <= 50.0 && o.max_thrust <= 50.0,
-            "lag {tp} {ord}"
-        );
         if tp <= 0.002 {
+            assert_eq!(o.saturated_steps, 0, "lag {tp} {ord}: clipped steps");
             let t_s = o
                 .t_s
                 .unwrap_or_else(|| panic!("lag {tp} {ord}: did not settle"));
@@ -124,6 +125,15 @@ fn without_the_lag_model() {
                 o.max_commanded
             );
         } else {
+            // Does not settle: the commands sit at the limits, the
+            // allocation clipping on 95-97 % of the steps (measured 28 625 to
+            // 28 971 of 30 000), and the run stays finite.
+            assert!(o.t_s.is_none(), "lag {tp} {ord}: settled at {:?}", o.t_s);
+            assert!(
+                o.saturated_steps as f64 >= 0.8 * 30.0 / 1e-3,
+                "lag {tp} {ord}: {} clipped steps",
+                o.saturated_steps
+            );
             assert!(o.err_last5.iter().all(|e| e.is_finite()), "lag {tp} {ord}");
         }
     }

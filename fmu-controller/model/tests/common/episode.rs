@@ -42,6 +42,9 @@ pub struct Episode {
     /// and the time of the last one [s].
     pub saturated_steps: usize,
     pub last_saturated: Option<f64>,
+    /// Of those, the steps from t_s on (0 when it never settled): the end
+    /// effector held with an actuator at its limit.
+    pub saturated_after_settling: usize,
     /// Per thruster, over the last 5 s: peak-to-peak [N] and total variation [N/s].
     pub p2p_last5: Thrusts,
     pub tv_last5: Thrusts,
@@ -154,6 +157,7 @@ pub fn run_with(
         max_joint_angle: 0.0,
         saturated_steps: 0,
         last_saturated: None,
+        saturated_after_settling: 0,
         p2p_last5: Thrusts::zeros(),
         tv_last5: Thrusts::zeros(),
         p2p_commanded_last5: Thrusts::zeros(),
@@ -200,7 +204,8 @@ pub fn run_with(
                 break;
             }
         };
-        if out.allocation_status.saturated || out.allocation_status.joint_saturated {
+        let clipped = out.allocation_status.saturated || out.allocation_status.joint_saturated;
+        if clipped {
             ep.saturated_steps += 1;
             ep.last_saturated = Some(k as f64 * h);
         }
@@ -218,7 +223,7 @@ pub fn run_with(
             ep.failed = Some(format!("non-finite |xi - xi_d| at step {k}"));
             break;
         }
-        rows.push((k as f64 * h, dp <= 1e-3 && da <= 1e-3, err, dp, da));
+        rows.push((k as f64 * h, dp <= 1e-3 && da <= 1e-3, err, dp, da, clipped));
         let applied = if jacobi { previous } else { out };
         ep.max_commanded = ep.max_commanded.max(applied.tau_thr.amax());
         if k >= n5 {
@@ -261,6 +266,7 @@ pub fn run_with(
     };
     ep.t_s = settled_from.map(|k| rows[k].0);
     if let Some(k) = settled_from {
+        ep.saturated_after_settling = rows[k..].iter().filter(|r| r.5).count();
         let (err, ee) = largest(&rows[k..]);
         (ep.err_after, ep.ee_after) = (Some(err), Some(ee));
     }
@@ -268,8 +274,8 @@ pub fn run_with(
 }
 
 /// Per step: time, end effector inside the band, |xi - xi_d|, end-effector
-/// position and angle errors.
-type Row = (f64, bool, Vec14, f64, f64);
+/// position and angle errors, the allocation clipped.
+type Row = (f64, bool, Vec14, f64, f64, bool);
 
 /// The largest |xi - xi_d| per element and the largest end-effector
 /// position and angle errors over `rows`.
