@@ -87,6 +87,10 @@ pub struct SuperTwistingLaw {
 
 /// The law inside the bracket of (21).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "built once per controller and read in place: never moved in the step"
+)]
 pub enum Law {
     SuperTwisting(SuperTwistingLaw),
     /// The PD baseline ([`pd_term`]), with its stiffness and damping.

@@ -496,30 +496,36 @@ impl Controller {
         }
     }
 
-    /// With lagging thrusters and measured forces: the joint torques for the
-    /// thrust the plant will apply over the step this output acts in
-    /// ([`ThrusterLag::mean_thrust`] of the force per newton commanded),
-    /// giving the joints all of the bracket `w` of (21).
-    fn lagging_joint_torques(
-        &self,
+    /// With lagging thrusters and measured forces: the thrust the plant will
+    /// apply over the step this output acts in ([`ThrusterLag::mean_thrust`]
+    /// of the force per newton commanded).
+    fn predicted_thrust(
         st: &ControllerState,
         measured: &MeasuredForces,
         lag: &ThrusterLag,
         alloc: &Allocation,
-        model: &ModelAt,
-        w: &Vec14,
         h: f64,
-    ) -> Result<(Joints, bool), StepError> {
+    ) -> Thrusts {
         let e = st.health.effectiveness;
         let on_its_way: Thrusts = st.sent[0].fixed_rows::<7>(0).component_mul(&e);
         let target = alloc.tau_thr.component_mul(&e);
-        let thrust = lag.mean_thrust(&measured.thrust, &on_its_way, &target, st.delay, h);
+        lag.mean_thrust(&measured.thrust, &on_its_way, &target, st.delay, h)
+    }
+
+    /// The joint torques that give the joints all of the bracket `w` of (21)
+    /// under the predicted `thrust`, and whether one was clamped.
+    fn lagging_joint_torques(
+        &self,
+        thrust: &Thrusts,
+        model: &ModelAt,
+        w: &Vec14,
+    ) -> Result<(Joints, bool), StepError> {
         let nu_q: Joints = model.j.apply_inverse(w).fixed_rows::<8>(6).into_owned();
         joint_torques_for_thrust(
             &model.m,
             &model.t,
             &nu_q,
-            &thrust,
+            thrust,
             &self.settings.allocation.tau_q_max,
         )
         .ok_or(StepError::MassMatrix)
@@ -625,8 +631,8 @@ impl Controller {
         let alloc = self.allocation_stage(&mut st, &model, &tau);
         let (tau_q, status) = match (forces.measured, &self.stages.lag) {
             (Some(f), Some(lag)) => {
-                let (tau_q, clamped) =
-                    self.lagging_joint_torques(&st, &f, lag, &alloc, &model, &demand.w, h)?;
+                let thrust = Self::predicted_thrust(&st, &f, lag, &alloc, h);
+                let (tau_q, clamped) = self.lagging_joint_torques(&thrust, &model, &demand.w)?;
                 let status = AllocationStatus {
                     joint_saturated: clamped,
                     ..alloc.status

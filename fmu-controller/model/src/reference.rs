@@ -754,13 +754,15 @@ pub struct Unloading {
 impl NullSpaceTerm for Unloading {
     fn add_to<K: EndEffectorKinematics>(&self, z0: &mut Vec14, at: &NullSpacePoint<'_, K>) {
         let f_max = self.thrust_max;
-        if !(at.load > LEVEL_LOAD_ON) {
+        // Both loads above the band's start (a NaN load leaves it off).
+        let loaded = |load: f64| load > LEVEL_LOAD_ON;
+        if !loaded(at.load) {
             return;
         }
         let Some(f0) = at.kin.hold_thrust(at.config, self.damping) else {
             return;
         };
-        if !(f0.load(f_max) > LEVEL_LOAD_ON) {
+        if !loaded(f0.load(f_max)) {
             return;
         }
         let w = level_weight(at.load.min(f0.load(f_max)));
