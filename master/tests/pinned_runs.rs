@@ -19,9 +19,21 @@ use std::process::Command;
 
 /// (name, master arguments, sha256 of timeseries.csv).
 const PINNED: [(&str, &[&str], &str); 6] = [
-    ("default", &[], "f8b84c6c01d4ee0763a9319a8f980ca1c44b01cac45a8cc3e2d173c63a0ebccc"),
-    ("jacobi", &["--ordering", "jacobi"], "3a0088d7c9e0b58a40b69f56f8b7afe320330511533f9f4ab2b20bc67ac75416"),
-    ("pd", &["--set", "controller.control_law=1"], "fb1ccf5ed8ae8f077d0b82d1db15d689e3f103dad1812bb19bcac708bf369ddb"),
+    (
+        "default",
+        &[],
+        "f8b84c6c01d4ee0763a9319a8f980ca1c44b01cac45a8cc3e2d173c63a0ebccc",
+    ),
+    (
+        "jacobi",
+        &["--ordering", "jacobi"],
+        "3a0088d7c9e0b58a40b69f56f8b7afe320330511533f9f4ab2b20bc67ac75416",
+    ),
+    (
+        "pd",
+        &["--set", "controller.control_law=1"],
+        "fb1ccf5ed8ae8f077d0b82d1db15d689e3f103dad1812bb19bcac708bf369ddb",
+    ),
     (
         "lag",
         &[
@@ -32,7 +44,11 @@ const PINNED: [(&str, &[&str], &str); 6] = [
         ],
         "513c011bcd4ec87ef8e09a96a6d3b0b83cb84ba3fe6bbe856daceac99e456873",
     ),
-    ("real-robot", &["--preset", "real-robot"], "2926fc83d3a56fdeba31a3c56a03db7c372afc3fca4e5967427b4969760ec605"),
+    (
+        "real-robot",
+        &["--preset", "real-robot"],
+        "2926fc83d3a56fdeba31a3c56a03db7c372afc3fca4e5967427b4969760ec605",
+    ),
     (
         "noisy-measurements",
         &["--preset", "noisy-measurements"],

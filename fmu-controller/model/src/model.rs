@@ -77,7 +77,8 @@ impl ControllerModel {
                 r[vr::X1_HAT..vr::X1_HAT + 14].copy_from_slice(start.as_slice());
                 r[vr::X2_HAT..vr::X2_HAT + 14].fill(0.0);
                 r[vr::X3_HAT..vr::X3_HAT + 14].fill(0.0);
-                r[vr::ALPHA..vr::ALPHA + 14].copy_from_slice(controller.settings().alpha0.as_slice());
+                r[vr::ALPHA..vr::ALPHA + 14]
+                    .copy_from_slice(controller.settings().alpha0.as_slice());
                 r[vr::THRUSTER_EFFECTIVENESS..vr::THRUSTER_EFFECTIVENESS + 7].fill(1.0);
             }
         }
@@ -130,7 +131,8 @@ impl Model for ControllerModel {
             "logController",
             format_args!(
                 "initialised: observer L = {:.3}, thrust limit {} N",
-                c.settings().observer_l[0], c.settings().allocation.thrust_max
+                c.settings().observer_l[0],
+                c.settings().allocation.thrust_max
             ),
         );
         Self::write_outputs(&c, values);
