@@ -126,7 +126,7 @@ impl EndEffectorKinematics for Robot {
     /// gradient that points away from it.
     fn hold_thrust(&self, c: &Config, damping: f64) -> Option<HoldThrust> {
         let (g, t) = self.restoring_and_thruster_matrix(c);
-        let solve = MinimumNorm::new(&t.fixed_rows::<6>(0).into_owned(), damping)?;
+        let solve = MinimumNorm::new(t.fixed_rows::<6>(0).into_owned(), damping)?;
         let roll = Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         Some(HoldThrust {
             restoring: solve.thrusts(&g.fixed_rows::<6>(0).into_owned()),

@@ -71,11 +71,6 @@ pub struct Episode {
 }
 
 impl Episode {
-    /// Seconds of saturated steps at the step `h`.
-    pub fn saturated_time(&self, h: f64) -> f64 {
-        self.saturated_steps as f64 * h
-    }
-
     /// Worst after-settling error over Table 3's, across the 14 DOFs.
     pub fn worst_table3_ratio(&self) -> Option<f64> {
         self.err_after
