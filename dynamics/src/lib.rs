@@ -44,6 +44,8 @@
 //!   noise and of the tests.
 //! - [`scenario`]: the paper's tracking scenario (bent start, set-point offsets), the FMUs'
 //!   defaults and the system files' scenario.
+//! - [`verdict`]: the closed-loop verdict every test tier and report applies (settled with a
+//!   5 s dwell, saturated steps counted before the clamp, Table-3 ratios after settling).
 //! - [`names`]: names and units of the elements of xi, zeta and the thrusters, for the FMUs'
 //!   variable descriptions.
 #![forbid(unsafe_code)]
@@ -56,6 +58,7 @@ pub mod rng;
 mod robot;
 pub mod scenario;
 pub mod spatial;
+pub mod verdict;
 
 pub use params::{MAX_QUADRATURE_POINTS, ParamError, Params, TAU_Q_MAX_DEFAULT, ThrusterSpec};
 pub use robot::{Joint, Link, Robot, Thruster};

@@ -7,10 +7,12 @@
 //! point. psi is continuous on both sides (no +-pi wrapping), so the plain
 //! difference is the error.
 //!
-//! Settling criterion: t_s is the first recorded time from which the
+//! Settling criterion ([`aiauv_dynamics::verdict`], the same in every test
+//! tier): t_s is the first recorded time from which the
 //! end-effector stays within [`SETTLE_POSITION`] (1 mm) of its set-point
 //! position and within [`SETTLE_ORIENTATION`] (1 mrad) of its set-point
-//! orientation until the end of the run: the end-effector has arrived, to the
+//! orientation until the end of the run, which must be at least
+//! [`SETTLE_DWELL`] (5 s) later: the end-effector has arrived and held, to the
 //! precision an intervention task asks of it. Position error |p_sp - p_ee|,
 //! orientation error the angle of R_sp R_ee^T. An absolute threshold rather
 //! than a fraction of the initial error keeps the split independent of how far
@@ -21,6 +23,11 @@
 //! its communication point on; so the criterion does not depend on the
 //! controller's own diagnostics. "Before settling" is t < t_s, "after
 //! settling" t >= t_s.
+//!
+//! Saturation: the rows on which a command the controller gave reached its
+//! limit (|tau_thr_j| >= the controller's `thrust_max`, |tau_q_i| >=
+//! `tau_q_max[i]`): the allocation clips to exactly the limit, so this counts
+//! the steps it clipped, before any clamp of the plant.
 //!
 //! Computed as the run goes ([`OnlineAnalysis`], a [`crate::cosim::Observer`]):
 //! t_s is the time of the last entry into the band, the after-settling
@@ -42,16 +49,18 @@ pub use aiauv_dynamics::scenario::{PaperRow, TABLE3};
 /// The thrust limit of the real Eelume robot that the paper checks against [N].
 pub const THRUST_LIMIT: f64 = 50.0;
 
-/// Default settling threshold of the end-effector position error [m].
-pub const SETTLE_POSITION: f64 = 1e-3;
-/// Default settling threshold of the end-effector orientation error [rad].
-pub const SETTLE_ORIENTATION: f64 = 1e-3;
+/// The settling band and dwell, and the after-settling split: one
+/// definition for every tier ([`aiauv_dynamics::verdict`]).
+pub use aiauv_dynamics::verdict::{SETTLE_DWELL, SETTLE_ORIENTATION, SETTLE_POSITION};
+use aiauv_dynamics::verdict::{SettleTrack, VerdictTrack};
 
-/// The settling thresholds: (position [m], orientation [rad]).
+/// The settling thresholds (position [m], orientation [rad]) and the least
+/// time in the band to the end of the run [s].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SettleCriterion {
     pub position: f64,
     pub orientation: f64,
+    pub dwell: f64,
 }
 
 impl Default for SettleCriterion {
@@ -59,6 +68,7 @@ impl Default for SettleCriterion {
         SettleCriterion {
             position: SETTLE_POSITION,
             orientation: SETTLE_ORIENTATION,
+            dwell: SETTLE_DWELL,
         }
     }
 }
@@ -129,6 +139,23 @@ pub struct Analysis {
     /// Around the last timed change, if every change was applied (None
     /// without changes, or when the last one was never reached).
     pub last_change: Option<AroundChange>,
+    /// Rows with a command at its limit.
+    pub saturation: Saturation,
+}
+
+/// The rows on which a command was at its limit ([`aiauv_dynamics::verdict::Verdict`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Saturation {
+    /// Rows with a thrust or joint-torque command at its limit, and their
+    /// time at the recording's step [s].
+    pub steps: u64,
+    pub seconds: f64,
+    /// Time of the last such row [s].
+    pub last: Option<f64>,
+    /// Such rows from t_s on (0 when not settled).
+    pub after_settling: u64,
+    /// The thrust limit counted against [N] (the controller's `thrust_max`).
+    pub thrust_max: f64,
 }
 
 impl Analysis {
@@ -154,44 +181,6 @@ fn fold_max(m: Option<(f64, f64)>, p: f64, a: f64) -> Option<(f64, f64)> {
     let inf = |x: f64| if x.is_nan() { f64::INFINITY } else { x };
     let (mp, ma) = m.unwrap_or((0.0, 0.0));
     Some((mp.max(inf(p)), ma.max(inf(a))))
-}
-
-/// "The first time from which every sample stays in the band to the end",
-/// kept as the samples arrive: the time of the sample after the last one
-/// outside (the last entry into the band).
-#[derive(Clone, Copy, Debug, Default)]
-struct SettleTrack {
-    first: Option<f64>,
-    ever_out: bool,
-    last_out: bool,
-    entry: Option<f64>,
-}
-
-impl SettleTrack {
-    fn push(&mut self, t: f64, inside: bool) {
-        self.first.get_or_insert(t);
-        if inside {
-            if self.last_out {
-                self.entry = Some(t);
-            }
-        } else {
-            self.ever_out = true;
-            self.entry = None;
-        }
-        self.last_out = !inside;
-    }
-
-    /// The first time if no sample left the band; None if the last one is
-    /// outside or the run was cut short (`complete` false).
-    fn t_s(&self, complete: bool) -> Option<f64> {
-        if !self.ever_out {
-            return self.first;
-        }
-        if self.last_out || !complete {
-            return None;
-        }
-        self.entry
-    }
 }
 
 /// Start value `name` of `component` as a number.
@@ -363,6 +352,7 @@ struct Cols {
     xi_d: Vec<usize>,
     thr: Vec<usize>,
     applied: Option<Vec<usize>>,
+    tau_q: Option<Vec<usize>>,
 }
 
 impl Cols {
@@ -380,6 +370,7 @@ impl Cols {
             xi_d: need("xi_d", 14)?,
             thr: need("tau_thr", 7)?,
             applied: columns_of(columns, "thrust_applied", 7),
+            tau_q: columns_of(columns, "tau_q", 8),
         })
     }
 }
@@ -414,6 +405,12 @@ pub struct OnlineAnalysis {
     change: Option<ChangeTrack>,
     planned: usize,
     applied: usize,
+    /// Settling and saturation, row by row (the verdict of every tier).
+    verdict: VerdictTrack,
+    /// The controller's limits: thrust [N], joint torques [N m].
+    thrust_max: f64,
+    tau_q_max: [f64; 8],
+    step: f64,
 }
 
 impl OnlineAnalysis {
@@ -433,6 +430,10 @@ impl OnlineAnalysis {
             change: None,
             planned: 0,
             applied: 0,
+            verdict: VerdictTrack::default(),
+            thrust_max: THRUST_LIMIT,
+            tau_q_max: [aiauv_dynamics::TAU_Q_MAX_DEFAULT; 8],
+            step: 0.0,
         }
     }
 
@@ -476,9 +477,21 @@ impl OnlineAnalysis {
                 initial_orientation: a0,
                 final_position: pf,
                 final_orientation: af,
-                t_s: self.settle.t_s(complete),
+                t_s: self.settle.t_s(complete, self.criterion.dwell),
             });
         let settled = settling.as_ref().is_some_and(|s| s.t_s.is_some());
+        let verdict = self.verdict.finish_with(complete, self.criterion.dwell);
+        let saturation = Saturation {
+            steps: verdict.saturated_steps,
+            seconds: verdict.saturated_time(self.step),
+            last: verdict.last_saturated,
+            after_settling: if settled {
+                verdict.saturated_after_settling
+            } else {
+                0
+            },
+            thrust_max: self.thrust_max,
+        };
         let errors = TABLE3
             .iter()
             .zip(&self.dofs)
@@ -505,8 +518,9 @@ impl OnlineAnalysis {
                 at: c.at,
                 before: c.before,
                 after: c.after,
-                t_s: c.settle.t_s(complete),
+                t_s: c.settle.t_s(complete, self.criterion.dwell),
             }),
+            saturation,
         })
     }
 }
@@ -519,6 +533,12 @@ impl Observer for OnlineAnalysis {
         self.recent = (self.planned > 0 && self.ee.is_some()).then(VecDeque::new);
         let applied = self.cols.as_ref().ok().map(|c| c.applied.is_some());
         self.thrusters = vec![(0.0, applied.unwrap_or(false).then_some(0.0)); 7];
+        let limit = |name: &str| start_real(run.start_values, CONTROLLER, name);
+        self.thrust_max = limit("thrust_max").unwrap_or(THRUST_LIMIT);
+        for (k, m) in self.tau_q_max.iter_mut().enumerate() {
+            *m = limit(&format!("tau_q_max[{}]", k + 1)).unwrap_or(*m);
+        }
+        self.step = run.step;
     }
 
     fn change(&mut self, c: &AppliedChange) {
@@ -564,6 +584,15 @@ impl Observer for OnlineAnalysis {
                 *m = m.max(abs_or_inf(row[cols[j]]));
             }
         }
+        // At the limit, or beyond it: a NaN command (infinite here) counts.
+        let thrust = cols
+            .thr
+            .iter()
+            .any(|&c| abs_or_inf(row[c]) >= self.thrust_max);
+        let joints = cols.tau_q.as_ref().is_some_and(|tq| {
+            (tq.iter().zip(&self.tau_q_max)).any(|(&c, &m)| abs_or_inf(row[c]) >= m)
+        });
+        self.verdict.push(row[0], inside, thrust || joints);
     }
 }
 
@@ -628,7 +657,7 @@ pub fn settle_time_from(
     for &(t, p, a) in ee.iter().filter(|e| e.0 >= from) {
         s.push(t, p <= criterion.position && a <= criterion.orientation);
     }
-    s.t_s(complete)
+    s.t_s(complete, criterion.dwell)
 }
 
 /// The angle of a rotation [rad], 0..pi. nalgebra's `angle()` is

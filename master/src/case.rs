@@ -308,6 +308,14 @@ pub fn case_json(
     j.num("thrust_tv_last5", m.and_then(|m| m.thrust_tv_last));
     j.num("thrust_p2p_last5", m.and_then(|m| m.thrust_p2p_last));
     j.num("thrust_energy", m.and_then(|m| m.thrust_energy));
+    let sat = a.map(|a| a.saturation);
+    j.num("saturated_steps", sat.map(|s| s.steps as f64));
+    j.num("saturated_time", sat.map(|s| s.seconds));
+    j.num("last_saturated", sat.and_then(|s| s.last));
+    j.num(
+        "saturated_after_settling",
+        sat.map(|s| s.after_settling as f64),
+    );
     setpoint_json(&mut j, o);
     changes_json(&mut j, o, a);
     let warnings: Vec<String> = o

@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use aiauv_controller_model::presets::Preset;
-use aiauv_master::analysis::{OnlineAnalysis, SettleCriterion};
+use aiauv_master::analysis::{OnlineAnalysis, SETTLE_DWELL, SettleCriterion};
 use aiauv_master::case::{CaseStats, CaseWall, case_json};
 use aiauv_master::cosim::{Ordering, RunOptions, preset_overrides, run_observed};
 use aiauv_master::error::MasterError;
@@ -93,8 +93,9 @@ struct RunArgs {
     /// at t, then all step.
     #[arg(long, value_enum, default_value_t = Ordering::GaussSeidel)]
     ordering: Ordering,
-    /// Settled once the end-effector stays within P m and A rad of its set-point.
-    #[arg(long, value_name = "P,A", value_parser = parse_settle, default_value = "0.001,0.001")]
+    /// Settled once the end-effector stays within P m and A rad of its set-point
+    /// to the end of the run, for at least DWELL s (default 5).
+    #[arg(long, value_name = "P,A[,DWELL]", value_parser = parse_settle, default_value = "0.001,0.001")]
     settle: SettleCriterion,
     /// Instantiate the FMUs with logging on and print their messages.
     #[arg(long)]
@@ -264,18 +265,27 @@ fn parse_offset(v: &str) -> Result<[f64; 6], String> {
 }
 
 fn parse_settle(v: &str) -> Result<SettleCriterion, String> {
-    let bad = || format!("'{v}': expected two thresholds > 0, e.g. 0.001,0.001");
-    let (p, o) = v.split_once(',').ok_or_else(bad)?;
-    let (p, o) = (
-        p.trim().parse::<f64>().map_err(|_| bad())?,
-        o.trim().parse::<f64>().map_err(|_| bad())?,
-    );
-    if !(p > 0.0 && o > 0.0) {
+    let bad = || {
+        format!(
+            "'{v}': expected two thresholds > 0 and optionally a dwell >= 0 [s], e.g. 0.001,0.001 or 0.001,0.001,5"
+        )
+    };
+    let parts: Vec<f64> = v
+        .split(',')
+        .map(|p| p.trim().parse::<f64>().map_err(|_| bad()))
+        .collect::<Result<_, _>>()?;
+    let (p, o, dwell) = match parts[..] {
+        [p, o] => (p, o, SETTLE_DWELL),
+        [p, o, d] => (p, o, d),
+        _ => return Err(bad()),
+    };
+    if !(p > 0.0 && o > 0.0 && dwell >= 0.0 && dwell.is_finite()) {
         return Err(bad());
     }
     Ok(SettleCriterion {
         position: p,
         orientation: o,
+        dwell,
     })
 }
 

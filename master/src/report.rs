@@ -320,6 +320,16 @@ fn thruster_table(s: &mut String, a: &Analysis) {
         s,
         "\nLargest thruster force: {m:.2} N, {verdict} the {THRUST_LIMIT} N limit of the real robot (paper, Section 4.3: the forces stay below it).\n"
     );
+    let sat = &a.saturation;
+    let last = sat
+        .last
+        .map(|t| format!(", the last at t = {t:.3} s"))
+        .unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "Commands at their limit (a thrust at `thrust_max` = {} N or a joint torque at `tau_q_max`, as the allocation clipped them): {} steps, {:.3} s{last}; {} of them after settling.\n",
+        sat.thrust_max, sat.steps, sat.seconds, sat.after_settling
+    );
 }
 
 /// How far each DOF and its reference moved.

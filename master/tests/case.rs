@@ -107,22 +107,42 @@ fn a_case_prints_its_metrics_and_is_deterministic() {
     );
 }
 
+/// The 15 s case, measured: worst after-settling error 2.13x Table 3's (q6),
+/// thrust 0.238 N peak-to-peak over the last 5 s. Bounds about 2.4x: 5x
+/// (below the paper's own 10x claim) and 0.6 N.
+const WORST_RATIO_BOUND: f64 = 5.0;
+const P2P_BOUND: f64 = 0.6;
+
 #[test]
 fn a_case_settles_and_compares_with_table_3() {
     let dir = common::temp_dir("case-json");
     let path = dir.join("case.json");
-    let p = case(&["--stop", "12", "--json", path.to_str().unwrap()]);
+    // 15 s: t_s (9.34 s) and the 5 s dwell of the settled verdict.
+    let p = case(&["--stop", "15", "--json", path.to_str().unwrap()]);
     assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
     assert!(p.stdout.is_empty(), "--json writes the file, not stdout");
     let json = std::fs::read_to_string(&path).unwrap();
     assert_eq!(field(&json, "settled"), "true");
     let t_s: f64 = field(&json, "t_s").parse().unwrap();
     assert!((9.2..9.5).contains(&t_s), "{t_s}");
+    // Table 3 after settling, per DOF: the worst ratio to the paper.
     let ratio = field(&json, "after_ratio");
-    assert!(!ratio.contains("null"), "{ratio}");
-    // At rest after settling the thrusters barely move (no chattering).
+    let ratios: Vec<f64> = ratio
+        .trim_matches(|c| c == '{' || c == '}')
+        .split(", ")
+        .map(|kv| kv.split_once(": ").unwrap().1.parse().unwrap())
+        .collect();
+    assert_eq!(ratios.len(), 14, "{ratio}");
+    let worst = ratios.iter().fold(0.0f64, |m, &r| m.max(r));
+    // At rest after settling the thrusters barely move (no chattering),
+    // and no command reached its limit over the run.
     let p2p: f64 = field(&json, "thrust_p2p_last5").parse().unwrap();
-    assert!(p2p < 1.0, "{p2p}");
+    eprintln!("worst after / Table 3 {worst}, thrust p-p over the last 5 s {p2p} N");
+    assert!(worst <= WORST_RATIO_BOUND, "{ratio}");
+    assert!(p2p < P2P_BOUND, "{p2p}");
+    assert_eq!(field(&json, "saturated_steps"), "0.0");
+    assert_eq!(field(&json, "saturated_after_settling"), "0.0");
+    assert_eq!(field(&json, "last_saturated"), "null");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -529,8 +529,13 @@ fn thruster_lag_settles_through_the_packaged_fmus() {
 /// Rust loop over the dynamics crate the same case settles at 10.74 s
 /// (Gauss-Seidel) and 10.76 s (Jacobi) with 8.3 N of thrust noise
 /// peak-to-peak (`fmu-controller/model/tests/sensor_noise.rs`); the plant's
-/// noise sequence differs here, so the bounds have margin: settled by 12 s,
-/// every force within 50 N, all values finite.
+/// noise sequence differs here. Measured through the FMUs (20 s): settled at
+/// 10.72 s (Gauss-Seidel) and 10.74 s (Jacobi), no command at its limit;
+/// the paper's controller not settled, commands at their limit 15.6-15.9 s
+/// of the first 16. Asserted: settled by 12 s (the Rust loop's time + 1.2 s
+/// for the other noise sequence) with no command at its limit; the paper's
+/// controller not settled, at its limit at least 8 s (half the measured);
+/// all values finite.
 #[test]
 fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
     use aiauv_master::analysis::{SettleCriterion, analyse};
@@ -551,7 +556,7 @@ fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
         for with_settings in [false, true] {
             let mut o = RunOptions::new(common::sensed_ssp());
-            o.stop = Some(16.0);
+            o.stop = Some(20.0);
             o.ordering = ordering;
             o.overrides = noise.clone();
             if with_settings {
@@ -563,18 +568,20 @@ fn sensor_noise_settles_through_the_packaged_fmus_with_the_noise_settings() {
             assert!(out.data.iter().all(|x| x.is_finite()), "{name}");
             let an = analyse(&out, SettleCriterion::default()).unwrap();
             let t_s = an.settling.as_ref().and_then(|s| s.t_s);
+            let sat = an.saturation;
             eprintln!(
-                "{name}: t_s {t_s:?}, largest thrust {:.2} N",
+                "{name}: t_s {t_s:?}, largest thrust {:.2} N, {sat:?}",
                 an.max_thrust()
             );
-            assert!(an.max_thrust() <= 50.0 + 1e-9, "{name}");
             if with_settings {
                 assert!(t_s.is_some_and(|t| t < 12.0), "{name}: t_s {t_s:?}");
+                assert_eq!(sat.steps, 0, "{name}: {sat:?}");
             } else {
                 assert!(
                     t_s.is_none(),
                     "{name}: the paper's controller settled at {t_s:?}"
                 );
+                assert!(sat.seconds >= 8.0, "{name}: {sat:?}");
             }
         }
     }
@@ -607,11 +614,13 @@ fn current_switched_off(stop: f64, speed: f64, deg: f64, off: f64) -> RunOptions
 /// within 2.6e-5 m and 1.6e-5 rad over 15-20 s, as without current; the
 /// sudden loss of the current it was leaning on throws it out of the band
 /// (4.8 mm Gauss-Seidel, 7.0 mm Jacobi) and drives the thrusters to the
-/// 50 N limit, where the controller clips and redistributes them; it settles
-/// again at 22.60 s (Gauss-Seidel) and 23.29 s (Jacobi). Bounds: within
-/// 1 mm / 1 mrad over 15-20 s, settled again (1 mm / 1 mrad) within 20 s of
-/// the switch-off, the end-effector never more than 0.1 m off after 15 s,
-/// forces at most 50 N, every output finite.
+/// 50 N limit, where the controller clips and redistributes them (3 and 19
+/// steps at the limit, the last at 20.005 s and 20.068 s); it settles again
+/// at 22.60 s (Gauss-Seidel) and 23.29 s (Jacobi). Bounds (about 2x the
+/// measured): within 1 mm / 1 mrad over 15-20 s (the band), settled again
+/// within 7 s of the switch-off, the end-effector never more than 15 mm off
+/// after 15 s, at most 50 steps at the limit, all within 0.2 s of the
+/// switch-off and none after settling, every output finite.
 #[test]
 fn a_current_switched_off_at_20_s_settles_again() {
     use aiauv_master::analysis::{
@@ -636,22 +645,25 @@ fn a_current_switched_off_at_20_s_settles_again() {
         assert!(p < 1e-3 && a < 1e-3, "{ordering:?}: 15-20 s {p} m, {a} rad");
         let (p, a) = ee_error_max(&ee, 15.0, 41.0).unwrap();
         assert!(
-            p < 0.1 && a < 0.1,
+            p < 0.015 && a < 0.015,
             "{ordering:?}: after 15 s {p} m, {a} rad"
         );
         let t = settle_time_from(&ee, 20.0, SettleCriterion::default(), true);
         assert_eq!(an.last_change.as_ref().and_then(|c| c.t_s), t);
+        let sat = an.saturation;
         eprintln!(
-            "{ordering:?}: 0.3 m/s east off at 20 s: settled again at {t:?} s, max ee error after 20 s {:?}, max thrust {:.2} N",
+            "{ordering:?}: 0.3 m/s east off at 20 s: settled again at {t:?} s, max ee error after 20 s {:?}, max thrust {:.2} N, {sat:?}",
             ee_error_max(&ee, 20.0, 41.0),
-            an.max_thrust()
+            an.max_thrust(),
         );
-        assert!(t.is_some_and(|t| t < 20.0 + 20.0), "{ordering:?}: {t:?}");
+        assert!(t.is_some_and(|t| t < 27.0), "{ordering:?}: {t:?}");
+        // Only at the switch-off: a few steps, all within 0.2 s of it.
+        assert!(sat.steps <= 50, "{ordering:?}: {sat:?}");
         assert!(
-            an.max_thrust() <= 50.0,
-            "{ordering:?}: {} N",
-            an.max_thrust()
+            sat.last.is_some_and(|t| (20.0..20.2).contains(&t)),
+            "{ordering:?}: {sat:?}"
         );
+        assert_eq!(sat.after_settling, 0, "{ordering:?}: {sat:?}");
     }
 }
 
@@ -693,12 +705,16 @@ fn a_timed_change_acts_at_the_same_point_in_both_orderings() {
 /// for the real robot", currents; fmu-controller/README.md, "Settings for the
 /// real robot"): a 0.5 m/s current across the body (towards 90 deg) from the
 /// start, switched off at 20 s. With the paper's settings the robot loses
-/// its pose in the current (3.5 m off over 15-20 s in the study of
-/// master/README.md). With the preset "real-robot" (`sta_bandwidth` 10,
-/// `anti_windup` 2, the CLIK's limits at 0.03 m/s and 0.05 rad/s,
-/// `ik_weight_base_linear` 5, `ik_level_gain` 4) it holds the end effector within
-/// 1 mm / 1 mrad over 15-20 s and again after the switch-off, in both
-/// orderings, with every force within its limit.
+/// its pose in the current (measured 3.46 m Gauss-Seidel, 4.37 m Jacobi off
+/// over 15-20 s, commands at their limit for 38.6-38.8 of the 40 s; asserted:
+/// more than 1 m off, at the limit at least 19 s). With the preset
+/// "real-robot" (`sta_bandwidth` 10, `anti_windup` 2, the CLIK's limits at
+/// 0.03 m/s and 0.05 rad/s, `ik_weight_base_linear` 5, `ik_level_gain` 4) the
+/// end effector never leaves the 1 mm / 1 mrad band after 15 s, through the
+/// switch-off (0.59 mm, 0.59 mrad measured), in both orderings; commands at
+/// their limit for 568 (Gauss-Seidel) and 114 (Jacobi) steps of the first
+/// transient and 4 steps at the switch-off (asserted: at most 1500, at most
+/// 10 after settling, none after 20.05 s).
 #[test]
 fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
     use aiauv_master::analysis::{
@@ -728,20 +744,31 @@ fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
             let (p, a) = ee_error_max(&ee, 15.0, 20.0).unwrap();
             let again = settle_time_from(&ee, 20.0, SettleCriterion::default(), true);
             eprintln!(
-                "{name}: 15-20 s {p:.2e} m {a:.2e} rad, settled again at {again:?}, max thrust {:.2} N",
-                an.max_thrust()
+                "{name}: 15-20 s {p:.2e} m {a:.2e} rad, settled again at {again:?}, max thrust {:.2} N, {:?}, after 15 s {:?}",
+                an.max_thrust(),
+                an.saturation,
+                ee_error_max(&ee, 15.0, 41.0)
             );
-            assert!(an.max_thrust() <= 50.0 + 1e-9, "{name}");
+            let sat = an.saturation;
             if with_settings {
-                assert!(p < 1e-3 && a < 1e-3, "{name}: 15-20 s {p} m, {a} rad");
+                // Never out of the band after 15 s (0.59 mm, 0.59 mrad measured).
                 let (p, a) = ee_error_max(&ee, 15.0, 41.0).unwrap();
-                assert!(p < 0.1 && a < 0.1, "{name}: after 15 s {p} m, {a} rad");
-                assert!(again.is_some_and(|t| t < 40.0), "{name}: {again:?}");
+                assert!(p < 1e-3 && a < 1e-3, "{name}: after 15 s {p} m, {a} rad");
+                assert!(
+                    again.is_some_and(|t| (t - 20.0).abs() < 1e-9),
+                    "{name}: {again:?}"
+                );
+                // At the limit in the first transient (568 and 114 steps)
+                // and for 4 steps at the switch-off, in the band.
+                assert!(sat.steps <= 1500, "{name}: {sat:?}");
+                assert!(sat.after_settling <= 10, "{name}: {sat:?}");
+                assert!(sat.last.is_some_and(|t| t < 20.05), "{name}: {sat:?}");
             } else {
                 assert!(
-                    p > 0.1,
+                    p > 1.0,
                     "{name}: the paper's settings held the pose ({p} m)"
                 );
+                assert!(sat.seconds >= 19.0, "{name}: {sat:?}");
             }
         }
     }

@@ -82,16 +82,19 @@ fn ee_errors(o: &RunOutcome) -> Vec<(f64, f64, f64)> {
     out
 }
 
-/// The first time from which every row of `ee` stays in the band to the end.
+/// The first time from which every row of `ee` stays in the band to the end,
+/// if the end is at least the dwell later.
 fn settle_time(ee: &[(f64, f64, f64)], c: SettleCriterion, complete: bool) -> Option<f64> {
     let out = ee
         .iter()
         .rposition(|&(_, p, a)| !(p <= c.position && a <= c.orientation));
-    match out {
+    let entry = match out {
         None => ee.first().map(|e| e.0),
         Some(i) if i + 1 < ee.len() && complete => Some(ee[i + 1].0),
         _ => None,
-    }
+    };
+    let end = ee.last().map(|e| e.0)?;
+    entry.filter(|&t| end - t >= c.dwell - 1e-9)
 }
 
 fn ee_max(ee: &[(f64, f64, f64)]) -> Option<(f64, f64)> {

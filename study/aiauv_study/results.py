@@ -35,6 +35,8 @@ SCALARS = [
     ("max_ee_position_error_after_last_change", pa.float64()),
     ("max_ee_orientation_error_after_last_change", pa.float64()),
     ("t_s_after_last_change", pa.float64()),
+    ("saturated_steps", pa.float64()), ("saturated_time", pa.float64()), ("last_saturated", pa.float64()),
+    ("saturated_after_settling", pa.float64()),
 ]  # fmt: skip
 VECTORS = ("ee_setpoint", "ee_start")
 TIMES = [("wall_time", pa.float64()), ("loop_time", pa.float64()), ("process_wall", pa.float64())]

@@ -8,6 +8,7 @@
 
 use aiauv_controller_model::ControllerModel;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
+use aiauv_dynamics::verdict::{Verdict, VerdictTrack, inside_band};
 use aiauv_plant_model::PlantModel;
 use aiauv_system::{CONTROLLER, Measurement, PLANT, Scenario, connections};
 use fmi2_export::{Model, Values};
@@ -36,8 +37,10 @@ struct Case {
 struct Run {
     /// The true xi after every step.
     xi: Vec<[f64; 14]>,
-    /// First time from which the end-effector stays within 1 mm and 1 mrad of the
-    /// set-point to the end.
+    /// The verdict of every tier (aiauv_dynamics::verdict): settled = within 1 mm and
+    /// 1 mrad of the set-point from t_s to the end, at least 5 s; saturated = a step whose
+    /// commanded thrust is at `thrust_max` (the allocation clips to exactly the limit).
+    verdict: Verdict,
     t_settled: Option<f64>,
     /// Over the last 5 s: largest end-effector position [m] and orientation [rad] error.
     ee_position_last: f64,
@@ -92,9 +95,12 @@ fn run(m: Measurement, case: Case, seconds: f64) -> Run {
         vr(PLANT, "xi[1]"),
     );
     let thr = vr(CONTROLLER, "tau_thr[1]");
+    let thrust_max = cv.real[vr(CONTROLLER, "thrust_max")];
+    let mut track = VerdictTrack::default();
     let mut r = Run {
         xi: Vec::with_capacity(steps),
-        t_settled: Some(0.0),
+        verdict: track.finish(true),
+        t_settled: None,
         ee_position_last: 0.0,
         ee_angle_last: 0.0,
         max_thrust: 0.0,
@@ -116,31 +122,33 @@ fn run(m: Measurement, case: Case, seconds: f64) -> Run {
         let e = &pv.real[ee_e..ee_e + 3];
         let dp = (Vector3::from(p_sp) - Vector3::new(p[0], p[1], p[2])).norm();
         let da = q_sp.angle_to(&quaternion_from_euler(&Vector3::new(e[0], e[1], e[2])));
-        if dp > 1e-3 || da > 1e-3 {
-            r.t_settled = None;
-        } else if r.t_settled.is_none() {
-            r.t_settled = Some(t_end);
-        }
         if t_end > seconds - 5.0 {
             r.ee_position_last = r.ee_position_last.max(dp);
             r.ee_angle_last = r.ee_angle_last.max(da);
         }
-        for j in 0..7 {
-            r.max_thrust = r.max_thrust.max(cv.real[thr + j].abs());
-        }
+        let command = &cv.real[thr..thr + 7];
+        r.max_thrust = command.iter().fold(r.max_thrust, |m, f| m.max(f.abs()));
+        track.push(
+            t_end,
+            inside_band(dp, da),
+            command.iter().any(|f| f.abs() >= thrust_max),
+        );
     }
+    r.verdict = track.finish(true);
+    r.t_settled = r.verdict.t_s;
     r.warnings = log.0;
     r
 }
 
 fn describe(what: &str, r: &Run) {
     eprintln!(
-        "{what}: settled (1 mm, 1 mrad) at t_s = {:?} s; last 5 s ee error {:.3e} m, {:.3e} rad; \
-         max |tau_thr| {:.2} N; {} warning(s)",
+        "{what}: settled (1 mm, 1 mrad, 5 s) at t_s = {:?} s; last 5 s ee error {:.3e} m, {:.3e} rad; \
+         max |tau_thr| {:.2} N, {} steps at the limit; {} warning(s)",
         r.t_settled,
         r.ee_position_last,
         r.ee_angle_last,
         r.max_thrust,
+        r.verdict.saturated_steps,
         r.warnings.len()
     );
 }
@@ -155,73 +163,124 @@ fn without_noise_the_sensed_loop_is_the_default_loop() {
     );
 }
 
-/// The controller, as it is, has no robustness to measurement error: its observer's
-/// injections k1 |e|^(2/3), k2 |e|^(1/3), k3 sgn(e) have an unbounded slope at e = 0, so the
-/// loop that tracks with the exact xi (rounding errors ~1e-16) leaves the set-point with a
-/// measurement error of 1e-8 and more. Measured over 20 s (seed 1, every element of xi):
+/// The paper's controller (the FMUs' defaults) has no robustness to measurement error: its
+/// observer's injections k1 |e|^(2/3), k2 |e|^(1/3), k3 sgn(e) have an unbounded slope at
+/// e = 0, so the loop that tracks with the exact xi (rounding errors ~1e-16) leaves the
+/// set-point with a measurement error of 1e-8 and more. Every row of the table below is run
+/// (20 s, seed 1, every element of xi) and asserted: settled or not (the verdict of every
+/// tier: 1 mm / 1 mrad held for 5 s), and the first 5 cm / 50 mrad departure of the true xi
+/// from the exact run, measured, bounded at twice the measured time (a departure is a loss of
+/// the pose: the bound says it comes that early, not just eventually):
 ///
-/// | measurement error | t_s (1 mm, 1 mrad) | first 5 cm / 50 mrad departure from the exact run |
-/// |---|---|---|
-/// | white noise 1e-10 | 9.339 s (as exact) | none |
-/// | white noise 1e-8 | not settled | 6.2 s |
-/// | white noise 1e-7, 1e-6, 1e-5, 1e-4, 5e-4 | not settled | 0.15 .. 0.28 s |
-/// | constant bias 1e-6 or 1e-3 | not settled | 0.08 .. 0.1 s |
-/// | quantum 1e-6 or 1e-4 | not settled | 0.17 .. 0.23 s |
+/// | measurement error | t_s | departure (measured) | bound |
+/// |---|---|---|---|
+/// | white noise 1e-10 | as the exact run (9.34 s) | none | none |
+/// | white noise 1e-8 | not settled | 6.2 s | 12.4 s |
+/// | white noise 1e-7 .. 5e-4 | not settled | 0.15 .. 0.28 s | 0.6 s |
+/// | constant bias 1e-6 or 1e-3 | not settled | 0.08 .. 0.1 s | 0.2 s |
+/// | quantum 1e-6 or 1e-4 | not settled | 0.17 .. 0.23 s | 0.5 s |
 ///
-/// What is asserted: at 1e-10 the loop tracks as the exact one (settled before 15 s, within
-/// 1 mm and 1 mrad over the last 5 s, thrust below 50 N); at 5e-4 (0.5 mm / 0.5 mrad) every
-/// value of both FMUs stays finite for 20 s and the commanded thrust within thrust_max
-/// (the allocation clamps it): a clean, bounded failure to track, not a numerical blow-up.
+/// The unsettled runs drive the thrusters to their limit (the commands reach `thrust_max`,
+/// counted before any clamp): 13.2 to 19.7 s of the 20 s measured, asserted at least 6.5 s
+/// (half the least). Every value of
+/// both FMUs stays finite (run() asserts it after every step): a bounded failure to track,
+/// not a numerical blow-up.
 #[test]
 fn measurement_noise_sensitivity_of_the_sensed_loop() {
-    let tiny = run(
-        Measurement::Sensed,
-        Case {
-            noise: 1e-10,
-            seed: 1,
-            ..Case::default()
-        },
-        20.0,
-    );
-    describe("sensed, noise 1e-10", &tiny);
-    let t_s = tiny.t_settled.expect("settles");
-    assert!(t_s < 15.0, "settled only at {t_s} s");
-    assert!(tiny.ee_position_last < 1e-3 && tiny.ee_angle_last < 1e-3);
-    assert!(tiny.max_thrust < 50.0);
-
     let clean = run(Measurement::Sensed, Case::default(), 20.0);
-    let noisy = run(
-        Measurement::Sensed,
-        Case {
-            noise: 5e-4,
-            seed: 1,
-            ..Case::default()
-        },
-        20.0,
-    );
-    describe("sensed, 0.5 mm / 0.5 mrad noise", &noisy);
-    let departure = clean
-        .xi
-        .iter()
-        .zip(&noisy.xi)
-        .position(|(a, b)| (0..14).any(|i| (a[i] - b[i]).abs() > 0.05));
-    eprintln!(
-        "  first 5 cm / 50 mrad departure from the exact run after {:?} s",
-        departure.map(|k| (k + 1) as f64 * H)
-    );
-    // run() asserts every value finite after every step.
-    assert!(noisy.max_thrust <= 50.0, "{}", noisy.max_thrust);
+    describe("sensed, exact", &clean);
+    let t_clean = clean.t_settled.expect("the exact loop settles");
+    let case = |noise, bias, quantum| Case {
+        noise,
+        bias,
+        quantum,
+        seed: 1,
+        ..Case::default()
+    };
+    // (label, case, departure bound [s]; None: tracks as the exact run).
+    let rows: [(&str, Case, Option<f64>); 11] = [
+        ("white 1e-10", case(1e-10, 0.0, 0.0), None),
+        ("white 1e-8", case(1e-8, 0.0, 0.0), Some(12.4)),
+        ("white 1e-7", case(1e-7, 0.0, 0.0), Some(0.6)),
+        ("white 1e-6", case(1e-6, 0.0, 0.0), Some(0.6)),
+        ("white 1e-5", case(1e-5, 0.0, 0.0), Some(0.6)),
+        ("white 1e-4", case(1e-4, 0.0, 0.0), Some(0.6)),
+        ("white 5e-4", case(5e-4, 0.0, 0.0), Some(0.6)),
+        ("bias 1e-6", case(0.0, 1e-6, 0.0), Some(0.2)),
+        ("bias 1e-3", case(0.0, 1e-3, 0.0), Some(0.2)),
+        ("quantum 1e-6", case(0.0, 0.0, 1e-6), Some(0.5)),
+        ("quantum 1e-4", case(0.0, 0.0, 1e-4), Some(0.5)),
+    ];
+    let results = std::thread::scope(|sc| {
+        let handles: Vec<_> = rows
+            .chunks(6)
+            .map(|chunk| {
+                sc.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|&(_, c, _)| run(Measurement::Sensed, c, 20.0))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect::<Vec<_>>()
+    });
+    for ((label, _, bound), r) in rows.iter().zip(&results) {
+        describe(label, r);
+        let departure = clean
+            .xi
+            .iter()
+            .zip(&r.xi)
+            .position(|(a, b)| (0..14).any(|i| (a[i] - b[i]).abs() > 0.05))
+            .map(|k| (k + 1) as f64 * H);
+        eprintln!("  first 5 cm / 50 mrad departure from the exact run: {departure:?} s");
+        match bound {
+            None => {
+                let t_s = r.t_settled.expect("settles");
+                assert!(
+                    (t_s - t_clean).abs() < 0.01,
+                    "{label}: t_s {t_s} s against {t_clean} s"
+                );
+                assert!(
+                    r.ee_position_last < 1e-3 && r.ee_angle_last < 1e-3,
+                    "{label}"
+                );
+                assert_eq!(
+                    r.verdict.saturated_steps, clean.verdict.saturated_steps,
+                    "{label}"
+                );
+                assert_eq!(departure, None, "{label}");
+            }
+            Some(b) => {
+                assert_eq!(r.t_settled, None, "{label}: the paper's controller settled");
+                assert!(
+                    departure.is_some_and(|d| d <= *b),
+                    "{label}: departure {departure:?} s, bound {b} s"
+                );
+                assert!(
+                    r.verdict.saturated_steps as f64 * H >= 6.5,
+                    "{label}: thrust at its limit for only {} steps",
+                    r.verdict.saturated_steps
+                );
+            }
+        }
+    }
 }
 
 /// A thruster failure in the loop with the exact measurement: thruster 3 (port surge) stuck
-/// at zero force from t = 5 s. The controller is not told (its observer sees the loss in
-/// `thrust_measured`, its allocation keeps using the thruster). Measured: the loop does not
-/// recover (not settled at 20 s; over the last 5 s the end-effector is 1.7 m and 3.1 rad
-/// from the set-point, the other thrusters saturated at 50 N): the controller has no fault
-/// reconfiguration. Asserted: every value finite, the command within thrust_max, the failure
-/// logged once.
+/// at zero force from t = 5 s, at the FMUs' defaults (`thruster_fault_detection` 0: the
+/// allocation keeps counting on the thruster; the real-robot settings, which find it, are
+/// tested through the packaged FMUs in master/tests/master_runs.rs). Measured: the loop does
+/// not recover (not settled at 20 s; over the last 5 s the end-effector is 1.7 m and 3.1 rad
+/// from the set-point, commands at their limit on 13.2 s of the 15 s after the failure).
+/// Asserted: not settled, the end-effector more than 0.5 m off over the last 5 s (a third of
+/// the measured), commands at their limit for at least 6.6 s (half the measured), every value
+/// finite (run()), the failure logged once.
 #[test]
-fn a_stuck_thruster_in_the_loop() {
+fn a_stuck_thruster_in_the_loop_is_not_recovered_at_the_defaults() {
     let r = run(
         Measurement::Sensed,
         Case {
@@ -234,7 +293,13 @@ fn a_stuck_thruster_in_the_loop() {
     for w in r.warnings.iter().take(3) {
         eprintln!("  {w}");
     }
-    assert!(r.max_thrust <= 50.0);
+    assert_eq!(r.t_settled, None);
+    assert!(r.ee_position_last > 0.5, "{} m", r.ee_position_last);
+    assert!(
+        r.verdict.saturated_steps as f64 * H >= 6.6,
+        "{} steps at the limit",
+        r.verdict.saturated_steps
+    );
     assert_eq!(
         r.warnings
             .iter()

@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from plant_fmu import vec
+from verdict import saturated_rows
 
 XI, XI_MEASURED = vec("xi", 14), vec("xi_measured", 14)
 DOFS = ["x", "y", "z", "phi", "theta", "psi"] + [f"q{j}" for j in range(1, 9)]
@@ -68,6 +69,9 @@ def test_measured_xi_has_the_configured_noise_statistics(plant):
 # The sensed system variant in fmpy.ssp.simulate_ssp
 
 SSP_STOP = 2.0
+# Rows of the noisy 2 s sensed loop with a command at thrust_max: 1965 measured (seed 7),
+# bounded at half.
+SAT_NOISY_MIN = 980
 H = 1e-3
 NOISE = 5e-4  # 0.5 mm on x, y, z; 0.5 mrad on the angles and joints
 
@@ -133,8 +137,9 @@ def test_sensed_ssp_with_small_noise_stays_finite_and_bounded(sensed_ssp, capsys
     horizon, not that it tracks:
     - every recorded value finite; the measurement noise as configured (its standard
       deviation over the 14 x 2000 samples within 5 standard errors, NOISE / sqrt(2 (n - 1)));
-    - the applied thrust within thrust_max = 50 N (the plant saturates it) and the commanded
-      thrust within it too (the allocation clamps it);
+    - the loss asserted: 5 cm / 50 mrad away from the noise-free run by 0.5 s (measured
+      0.18 s), the commands at thrust_max (the allocation clipped them; the verdict of every
+      tier, verdict.py) on at least SAT_NOISY_MIN rows, on none without the noise;
     - the true xi within 3x the deviation from the noise-free run measured with this seed and
       binary (the run is deterministic): base position 0.0652 m, base angles 0.230 rad,
       joints 1.515 rad (q7), measured; bounds 0.2 m, 0.7 rad, 4.5 rad."""
@@ -150,16 +155,20 @@ def test_sensed_ssp_with_small_noise_stays_finite_and_bounded(sensed_ssp, capsys
     n = e.size
     s = e.std(ddof=1)
     assert abs(s - NOISE) <= 5 * NOISE / np.sqrt(2 * (n - 1)), s
-    thrust = np.column_stack([noisy[f"plant.thrust_applied[{j}]"] for j in range(1, 8)])
     command = np.column_stack([noisy[f"controller.tau_thr[{j}]"] for j in range(1, 8)])
-    assert np.abs(thrust).max() <= 50.0 and np.abs(command).max() <= 50.0
+    run = {f"tau_thr[{j}]": noisy[f"controller.tau_thr[{j}]"] for j in range(1, 8)}
+    sat_noisy, sat_clean = saturated_rows(run).sum(), saturated_rows(
+        {k: clean[f"controller.{k}"] for k in run}).sum()
     dev = np.array([np.abs(noisy[f"plant.xi[{i}]"] - clean[f"plant.xi[{i}]"]).max() for i in range(1, 15)])
     away = np.array([np.abs(noisy[f"plant.xi[{i}]"] - clean[f"plant.xi[{i}]"]) for i in range(1, 15)]).max(axis=0)
     first = np.argmax(away > 0.05) if np.any(away > 0.05) else None
     with capsys.disabled():
         print(f"\nsensed loop, {NOISE} noise, {SSP_STOP} s: |xi - xi_clean| max per DOF "
               f"{np.array2string(dev, precision=3)}; first 5 cm / 50 mrad away at "
-              f"t = {None if first is None else noisy['time'][first]} s; max |tau_thr| {np.abs(command).max():.2f} N")
+              f"t = {None if first is None else noisy['time'][first]} s; max |tau_thr| {np.abs(command).max():.2f} N; "
+              f"rows with a command at thrust_max: {sat_noisy} noisy, {sat_clean} clean")
+    assert first is not None and noisy["time"][first] <= 0.5, "the loop did not leave the set-point early"
+    assert sat_clean == 0 and sat_noisy >= SAT_NOISY_MIN, (sat_noisy, sat_clean)
     for group, sl, bound in [("base position", slice(0, 3), 0.2), ("base angles", slice(3, 6), 0.7),
                              ("joints", slice(6, 14), 4.5)]:  # fmt: skip
         worst = sl.start + int(np.argmax(dev[sl]))

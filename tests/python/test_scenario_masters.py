@@ -56,10 +56,10 @@ along, and after settling every Table-3 row within 10x of the paper's value, for
 master at 1 ms (the default; measured: max 26.54 N, worst row q6 at 4.39x) and at 0.5 ms
 (22.12 N, q6 at 1.77x), and for libcosim at 1 ms from the .ssp (25.1 N, every row within
 10x). The base rows x..theta are 2e-6..7e-4 of the paper, where 10x cannot fail: every row
-is also bounded by 3x its own measured value (MEASURED_AFTER, why there). Settling: the Rust
-report's criterion (master/src/analysis.rs: the plant's end-effector pose within 1 mm and
-1 mrad of the controller's set-point until the end), recomputed here and checked against the
-report's t_s (9.339 s at 1 ms, 9.3375 s at 0.5 ms; libcosim 9.339 s).
+is also bounded by 3x its own measured value (MEASURED_AFTER, why there). Settling: the verdict
+of every tier (verdict.py, the Rust crate's aiauv_dynamics::verdict: the plant's end-effector
+pose within 1 mm and 1 mrad of the controller's set-point until the end, for at least 5 s),
+recomputed here and checked against the report's t_s (9.339 s at 1 ms, 9.3375 s at 0.5 ms; libcosim 9.339 s).
 """
 
 from __future__ import annotations
@@ -76,6 +76,8 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from verdict import (SETTLE_ORIENTATION, SETTLE_POSITION, THRUST_LIMIT, Verdict, ee_errors, inside_band, run_verdict,
+                     saturated_rows, verdict)
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 H = 1e-3
@@ -112,11 +114,6 @@ AFTER_MARGIN = 3.0
 MEASURED_GS_JACOBI = [8.089e-06, 1.515e-06, 7.650e-06, 1.778e-02, 7.820e-04, 4.853e-04, 2.076e-04,
                       9.318e-04, 6.044e-05, 4.250e-06, 2.784e-05, 2.634e-05, 3.015e-05, 1.880e-05]  # fmt: skip
 GS_JACOBI_BOUND = np.minimum(3.0 * np.array(MEASURED_GS_JACOBI), 0.02)
-THRUST_LIMIT = 50.0
-# The settling band of the Rust report (master/src/analysis.rs: SETTLE_POSITION,
-# SETTLE_ORIENTATION): 1 mm and 1 mrad.
-SETTLE_POSITION = 1e-3
-SETTLE_ORIENTATION = 1e-3
 
 
 def vec(name: str, n: int) -> list[str]:
@@ -612,13 +609,7 @@ def test_fmpy_simulate_ssp_tracks_with_the_fmus_own_defaults(ssp, capsys, tmp_pa
     run = {"time": res["time"]}
     for c in vec("ee_position", 3) + vec("ee_euler", 3):
         run[c] = res[f"plant.{c}"]
-    p_sp = np.array([sp[f"ee_setpoint_position[{k}]"][1] for k in (1, 2, 3)])
-    e_sp = np.array([[sp[f"ee_setpoint_euler[{k}]"][1] for k in (1, 2, 3)]])
-    p = np.column_stack([run[f"ee_position[{k}]"] for k in (1, 2, 3)])
-    e = np.column_stack([run[f"ee_euler[{k}]"] for k in (1, 2, 3)])
-    pos = np.linalg.norm(p_sp - p, axis=1)
-    tr = np.einsum("ij,nij->n", _euler_rotation(e_sp)[0], _euler_rotation(e))
-    ang = np.arccos(np.clip((tr - 1) / 2, -1, 1))
+    pos, ang = ee_errors(run, sp)
     last = res["time"] >= stop - 5.0
     thrust = max(np.max(np.abs(res[f"{c}"])) for c in
                  [f"controller.tau_thr[{j}]" for j in range(1, 8)] + [f"plant.thrust_applied[{j}]" for j in range(1, 8)])
@@ -638,41 +629,11 @@ def test_fmpy_simulate_ssp_tracks_with_the_fmus_own_defaults(ssp, capsys, tmp_pa
 PAPER_STEPS = [pytest.param(H, id="1ms"), pytest.param(H / 2, id="0.5ms")]
 
 
-def _euler_rotation(e: np.ndarray) -> np.ndarray:
-    """R = Rz(psi) Ry(theta) Rx(phi) per row of e = [[phi, theta, psi], ...] (N x 3 x 3)."""
-    c, s = np.cos(e), np.sin(e)
-    cf, ct, cp = c.T
-    sf, st, sp = s.T
-    return np.stack(
-        [
-            np.stack([cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf], -1),
-            np.stack([sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf], -1),
-            np.stack([-st, ct * sf, ct * cf], -1),
-        ],
-        -2,
-    )
-
-
 def settling_time(run: dict[str, np.ndarray], setpoint: dict[str, tuple[str, float]]) -> float | None:
-    """The Rust report's t_s (master/src/analysis.rs): the first recorded time from which the
-    end-effector stays within 1 mm (|p_sp - p_ee|) and 1 mrad (angle of R_sp R_ee^T) of the
-    controller's set-point until the end; None if it is outside at the last sample. From the
-    plant's ee_position/ee_euler outputs and the set-point start values."""
-    p_sp = np.array([setpoint[f"ee_setpoint_position[{k}]"][1] for k in (1, 2, 3)])
-    e_sp = np.array([[setpoint[f"ee_setpoint_euler[{k}]"][1] for k in (1, 2, 3)]])
-    p = np.column_stack([run[f"ee_position[{k}]"] for k in (1, 2, 3)])
-    e = np.column_stack([run[f"ee_euler[{k}]"] for k in (1, 2, 3)])
-    pos = np.linalg.norm(p_sp - p, axis=1)
-    # trace(R_sp R^T) = sum of the elementwise product.
-    tr = np.einsum("ij,nij->n", _euler_rotation(e_sp)[0], _euler_rotation(e))
-    ang = np.arccos(np.clip((tr - 1) / 2, -1, 1))
-    inside = (pos <= SETTLE_POSITION) & (ang <= SETTLE_ORIENTATION)  # NaN counts as outside
-    outside = np.flatnonzero(~inside)
-    if outside.size == 0:
-        return float(run["time"][0])
-    if outside[-1] + 1 < len(inside):
-        return float(run["time"][outside[-1] + 1])
-    return None
+    """The Rust report's t_s (the verdict of every tier, verdict.py): the last entry of the
+    end-effector into the 1 mm / 1 mrad band of the controller's set-point, held to the end for
+    at least 5 s; None otherwise."""
+    return run_verdict(run, setpoint).t_s
 
 
 def after_settling_errors(run: dict[str, np.ndarray], t_s: float) -> np.ndarray:
@@ -853,26 +814,80 @@ def preset(master: Path, name: str) -> dict:
     return out
 
 
+# The libcosim runs below, judged by the verdict of every tier (verdict.py: settled = in the
+# 1 mm / 1 mrad band for the last 5 s at least). Measured at 1 ms (Jacobi), and the bounds:
+# - 0.5 m/s current, real-robot settings: t_s 14.574 s (the Rust loop 14.66 s); 110 steps at
+#   the limit, the last at 0.503 s. Run 21 s, so settled means t_s <= 16 s; at most 0.3 s at
+#   the limit (2.7x), none after settling. Defaults: not settled, at the limit 19.857 s of
+#   the 21: asserted at least 10 s (half).
+# - roll offset, unloading: t_s 27.861 s (the Rust master 27.86 s), never at the limit: run
+#   35 s, settled means t_s <= 30 s; no step at the limit. Without the unloading: not settled.
+# - thruster 1 dead at 5 s, detection: t_s 14.666 s; 11 steps at the limit, the last at
+#   5.12 s (the failure's transient). Run 21 s: t_s <= 16 s; at most 0.03 s at the limit
+#   (2.7x), none after 5.3 s. Without detection: not settled, at the limit 12.9 s: at least 6 s.
+CURRENT_STOP, CURRENT_T_S_BOUND, CURRENT_SATURATED_BOUND, CURRENT_LOST_SATURATED = 21.0, 16.0, 0.3, 10.0
+ROLL_T_S_BOUND, ROLL_SATURATED_BOUND = 30.0, 0.0
+FAILURE_STOP, FAILURE_T_S_BOUND, FAILURE_SATURATED_BOUND, FAILURE_LOST_SATURATED = 21.0, 16.0, 0.03, 6.0
+
+
+def ee_error_verdict(run: dict[str, np.ndarray], label: str) -> Verdict:
+    """The verdict (verdict.py) of a libcosim run from the controller's ee_error output (its
+    norm of the position part [m] and of the orientation part [rad]) and its tau_thr command
+    at the 50 N thrust_max; printed with `label`."""
+    ee = vec("ee_error", 6)
+    pos = np.sqrt(sum(run[n] ** 2 for n in ee[:3]))
+    ang = np.sqrt(sum(run[n] ** 2 for n in ee[3:]))
+    v = verdict(run["time"], inside_band(pos, ang), saturated_rows(run))
+    print(f"{label}: {v}, ee error at the end {pos[-1]:.3e} m")
+    return v
+
+
+def test_the_python_verdict_is_the_rust_masters(master_bin, ssp, tmp_path):
+    """One verdict in every tier: the Rust master's report (aiauv_dynamics::verdict through
+    master/src/analysis.rs) and verdict.py give the same t_s and the same saturated rows on the
+    same run. The run saturates and settles: a 0.5 m/s current across the body with the
+    real-robot settings, 21 s at 1 ms (Gauss-Seidel), every row recorded."""
+    out = tmp_path / "run"
+    proc = run_rust(master_bin, ssp, out, "--preset", "real-robot", "--set", "plant.current_ned[2]=0.5",
+                    "--stop", "21", "--no-plots", "--csv-every", "1")  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    report = (out / "report.md").read_text()
+    m = re.search(r"\*\*t_s = ([0-9.]+) s\.\*\*", report)
+    assert m, "the Rust master says it did not settle"
+    sat = re.search(r"as the allocation clipped them\): (\d+) steps, [0-9.]+ s(?:, the last at t = ([0-9.]+) s)?; "
+                    r"(\d+) of them after settling", report)  # fmt: skip
+    assert sat, "no saturation line in report.md"
+    run = read_csv(out / "timeseries.csv")
+    v = run_verdict(run, ssd_start_values(ssp)["controller"], tau_q_max=20.0)
+    print(f"Rust: t_s {m.group(1)} s, {sat.group(1)} saturated ({sat.group(3)} after settling); Python: {v}")
+    assert v.t_s is not None and abs(v.t_s - float(m.group(1))) <= 5e-4 + 1e-12, (v, m.group(1))
+    assert v.saturated_steps == int(sat.group(1)) > 0, (v, sat.group(0))
+    assert v.saturated_after_settling == int(sat.group(3)), (v, sat.group(0))
+    assert abs(v.last_saturated - float(sat.group(2))) <= 5e-4 + 1e-12, (v, sat.group(0))
+
+
 def test_libcosim_holds_a_half_metre_per_second_current_with_the_real_robot_settings(ssp, master_bin):
-    """A 0.5 m/s current across the body (towards east) from the start, 16 s at 1 ms in
+    """A 0.5 m/s current across the body (towards east) from the start, 21 s at 1 ms in
     libcosim (Jacobi), from the shipped .ssp with libcosim's initial values. With the
-    controller's real-robot settings the end effector is within 1 mm / 1 mrad of its
-    set-point over the last second (the Rust loop settles it at 14.66 s); with the defaults
-    the robot loses its pose (metres off). Every force stays within its 50 N limit."""
+    controller's real-robot settings the end effector settles (the verdict of every tier; the
+    Rust loop settles it at 14.66 s) with its commands at their limit only in the first 0.5 s;
+    with the defaults the robot loses its pose (metres off) with the commands at their limit
+    for most of the run. Measured values and bounds: CURRENT_* above."""
     ee = vec("ee_error", 6)
     runs = {}
     real_robot = preset(master_bin, "real-robot")
     assert real_robot["anti_windup"] == 2 and real_robot["sta_bandwidth"] == 10.0, real_robot
     for label, settings in [("defaults", {}), ("real robot", real_robot)]:
         initial = {"plant": {"current_ned[2]": 0.5}, "controller": settings}
-        runs[label] = libcosim_run(ssp, H, 16.0, from_ssp=True, extra={"controller": ee}, initial=initial)
+        runs[label] = libcosim_run(ssp, H, CURRENT_STOP, from_ssp=True, extra={"controller": ee}, initial=initial)
     for label, run in runs.items():
         assert all(np.all(np.isfinite(v)) for v in run.values()), label
-        assert max(np.max(np.abs(run[n])) for n in vec("tau_thr", 7)) <= 50.0 + 1e-9, label
-    last = runs["real robot"]["time"] >= 15.0
-    pos = np.sqrt(sum(runs["real robot"][n][last] ** 2 for n in ee[:3]))
-    ang = np.sqrt(sum(runs["real robot"][n][last] ** 2 for n in ee[3:]))
-    assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
+    held, lost = ee_error_verdict(runs["real robot"], "real robot"), ee_error_verdict(runs["defaults"], "defaults")
+    assert held.t_s is not None and held.t_s <= CURRENT_T_S_BOUND, held
+    assert held.saturated_after_settling == 0, held
+    assert held.saturated_steps * H <= CURRENT_SATURATED_BOUND + 1e-12, held
+    assert lost.t_s is None and lost.entered is None, lost
+    assert lost.saturated_steps * H >= CURRENT_LOST_SATURATED, lost
     end = np.sqrt(sum(runs["defaults"][n][-1] ** 2 for n in ee[:3]))
     assert end > 0.1, f"the defaults held the pose ({end} m)"
 
@@ -883,8 +898,8 @@ def test_libcosim_settles_a_roll_offset_from_the_straight_start_with_the_unloadi
     effector at (2.99, 0, 0) m, level), the set-point moved by dp = (-0.337, -0.463, -0.371) m
     and de = (+0.241, -0.224, +0.352) rad. 35 s at 1 ms in libcosim (Jacobi) from the shipped
     .ssp. With the real-robot settings (their unloading term on; the Rust master settles it at
-    27.86 s in both orderings) the end effector is within 1 mm / 1 mrad over the last second;
-    with ik_unload_gain = 0 it is lost (more than 0.1 m off at the end)."""
+    27.86 s in both orderings) the end effector settles with no command at its limit; with
+    ik_unload_gain = 0 it is lost (not settled, more than 0.1 m off at the end). ROLL_* above."""
     ee = vec("ee_error", 6)
     dp = [-0.33713647913874106, -0.4627893858006999, -0.37132131299835835]
     de = [0.24130734672901394, -0.22414507958054097, 0.3521532679188307]
@@ -904,23 +919,23 @@ def test_libcosim_settles_a_roll_offset_from_the_straight_start_with_the_unloadi
         runs[label] = libcosim_run(ssp, H, 35.0, from_ssp=True, extra={"controller": ee}, initial=initial)
     for label, run in runs.items():
         assert all(np.all(np.isfinite(v)) for v in run.values()), label
-        assert max(np.max(np.abs(run[n])) for n in vec("tau_thr", 7)) <= 50.0 + 1e-9, label
-    run = runs["unloading"]
-    last = run["time"] >= 34.0
-    pos = np.sqrt(sum(run[n][last] ** 2 for n in ee[:3]))
-    ang = np.sqrt(sum(run[n][last] ** 2 for n in ee[3:]))
-    assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
+    held, lost = ee_error_verdict(runs["unloading"], "unloading"), ee_error_verdict(runs["no unloading"], "no unloading")
+    assert held.t_s is not None and held.t_s <= ROLL_T_S_BOUND, held
+    assert held.saturated_after_settling == 0, held
+    assert held.saturated_steps * H <= ROLL_SATURATED_BOUND, held
+    assert lost.t_s is None, lost
     end = np.sqrt(sum(runs["no unloading"][n][-1] ** 2 for n in ee[:3]))
     assert end > 0.1, f"the settings held the pose without the unloading ({end} m)"
 
 
 def test_libcosim_finds_a_failed_thruster_and_settles_with_the_real_robot_settings(ssp, master_bin):
-    """Thruster 1 dies at 5 s (the plant's thruster_failure_*), 16 s at 1 ms in libcosim
+    """Thruster 1 dies at 5 s (the plant's thruster_failure_*), 21 s at 1 ms in libcosim
     (Jacobi) from the shipped .ssp. With the controller's real-robot settings, which include
     thruster_fault_detection, the controller finds it (thruster_effectiveness[1] drops to 0
     within 0.2 s of the failure; the Rust loop settles this case at 14.65 s) and the end
-    effector is within 1 mm / 1 mrad over the last second; with the fault detection off, the
-    same settings lose the pose (more than 0.1 m off at the end)."""
+    effector settles, its commands at their limit only in the failure's transient; with the
+    fault detection off, the same settings lose the pose (not settled, more than 0.1 m off at
+    the end, commands at their limit for seconds). FAILURE_* above."""
     ee = vec("ee_error", 6)
     extra = {"controller": ee + ["thruster_effectiveness[1]"]}
     failure = {"thruster_failure_index": 1, "thruster_failure_time": 5.0, "thruster_failure_factor": 0.0}
@@ -929,20 +944,22 @@ def test_libcosim_finds_a_failed_thruster_and_settles_with_the_real_robot_settin
     runs = {}
     for label, detection in [("detection", 1), ("no detection", 0)]:
         initial = {"plant": failure, "controller": {**real_robot, "thruster_fault_detection": detection}}
-        runs[label] = libcosim_run(ssp, H, 16.0, from_ssp=True, extra=extra, initial=initial)
+        runs[label] = libcosim_run(ssp, H, FAILURE_STOP, from_ssp=True, extra=extra, initial=initial)
     for label, run in runs.items():
         assert all(np.all(np.isfinite(v)) for v in run.values()), label
-        assert max(np.max(np.abs(run[n])) for n in vec("tau_thr", 7)) <= 50.0 + 1e-9, label
+    held, lost = ee_error_verdict(runs["detection"], "detection"), ee_error_verdict(runs["no detection"], "no detection")
+    assert held.t_s is not None and held.t_s <= FAILURE_T_S_BOUND, held
+    assert held.saturated_after_settling == 0, held
+    assert held.saturated_steps * H <= FAILURE_SATURATED_BOUND, held
+    assert held.last_saturated is None or held.last_saturated < 5.3, held
+    assert lost.t_s is None, lost
+    assert lost.saturated_steps * H >= FAILURE_LOST_SATURATED, lost
     run = runs["detection"]
     t, eff = run["time"], run["thruster_effectiveness[1]"]
     assert np.all(eff[t < 5.0] == 1.0)
     found = t[eff < 1.0]
     assert found.size and 5.0 < found[0] < 5.2, found[:3]
     assert eff[-1] < 0.01, eff[-1]
-    last = t >= 15.0
-    pos = np.sqrt(sum(run[n][last] ** 2 for n in ee[:3]))
-    ang = np.sqrt(sum(run[n][last] ** 2 for n in ee[3:]))
-    assert pos.max() < 1e-3 and ang.max() < 1e-3, (pos.max(), ang.max())
     end = np.sqrt(sum(runs["no detection"][n][-1] ** 2 for n in ee[:3]))
     assert end > 0.1, f"the settings held the pose without the detection ({end} m)"
     assert np.all(runs["no detection"]["thruster_effectiveness[1]"] == 1.0)

@@ -15,6 +15,7 @@ The machinery tests use 1-3 s stop times; only the quick study runs 10 s cases.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import signal
@@ -25,6 +26,7 @@ import threading
 import time
 from pathlib import Path
 
+import psutil
 import pyarrow.parquet as pq
 import pytest
 
@@ -207,12 +209,24 @@ def test_a_killed_worker_loses_no_case(fmu_dir, master, tmp_path):
 
         th = threading.Thread(target=go)
         th.start()
-        deadline = time.monotonic() + 60
-        while not list((out / "parts").glob("part-*.parquet")) and time.monotonic() < deadline:
-            time.sleep(0.05)
+        # Kill worker 0 while it runs a case: once a part is written (the study is under way)
+        # and an aiauv-master process is among the worker's descendants (a case in flight).
         victim = cluster.workers[0]
-        victim.send_signal(signal.SIGKILL)  # mid-study, while it runs a case
+        deadline = time.monotonic() + 60
+        running = []
+        while time.monotonic() < deadline:
+            if list((out / "parts").glob("part-*.parquet")):
+                kids = psutil.Process(victim.pid).children(recursive=True)
+                running = [k for k in kids if "aiauv-master" in " ".join(k.cmdline())]
+                if running:
+                    break
+            time.sleep(0.01)
+        assert running, "worker 0 never ran a case while the study was under way"
+        victim.send_signal(signal.SIGKILL)
         victim.wait(timeout=10)
+        for k in running:  # the case the worker ran, orphaned by the kill: ours to stop
+            with contextlib.suppress(psutil.NoSuchProcess):
+                k.kill()
         th.join(timeout=120)
         assert not th.is_alive(), "the study did not finish"
         s = result["summary"]
@@ -403,9 +417,13 @@ def test_bad_study_files_name_file_line_and_expectation(variables, tmp_path, wha
 
 
 def test_the_shipped_studies_validate(variables):
-    for name in ("quick", "envelope", "model-error", "disturbances", "current-off", "real-robot"):
+    # Every shipped study file, the ones a new study adds included.
+    shipped = sorted(p.stem for p in (REPO / "studies").glob("*.toml"))
+    assert shipped == ["current-off", "disturbances", "envelope", "model-error", "quick", "real-robot",
+                       "real-robot-disturbances"], shipped  # fmt: skip
+    for name in shipped:
         s = load_study(REPO / "studies" / f"{name}.toml", variables)
-        assert s.cases
+        assert s.cases, name
     sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}
     assert sizes == {"axes": 96, "combined": 80}
     assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 400

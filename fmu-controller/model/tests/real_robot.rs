@@ -22,6 +22,21 @@ use nalgebra::Vector3;
 
 const H: f64 = 1e-3;
 
+/// Worst after-settling error over Table 3's, per test: the worst measured
+/// over its cases, bounded at about 2x (the runs are deterministic; 2x leaves
+/// room for rounding-level changes of the chatter's realisation and catches
+/// a loop that holds the end effector less tightly).
+/// 100 ms lag and 0.5 m/s, 8 directions: 38.6x (from 270 deg).
+const LAG_CURRENT_RATIO: f64 = 80.0;
+/// The 32 currents at the edge of the actuators: 59.2x (0.55 m/s from 90
+/// deg, Jacobi).
+const EDGE_RATIO: f64 = 120.0;
+/// A thruster failed at 5 s, 28 cases: 47.1x (thruster 3 dead,
+/// Gauss-Seidel); thruster 1 dead with the 100 ms lag alone 143.3x (it
+/// settles late, 23.29 s, with the base still moving).
+const FAILED_RATIO: f64 = 100.0;
+const FAILED_LAG_1_RATIO: f64 = 300.0;
+
 fn real() -> ControllerSettings {
     system_settings().for_the_real_robot()
 }
@@ -90,7 +105,7 @@ fn assert_no_false_alarm(label: &str, e: &Episode) {
 fn the_default_scenario_with_the_real_robot_settings() {
     // Slower than the paper's settings (14.66 s against 9.34 s: the CLIK's
     // 0.03 m/s), closer to Table 3 after settling (0.97x against 5.46x), the
-    // thrust as steady at rest (0.07 N p-p, 0.01 N/s).
+    // thrust as steady at rest (0.073 N p-p, 0.015 N/s), never clipped.
     let (xi0, sp) = default_scenario();
     for jacobi in [false, true] {
         let e = run_with(
@@ -106,9 +121,20 @@ fn the_default_scenario_with_the_real_robot_settings() {
         show(&format!("default, jacobi {jacobi}"), &e);
         assert_settles("default", &e, 15.5);
         assert_no_false_alarm("default", &e);
+        // Measured 0.97x, 0.073 N, 0.015 N/s (both orderings); bounds 2.7-3x.
         let r = e.worst_table3_ratio().unwrap();
-        assert!(r <= 10.0, "worst / Table 3 = {r}");
-        assert!(e.p2p_last5.amax() <= 0.5 && e.tv_last5.amax() <= 20.0);
+        assert!(r <= 3.0, "worst / Table 3 = {r}");
+        assert!(
+            e.saturated_steps == 0,
+            "{} clipped steps",
+            e.saturated_steps
+        );
+        assert!(
+            e.p2p_last5.amax() <= 0.2 && e.tv_last5.amax() <= 0.04,
+            "p-p {} N, TV {} N/s",
+            e.p2p_last5.amax(),
+            e.tv_last5.amax()
+        );
     }
 }
 
@@ -226,6 +252,8 @@ fn currents_at_the_edge_of_the_actuators() {
             assert_settles(&label, &e, 15.5);
         }
         assert_no_false_alarm(&label, &e);
+        let r = e.worst_table3_ratio().unwrap();
+        assert!(r <= EDGE_RATIO, "{label}: worst / Table 3 = {r}");
     }
     let free_v = ControllerSettings {
         anti_windup: AntiWindup::Off,
@@ -243,8 +271,8 @@ fn currents_at_the_edge_of_the_actuators() {
 #[test]
 fn thruster_lag_and_a_current() {
     // Plant and controller 100 ms, 0.5 m/s from every direction
-    // (Gauss-Seidel): all settle at 14.65-14.66 s; worst after-settling error
-    // 18.9x Table 3 (from 90 deg; the lag's PI base loop).
+    // (Gauss-Seidel): all settle at 14.57-14.66 s; worst after-settling error
+    // 38.6x Table 3 (from 270 deg; the lag's PI base loop).
     let (xi0, sp) = default_scenario();
     let params = Params {
         thruster_time_constant: 0.1,
@@ -270,6 +298,8 @@ fn thruster_lag_and_a_current() {
         show(&label, &e);
         assert_settles(&label, &e, 15.5);
         assert_no_false_alarm(&label, &e);
+        let r = e.worst_table3_ratio().unwrap();
+        assert!(r <= LAG_CURRENT_RATIO, "{label}: worst / Table 3 = {r}");
     }
 }
 
@@ -279,7 +309,8 @@ fn single_axis_offsets_with_the_real_robot_settings() {
     // start; +-0.5, +-1 m; +-0.3, +-0.5 rad), 60 s, both orderings: all 48
     // settle (44 with the paper's settings). With the base linear weight at
     // 20, bent +1 m in y did not: the joints took the move, and their motors
-    // reached 20 N.m.
+    // reached 20 N.m. The slowest settles at 40.07 s; bound 50 s (a 60 s
+    // run with the verdict's 5 s dwell leaves no room for 2x: 1.25x).
     let cases = single_axis_offsets();
     assert_eq!(cases.len(), 48);
     for jacobi in [false, true] {
@@ -287,7 +318,7 @@ fn single_axis_offsets_with_the_real_robot_settings() {
         let slowest = results.iter().filter_map(|r| r.1.t_s).fold(0.0, f64::max);
         println!("jacobi {jacobi}: slowest t_s {slowest:.2} s");
         for (label, e) in &results {
-            assert_settles(label, e, 60.0);
+            assert_settles(label, e, 50.0);
             assert_no_false_alarm(label, e);
         }
     }
@@ -384,7 +415,8 @@ fn twenty_seeded_combined_offsets_from_each_start() {
     // where all 80 settle): 20 combined offsets, from the bent and the
     // straight start, both orderings, 60 s. Settled means 1 mm / 1 mrad,
     // forces within 50 N, joint torques within 20 N.m and joints within
-    // 65 deg (assert_settles). All 80 settle, the slowest at 37.3 s.
+    // 65 deg (assert_settles). All 80 settle, the slowest at 37.3 s (bound
+    // 45 s, 1.2x: the 60 s run and the 5 s dwell leave no room for 2x).
     //
     // Without the unloading term (ik_unload_gain 0, the levelling alone)
     // 78 settled, the slowest at 42.8 s: offset 14 from the straight start,
@@ -426,7 +458,7 @@ fn twenty_seeded_combined_offsets_from_each_start() {
     for (label, e) in &results {
         show(label, e);
         assert!(e.failed.is_none(), "{label}: {:?}", e.failed);
-        assert_settles(label, e, 60.0);
+        assert_settles(label, e, 45.0);
         assert_no_false_alarm(label, e);
     }
     // The case the levelling alone lost, without the unloading.
@@ -455,7 +487,7 @@ fn a_failed_thruster_is_found_and_left_out() {
     // thruster_failure_*), default scenario, 30 s. Without the fault
     // detection 3 of 7 settle (thrusters 3, 4, 5; 1, 2, 6, 7 lose the pose
     // by 0.2-3 m); with it, the failed thruster is found within 0.2 s and
-    // all 7 settle at 14.65-14.66 s in both orderings, within 37x Table 3.
+    // all 7 settle at 14.65-14.71 s in both orderings, within 47.1x Table 3.
     // A 30 % thruster (factor 0.3) settles by 14.67 s, and with a 100 ms lag
     // the controller knows, by 14.66 s (thruster 1: 23.3 s).
     let (xi0, sp) = default_scenario();
@@ -534,6 +566,13 @@ fn a_failed_thruster_is_found_and_left_out() {
                 assert!(eff <= bound, "{label}: effectiveness {eff}");
             }
             assert_settles(&label, &e, 25.0);
+            let r = e.worst_table3_ratio().unwrap();
+            let bound = if what.contains("lag") && k == 0 {
+                FAILED_LAG_1_RATIO
+            } else {
+                FAILED_RATIO
+            };
+            assert!(r <= bound, "{label}: worst / Table 3 = {r}");
         }
     }
 }

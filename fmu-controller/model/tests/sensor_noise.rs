@@ -48,7 +48,7 @@ fn run(settings: ControllerSettings, std: Vec14, jacobi: bool) -> Episode {
 fn show(label: &str, e: &Episode) {
     println!(
         "{label}: t_s {:?}, ee over the last 5 s {:.1e} m {:.1e} rad, largest command {:.2} N, \
-         thrust p-p {:.2} N, TV {:.1} N/s over the last 5 s, |xi - xi_d| last 5 s: base {:.1e} m, \
+         thrust p-p {:.2e} N, TV {:.2e} N/s over the last 5 s, |xi - xi_d| last 5 s: base {:.1e} m, \
          {:.1e} rad, joints {:.1e} rad, failed {:?}",
         e.t_s,
         e.ee_last5.0,
@@ -135,7 +135,15 @@ fn the_noise_mode_without_noise() {
         show(&format!("noise mode, no noise, jacobi {jacobi}"), &e);
         let t_s = e.t_s.expect("settles");
         assert!(t_s <= 11.5, "t_s = {t_s}");
-        assert!(e.p2p_last5.amax() <= 0.5 && e.tv_last5.amax() <= 20.0);
+        // At rest: 2.83e-3 / 2.91e-3 N p-p and 5.7e-4 / 5.8e-4 N/s measured
+        // (Gauss-Seidel / Jacobi); bounds about 3x, and never clipped.
+        assert!(
+            e.p2p_last5.amax() <= 0.01 && e.tv_last5.amax() <= 2e-3,
+            "p-p {} N, TV {} N/s",
+            e.p2p_last5.amax(),
+            e.tv_last5.amax()
+        );
+        assert_eq!(e.saturated_steps, 0, "clipped steps");
         let after = e.worst_table3_ratio().unwrap();
         let last5 = (0..14)
             .map(|i| e.err_last5[i] / TABLE3_AFTER[i])

@@ -9,6 +9,7 @@ use aiauv_controller_model::controller::{Controller, ControllerSettings, Measure
 use aiauv_controller_model::reference::config_from_xi;
 use aiauv_controller_model::types::{Thrusts, Vec14};
 use aiauv_dynamics::plant::{self, PlantInputs, PlantState};
+use aiauv_dynamics::verdict::{VerdictTrack, inside_band};
 use aiauv_dynamics::{Params, Robot, State};
 use nalgebra::{Isometry3, Vector3};
 
@@ -26,7 +27,8 @@ pub const TABLE3_AFTER: [f64; 14] = {
 #[derive(Debug)]
 pub struct Episode {
     /// First time from which the end-effector stays within 1 mm and 1 mrad
-    /// of the set-point to the end (None: never, or the run failed).
+    /// of the set-point to the end, at least 5 s before it (the verdict of
+    /// every tier, aiauv_dynamics::verdict; None: never, or the run failed).
     pub t_s: Option<f64>,
     /// Largest after-settling |xi - xi_d| per element.
     pub err_after: Option<Vec14>,
@@ -74,7 +76,7 @@ impl Episode {
     /// Worst after-settling error over Table 3's, across the 14 DOFs.
     pub fn worst_table3_ratio(&self) -> Option<f64> {
         self.err_after
-            .map(|e| (0..14).map(|i| e[i] / TABLE3_AFTER[i]).fold(0.0, f64::max))
+            .map(|e| aiauv_dynamics::verdict::worst_table3_ratio(&e.into()).1)
     }
 }
 
@@ -218,7 +220,7 @@ pub fn run_with(
             ep.failed = Some(format!("non-finite |xi - xi_d| at step {k}"));
             break;
         }
-        rows.push((k as f64 * h, dp <= 1e-3 && da <= 1e-3, err, dp, da, clipped));
+        rows.push((k as f64 * h, inside_band(dp, da), err, dp, da, clipped));
         let applied = if jacobi { previous } else { out };
         ep.max_commanded = ep.max_commanded.max(applied.tau_thr.amax());
         if k >= n5 {
@@ -253,15 +255,20 @@ pub fn run_with(
     (ep.p2p_last5, ep.tv_last5) = applied_window.p2p_and_tv(5.0);
     (ep.p2p_commanded_last5, ep.tv_commanded_last5) = commanded_window.p2p_and_tv(5.0);
     (ep.err_last5, ep.ee_last5) = largest(&rows[n5.min(rows.len())..]);
-    // Settled from the row after the last one outside the band.
-    let settled_from = match rows.iter().rposition(|r| !r.1) {
-        None => Some(0),
-        Some(i) if i + 1 < rows.len() => Some(i + 1),
-        _ => None,
-    };
-    ep.t_s = settled_from.map(|k| rows[k].0);
-    if let Some(k) = settled_from {
-        ep.saturated_after_settling = rows[k..].iter().filter(|r| r.5).count();
+    // The verdict of every tier (aiauv_dynamics::verdict): settled from the
+    // last entry into the band, held for at least the 5 s dwell.
+    let mut track = VerdictTrack::default();
+    for r in &rows {
+        track.push(r.0, r.1, r.5);
+    }
+    let verdict = track.finish(true);
+    ep.t_s = verdict.t_s;
+    ep.saturated_after_settling = verdict.saturated_after_settling as usize;
+    if let Some(t_s) = verdict.t_s {
+        let k = rows
+            .iter()
+            .position(|r| r.0 >= t_s)
+            .expect("t_s is a row's time");
         let (err, ee) = largest(&rows[k..]);
         (ep.err_after, ep.ee_after) = (Some(err), Some(ee));
     }

@@ -186,15 +186,24 @@ fn serialized_state_continues_bit_identically_in_another_instance() {
 /// The plant's seeded sensor noise (with dropout and quantisation) and its thruster
 /// failure are internal state too: with them on, a rollback and a serialized state continue
 /// bit for bit, and the failure that begins inside the continued steps begins again in each
-/// continuation. Parameters found by name in modelDescription.xml (a plant without them
-/// skips this), set in initialization mode as a master sets them.
+/// continuation. Parameters found by name in modelDescription.xml, set in initialization
+/// mode as a master sets them; the plant must have them (asserted), the controller has none.
 #[test]
 fn plant_noise_and_thruster_failure_continue_bit_identically() {
+    let mut ran = 0;
     each_fmu(|fmu| {
         let names = |v: &str| fmu.md.variables.iter().any(|x| x.name == v);
-        if !(names("xi_noise_std[1]") && names("thruster_failure_index")) {
+        let has = names("xi_noise_std[1]") && names("thruster_failure_index");
+        assert_eq!(
+            has,
+            fmu.id == "plant",
+            "{}: the sensor and failure parameters",
+            fmu.id
+        );
+        if !has {
             return;
         }
+        ran += 1;
         let drive = Drive::new(fmu);
         let h = h(fmu);
         let set = |inst: &Instance| {
@@ -268,6 +277,7 @@ fn plant_noise_and_thruster_failure_continue_bit_identically() {
             "{xi} {measured}"
         );
     });
+    assert_eq!(ran, 1, "the plant's sensor and failure state was checked");
 }
 
 #[test]
