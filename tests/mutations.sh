@@ -35,9 +35,9 @@ TESTS=(
 
 backup=$(mktemp -d)
 restore() {
-  for f in "$backup"/*; do
+  for f in "$backup"/*.path; do
     [ -e "$f" ] || continue
-    cp "$f" "$(cat "$f.path")"
+    cp "${f%.path}" "$(cat "$f")"
   done
 }
 trap restore EXIT
@@ -64,7 +64,7 @@ for m in "${MUTATIONS[@]}"; do
     while read -r line; do
       failed+=("${t##*--test }::$line")
     done < <(printf '%s\n' "$out" | sed -n 's/^test \(.*\) \.\.\. FAILED$/\1/p')
-    if printf '%s\n' "$out" | grep -q "^error\(\[E[0-9]*\]\)\?:"; then
+    if printf '%s\n' "$out" | grep -q "^error\[E[0-9]*\]\|could not compile"; then
       echo "tests/mutations.sh: $name does not compile with $t" >&2
       exit 2
     fi

@@ -513,7 +513,7 @@ fn set_point_switched_at_25_s(extra: &[&str]) -> (String, String) {
         ));
     }
     let p = master()
-        .args(["case", "--stop", "50", "--system"])
+        .args(["case", "--stop", "55", "--system"])
         .arg(common::ssp())
         .args(&args)
         .args(extra)
@@ -587,6 +587,8 @@ fn after_a_set_point_beyond_the_thrusters_a_feasible_one_is_reached() {
         "{json}"
     );
     assert_eq!(stderr.matches("without a break").count(), 1, "{stderr}");
+    // Saturated from 6.5 s to the switch at 25 s (18.5 s): at least half of it.
+    assert!(number("saturated_time") >= 9.0, "{json}");
     let again = number("t_s_after_last_change");
     assert!(
         again > 25.0 && again < 50.0,

@@ -156,6 +156,25 @@ fn reference_analysis(o: &RunOutcome, c: SettleCriterion, n: &mut Vec<(String, O
     let m = ee_max(&ee);
     n.push(("ee_max_p".into(), m.map(|m| m.0)));
     n.push(("ee_max_a".into(), m.map(|m| m.1)));
+    // Saturation: rows with a commanded thrust at the controller's 50 N or a
+    // commanded joint torque at its 20 N.m (the FMUs' defaults), counted
+    // over the run and from t_s on.
+    let thr: Vec<usize> = (1..=7).map(|j| col(o, &format!("tau_thr[{j}]"))).collect();
+    let tq: Vec<usize> = (1..=8).map(|j| col(o, &format!("tau_q[{j}]"))).collect();
+    let at_limit = |r: usize| {
+        thr.iter().any(|&k| inf(o.row(r)[k].abs()) >= 50.0)
+            || tq.iter().any(|&k| inf(o.row(r)[k].abs()) >= 20.0)
+    };
+    let saturated: Vec<usize> = (0..o.rows()).filter(|&r| at_limit(r)).collect();
+    n.push(("saturated".into(), Some(saturated.len() as f64)));
+    n.push((
+        "last_saturated".into(),
+        saturated.last().map(|&r| o.row(r)[0]),
+    ));
+    let after = t_s.map_or(0, |ts| {
+        saturated.iter().filter(|&&r| o.row(r)[0] >= ts).count()
+    });
+    n.push(("saturated_after".into(), Some(after as f64)));
     let last = o.changes.last().and_then(|c| c.applied_at);
     let window = |from: f64, to: f64| -> Vec<(f64, f64, f64)> {
         ee.iter()
@@ -256,6 +275,12 @@ fn online_numbers(a: &Analysis, m: &CaseMetrics) -> Vec<(String, Option<f64>)> {
     }
     n.push(("ee_max_p".into(), a.ee_max.map(|m| m.0)));
     n.push(("ee_max_a".into(), a.ee_max.map(|m| m.1)));
+    n.push(("saturated".into(), Some(a.saturation.steps as f64)));
+    n.push(("last_saturated".into(), a.saturation.last));
+    n.push((
+        "saturated_after".into(),
+        Some(a.saturation.after_settling as f64),
+    ));
     let c = a.last_change.as_ref();
     n.push((
         "before_change_p".into(),
@@ -351,7 +376,8 @@ fn an_unsettled_run_agrees() {
 
 #[test]
 fn a_run_settling_again_after_a_set_point_change_agrees() {
-    let mut o = far_setpoint(50.0);
+    // 55 s: it settles again at about 47 s, then the verdict's 5 s dwell.
+    let mut o = far_setpoint(55.0);
     let sp = [2.826711, 1.072058, 0.399203, -0.072836, -0.037298, 0.685034];
     for (k, x) in sp.iter().enumerate() {
         let var = if k < 3 { "position" } else { "euler" };
@@ -379,7 +405,9 @@ fn a_saturated_run_agrees() {
     let (a, failed) = check("saturated", &o);
     assert!(!failed);
     assert!(a.settling.as_ref().unwrap().t_s.is_none());
-    assert!(a.max_thrust() >= 50.0 * (1.0 - 1e-9), "{}", a.max_thrust());
+    // At the limit without a break from 6.5 s (master/tests/cli.rs): at
+    // least half of those 18.5 s.
+    assert!(a.saturation.seconds >= 9.0, "{:?}", a.saturation);
 }
 
 #[test]
