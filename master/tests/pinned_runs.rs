@@ -6,6 +6,11 @@
 //! fails here and must say in its commit which runs it moves and why;
 //! a refactor must leave them all as they are.
 //!
+//! The runs go through FMUs packaged from the native release build of the
+//! current sources (tests/common). `AIAUV_PINNED_SYSTEM=target/fmu/aiauv_tracking.ssp`
+//! runs them through that .ssp instead, i.e. through the glibc 2.17
+//! binaries `cargo xtask package-fmu` ships, which must give the same bits.
+//!
 //! The digests are those of x86_64 Linux with glibc's libm: another libm may
 //! round exp, sin, cbrt or pow differently in the last bit, and the loop
 //! (chaotic over 20 000 steps at that precision) carries that into every
@@ -63,6 +68,19 @@ const PINNED_PLATFORM: bool = cfg!(all(
     target_env = "gnu"
 ));
 
+/// The system the six run: `AIAUV_PINNED_SYSTEM` (relative to the workspace
+/// root) if set, else the test FMUs' .ssp.
+fn system() -> std::path::PathBuf {
+    match std::env::var_os("AIAUV_PINNED_SYSTEM") {
+        Some(ssp) => {
+            let ssp = aiauv_system::layout::workspace_root().join(ssp);
+            assert!(ssp.is_file(), "AIAUV_PINNED_SYSTEM: no {}", ssp.display());
+            ssp
+        }
+        None => common::ssp(),
+    }
+}
+
 fn run(name: &str, args: &[&str]) -> (String, usize) {
     let out = common::temp_dir(&format!("pinned-{name}"));
     let p = Command::new(env!("CARGO_BIN_EXE_aiauv-master"))
@@ -74,7 +92,7 @@ fn run(name: &str, args: &[&str]) -> (String, usize) {
             "1",
             "--system",
         ])
-        .arg(common::ssp())
+        .arg(system())
         .arg("--out")
         .arg(&out)
         .args(args)

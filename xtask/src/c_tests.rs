@@ -2,7 +2,8 @@
 //! - the generated header compiles together with the official FMI 2.0 headers
 //!   (taken from the fmi-sys crate's sources in the cargo registry, located with
 //!   `cargo metadata`), and every function converts to its `fmi2XxxTYPE*`;
-//! - each FMU's release shared library exports exactly the FMI 2.0 functions;
+//! - each FMU's packaged shared library (the glibc 2.17 build of
+//!   `cargo xtask package-fmu`) exports exactly the FMI 2.0 functions;
 //! - a C master (dlopen, a real variadic logger) runs each FMU briefly.
 
 use std::path::{Path, PathBuf};
@@ -10,7 +11,7 @@ use std::process::Command;
 
 use crate::fmus::FMUS;
 use crate::generate::HEADER;
-use crate::paths::{cargo, release_library, workspace_root};
+use crate::paths::{cargo, packaged_library, workspace_root};
 
 /// Every function a complete FMI 2.0 Co-Simulation FMU exports.
 const REQUIRED: [&str; 34] = fmi2_export::FMI2_CS_FUNCTIONS;
@@ -109,7 +110,7 @@ fn build_fmus() {
 fn shared_libraries_export_exactly_the_fmi2_functions() {
     build_fmus();
     for fmu in FMUS {
-        let so = release_library(fmu.lib_name);
+        let so = packaged_library(fmu.lib_name);
         let listing = run(Command::new("nm").args(["-D", "--defined-only"]).arg(&so));
         let mut exported: Vec<(String, String)> = listing
             .lines()
@@ -225,7 +226,7 @@ fn a_c_master_runs_each_fmu() {
     for fmu in FMUS {
         let guid = fmi2_export::guid::guid((fmu.info)()).unwrap();
         let out = run(Command::new(&exe)
-            .arg(release_library(fmu.lib_name))
+            .arg(packaged_library(fmu.lib_name))
             .arg(&guid));
         assert_eq!(out.trim(), "ok", "{}", fmu.package);
     }

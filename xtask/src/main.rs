@@ -31,10 +31,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
-    /// Check the C compiler; install libclang (for the master's FMU importer)
-    /// and a font (for the figures) into .tools/ when missing.
+    /// Check the C compiler; install libclang (for the master's FMU importer),
+    /// zig and cargo-zigbuild (for the glibc 2.17 FMU libraries) and a font
+    /// (for the figures) into .tools/ when missing.
     Setup,
-    /// Release-build the FMU libraries; write target/fmu/<modelIdentifier>.fmu,
+    /// Release-build the FMU libraries for glibc 2.17 (cargo zigbuild); write
+    /// target/fmu/<modelIdentifier>.fmu,
     /// aiauv_tracking.ssp and OspSystemStructure.xml.
     PackageFmu,
     /// Write every committed generated file (modelDescription/*.xml, the C

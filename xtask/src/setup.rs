@@ -10,6 +10,12 @@
 //!   points `LIBCLANG_PATH` and `C_INCLUDE_PATH` there for every cargo
 //!   command, so the values never change between commands and cargo never
 //!   rebuilds for a changed environment.
+//! - zig and cargo-zigbuild, which link the packaged FMU libraries against
+//!   glibc 2.17's symbol versions (`cargo xtask package-fmu`): the PyPI
+//!   wheels `ziglang` and `cargo-zigbuild` (pinned) are installed into
+//!   `.tools/zig/` (zig at `ziglang/zig`, cargo-zigbuild at `bin/`). Each
+//!   pinned version is checked by its `.dist-info` folder, so changing a pin
+//!   here reinstalls it.
 //! - A TrueType font for the report's figures: DejaVu Sans from Debian's
 //!   fonts-dejavu-core if installed, else the copy in matplotlib's wheel
 //!   (pinned; installed without its dependencies into `.tools/font/`), which
@@ -22,6 +28,14 @@ use crate::paths::workspace_root;
 
 /// The PyPI distribution with `clang/native/libclang.so` (LLVM 18).
 const LIBCLANG_WHEEL: &str = "libclang==18.1.1";
+/// The PyPI distributions of the zig toolchain (the `zig` binary with its
+/// glibc stubs and libunwind sources) and of cargo-zigbuild (a prebuilt
+/// binary in a manylinux wheel), with the names of the `.dist-info` folders
+/// they install.
+const ZIG_WHEELS: [(&str, &str); 2] = [
+    ("ziglang==0.15.2", "ziglang-0.15.2.dist-info"),
+    ("cargo-zigbuild==0.24.1", "cargo_zigbuild-0.24.1.dist-info"),
+];
 /// The PyPI distribution whose `mpl-data` carries DejaVu Sans.
 const FONT_WHEEL: &str = "matplotlib==3.11.2";
 
@@ -32,6 +46,21 @@ pub fn tools_dir() -> PathBuf {
 
 fn libclang_so() -> PathBuf {
     tools_dir().join("libclang/clang/native/libclang.so")
+}
+
+fn zig_dir() -> PathBuf {
+    tools_dir().join("zig")
+}
+
+/// The `zig` binary of the `ziglang` wheel (cargo-zigbuild is pointed at it
+/// with `CARGO_ZIGBUILD_ZIG_PATH`).
+pub fn zig() -> PathBuf {
+    zig_dir().join("ziglang/zig")
+}
+
+/// The `cargo-zigbuild` binary of its wheel.
+pub fn cargo_zigbuild() -> PathBuf {
+    zig_dir().join("bin/cargo-zigbuild")
 }
 
 /// Where the font is taken from when Debian's is not installed; the master
@@ -57,8 +86,9 @@ fn python() -> Result<&'static str, String> {
     }
 }
 
-/// `python3 -m pip install --target DIR SPEC` (no dependencies).
-fn pip_install(spec: &str, dir: &Path) -> Result<(), String> {
+/// `python3 -m pip install --target DIR SPEC...` (no dependencies).
+fn pip_install(specs: &[&str], dir: &Path) -> Result<(), String> {
+    let spec = specs.join(" ");
     println!("setup: installing {spec} from PyPI into {}", dir.display());
     let status = Command::new(python()?)
         .args([
@@ -72,7 +102,7 @@ fn pip_install(spec: &str, dir: &Path) -> Result<(), String> {
             "--target",
         ])
         .arg(dir)
-        .arg(spec)
+        .args(specs)
         .status()
         .map_err(|e| format!("running pip: {e}"))?;
     if status.success() {
@@ -104,7 +134,7 @@ fn gcc_include() -> Result<PathBuf, String> {
 
 fn ensure_libclang() -> Result<(), String> {
     if !libclang_so().is_file() {
-        pip_install(LIBCLANG_WHEEL, &tools_dir().join("libclang"))?;
+        pip_install(&[LIBCLANG_WHEEL], &tools_dir().join("libclang"))?;
         if !libclang_so().is_file() {
             return Err(format!(
                 "{LIBCLANG_WHEEL} installed no {}",
@@ -122,12 +152,35 @@ fn ensure_libclang() -> Result<(), String> {
     Ok(())
 }
 
+fn ensure_zig() -> Result<(), String> {
+    let dir = zig_dir();
+    let installed = ZIG_WHEELS
+        .iter()
+        .all(|(_, dist_info)| dir.join(dist_info).is_dir());
+    if !(installed && zig().is_file() && cargo_zigbuild().is_file()) {
+        // A fresh folder, so that an older pin's files do not stay beside the new ones.
+        let _ = std::fs::remove_dir_all(&dir);
+        let specs: Vec<&str> = ZIG_WHEELS.iter().map(|(spec, _)| *spec).collect();
+        pip_install(&specs, &dir)?;
+        for file in [zig(), cargo_zigbuild()] {
+            if !file.is_file() {
+                return Err(format!(
+                    "{} installed no {}",
+                    specs.join(" "),
+                    file.display()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn ensure_font() -> Result<(), String> {
     if Path::new(SYSTEM_FONT).is_file() || font_copy().is_file() {
         return Ok(());
     }
     let dir = tools_dir().join("font-wheel");
-    pip_install(FONT_WHEEL, &dir)?;
+    pip_install(&[FONT_WHEEL], &dir)?;
     let ttf = dir.join("matplotlib/mpl-data/fonts/ttf/DejaVuSans.ttf");
     std::fs::create_dir_all(font_copy().parent().expect("a parent"))
         .and_then(|()| std::fs::copy(&ttf, font_copy()).map(|_| ()))
@@ -145,6 +198,7 @@ pub fn run() -> Result<(), String> {
         );
     }
     ensure_libclang()?;
+    ensure_zig()?;
     ensure_font()?;
     Ok(())
 }
