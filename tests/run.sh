@@ -30,8 +30,18 @@ cargo test --workspace --release
 echo "== memory safety: the conformance suite under valgrind (tests/valgrind.sh)"
 bash tests/valgrind.sh
 
-echo "== package the FMUs (cargo xtask package-fmu)"
+echo "== package the FMUs (cargo xtask package-fmu: the libraries linked for glibc 2.17)"
 cargo xtask package-fmu
+
+# The Rust tests above load the native build of the FMU libraries; these two
+# run on the packaged glibc 2.17 builds (same sources, another link), built
+# and test binaries reused: the hostile-master suite, and the six pinned runs
+# (same digests as the native build, to the bit).
+echo "== the packaged FMU libraries: conformance suite, pinned runs"
+AIAUV_CONFORMANCE_LIB_DIR=target/x86_64-unknown-linux-gnu/release \
+  cargo test --release -p aiauv-conformance --test conformance
+AIAUV_PINNED_SYSTEM=target/fmu/aiauv_tracking.ssp \
+  cargo test --workspace --release --test pinned_runs
 
 echo "== Python tests: packaged FMUs in fmpy, Pinocchio oracle"
 AIAUV_FMU_FRESH=1 .venv/bin/python -m pytest tests/python -q -p no:cacheprovider

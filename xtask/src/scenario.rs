@@ -8,8 +8,8 @@ use crate::paths::{cargo, target_dir, workspace_root};
 
 /// `cargo build --release -p aiauv-master --bin aiauv-master`.
 pub fn build_master() -> Result<(), String> {
-    // Built with the same profile and package selection as `package-fmu`
-    // plus the master, so a second run reuses every artefact.
+    // A native release build (the FMU libraries of `package-fmu` are a
+    // separate build for glibc 2.17); a second run reuses every artefact.
     let status = Command::new(cargo())
         .current_dir(workspace_root())
         .args([

@@ -24,9 +24,11 @@ pub fn fmu_infos() -> [(&'static str, &'static ModelInfo); 2] {
 }
 
 /// The release shared library `lib<id>.so` of an FMU, built once per test
-/// process by `cargo build --release -p fmu-plant -p fmu-controller`, the same
-/// command `cargo xtask package-fmu` runs (so neither rebuilds for the other;
-/// cargo decides from the sources, so a test never runs a stale library).
+/// process by `cargo build --release -p fmu-plant -p fmu-controller` (cargo
+/// decides from the sources, so a test never runs a stale library). This is
+/// the native build; `cargo xtask package-fmu` links the same sources for
+/// glibc 2.17 into target/x86_64-unknown-linux-gnu/release, a separate
+/// output, so neither rebuilds the other.
 pub fn shared_library(id: &str) -> PathBuf {
     static BUILT: std::sync::OnceLock<()> = std::sync::OnceLock::new();
     BUILT.get_or_init(|| {

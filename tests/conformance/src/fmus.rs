@@ -2,13 +2,17 @@
 //! modelDescription.xml. The suite is table-driven over these rows; what it
 //! knows of a model comes from its XML, as for any master.
 //!
-//! The libraries are the release builds `target/release/lib<id>.so`, the
-//! files `cargo xtask package-fmu` puts into the .fmu archives. Before the first
-//! use, [`fmus`] runs `cargo build --release -p fmu-plant -p fmu-controller`
-//! (a no-op when they are up to date; cargo decides, from the sources), so the
-//! suite never tests a stale binary. `AIAUV_CONFORMANCE_NO_BUILD=1` skips the
-//! build (tests/valgrind.sh builds first and sets it, so that cargo does not
-//! run under valgrind's process).
+//! The libraries are the native release builds `target/release/lib<id>.so`,
+//! from the same sources as the glibc 2.17 builds `cargo xtask package-fmu`
+//! puts into the .fmu archives. Before the first use, [`fmus`] runs `cargo
+//! build --release -p fmu-plant -p fmu-controller` (a no-op when they are up
+//! to date; cargo decides, from the sources), so the suite never tests a
+//! stale binary. `AIAUV_CONFORMANCE_NO_BUILD=1` skips the build
+//! (tests/valgrind.sh builds first and sets it, so that cargo does not run
+//! under valgrind's process). `AIAUV_CONFORMANCE_LIB_DIR=DIR` (relative to
+//! the workspace root) loads `DIR/lib<id>.so` instead and builds nothing,
+//! e.g. the packaged builds in `target/x86_64-unknown-linux-gnu/release`
+//! after `cargo xtask package-fmu`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -64,12 +68,18 @@ fn build() -> Result<(), String> {
 }
 
 fn load() -> Result<Vec<Fmu>, String> {
-    if std::env::var_os("AIAUV_CONFORMANCE_NO_BUILD").is_none() {
-        build()?;
-    }
+    let lib_dir = match std::env::var_os("AIAUV_CONFORMANCE_LIB_DIR") {
+        Some(dir) => workspace_root().join(dir),
+        None => {
+            if std::env::var_os("AIAUV_CONFORMANCE_NO_BUILD").is_none() {
+                build()?;
+            }
+            target_dir().join("release")
+        }
+    };
     let mut out = Vec::new();
     for (_, id) in FMU_CRATES {
-        let so = target_dir().join("release").join(format!("lib{id}.so"));
+        let so = lib_dir.join(format!("lib{id}.so"));
         if !so.is_file() {
             return Err(format!(
                 "{} is missing: run `cargo build --release -p fmu-plant -p fmu-controller` (or `cargo xtask package-fmu`)",
