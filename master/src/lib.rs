@@ -26,6 +26,7 @@
 //! `step-study`, `system`); see master/README.md.
 
 pub mod analysis;
+pub mod animation;
 pub mod case;
 pub mod cosim;
 pub mod error;

@@ -10,8 +10,9 @@ use clap::{Args, Parser, Subcommand};
 
 use aiauv_controller_model::presets::Preset;
 use aiauv_master::analysis::{OnlineAnalysis, SettleCriterion};
+use aiauv_master::animation::{AnimationOptions, AnimationRecord, write_animation};
 use aiauv_master::case::{CaseStats, CaseWall, case_json};
-use aiauv_master::cosim::{Ordering, RunOptions, preset_overrides, run_observed};
+use aiauv_master::cosim::{Observer, Ordering, RunOptions, preset_overrides, run_observed};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
 use aiauv_master::schedule::TimedSet;
@@ -120,6 +121,10 @@ struct ScenarioCmd {
     /// Skip the PNG figures.
     #[arg(long)]
     no_plots: bool,
+    /// Skip animation.gif (the robot in 3D, top and side views, 10 s for
+    /// the 20 s scenario, embedded in report.md).
+    #[arg(long)]
+    no_animation: bool,
     /// No progress output.
     #[arg(long)]
     quiet: bool,
@@ -153,6 +158,9 @@ struct CaseCmd {
     /// Write the JSON to FILE instead of stdout.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
+    /// Also write the case's animation (as `scenario`'s animation.gif) to FILE.
+    #[arg(long, value_name = "FILE")]
+    animate: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -384,6 +392,7 @@ fn cmd_scenario(a: ScenarioCmd, command: String) -> Result<(), MasterError> {
         out: out.clone(),
         csv_every: a.csv_every.map(|n| n as usize),
         plots: !a.no_plots,
+        animation: (!a.no_animation).then(AnimationOptions::default),
         settle,
         command,
     };
@@ -453,7 +462,12 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
     run.print_warnings = false;
     let mut online = OnlineAnalysis::new(settle);
     let mut stats = CaseStats::new();
-    let (outcome, error) = match run_observed(&run, &mut [&mut online, &mut stats]) {
+    let mut frames = AnimationRecord::new(AnimationOptions::default());
+    let mut observers: Vec<&mut dyn Observer> = vec![&mut online, &mut stats];
+    if a.animate.is_some() {
+        observers.push(&mut frames);
+    }
+    let (outcome, error) = match run_observed(&run, &mut observers) {
         Ok(o) => (Some(o), None),
         // The FMUs refused something before the first step (a start value
         // out of their range): a failed case, not bad input.
@@ -470,6 +484,14 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
         .as_ref()
         .and_then(|o| online.finish(o.failure.is_none()).ok());
     let metrics = outcome.as_ref().map(|_| stats.finish());
+    if let Some(path) = &a.animate
+        && outcome.is_some()
+    {
+        let t_s = analysis
+            .as_ref()
+            .and_then(|a| a.settling.as_ref().and_then(|s| s.t_s));
+        write_animation(&frames, t_s, path).map_err(MasterError::Other)?;
+    }
     let wall = CaseWall {
         total: t0.elapsed().as_secs_f64(),
     };

@@ -31,12 +31,12 @@ use crate::record::{LOG_FLOOR, PlotRecord};
 /// (the thruster forces) paint spikes well beyond the data.
 const DATA_LINE_WIDTH: u32 = 1;
 
-const FONT: &str = "sans-serif";
+pub(crate) const FONT: &str = "sans-serif";
 /// Where Debian's fonts-dejavu-core puts DejaVu Sans.
 pub const DEFAULT_FONT_PATH: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 /// Registers the font once; the error says how to get one.
-fn ensure_font() -> Result<(), String> {
+pub(crate) fn ensure_font() -> Result<(), String> {
     static RESULT: OnceLock<Result<(), String>> = OnceLock::new();
     RESULT
         .get_or_init(|| {

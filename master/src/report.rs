@@ -402,7 +402,7 @@ fn timing_table(s: &mut String, o: &RunOutcome, csv_seconds: Option<f64>) {
 fn files_list(s: &mut String, files: &[(String, String)]) {
     let figures: Vec<&(String, String)> = files
         .iter()
-        .filter(|(name, _)| name.ends_with(".png"))
+        .filter(|(name, _)| name.ends_with(".png") || name.ends_with(".gif"))
         .collect();
     if !figures.is_empty() {
         let _ = writeln!(s, "## Figures\n");

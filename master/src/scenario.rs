@@ -5,6 +5,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::analysis::{Analysis, OnlineAnalysis, SettleCriterion};
+use crate::animation::{ANIMATION_FILE, AnimationOptions, AnimationRecord, AnimationStats};
 use crate::cosim::{Observer, RunOptions, RunOutcome, run_observed};
 use crate::error::MasterError;
 use crate::record::PlotRecord;
@@ -21,6 +22,8 @@ pub struct ScenarioArgs {
     /// apart (the analysis uses every row).
     pub csv_every: Option<usize>,
     pub plots: bool,
+    /// Write `animation.gif` (None: no animation).
+    pub animation: Option<AnimationOptions>,
     pub settle: SettleCriterion,
     /// The command line, quoted in the report.
     pub command: String,
@@ -33,6 +36,7 @@ impl ScenarioArgs {
             out: out.into(),
             csv_every: None,
             plots: true,
+            animation: Some(AnimationOptions::default()),
             settle: SettleCriterion::default(),
             command: String::new(),
         }
@@ -46,6 +50,8 @@ pub struct ScenarioResult {
     pub files: Vec<(String, String)>,
     /// Why the plots are missing, if they are.
     pub plot_error: Option<String>,
+    /// The animation written, or why it is missing (None: not asked for).
+    pub animation: Option<Result<AnimationStats, String>>,
     pub analysis_error: Option<String>,
 }
 
@@ -58,7 +64,13 @@ impl ScenarioResult {
         if let Some(e) = &self.analysis_error {
             return Some(format!("analysis: {e}"));
         }
-        self.plot_error.as_ref().map(|e| format!("plots: {e}"))
+        if let Some(e) = &self.plot_error {
+            return Some(format!("plots: {e}"));
+        }
+        match &self.animation {
+            Some(Err(e)) => Some(format!("animation: {e}")),
+            _ => None,
+        }
     }
 }
 
@@ -148,11 +160,15 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
     let mut writer = CsvWriter::new(&args.out.join(csv), args.csv_every);
     let mut online = OnlineAnalysis::new(args.settle);
     let mut record = PlotRecord::new();
+    let mut frames = args.animation.map(AnimationRecord::new);
     // Bad input fails in `run_observed`, before anything is written.
     let outcome = {
         let mut observers: Vec<&mut dyn Observer> = vec![&mut writer, &mut online];
         if args.plots {
             observers.push(&mut record);
+        }
+        if let Some(f) = frames.as_mut() {
+            observers.push(f);
         }
         run_observed(&args.run, &mut observers)?
     };
@@ -184,6 +200,15 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
             Err(e) => plot_error = Some(e),
         }
     }
+    let animation = frames.map(|f| {
+        let t_s = analysis
+            .as_ref()
+            .and_then(|a| a.settling.as_ref().and_then(|s| s.t_s));
+        let stats = crate::animation::write_animation(&f, t_s, &args.out.join(ANIMATION_FILE))?;
+        // First of the figures.
+        files.insert(1, (ANIMATION_FILE.to_string(), animation_text(&stats)));
+        Ok(stats)
+    });
     let report = "report.md";
     files.insert(0, (report.to_string(), "this report".to_string()));
     let text = report_markdown(
@@ -203,8 +228,20 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
         analysis,
         files,
         plot_error,
+        animation,
         analysis_error,
     })
+}
+
+/// What the report says of the animation.
+fn animation_text(s: &AnimationStats) -> String {
+    format!(
+        "Animation: the robot of the recorded xi (3D, top and side views), thrust arrows scaled to the force limit, the end-effector set-point and path; {} frames, {} x {} px, {:.1} MB",
+        s.frames,
+        s.size.0,
+        s.size.1,
+        s.bytes as f64 / 1e6
+    )
 }
 
 /// One row of the communication-step study.
