@@ -688,3 +688,53 @@ fn latency_prints_the_percentiles_of_each_fmu() {
         );
     }
 }
+
+/// `scenario` writes animation.gif (a frame every 0.1 s of the run, at the
+/// picture's size) and embeds it in report.md; `--no-animation` neither.
+#[test]
+fn scenario_writes_and_embeds_the_animation_unless_told_not_to() {
+    let out = common::temp_dir("cli-animation");
+    let p = scenario(&out, &["--no-plots", "--stop", "0.5"]);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("](animation.gif)"), "{report}");
+    let bytes = std::fs::read(out.join("animation.gif")).unwrap();
+    let mut d = gif::DecodeOptions::new().read_info(&bytes[..]).unwrap();
+    let size = aiauv_master::animation::AnimationOptions::default().size();
+    assert_eq!((d.width() as u32, d.height() as u32), size);
+    let mut frames = 0;
+    while d.read_next_frame().unwrap().is_some() {
+        frames += 1;
+    }
+    assert_eq!(frames, 6, "t = 0, 0.1, ..., 0.5 s");
+
+    let off = common::temp_dir("cli-no-animation");
+    let p = scenario(&off, &["--no-plots", "--no-animation", "--stop", "0.1"]);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let report = std::fs::read_to_string(off.join("report.md")).unwrap();
+    assert!(!report.contains("animation.gif"), "{report}");
+    assert!(!off.join("animation.gif").exists());
+}
+
+/// `case --animate FILE` writes the case's animation there (a case writes
+/// none without it, so neither do a study's cases).
+#[test]
+fn case_animate_writes_the_cases_animation() {
+    let dir = common::temp_dir("cli-case-animation");
+    let gif = dir.join("case.gif");
+    let p = master()
+        .args(["case", "--stop", "0.3", "--system"])
+        .arg(common::ssp())
+        .arg("--animate")
+        .arg(&gif)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let bytes = std::fs::read(&gif).unwrap();
+    let mut d = gif::DecodeOptions::new().read_info(&bytes[..]).unwrap();
+    let mut frames = 0;
+    while d.read_next_frame().unwrap().is_some() {
+        frames += 1;
+    }
+    assert_eq!(frames, 4, "t = 0, 0.1, 0.2, 0.3 s");
+}

@@ -70,6 +70,7 @@ fn run(name: &str, args: &[&str]) -> (String, usize) {
             "scenario",
             "--quiet",
             "--no-plots",
+            "--no-animation",
             "--csv-every",
             "1",
             "--system",

@@ -16,7 +16,8 @@ const JOINT_MODULE: RGBColor = RGBColor(102, 153, 204);
 const HEAD: RGBColor = RGBColor(204, 102, 0);
 const PATH: RGBColor = RGBColor(153, 0, 204);
 const SET_POINT: RGBColor = RGBColor(204, 0, 0);
-const JOINT: RGBColor = RGBColor(0, 0, 51);
+/// The dot drawn at every joint, on top of the links.
+pub const JOINT: RGBColor = RGBColor(0, 0, 51);
 
 /// Length of the arrow of a thruster at its force limit (m).
 pub const ARROW_AT_LIMIT: f64 = 0.8;

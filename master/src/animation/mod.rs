@@ -24,7 +24,7 @@ use nalgebra::Point3;
 
 use crate::analysis::columns_of;
 use crate::cosim::{Observer, RunStart};
-pub use draw::{ARROW_AT_LIMIT, thrust_colour};
+pub use draw::{ARROW_AT_LIMIT, JOINT, thrust_colour};
 pub use encode::{index_of, palette};
 pub use geometry::{
     FrameGeometry, TITLE_PX, View, ViewKind, config_from_xi, frame_geometry, plant_params,
@@ -215,6 +215,56 @@ pub fn caption(s: &Sample, t_s: Option<f64>) -> String {
     format!("t = {:6.2} s    {err}    {settled}", s.t)
 }
 
+/// What the animation draws, every frame's geometry at once (a few
+/// hundred frames of a few dozen points).
+#[derive(Clone, Debug)]
+pub struct Scene {
+    pub frames: Vec<FrameGeometry>,
+    /// The end-effector set-point of each frame, where known.
+    pub set_points: Vec<Option<Point3<f64>>>,
+    /// The fixed views, fitted to every frame.
+    pub views: [View; 3],
+    pub size: (u32, u32),
+    pub radius: f64,
+    pub thrust_max: f64,
+}
+
+impl Scene {
+    /// The scene of the recorded frames.
+    pub fn new(record: &AnimationRecord) -> Result<Scene, String> {
+        let p = record.params();
+        let robot = Robot::new(p).map_err(|e| format!("the plant's parameters: {e}"))?;
+        let frames: Vec<FrameGeometry> = record
+            .samples()
+            .iter()
+            .map(|s| frame_geometry(&robot, &s.xi))
+            .collect();
+        let set_points: Vec<Option<Point3<f64>>> = record
+            .samples()
+            .iter()
+            .zip(&frames)
+            .map(|(s, g)| {
+                s.ee_error
+                    .map(|e| g.end_effector() + nalgebra::Vector3::new(e[0], e[1], e[2]))
+            })
+            .collect();
+        let all: Vec<Point3<f64>> = frames
+            .iter()
+            .flat_map(|g| g.points)
+            .chain(set_points.iter().flatten().copied())
+            .collect();
+        let size = record.options().size();
+        Ok(Scene {
+            views: views(size, &all, p.radius),
+            frames,
+            set_points,
+            size,
+            radius: p.radius,
+            thrust_max: p.thrust_max,
+        })
+    }
+}
+
 /// Renders the recorded frames as a GIF into `out`.
 pub fn render<W: std::io::Write>(
     record: &AnimationRecord,
@@ -227,41 +277,26 @@ pub fn render<W: std::io::Write>(
     if samples.is_empty() {
         return Err("no frames were recorded".into());
     }
-    let robot = Robot::new(record.params()).map_err(|e| format!("the plant's parameters: {e}"))?;
-    let frames: Vec<FrameGeometry> = samples
+    let scene = Scene::new(record)?;
+    let path: Vec<Point3<f64>> = scene
+        .frames
         .iter()
-        .map(|s| frame_geometry(&robot, &s.xi))
+        .map(FrameGeometry::end_effector)
         .collect();
-    let path: Vec<Point3<f64>> = frames.iter().map(FrameGeometry::end_effector).collect();
-    let set_points: Vec<Option<Point3<f64>>> = samples
-        .iter()
-        .zip(&path)
-        .map(|(s, ee)| {
-            s.ee_error
-                .map(|e| ee + nalgebra::Vector3::new(e[0], e[1], e[2]))
-        })
-        .collect();
-    let all: Vec<Point3<f64>> = frames
-        .iter()
-        .flat_map(|g| g.points)
-        .chain(set_points.iter().flatten().copied())
-        .collect();
-    let size = record.options().size();
-    let radius = record.params().radius;
-    let views = views(size, &all, radius);
+    let size = scene.size;
     let delay = (100 / record.options().fps.max(1)) as u16;
     let mut gif = encode::GifWriter::new(out, size, delay)?;
     let mut rgb = vec![0u8; 3 * size.0 as usize * size.1 as usize];
-    for (k, (s, g)) in samples.iter().zip(&frames).enumerate() {
+    for (k, (s, g)) in samples.iter().zip(&scene.frames).enumerate() {
         let text = caption(s, t_s);
         let extras = draw::FrameExtras {
             thrust: &s.thrust,
-            thrust_max: record.params().thrust_max,
-            set_point: set_points[k],
+            thrust_max: scene.thrust_max,
+            set_point: scene.set_points[k],
             path: &path[..=k],
             caption: &text,
         };
-        draw::draw_frame(&mut rgb, size, &views, g, radius, &extras)?;
+        draw::draw_frame(&mut rgb, size, &scene.views, g, scene.radius, &extras)?;
         gif.frame(&rgb)?;
     }
     let out = gif.finish()?;
