@@ -13,6 +13,7 @@ mod generate;
 mod html;
 mod package;
 mod paths;
+mod readme_animation;
 mod scenario;
 mod setup;
 mod study;
@@ -40,8 +41,13 @@ enum Task {
     /// Write every committed generated file (modelDescription/*.xml, the C
     /// header, system/generated/*).
     Generate,
-    /// Fail if a committed generated file is not what `generate` would write.
+    /// Fail if a committed generated file is not what `generate` (or, for
+    /// docs/figures/scenario.gif, `readme-animation`) would write.
     Check,
+    /// Setup, package-fmu, then the default scenario in the Rust master:
+    /// write its animation to docs/figures/scenario.gif (the README's) with
+    /// the digests `check` compares in docs/figures/scenario.gif.txt.
+    ReadmeAnimation,
     /// The main job: setup, package-fmu, then the tracking scenario in the Rust
     /// master (report, CSV and figures in out/scenario/).
     Scenario {
@@ -80,7 +86,10 @@ fn main() -> ExitCode {
         Task::Setup => setup::run(),
         Task::PackageFmu => setup::run().and_then(|()| package::run()),
         Task::Generate => generate::run(false),
-        Task::Check => generate::run(true),
+        Task::Check => generate::run(true).and_then(|()| readme_animation::check()),
+        Task::ReadmeAnimation => setup::run()
+            .and_then(|()| package::run())
+            .and_then(|()| readme_animation::run()),
         Task::Scenario { args } => setup::run()
             .and_then(|()| package::run())
             .and_then(|()| scenario::run(&args)),
