@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{98c457a1-ecfa-8f4f-a793-dacbfd42fb0e}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_plant" guid="{c7762da5-f8ca-8f08-b24b-a843a91148b1}" description="Eelume-class articulated intervention AUV: 9-link floating-base chain (6-DOF base + 8 revolute joints) with added mass, strip-theory drag, gravity and buoyancy, ocean current and 7 thrusters (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -473,46 +473,46 @@
     <ScalarVariable name="tau_q_max[8]" valueReference="138" description="Torque limit of the motor of joint 8: the applied torque saturates at +-tau_q_max" causality="parameter" variability="fixed">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[1]" valueReference="139" description="Measured x, base position north (NED): xi[1] + xi_bias[1] + white noise of std xi_noise_std[1], rounded to xi_quantum[1], sampled once per step (a dropped sample holds the last value); equal to xi[1] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[1]" valueReference="139" description="Measured x, base position north (NED): xi[1] of xi_latency ago + xi_bias[1] + a Gauss-Markov drift (xi_drift_std[1], xi_drift_time) + white noise of std xi_noise_std[1], rounded to xi_quantum[1], sampled every xi_sample_period[1] (0 = every step) and held (a dropped sample holds the last value); equal to xi[1] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[2]" valueReference="140" description="Measured y, base position east (NED): xi[2] + xi_bias[2] + white noise of std xi_noise_std[2], rounded to xi_quantum[2], sampled once per step (a dropped sample holds the last value); equal to xi[2] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[2]" valueReference="140" description="Measured y, base position east (NED): xi[2] of xi_latency ago + xi_bias[2] + a Gauss-Markov drift (xi_drift_std[2], xi_drift_time) + white noise of std xi_noise_std[2], rounded to xi_quantum[2], sampled every xi_sample_period[2] (0 = every step) and held (a dropped sample holds the last value); equal to xi[2] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[3]" valueReference="141" description="Measured z, base position down (NED): xi[3] + xi_bias[3] + white noise of std xi_noise_std[3], rounded to xi_quantum[3], sampled once per step (a dropped sample holds the last value); equal to xi[3] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[3]" valueReference="141" description="Measured z, base position down (NED): xi[3] of xi_latency ago + xi_bias[3] + a Gauss-Markov drift (xi_drift_std[3], xi_drift_time) + white noise of std xi_noise_std[3], rounded to xi_quantum[3], sampled every xi_sample_period[3] (0 = every step) and held (a dropped sample holds the last value); equal to xi[3] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[4]" valueReference="142" description="Measured phi, base roll (R = Rz(psi) Ry(theta) Rx(phi)): xi[4] + xi_bias[4] + white noise of std xi_noise_std[4], rounded to xi_quantum[4], sampled once per step (a dropped sample holds the last value); equal to xi[4] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[4]" valueReference="142" description="Measured phi, base roll (R = Rz(psi) Ry(theta) Rx(phi)): xi[4] of xi_latency ago + xi_bias[4] + a Gauss-Markov drift (xi_drift_std[4], xi_drift_time) + white noise of std xi_noise_std[4], rounded to xi_quantum[4], sampled every xi_sample_period[4] (0 = every step) and held (a dropped sample holds the last value); equal to xi[4] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[5]" valueReference="143" description="Measured theta, base pitch: xi[5] + xi_bias[5] + white noise of std xi_noise_std[5], rounded to xi_quantum[5], sampled once per step (a dropped sample holds the last value); equal to xi[5] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[5]" valueReference="143" description="Measured theta, base pitch: xi[5] of xi_latency ago + xi_bias[5] + a Gauss-Markov drift (xi_drift_std[5], xi_drift_time) + white noise of std xi_noise_std[5], rounded to xi_quantum[5], sampled every xi_sample_period[5] (0 = every step) and held (a dropped sample holds the last value); equal to xi[5] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[6]" valueReference="144" description="Measured psi, base yaw, continuous (no +-pi jumps): xi[6] + xi_bias[6] + white noise of std xi_noise_std[6], rounded to xi_quantum[6], sampled once per step (a dropped sample holds the last value); equal to xi[6] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[6]" valueReference="144" description="Measured psi, base yaw, continuous (no +-pi jumps): xi[6] of xi_latency ago + xi_bias[6] + a Gauss-Markov drift (xi_drift_std[6], xi_drift_time) + white noise of std xi_noise_std[6], rounded to xi_quantum[6], sampled every xi_sample_period[6] (0 = every step) and held (a dropped sample holds the last value); equal to xi[6] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[7]" valueReference="145" description="Measured q1, joint 1 (z axis of link 1): xi[7] + xi_bias[7] + white noise of std xi_noise_std[7], rounded to xi_quantum[7], sampled once per step (a dropped sample holds the last value); equal to xi[7] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[7]" valueReference="145" description="Measured q1, joint 1 (z axis of link 1): xi[7] of xi_latency ago + xi_bias[7] + a Gauss-Markov drift (xi_drift_std[7], xi_drift_time) + white noise of std xi_noise_std[7], rounded to xi_quantum[7], sampled every xi_sample_period[7] (0 = every step) and held (a dropped sample holds the last value); equal to xi[7] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[8]" valueReference="146" description="Measured q2, joint 2 (y axis of link 2): xi[8] + xi_bias[8] + white noise of std xi_noise_std[8], rounded to xi_quantum[8], sampled once per step (a dropped sample holds the last value); equal to xi[8] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[8]" valueReference="146" description="Measured q2, joint 2 (y axis of link 2): xi[8] of xi_latency ago + xi_bias[8] + a Gauss-Markov drift (xi_drift_std[8], xi_drift_time) + white noise of std xi_noise_std[8], rounded to xi_quantum[8], sampled every xi_sample_period[8] (0 = every step) and held (a dropped sample holds the last value); equal to xi[8] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[9]" valueReference="147" description="Measured q3, joint 3 (z axis of link 3): xi[9] + xi_bias[9] + white noise of std xi_noise_std[9], rounded to xi_quantum[9], sampled once per step (a dropped sample holds the last value); equal to xi[9] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[9]" valueReference="147" description="Measured q3, joint 3 (z axis of link 3): xi[9] of xi_latency ago + xi_bias[9] + a Gauss-Markov drift (xi_drift_std[9], xi_drift_time) + white noise of std xi_noise_std[9], rounded to xi_quantum[9], sampled every xi_sample_period[9] (0 = every step) and held (a dropped sample holds the last value); equal to xi[9] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[10]" valueReference="148" description="Measured q4, joint 4 (y axis of link 4): xi[10] + xi_bias[10] + white noise of std xi_noise_std[10], rounded to xi_quantum[10], sampled once per step (a dropped sample holds the last value); equal to xi[10] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[10]" valueReference="148" description="Measured q4, joint 4 (y axis of link 4): xi[10] of xi_latency ago + xi_bias[10] + a Gauss-Markov drift (xi_drift_std[10], xi_drift_time) + white noise of std xi_noise_std[10], rounded to xi_quantum[10], sampled every xi_sample_period[10] (0 = every step) and held (a dropped sample holds the last value); equal to xi[10] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[11]" valueReference="149" description="Measured q5, joint 5 (z axis of link 5): xi[11] + xi_bias[11] + white noise of std xi_noise_std[11], rounded to xi_quantum[11], sampled once per step (a dropped sample holds the last value); equal to xi[11] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[11]" valueReference="149" description="Measured q5, joint 5 (z axis of link 5): xi[11] of xi_latency ago + xi_bias[11] + a Gauss-Markov drift (xi_drift_std[11], xi_drift_time) + white noise of std xi_noise_std[11], rounded to xi_quantum[11], sampled every xi_sample_period[11] (0 = every step) and held (a dropped sample holds the last value); equal to xi[11] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[12]" valueReference="150" description="Measured q6, joint 6 (y axis of link 6): xi[12] + xi_bias[12] + white noise of std xi_noise_std[12], rounded to xi_quantum[12], sampled once per step (a dropped sample holds the last value); equal to xi[12] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[12]" valueReference="150" description="Measured q6, joint 6 (y axis of link 6): xi[12] of xi_latency ago + xi_bias[12] + a Gauss-Markov drift (xi_drift_std[12], xi_drift_time) + white noise of std xi_noise_std[12], rounded to xi_quantum[12], sampled every xi_sample_period[12] (0 = every step) and held (a dropped sample holds the last value); equal to xi[12] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[13]" valueReference="151" description="Measured q7, joint 7 (z axis of link 7): xi[13] + xi_bias[13] + white noise of std xi_noise_std[13], rounded to xi_quantum[13], sampled once per step (a dropped sample holds the last value); equal to xi[13] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[13]" valueReference="151" description="Measured q7, joint 7 (z axis of link 7): xi[13] of xi_latency ago + xi_bias[13] + a Gauss-Markov drift (xi_drift_std[13], xi_drift_time) + white noise of std xi_noise_std[13], rounded to xi_quantum[13], sampled every xi_sample_period[13] (0 = every step) and held (a dropped sample holds the last value); equal to xi[13] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="xi_measured[14]" valueReference="152" description="Measured q8, joint 8 (y axis of link 8): xi[14] + xi_bias[14] + white noise of std xi_noise_std[14], rounded to xi_quantum[14], sampled once per step (a dropped sample holds the last value); equal to xi[14] with the default (zero) noise parameters" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xi_measured[14]" valueReference="152" description="Measured q8, joint 8 (y axis of link 8): xi[14] of xi_latency ago + xi_bias[14] + a Gauss-Markov drift (xi_drift_std[14], xi_drift_time) + white noise of std xi_noise_std[14], rounded to xi_quantum[14], sampled every xi_sample_period[14] (0 = every step) and held (a dropped sample holds the last value); equal to xi[14] with the default (zero) sensor parameters" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="xi_noise_std[1]" valueReference="153" description="Standard deviation of the white Gaussian noise on xi_measured[1] (x)" causality="parameter" variability="fixed">
@@ -649,6 +649,96 @@
     </ScalarVariable>
     <ScalarVariable name="thruster_failure_factor" valueReference="197" description="Fraction of its (saturated, lagged) force the failed thruster delivers: 0 = stuck at zero force, 0.5 = half; thrust_applied shows it, the controller is not told" causality="parameter" variability="fixed">
       <Real min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[1]" valueReference="198" description="Sample period of xi_measured[1] (x): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[2]" valueReference="199" description="Sample period of xi_measured[2] (y): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[3]" valueReference="200" description="Sample period of xi_measured[3] (z): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[4]" valueReference="201" description="Sample period of xi_measured[4] (phi): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[5]" valueReference="202" description="Sample period of xi_measured[5] (theta): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[6]" valueReference="203" description="Sample period of xi_measured[6] (psi): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[7]" valueReference="204" description="Sample period of xi_measured[7] (q1): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[8]" valueReference="205" description="Sample period of xi_measured[8] (q2): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[9]" valueReference="206" description="Sample period of xi_measured[9] (q3): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[10]" valueReference="207" description="Sample period of xi_measured[10] (q4): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[11]" valueReference="208" description="Sample period of xi_measured[11] (q5): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[12]" valueReference="209" description="Sample period of xi_measured[12] (q6): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[13]" valueReference="210" description="Sample period of xi_measured[13] (q7): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_sample_period[14]" valueReference="211" description="Sample period of xi_measured[14] (q8): a sample at the first communication point at or after each start time + j x period, held until the next; 0 = every step" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_latency" valueReference="212" description="Latency of xi_measured: the reading reported is of xi at the latest communication point at or before xi_latency ago (at most 255 steps)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[1]" valueReference="213" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[1] (x); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[2]" valueReference="214" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[2] (y); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[3]" valueReference="215" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[3] (z); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[4]" valueReference="216" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[4] (phi); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[5]" valueReference="217" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[5] (theta); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[6]" valueReference="218" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[6] (psi); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[7]" valueReference="219" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[7] (q1); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[8]" valueReference="220" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[8] (q2); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[9]" valueReference="221" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[9] (q3); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[10]" valueReference="222" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[10] (q4); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[11]" valueReference="223" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[11] (q5); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[12]" valueReference="224" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[12] (q6); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[13]" valueReference="225" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[13] (q7); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_std[14]" valueReference="226" description="Stationary standard deviation of the first-order Gauss-Markov drift on xi_measured[14] (q8); 0 = none" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="xi_drift_time" valueReference="227" description="Correlation time of the Gauss-Markov drift of xi_measured (&gt; 0 when an xi_drift_std is not 0)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="quadrature_points" valueReference="0" description="Gauss-Legendre points per link for the cross-flow drag integral" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="4"/>

@@ -203,9 +203,9 @@ fn check_outputs(values: &Values, when: std::fmt::Arguments<'_>) -> Result<(), M
 }
 
 /// Layout version of the plant's model state words (the first word): 2 added the version word
-/// itself, the sensor and the failure flag. The export layer's GUID check already refuses a
+/// itself, the sensor and the failure flag; 3 the sensor's drift, sampling and delay line. The export layer's GUID check already refuses a
 /// state of an FMU with another variable table; this names a layout change that keeps it.
-const STATE_LAYOUT_VERSION: f64 = 2.0;
+const STATE_LAYOUT_VERSION: f64 = 3.0;
 
 impl PlantModel {
     /// The inputs as the plant applies them: a failed thruster's command is replaced by
@@ -430,13 +430,17 @@ impl Model for PlantModel {
                 self.report_saturation(&robot, &inputs, t, log);
                 self.write_outputs(&robot, values);
                 let p = SensorParams::from_values(values);
-                self.sensor
-                    .sample(&values.real[vr::XI..vr::XI + 14], &p, false);
+                // Not `?`: the robot must be put back below whatever the outcome.
+                let sampled = self
+                    .sensor
+                    .step(t, h, &values.real[vr::XI..vr::XI + 14], &p);
                 self.write_measured(values);
-                check_outputs(
-                    values,
-                    format_args!("in the step from t = {t} s to t = {} s", t + h),
-                )
+                sampled.and_then(|()| {
+                    check_outputs(
+                        values,
+                        format_args!("in the step from t = {t} s to t = {} s", t + h),
+                    )
+                })
             }
             Err(e) => Err(ModelError::Error(format!(
                 "{} became non-finite in the step from t = {t} s to t = {} s; \
@@ -452,7 +456,7 @@ impl Model for PlantModel {
     /// Layout (f64 words): the layout version, eta1 (3), the orientation quaternion (4, i j k w),
     /// q (8), zeta (14), the thrust lag state (7), the last Euler angles (3), dt_internal,
     /// the joints' saturation flags (8), the current (3), initialised (0/1), the sensor
-    /// ([`Sensor::serialize`]: generator state in two 32-bit halves, last sample (14)), and
+    /// ([`Sensor::serialize`]: generators, last sample, drift, sampling, delay line), and
     /// whether the thruster failure has begun (0/1).
     fn serialize_state(&self, out: &mut Vec<f64>) {
         let s = &self.state;

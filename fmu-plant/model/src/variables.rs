@@ -10,6 +10,8 @@ use fmi2_export::Causality::{self, Input, Output, Parameter};
 use fmi2_export::Variability::{self, Continuous, Fixed};
 use fmi2_export::{Capabilities, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType};
 
+use crate::sensor::LATENCY_STEPS_MAX;
+
 /// Value references of the Real variables, in table order. Each row of
 /// [`REALS`] and [`INTEGERS`] names the constant of its first variable and
 /// [`build_info`] checks it against the value reference the variable gets, so
@@ -52,7 +54,15 @@ pub mod vr {
     pub const THRUSTER_FAILURE_TIME: usize = XI_DROPOUT_PROBABILITY + 1;
     /// Parameter `thruster_failure_factor`.
     pub const THRUSTER_FAILURE_FACTOR: usize = THRUSTER_FAILURE_TIME + 1;
-    pub const N_REAL: usize = THRUSTER_FAILURE_FACTOR + 1;
+    /// Parameters `xi_sample_period[1..14]` (sample and hold, see [`crate::sensor`]).
+    pub const XI_SAMPLE_PERIOD: usize = THRUSTER_FAILURE_FACTOR + 1;
+    /// Parameter `xi_latency`.
+    pub const XI_LATENCY: usize = XI_SAMPLE_PERIOD + 14;
+    /// Parameters `xi_drift_std[1..14]` (Gauss-Markov drift).
+    pub const XI_DRIFT_STD: usize = XI_LATENCY + 1;
+    /// Parameter `xi_drift_time`.
+    pub const XI_DRIFT_TIME: usize = XI_DRIFT_STD + 14;
+    pub const N_REAL: usize = XI_DRIFT_TIME + 1;
 
     /// Integer value references.
     pub const QUADRATURE_POINTS: usize = 0;
@@ -468,9 +478,11 @@ static REALS: &[Real] = &[
         description: |i| {
             let (what, n) = (describe(&names::XI[i]), i + 1);
             format!(
-                "Measured {what}: xi[{n}] + xi_bias[{n}] + white noise of std xi_noise_std[{n}], \
-                 rounded to xi_quantum[{n}], sampled once per step (a dropped sample holds the last \
-                 value); equal to xi[{n}] with the default (zero) noise parameters"
+                "Measured {what}: xi[{n}] of xi_latency ago + xi_bias[{n}] + a Gauss-Markov drift \
+                 (xi_drift_std[{n}], xi_drift_time) + white noise of std xi_noise_std[{n}], rounded \
+                 to xi_quantum[{n}], sampled every xi_sample_period[{n}] (0 = every step) and held \
+                 (a dropped sample holds the last value); equal to xi[{n}] with the default (zero) \
+                 sensor parameters"
             )
         },
         start: NO_START,
@@ -560,6 +572,67 @@ static REALS: &[Real] = &[
         start: ZERO,
         unit: |_| None,
         bounds: FRACTION,
+    },
+    Real {
+        at: vr::XI_SAMPLE_PERIOD,
+        names: Names::Array("xi_sample_period", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let (n, symbol) = (i + 1, names::XI[i].symbol);
+            format!(
+                "Sample period of xi_measured[{n}] ({symbol}): a sample at the first communication \
+                 point at or after each start time + j x period, held until the next; 0 = every step"
+            )
+        },
+        start: ZERO,
+        unit: |_| Some("s"),
+        bounds: NON_NEGATIVE,
+    },
+    Real {
+        at: vr::XI_LATENCY,
+        names: Names::One("xi_latency"),
+        causality: Parameter,
+        variability: Fixed,
+        description: |_| {
+            format!(
+                "Latency of xi_measured: the reading reported is of xi at the latest communication \
+                 point at or before xi_latency ago (at most {LATENCY_STEPS_MAX} steps)"
+            )
+        },
+        start: ZERO,
+        unit: |_| Some("s"),
+        bounds: NON_NEGATIVE,
+    },
+    Real {
+        at: vr::XI_DRIFT_STD,
+        names: Names::Array("xi_drift_std", N_DOF),
+        causality: Parameter,
+        variability: Fixed,
+        description: |i| {
+            let (n, symbol) = (i + 1, names::XI[i].symbol);
+            format!(
+                "Stationary standard deviation of the first-order Gauss-Markov drift on \
+                 xi_measured[{n}] ({symbol}); 0 = none"
+            )
+        },
+        start: ZERO,
+        unit: XI_UNIT,
+        bounds: NON_NEGATIVE,
+    },
+    Real {
+        at: vr::XI_DRIFT_TIME,
+        names: Names::One("xi_drift_time"),
+        causality: Parameter,
+        variability: Fixed,
+        description: |_| {
+            "Correlation time of the Gauss-Markov drift of xi_measured (> 0 when an xi_drift_std \
+             is not 0)"
+                .into()
+        },
+        start: ZERO,
+        unit: |_| Some("s"),
+        bounds: NON_NEGATIVE,
     },
 ];
 
@@ -731,7 +804,10 @@ mod tests {
         assert_eq!(by_name("tau_q_max[8]"), vr::XI_MEASURED - 1);
         assert_eq!(by_name("xi_measured[1]"), vr::XI_MEASURED);
         assert_eq!(by_name("xi_quantum[14]"), vr::XI_DROPOUT_PROBABILITY - 1);
-        assert_eq!(by_name("thruster_failure_factor"), vr::N_REAL - 1);
+        assert_eq!(by_name("thruster_failure_factor"), vr::XI_SAMPLE_PERIOD - 1);
+        assert_eq!(by_name("xi_latency"), vr::XI_LATENCY);
+        assert_eq!(by_name("xi_drift_std[1]"), vr::XI_DRIFT_STD);
+        assert_eq!(by_name("xi_drift_time"), vr::N_REAL - 1);
         assert_eq!(by_name("noise_seed"), vr::NOISE_SEED);
         assert_eq!(by_name("thruster_failure_index"), vr::N_INTEGER - 1);
     }

@@ -37,6 +37,12 @@ fn noisy() -> Fmu {
     assert_eq!(f.set_real(&[vr_of("xi_bias[2]")], &[0.01]), OK);
     assert_eq!(f.set_real(&[vr_of("xi_quantum[7]")], &[1e-3]), OK);
     assert_eq!(f.set_real(&[vr_of("xi_dropout_probability")], &[0.2]), OK);
+    // Held samples, latency and drift: mid-run in the delay line and between sample instants
+    // when the state is taken at step 100.
+    assert_eq!(f.set_real(&range(vr::XI_SAMPLE_PERIOD, 6), &[0.007; 6]), OK);
+    assert_eq!(f.set_real(&[vr_of("xi_latency")], &[0.013]), OK);
+    assert_eq!(f.set_real(&range(vr::XI_DRIFT_STD, 14), &[1e-3; 14]), OK);
+    assert_eq!(f.set_real(&[vr_of("xi_drift_time")], &[0.05]), OK);
     assert_eq!(f.set_integer(&[vr_of("noise_seed")], &[4711]), OK);
     assert_eq!(f.set_integer(&[vr_of("thruster_failure_index")], &[3]), OK);
     assert_eq!(f.set_real(&[vr_of("thruster_failure_time")], &[0.15]), OK);
@@ -119,15 +125,21 @@ fn fmu_states_with_noise_and_failure_continue_bit_for_bit() {
     let from_bytes: Vec<_> = (100..300).map(|k| step_and_read(&g, k)).collect();
     assert!(from_bytes == straight, "deserialized state diverged");
 
-    // The run did measure noise, drop samples and fail the thruster.
+    // The run did measure noise, drop samples (xi_measured[8], sampled every step), hold the
+    // pose between its sample instants and fail the thruster.
     let at = |row: &Vec<u64>, i: usize| f64::from_bits(row[i]);
     let noise = (at(&straight[0], vr::XI_MEASURED) - at(&straight[0], vr::XI)).abs();
     assert!(noise > 0.0 && noise < 0.02, "{noise}");
     let held = straight
         .windows(2)
-        .filter(|w| w[0][vr::XI_MEASURED] == w[1][vr::XI_MEASURED])
+        .filter(|w| w[0][vr::XI_MEASURED + 7] == w[1][vr::XI_MEASURED + 7])
         .count();
     assert!(held > 10 && held < 80, "{held} of 199 held at p = 0.2");
+    let pose_held = straight
+        .windows(2)
+        .filter(|w| w[0][vr::XI_MEASURED] == w[1][vr::XI_MEASURED])
+        .count();
+    assert!(pose_held > 160, "{pose_held} of 199 held at 7 ms");
     let last = &straight[199];
     assert_eq!(at(last, vr::THRUST_APPLIED + 2), 0.25 * 10.0);
     assert_eq!(at(last, vr::THRUST_APPLIED + 3), 9.0);
@@ -142,8 +154,13 @@ fn fmu_states_with_noise_and_failure_continue_bit_for_bit() {
 /// variable, the value and the range.
 #[test]
 fn new_parameters_out_of_range_are_refused_with_the_range() {
-    let reals: [(&str, f64, &str); 6] = [
+    let reals: [(&str, f64, &str); 11] = [
         ("xi_noise_std[4]", -1e-3, "[0, inf]"),
+        ("xi_sample_period[2]", -0.01, "[0, inf]"),
+        ("xi_sample_period[9]", f64::NAN, "[0, inf]"),
+        ("xi_latency", -1e-3, "[0, inf]"),
+        ("xi_drift_std[14]", -1.0, "[0, inf]"),
+        ("xi_drift_time", -30.0, "[0, inf]"),
         ("xi_quantum[9]", -0.5, "[0, inf]"),
         ("xi_dropout_probability", 1.01, "[0, 1]"),
         ("xi_dropout_probability", -0.01, "[0, 1]"),
@@ -185,4 +202,22 @@ fn new_parameters_out_of_range_are_refused_with_the_range() {
     );
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
     f.expect_error("xi_noise_std[5] = inf, expected a finite standard deviation >= 0");
+
+    // A drift without a correlation time is refused at fmi2ExitInitializationMode.
+    let f = Fmu::new();
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(f.set_real(&[vr_of("xi_drift_std[3]")], &[5e-3]), OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
+    f.expect_error("xi_drift_time = 0, expected a finite correlation time > 0 s");
+
+    // A latency longer than 255 steps of the master's step: fmi2Error at the first step, with
+    // the bound in the logged message, and no panic.
+    let f = Fmu::new();
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(f.set_real(&[vr_of("xi_latency")], &[0.5]), OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.step(0.0, H), ERROR);
+    f.expect_error("xi_latency = 0.5 s reaches back past the 255 communication steps (0.255");
 }

@@ -7,30 +7,11 @@ mod common;
 use aiauv_plant_model::PlantModel;
 use aiauv_plant_model::model::vr;
 use aiauv_plant_model::sensor::{Sensor, SensorParams, quantise};
-use common::{Recorder, initialised, real, start_values, vr_of};
+use common::{H, Recorder, drive, initialised, measured, real, run, start_values, vr_of, xi};
 use fmi2_export::{Model, ModelError, Values};
-
-const H: f64 = 1e-3;
-
-fn xi(v: &Values) -> [f64; 14] {
-    std::array::from_fn(|i| v.real[vr::XI + i])
-}
-
-fn measured(v: &Values) -> [f64; 14] {
-    std::array::from_fn(|i| v.real[vr::XI_MEASURED + i])
-}
 
 fn bits(x: &[f64]) -> Vec<u64> {
     x.iter().map(|x| x.to_bits()).collect()
-}
-
-/// Some thrust and joint torque, so that xi moves.
-fn drive(v: &mut Values) {
-    let thrust = [10.0, -8.0, 20.0, 18.0, -5.0, 6.0, 4.0];
-    v.real[vr::TAU_THR..vr::TAU_THR + 7].copy_from_slice(&thrust);
-    for j in 0..8 {
-        v.real[vr::TAU_Q + j] = if j % 2 == 0 { 1.5 } else { -1.0 };
-    }
 }
 
 /// Per-DOF standard deviations: 1, 2, 3 mm; 1, 2, 3 mrad; 0.5 .. 4 mrad for the joints.
@@ -43,21 +24,6 @@ fn stds() -> [f64; 14] {
 fn set_noise(v: &mut Values, std: &[f64; 14], seed: i32) {
     v.real[vr::XI_NOISE_STD..vr::XI_NOISE_STD + 14].copy_from_slice(std);
     v.integer[vr::NOISE_SEED] = seed;
-}
-
-/// `n` steps of H from t = 0, the measured and true xi after exit-initialisation and after
-/// every step.
-fn run(v: &mut Values, n: usize) -> (Vec<[f64; 14]>, Vec<[f64; 14]>) {
-    let mut m = initialised(v);
-    drive(v);
-    let (mut meas, mut truth) = (vec![measured(v)], vec![xi(v)]);
-    for k in 0..n {
-        m.do_step(v, k as f64 * H, H, &mut Recorder::default())
-            .unwrap();
-        meas.push(measured(v));
-        truth.push(xi(v));
-    }
-    (meas, truth)
 }
 
 #[test]
@@ -262,7 +228,7 @@ fn dropout_holds_the_last_value_and_its_fraction_matches() {
     let mut dropped = 0usize;
     for k in 0..N {
         xi[k % 14] += 1e-4;
-        s.sample(&xi, &params, false);
+        s.step(k as f64 * H, H, &xi, &params).unwrap();
         let now = *s.measured();
         let repeats = (0..14).filter(|&i| now[i] == last[i]).count();
         assert!(
@@ -304,6 +270,14 @@ fn saved_states_continue_the_same_noise_sequence() {
     set_noise(&mut v, &stds(), 31);
     v.real[vr::XI_DROPOUT_PROBABILITY] = 0.1;
     v.real[real("xi_quantum[3]")] = 1e-4;
+    // The sensor's timing and drift, with the delay line and the next sample instants
+    // mid-run when the state is taken (step 100: sample instants every 7 and 30 ms, 23 steps of
+    // latency, a drift of 20 ms correlation time).
+    v.real[vr::XI_SAMPLE_PERIOD..vr::XI_SAMPLE_PERIOD + 6].fill(0.007);
+    v.real[real("xi_sample_period[9]")] = 0.03;
+    v.real[vr::XI_LATENCY] = 0.023;
+    v.real[vr::XI_DRIFT_STD..vr::XI_DRIFT_STD + 14].fill(3e-3);
+    v.real[vr::XI_DRIFT_TIME] = 0.02;
     let mut m = initialised(&mut v);
     drive(&mut v);
     let step = |m: &mut PlantModel, v: &mut Values, k: usize| {
@@ -342,18 +316,24 @@ fn saved_states_continue_the_same_noise_sequence() {
         };
         assert!(text.contains(needle), "{text}");
     };
-    check(&|w| w[0] = 1.0, "layout version");
-    check(&|w| w.truncate(52), "expected 70");
+    let expected = format!("expected {}", words.len());
+    check(&|w| w[0] = 2.0, "layout version");
+    check(&|w| w.truncate(70), &expected);
     check(
         &|w| {
             w.remove(0);
         },
         "layout version",
     );
-    check(&|w| w.push(0.0), "expected 70");
+    check(&|w| w.push(0.0), &expected);
     let sensor_at = words.len() - 1 - Sensor::WORDS;
     check(&|w| w[sensor_at] = 0.5, "integer in [0, 2^32)");
     check(&|w| w[sensor_at + 1] = -1.0, "integer in [0, 2^32)");
+    // The drift generator, a next sample index, the start-time flag, the delay line's slot.
+    check(&|w| w[sensor_at + 16] = 0.5, "integer in [0, 2^32)");
+    check(&|w| w[sensor_at + 32] = 0.0, "a sample index");
+    check(&|w| w[sensor_at + 46] = 0.5, "start time known");
+    check(&|w| w[sensor_at + 48] = 256.0, "delay line word 0");
     check(&|w| *w.last_mut().unwrap() = 2.0, "thruster failure begun");
     check(&|w| w[sensor_at + 5] = f64::NAN, "expected a finite number");
 }
@@ -385,6 +365,37 @@ fn non_finite_sensor_parameters_are_refused_by_name() {
             "xi_dropout_probability",
             1.5,
             "xi_dropout_probability = 1.5, expected a probability in [0, 1]",
+        ),
+        (
+            "xi_sample_period[3]",
+            -0.01,
+            "xi_sample_period[3] = -0.01, expected a finite sample period >= 0 s (0 = every step)",
+        ),
+        (
+            "xi_sample_period[14]",
+            f64::NAN,
+            "xi_sample_period[14] = NaN, expected a finite sample period >= 0 s (0 = every step)",
+        ),
+        (
+            "xi_latency",
+            f64::NAN,
+            "xi_latency = NaN, expected a finite latency >= 0 s (at most 255 communication steps)",
+        ),
+        (
+            "xi_latency",
+            -1e-3,
+            "xi_latency = -0.001, expected a finite latency >= 0 s (at most 255 communication steps)",
+        ),
+        (
+            "xi_drift_std[2]",
+            f64::INFINITY,
+            "xi_drift_std[2] = inf, expected a finite standard deviation >= 0",
+        ),
+        (
+            "xi_drift_time",
+            f64::NAN,
+            "xi_drift_time = NaN, expected a finite correlation time > 0 s when an xi_drift_std \
+             is not 0 (and >= 0 otherwise)",
         ),
     ];
     for (name, bad, message) in cases {
