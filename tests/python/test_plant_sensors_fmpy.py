@@ -64,6 +64,38 @@ def test_measured_xi_has_the_configured_noise_statistics(plant):
     assert np.array_equal(y2, y[: y2.shape[0]])
 
 
+def test_held_samples_and_latency_on_the_packaged_plant(plant):
+    """The packaged plant with `xi_sample_period` and `xi_latency` set through fmpy, 1 ms
+    steps, 0.3 s, the robot moving: the pose (xi[1..6]) held at 100 Hz and joint 1 (xi[7]) at
+    50 Hz are the true xi of their last sample point (steps 0, 10, 20, ... and 0, 20, 40, ...)
+    15 steps (xi_latency = 15 ms) before it, bit for bit; the joints sampled every step are
+    xi of 15 steps ago; before 15 ms the start state. Then the drift, with the packaged
+    plant: xi_measured - xi is never 0 and moves slowly (correlation time 30 s)."""
+    h, n, delay = 1e-3, 300, 15
+    p = {f"xi_sample_period[{i}]": 0.01 for i in range(1, 7)}
+    p |= {"xi_sample_period[7]": 0.02, "xi_latency": delay * h}
+    u = {name: 3.0 for name in vec("tau_thr", 7)} | {name: 0.5 for name in vec("tau_q", 8)}
+    _, y = plant.run(p, h, n * h, XI + XI_MEASURED, u)
+    xi, measured = y[:, :14], y[:, 14:]
+    assert xi.shape[0] == n + 1
+    for k in range(n + 1):
+        for i in range(14):
+            period = 10 if i < 6 else 20 if i == 6 else 1
+            sampled = k - k % period
+            d = max(sampled - delay, 0)
+            assert measured[k, i].view(np.uint64) == xi[d, i].view(np.uint64), (k, i)
+    # Held: the pose changes only at the sample points, the other joints at every step.
+    changes = np.nonzero(np.any(np.diff(measured[:, :6], axis=0) != 0, axis=1))[0] + 1
+    assert set(changes) <= set(range(0, n + 1, 10)) and len(changes) >= 25, changes
+    assert np.all(np.diff(measured[delay:, 7]) != 0)
+    # The drift on the packaged plant: seeded, slow against the 1 ms step.
+    q = {f"xi_drift_std[{i}]": 5e-3 for i in range(1, 15)} | {"xi_drift_time": 30.0}
+    _, y = plant.run(q, h, 0.1, XI + XI_MEASURED, u)
+    e = y[:, 14:] - y[:, :14]
+    assert np.all(e != 0)
+    assert np.abs(np.diff(e, axis=0)).max() < 5e-3 * 0.05, "moves by far less than its std per step"
+
+
 # ---------------------------------------------------------------------------------------
 # The sensed system variant in fmpy.ssp.simulate_ssp
 

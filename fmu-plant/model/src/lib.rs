@@ -14,10 +14,12 @@
 //! parameters `xi0`, `zeta0`, every coefficient of the model (the actuator
 //! limits `thrust_max` and `tau_q_max[1..8]` included), `dt_internal`, the
 //! sensor's `xi_noise_std`, `xi_bias`, `xi_quantum`, `xi_dropout_probability`,
-//! `noise_seed`, and the thruster failure `thruster_failure_index`,
+//! `xi_sample_period`, `xi_latency`, `xi_drift_std`, `xi_drift_time`, `noise_seed`
+//! (named grades in [`presets`]), and the thruster failure `thruster_failure_index`,
 //! `thruster_failure_time`, `thruster_failure_factor`.
 
 pub mod model;
+pub mod presets;
 pub mod sensor;
 pub mod variables;
 
