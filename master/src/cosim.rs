@@ -51,6 +51,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use aiauv_controller_model::presets::{ParameterValue, Preset};
+use aiauv_plant_model::presets::{ParameterValue as PlantValue, Preset as PlantPreset};
 use fmi2_export::Model as _;
 
 use aiauv_system::{CONTROLLER_ID, PLANT_ID, ParamValue, SystemDescription};
@@ -78,6 +79,65 @@ pub fn preset_overrides(preset: Preset) -> Vec<(String, String, ParamValue)> {
             (aiauv_system::CONTROLLER.to_string(), name.to_string(), v)
         })
         .collect()
+}
+
+/// The FMU parameters of a plant sensor preset
+/// ([`aiauv_plant_model::presets::Preset`]: `navigation-grade`, `mems`) as
+/// start-value overrides of the system's `plant` component.
+pub fn plant_preset_overrides(preset: PlantPreset) -> Vec<(String, String, ParamValue)> {
+    preset
+        .parameters()
+        .into_iter()
+        .map(|(name, value)| {
+            let v = match value {
+                PlantValue::Real(x) => ParamValue::Real(x),
+                PlantValue::Integer(x) => ParamValue::Integer(x),
+            };
+            (aiauv_system::PLANT.to_string(), name.to_string(), v)
+        })
+        .collect()
+}
+
+/// A named preset of either FMU: the controller's settings or the plant's sensor grade
+/// (`--preset`, `aiauv-master presets`; the names differ, so one flag takes both).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NamedPreset {
+    Controller(Preset),
+    Plant(PlantPreset),
+}
+
+impl NamedPreset {
+    /// Every preset: the controller's, then the plant's.
+    pub fn all() -> impl Iterator<Item = NamedPreset> {
+        let controller = Preset::ALL.into_iter().map(NamedPreset::Controller);
+        controller.chain(PlantPreset::ALL.into_iter().map(NamedPreset::Plant))
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            NamedPreset::Controller(p) => p.name(),
+            NamedPreset::Plant(p) => p.name(),
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<NamedPreset> {
+        Self::all().find(|p| p.name() == name)
+    }
+
+    pub fn description(self) -> &'static str {
+        match self {
+            NamedPreset::Controller(p) => p.description(),
+            NamedPreset::Plant(p) => p.description(),
+        }
+    }
+
+    /// The preset's start-value overrides, of its component.
+    pub fn overrides(self) -> Vec<(String, String, ParamValue)> {
+        match self {
+            NamedPreset::Controller(p) => preset_overrides(p),
+            NamedPreset::Plant(p) => plant_preset_overrides(p),
+        }
+    }
 }
 
 /// What to run.

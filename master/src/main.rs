@@ -8,10 +8,9 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-use aiauv_controller_model::presets::Preset;
 use aiauv_master::analysis::{OnlineAnalysis, SettleCriterion};
 use aiauv_master::case::{CaseStats, CaseWall, case_json};
-use aiauv_master::cosim::{Ordering, RunOptions, preset_overrides, run_observed};
+use aiauv_master::cosim::{NamedPreset, Ordering, RunOptions, run_observed};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
 use aiauv_master::schedule::TimedSet;
@@ -47,7 +46,8 @@ enum Command {
     /// fixed computation as long as the faster FMU's median: the machine's
     /// own jitter at that length.
     Latency(LatencyCmd),
-    /// List the controller's settings presets and the FMU parameters each sets.
+    /// List the settings presets (the controller's, then the plant's sensor
+    /// grades) and the FMU parameters each sets.
     ///
     /// With NAME, only that preset's parameters, one component.variable=value
     /// per line (what `--preset NAME` sets).
@@ -72,13 +72,14 @@ struct RunArgs {
     /// The .ssp or .ssd to run [default: target/fmu/aiauv_tracking.ssp].
     #[arg(long, value_name = "FILE")]
     system: Option<PathBuf>,
-    /// Start from a controller settings preset: real-robot or
-    /// noisy-measurements (`aiauv-master presets` lists what each sets);
-    /// repeatable, applied in order (`--preset real-robot --preset
-    /// noisy-measurements`: the noise settings' sta_bandwidth replaces the
-    /// real robot's). Set before every --set, which may change them.
+    /// Start from a settings preset: the controller's real-robot or
+    /// noisy-measurements, the plant's sensor grade navigation-grade or mems
+    /// (`aiauv-master presets` lists what each sets); repeatable, applied in
+    /// order (`--preset real-robot --preset noisy-measurements`: the noise
+    /// settings' sta_bandwidth replaces the real robot's). Set before every
+    /// --set, which may change them.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
-    preset: Vec<Preset>,
+    preset: Vec<NamedPreset>,
     /// Extra start value, e.g. --set controller.L[1]=8 (repeatable).
     #[arg(long = "set", value_name = "C.V=X", value_parser = parse_set)]
     set: Vec<(String, String, ParamValue)>,
@@ -197,9 +198,9 @@ fn number(s: &str) -> Result<f64, String> {
         .map_err(|_| format!("'{s}' is not a number"))
 }
 
-fn parse_preset(s: &str) -> Result<Preset, String> {
-    Preset::from_name(s.trim()).ok_or_else(|| {
-        let names: Vec<_> = Preset::ALL.iter().map(|p| p.name()).collect();
+fn parse_preset(s: &str) -> Result<NamedPreset, String> {
+    NamedPreset::from_name(s.trim()).ok_or_else(|| {
+        let names: Vec<_> = NamedPreset::all().map(|p| p.name()).collect();
         format!(
             "'{s}' is not a preset; expected one of {}",
             names.join(", ")
@@ -363,7 +364,11 @@ impl RunArgs {
         };
         let mut o = RunOptions::new(system);
         o.stop = self.stop;
-        o.overrides = self.preset.into_iter().flat_map(preset_overrides).collect();
+        o.overrides = self
+            .preset
+            .into_iter()
+            .flat_map(NamedPreset::overrides)
+            .collect();
         o.overrides.extend(self.set);
         o.set_at = self.set_at;
         o.check_fresh = !self.no_fresh_check;
@@ -563,14 +568,14 @@ fn cmd_presets(name: Option<String>) -> Result<(), MasterError> {
     match name {
         Some(n) => {
             let p = parse_preset(&n).map_err(MasterError::Usage)?;
-            for (c, v, x) in preset_overrides(p) {
+            for (c, v, x) in p.overrides() {
                 println!("{c}.{v}={x}");
             }
         }
         None => {
-            for p in Preset::ALL {
+            for p in NamedPreset::all() {
                 println!("{}: {}", p.name(), p.description());
-                for (c, v, x) in preset_overrides(p) {
+                for (c, v, x) in p.overrides() {
                     println!("  {c}.{v}={x}");
                 }
             }

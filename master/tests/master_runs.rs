@@ -746,3 +746,69 @@ fn a_half_metre_per_second_current_is_held_with_the_real_robot_settings() {
         }
     }
 }
+
+/// Issue 20: the plant's held samples and latency through the packaged FMUs in the Rust
+/// master (the sensed system, Gauss-Seidel, 1 ms, 0.3 s, the controller moving the robot):
+/// with the pose held at 100 Hz, joint 1 at 50 Hz and 15 ms of latency, every element of
+/// `xi_measured` at every communication point is, bit for bit, the true `xi` of its last
+/// sample point 15 steps before it (the start state before 15 ms). With the
+/// `navigation-grade` preset (through `NamedPreset`, as `--preset` sets it) the pose changes
+/// only every 10 steps and the run completes.
+#[test]
+fn held_samples_and_latency_through_the_packaged_plant() {
+    use aiauv_master::cosim::NamedPreset;
+    let real = |v: String, x: f64| ("plant".to_string(), v, ParamValue::Real(x));
+    let (delay, steps) = (15, 300);
+    let mut o = RunOptions::new(common::sensed_ssp());
+    o.stop = Some(steps as f64 * 1e-3);
+    for i in 1..=6 {
+        o.overrides
+            .push(real(format!("xi_sample_period[{i}]"), 0.01));
+    }
+    o.overrides.push(real("xi_sample_period[7]".into(), 0.02));
+    o.overrides
+        .push(real("xi_latency".into(), delay as f64 * 1e-3));
+    let out = run(&o).expect("starts");
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    assert_eq!(out.rows(), steps + 1);
+    let col = |n: String| out.column(&n).unwrap_or_else(|| panic!("no column {n}"));
+    for i in 0..14 {
+        let (m, x) = (
+            col(format!("xi_measured[{}]", i + 1)),
+            col(format!("xi[{}]", i + 1)),
+        );
+        let period = match i {
+            0..6 => 10,
+            6 => 20,
+            _ => 1,
+        };
+        let mut moved = 0;
+        for k in 0..out.rows() {
+            let d = (k - k % period).saturating_sub(delay);
+            let (measured, truth) = (out.row(k)[m], out.row(d)[x]);
+            assert_eq!(
+                measured.to_bits(),
+                truth.to_bits(),
+                "xi[{}], row {k}",
+                i + 1
+            );
+            moved += usize::from(k > 0 && measured != out.row(k - 1)[m]);
+        }
+        assert!(moved > 10, "xi_measured[{}] moved {moved} times", i + 1);
+    }
+    let nav = NamedPreset::from_name("navigation-grade").expect("a plant preset");
+    let mut o = RunOptions::new(common::sensed_ssp());
+    o.stop = Some(0.1);
+    o.overrides = nav.overrides();
+    assert!(o.overrides.iter().all(|(c, _, _)| c == "plant"));
+    let out = run(&o).expect("starts");
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    let m = out.column("xi_measured[1]").unwrap();
+    for k in 1..out.rows() {
+        let changed = out.row(k)[m] != out.row(k - 1)[m];
+        assert!(
+            !changed || k % 10 == 0,
+            "row {k}: the pose changed between samples"
+        );
+    }
+}

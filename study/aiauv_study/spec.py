@@ -25,8 +25,9 @@ STARTS = ("bent", "straight")
 #: the system files a case can run: the plant's true xi, or its measured xi_measured, to the controller
 SYSTEMS = ("default", "sensed")
 EE_AXES = ("dx", "dy", "dz", "droll", "dpitch", "dyaw")
-#: the controller's settings presets (`aiauv-master presets`; a test checks the two agree)
-PRESETS = ("real-robot", "noisy-measurements")
+#: the settings presets: the controller's, then the plant's sensor grades (`aiauv-master presets`;
+#: a test checks the two agree); a plant grade only acts on the sensed system (xi_measured)
+PRESETS = ("real-robot", "noisy-measurements", "navigation-grade", "mems")
 #: settings that are not FMU variables
 SPECIAL = (
     ["stop", "step", "ordering", "start", "system", "preset", "settle", "set_at", "ee_offset", "ee.position",
