@@ -456,7 +456,8 @@ impl Model for PlantModel {
     /// Layout (f64 words): the layout version, eta1 (3), the orientation quaternion (4, i j k w),
     /// q (8), zeta (14), the thrust lag state (7), the last Euler angles (3), dt_internal,
     /// the joints' saturation flags (8), the current (3), initialised (0/1), the sensor
-    /// ([`Sensor::serialize`]: generators, last sample, drift, sampling, delay line), and
+    /// ([`Sensor::serialize`]: generators, last sample, drift, sampling, the delay line's entries
+    /// the latency can still need), and
     /// whether the thruster failure has begun (0/1).
     fn serialize_state(&self, out: &mut Vec<f64>) {
         let s = &self.state;
@@ -476,7 +477,9 @@ impl Model for PlantModel {
     }
 
     fn deserialize_state(&mut self, data: &[f64], values: &Values) -> Result<(), ModelError> {
-        const LEN: usize = 1 + 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1 + Sensor::WORDS + 1;
+        // The words before the sensor (the version included), and the sensor's length, which
+        // its delay line's entry count sets.
+        const SENSOR_AT: usize = 1 + 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1;
         if data.first() != Some(&STATE_LAYOUT_VERSION) {
             return Err(ModelError::Error(format!(
                 "plant state layout version {:?}, this FMU reads version {STATE_LAYOUT_VERSION} \
@@ -484,9 +487,11 @@ impl Model for PlantModel {
                 data.first()
             )));
         }
-        if data.len() != LEN {
+        let sensor_words = Sensor::words(data.get(SENSOR_AT..).unwrap_or(&[]))?;
+        let len = SENSOR_AT + sensor_words + 1;
+        if data.len() != len {
             return Err(ModelError::Error(format!(
-                "plant state has {} numbers, expected {LEN}",
+                "plant state has {} numbers, expected {len}",
                 data.len()
             )));
         }
@@ -506,8 +511,9 @@ impl Model for PlantModel {
         // Word 0 is the version; the rest as before it was added.
         let d = &data[1..];
         let initialized = flag(1 + 51, "initialised")?;
-        let failed = flag(LEN - 1, "thruster failure begun")?;
-        let sensor = Sensor::deserialize(&d[52..52 + Sensor::WORDS])?;
+        let failed = flag(len - 1, "thruster failure begun")?;
+        let latency = SensorParams::from_values(values).latency;
+        let sensor = Sensor::deserialize(&data[SENSOR_AT..len - 1], latency)?;
         let robot = if initialized {
             Some(
                 Robot::new(&params_from(values))

@@ -231,6 +231,9 @@ pub struct Sensor {
     /// The start time t0, known from the first step on (exit of initialisation has no time).
     start_time: Option<f64>,
     delay: DelayLine,
+    /// `xi_latency`, for what a saved state must keep of the delay line (a parameter, not
+    /// saved: restored from the instance's values).
+    latency: f64,
 }
 
 impl Sensor {
@@ -247,6 +250,7 @@ impl Sensor {
             next_sample: [1.0; N],
             start_time: None,
             delay: DelayLine::start(xi),
+            latency: p.latency,
         };
         if p.drifts() {
             let w = normals(&mut s.drift_rng);
@@ -360,13 +364,26 @@ impl Sensor {
         Ok(())
     }
 
-    /// Number of f64 words of [`Sensor::serialize`].
-    pub const WORDS: usize = 2 + N + 2 + N + N + 2 + DelayLine::WORDS;
+    /// Number of f64 words of [`Sensor::serialize`] before the delay line.
+    pub const FIXED_WORDS: usize = 2 + N + 2 + N + N + 2;
+
+    /// Number of f64 words of a serialized sensor that starts `data`: [`Sensor::FIXED_WORDS`]
+    /// and the delay line's (its entry count checked), or an error if `data` is too short to
+    /// tell.
+    pub fn words(data: &[f64]) -> Result<usize, ModelError> {
+        let at = Self::FIXED_WORDS;
+        let m = match data.get(at) {
+            Some(_) => DelayLine::entries(&data[at..])?,
+            None => 1,
+        };
+        Ok(at + DelayLine::words(m))
+    }
 
     /// The noise generator's state as two 32-bit halves (exact in f64, always finite), the last
     /// measured value, the drift generator's state (two halves), the drift, the next sample
     /// indices, whether the start time is known (0/1) and the start time (0 if not), then the
-    /// delay line ([`DelayLine::serialize`]).
+    /// delay line's entries the latency can still need ([`DelayLine::serialize`]: 2 + 15
+    /// words without latency, at most 3842).
     pub fn serialize(&self, out: &mut Vec<f64>) {
         let halves = |out: &mut Vec<f64>, s: u64| {
             out.push((s >> 32) as f64);
@@ -379,11 +396,12 @@ impl Sensor {
         out.extend_from_slice(&self.next_sample);
         out.push(f64::from(u8::from(self.start_time.is_some())));
         out.push(self.start_time.unwrap_or(0.0));
-        self.delay.serialize(out);
+        self.delay.serialize(self.latency, out);
     }
 
-    /// Inverse of [`Sensor::serialize`] (`data` has [`Sensor::WORDS`] finite words).
-    pub fn deserialize(data: &[f64]) -> Result<Sensor, ModelError> {
+    /// Inverse of [`Sensor::serialize`] (`data` has [`Sensor::words`] finite words), for an
+    /// instance whose `xi_latency` is `latency`.
+    pub fn deserialize(data: &[f64], latency: f64) -> Result<Sensor, ModelError> {
         let bad = |k: usize, what: &str| {
             ModelError::Error(format!(
                 "plant state: sensor word {k} is {}, expected {what}",
@@ -424,6 +442,7 @@ impl Sensor {
             next_sample: arr(NEXT),
             start_time,
             delay: DelayLine::deserialize(&data[TIMED + 2..])?,
+            latency,
         })
     }
 }
@@ -457,13 +476,20 @@ mod tests {
         s.step(0.0, 1e-3, &[2.0; N], &p).unwrap();
         let mut words = Vec::new();
         s.serialize(&mut words);
-        assert_eq!(words.len(), Sensor::WORDS);
-        let back = Sensor::deserialize(&words).unwrap();
-        assert_eq!(back, s);
+        assert_eq!(words.len(), Sensor::words(&words).unwrap());
+        assert_eq!(words.len(), Sensor::FIXED_WORDS + 2 + 15);
+        let mut back = Sensor::deserialize(&words, p.latency).unwrap();
+        let mut again = Vec::new();
+        back.serialize(&mut again);
+        assert_eq!(again, words);
+        // The delay line keeps only the newest entry without latency: the same sensor on.
+        back.step(1e-3, 1e-3, &[3.0; N], &p).unwrap();
+        s.step(1e-3, 1e-3, &[3.0; N], &p).unwrap();
+        assert_eq!(back.measured(), s.measured());
         let mut bad = words.clone();
         bad[0] = 0.5;
-        assert!(Sensor::deserialize(&bad).is_err());
+        assert!(Sensor::deserialize(&bad, 0.0).is_err());
         bad[0] = 4_294_967_296.0;
-        assert!(Sensor::deserialize(&bad).is_err());
+        assert!(Sensor::deserialize(&bad, 0.0).is_err());
     }
 }

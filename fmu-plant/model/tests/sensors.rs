@@ -318,7 +318,7 @@ fn saved_states_continue_the_same_noise_sequence() {
     };
     let expected = format!("expected {}", words.len());
     check(&|w| w[0] = 2.0, "layout version");
-    check(&|w| w.truncate(70), &expected);
+    check(&|w| w.truncate(70), "plant state has 70 numbers");
     check(
         &|w| {
             w.remove(0);
@@ -326,14 +326,28 @@ fn saved_states_continue_the_same_noise_sequence() {
         "layout version",
     );
     check(&|w| w.push(0.0), &expected);
-    let sensor_at = words.len() - 1 - Sensor::WORDS;
+    // The sensor's words follow the 53 of the version and the plant's state; of the delay
+    // line, only the 24 entries the 23 ms of latency can still need at step 100 are saved.
+    let sensor_at = 53;
+    assert_eq!(
+        words.len(),
+        sensor_at + Sensor::FIXED_WORDS + 2 + 24 * 15 + 1
+    );
+    assert_eq!(
+        words.len(),
+        sensor_at + Sensor::words(&words[sensor_at..]).unwrap() + 1
+    );
     check(&|w| w[sensor_at] = 0.5, "integer in [0, 2^32)");
     check(&|w| w[sensor_at + 1] = -1.0, "integer in [0, 2^32)");
     // The drift generator, a next sample index, the start-time flag, the delay line's slot.
     check(&|w| w[sensor_at + 16] = 0.5, "integer in [0, 2^32)");
     check(&|w| w[sensor_at + 32] = 0.0, "a sample index");
     check(&|w| w[sensor_at + 46] = 0.5, "start time known");
-    check(&|w| w[sensor_at + 48] = 256.0, "delay line word 0");
+    check(
+        &|w| w[sensor_at + 48] = 257.0,
+        "delay line holds 257 entries",
+    );
+    check(&|w| w[sensor_at + 49] = 0.5, "delay line word 1");
     check(&|w| *w.last_mut().unwrap() = 2.0, "thruster failure begun");
     check(&|w| w[sensor_at + 5] = f64::NAN, "expected a finite number");
 }

@@ -21,9 +21,12 @@ pub struct DelayLine {
     xi: [[f64; N]; SLOTS],
     /// Slot of the newest entry.
     newest: usize,
-    /// Points recorded after the start, saturated at SLOTS: the line holds
-    /// min(pushes + 1, SLOTS) entries, and the start state is gone once it is SLOTS.
-    pushes: usize,
+    /// Entries held (1..=SLOTS): the newest and the `len - 1` slots before it.
+    len: usize,
+    /// Whether an entry older than the oldest held one was dropped (overwritten, or left out
+    /// of a saved state as no longer needed): until then the oldest entry is the start state,
+    /// which also stands for every time before the start.
+    lost: bool,
 }
 
 impl DelayLine {
@@ -33,7 +36,8 @@ impl DelayLine {
             stamps: [0.0; SLOTS],
             xi: [[0.0; N]; SLOTS],
             newest: 0,
-            pushes: 0,
+            len: 1,
+            lost: false,
         };
         d.xi[0].copy_from_slice(&xi[..N]);
         d
@@ -44,68 +48,110 @@ impl DelayLine {
         self.newest = (self.newest + 1) % SLOTS;
         self.stamps[self.newest] = elapsed;
         self.xi[self.newest].copy_from_slice(&xi[..N]);
-        self.pushes = (self.pushes + 1).min(SLOTS);
+        if self.len == SLOTS {
+            self.lost = true;
+        } else {
+            self.len += 1;
+        }
+    }
+
+    /// The slot `back` entries before the newest.
+    fn slot(&self, back: usize) -> usize {
+        (self.newest + SLOTS - back) % SLOTS
+    }
+
+    /// How far back from the newest the latest entry at or before `target` is (`len - 1`,
+    /// the oldest, when none is).
+    fn back_to(&self, target: f64) -> usize {
+        (0..self.len)
+            .find(|&b| self.stamps[self.slot(b)] <= target)
+            .unwrap_or(self.len - 1)
     }
 
     /// The true xi at the latest recorded point at or before `elapsed - latency` (within
     /// `tol`); the start state while `elapsed - latency` is before the start. An error when
-    /// that point has already been overwritten (the latency is longer than the
+    /// that point has already been dropped (the latency is longer than the
     /// [`LATENCY_STEPS_MAX`] steps the line keeps).
     pub fn delayed(&self, elapsed: f64, latency: f64, tol: f64) -> Result<&[f64; N], ModelError> {
         if latency == 0.0 {
             return Ok(&self.xi[self.newest]);
         }
         let target = elapsed - latency + tol;
-        let mut k = self.newest;
-        let held = (self.pushes + 1).min(SLOTS);
-        for _ in 1..held {
-            if self.stamps[k] <= target {
-                return Ok(&self.xi[k]);
-            }
-            k = (k + SLOTS - 1) % SLOTS;
-        }
-        // k is the oldest entry: the start state if it has not been overwritten yet.
-        if self.stamps[k] <= target || self.pushes < SLOTS {
+        let k = self.slot(self.back_to(target));
+        if self.stamps[k] <= target || !self.lost {
             return Ok(&self.xi[k]);
         }
         Err(too_long(latency, elapsed - self.stamps[k]))
     }
 
-    /// Number of f64 words of [`DelayLine::serialize`].
-    pub const WORDS: usize = 2 + SLOTS * (1 + N);
+    /// Number of f64 words of [`DelayLine::serialize`] for `entries` entries.
+    pub const fn words(entries: usize) -> usize {
+        2 + entries * (1 + N)
+    }
 
-    /// The newest slot, the points recorded (saturated), the stamps, then the entries' xi.
-    pub fn serialize(&self, out: &mut Vec<f64>) {
-        out.push(self.newest as f64);
-        out.push(self.pushes as f64);
-        out.extend_from_slice(&self.stamps);
-        for x in &self.xi {
-            out.extend_from_slice(x);
+    /// The entries a later lookup with `latency` can still need: the newest back to the
+    /// latest at or before newest - latency (the targets only move forward), or all.
+    fn needed(&self, latency: f64) -> usize {
+        if latency == 0.0 {
+            return 1;
+        }
+        // A tolerance below the lookups' (1e-9 relative) keeps a superset of what they find.
+        let newest = self.stamps[self.newest];
+        self.back_to(newest - latency + 1e-12 * newest.max(1.0)) + 1
+    }
+
+    /// The entries still needed with `latency` ([`DelayLine::needed`]: one without latency),
+    /// as their count m and whether an older one was dropped (0/1), then their stamps and xi,
+    /// oldest first: [`DelayLine::words`](m) words, at most 3842.
+    pub fn serialize(&self, latency: f64, out: &mut Vec<f64>) {
+        let m = self.needed(latency);
+        out.push(m as f64);
+        out.push(f64::from(u8::from(self.lost || m < self.len)));
+        let oldest_first = (0..m).rev().map(|b| self.slot(b));
+        out.extend(oldest_first.clone().map(|k| self.stamps[k]));
+        for k in oldest_first {
+            out.extend_from_slice(&self.xi[k]);
         }
     }
 
-    /// Inverse of [`DelayLine::serialize`] (`data` has [`DelayLine::WORDS`] finite words).
+    /// The number of entries of a serialized line (its first word), checked.
+    pub fn entries(data: &[f64]) -> Result<usize, ModelError> {
+        let m = data[0];
+        if m.fract() == 0.0 && (1.0..=SLOTS as f64).contains(&m) {
+            Ok(m as usize)
+        } else {
+            Err(ModelError::Error(format!(
+                "plant state: the sensor delay line holds {m} entries, expected an integer in \
+                 [1, {SLOTS}]"
+            )))
+        }
+    }
+
+    /// Inverse of [`DelayLine::serialize`] (`data` has [`DelayLine::words`] finite words for
+    /// the count it starts with).
     pub fn deserialize(data: &[f64]) -> Result<DelayLine, ModelError> {
-        let index = |k: usize, range: std::ops::Range<usize>| {
-            let x = data[k];
-            if x.fract() == 0.0 && x >= range.start as f64 && x < range.end as f64 {
-                Ok(x as usize)
-            } else {
-                Err(ModelError::Error(format!(
-                    "plant state: sensor delay line word {k} is {x}, expected an integer in [{}, {})",
-                    range.start, range.end
-                )))
+        let m = Self::entries(data)?;
+        let lost = match data[1] {
+            0.0 => false,
+            1.0 => true,
+            x => {
+                return Err(ModelError::Error(format!(
+                    "plant state: sensor delay line word 1 is {x}, expected 0 or 1"
+                )));
             }
         };
-        let newest = index(0, 0..SLOTS)?;
-        let pushes = index(1, 0..SLOTS + 1)?;
-        let at = 2 + SLOTS;
-        Ok(DelayLine {
-            stamps: std::array::from_fn(|k| data[2 + k]),
-            xi: std::array::from_fn(|k| std::array::from_fn(|i| data[at + N * k + i])),
-            newest,
-            pushes,
-        })
+        let mut d = DelayLine::start(&data[2 + m..2 + m + N]);
+        d.stamps[..m].copy_from_slice(&data[2..2 + m]);
+        for k in 1..m {
+            d.xi[k].copy_from_slice(&data[2 + m + N * k..2 + m + N * (k + 1)]);
+        }
+        if d.stamps[..m].windows(2).any(|w| w[0] >= w[1]) {
+            return Err(ModelError::Error(
+                "plant state: the sensor delay line's times are not increasing".to_string(),
+            ));
+        }
+        (d.newest, d.len, d.lost) = (m - 1, m, lost);
+        Ok(d)
     }
 }
 
@@ -141,11 +187,29 @@ mod tests {
             let beyond = d.delayed(now, (LATENCY_STEPS_MAX + 1) as f64 * h, 1e-9);
             assert_eq!(beyond.is_err(), k >= SLOTS, "k = {k}");
         }
-        let mut words = Vec::new();
-        d.serialize(&mut words);
-        assert_eq!(words.len(), DelayLine::WORDS);
-        assert_eq!(DelayLine::deserialize(&words).unwrap(), d);
-        words[1] = SLOTS as f64 + 1.0;
-        assert!(DelayLine::deserialize(&words).is_err());
+        // A saved line keeps what a lookup with its latency can still need.
+        for (latency, m) in [(0.0, 1), (10.0 * h, 11), (10.5 * h, 12), (1.0, SLOTS)] {
+            let mut words = Vec::new();
+            d.serialize(latency, &mut words);
+            assert_eq!(words.len(), DelayLine::words(m), "latency {latency}");
+            let back = DelayLine::deserialize(&words).unwrap();
+            let mut again = Vec::new();
+            back.serialize(latency, &mut again);
+            assert_eq!(again, words);
+            let now = 600.0 * h;
+            for later in [0.0, 5.0 * h] {
+                let (mut a, mut b) = (d.clone(), back.clone());
+                if later > 0.0 {
+                    a.push(now + later, &[1e3; N]);
+                    b.push(now + later, &[1e3; N]);
+                }
+                assert_eq!(
+                    a.delayed(now + later, latency, 1e-9).ok(),
+                    b.delayed(now + later, latency, 1e-9).ok()
+                );
+            }
+            words[0] = SLOTS as f64 + 1.0;
+            assert!(DelayLine::deserialize(&words).is_err());
+        }
     }
 }
