@@ -203,9 +203,9 @@ fn check_outputs(values: &Values, when: std::fmt::Arguments<'_>) -> Result<(), M
 }
 
 /// Layout version of the plant's model state words (the first word): 2 added the version word
-/// itself, the sensor and the failure flag. The export layer's GUID check already refuses a
+/// itself, the sensor and the failure flag; 3 the sensor's drift, sampling and delay line. The export layer's GUID check already refuses a
 /// state of an FMU with another variable table; this names a layout change that keeps it.
-const STATE_LAYOUT_VERSION: f64 = 2.0;
+const STATE_LAYOUT_VERSION: f64 = 3.0;
 
 impl PlantModel {
     /// The inputs as the plant applies them: a failed thruster's command is replaced by
@@ -430,13 +430,17 @@ impl Model for PlantModel {
                 self.report_saturation(&robot, &inputs, t, log);
                 self.write_outputs(&robot, values);
                 let p = SensorParams::from_values(values);
-                self.sensor
-                    .sample(&values.real[vr::XI..vr::XI + 14], &p, false);
+                // Not `?`: the robot must be put back below whatever the outcome.
+                let sampled = self
+                    .sensor
+                    .step(t, h, &values.real[vr::XI..vr::XI + 14], &p);
                 self.write_measured(values);
-                check_outputs(
-                    values,
-                    format_args!("in the step from t = {t} s to t = {} s", t + h),
-                )
+                sampled.and_then(|()| {
+                    check_outputs(
+                        values,
+                        format_args!("in the step from t = {t} s to t = {} s", t + h),
+                    )
+                })
             }
             Err(e) => Err(ModelError::Error(format!(
                 "{} became non-finite in the step from t = {t} s to t = {} s; \
@@ -452,7 +456,8 @@ impl Model for PlantModel {
     /// Layout (f64 words): the layout version, eta1 (3), the orientation quaternion (4, i j k w),
     /// q (8), zeta (14), the thrust lag state (7), the last Euler angles (3), dt_internal,
     /// the joints' saturation flags (8), the current (3), initialised (0/1), the sensor
-    /// ([`Sensor::serialize`]: generator state in two 32-bit halves, last sample (14)), and
+    /// ([`Sensor::serialize`]: generators, last sample, drift, sampling, the delay line's entries
+    /// the latency can still need), and
     /// whether the thruster failure has begun (0/1).
     fn serialize_state(&self, out: &mut Vec<f64>) {
         let s = &self.state;
@@ -472,7 +477,9 @@ impl Model for PlantModel {
     }
 
     fn deserialize_state(&mut self, data: &[f64], values: &Values) -> Result<(), ModelError> {
-        const LEN: usize = 1 + 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1 + Sensor::WORDS + 1;
+        // The words before the sensor (the version included), and the sensor's length, which
+        // its delay line's entry count sets.
+        const SENSOR_AT: usize = 1 + 3 + 4 + 8 + 14 + 7 + 3 + 1 + 8 + 3 + 1;
         if data.first() != Some(&STATE_LAYOUT_VERSION) {
             return Err(ModelError::Error(format!(
                 "plant state layout version {:?}, this FMU reads version {STATE_LAYOUT_VERSION} \
@@ -480,9 +487,11 @@ impl Model for PlantModel {
                 data.first()
             )));
         }
-        if data.len() != LEN {
+        let sensor_words = Sensor::words(data.get(SENSOR_AT..).unwrap_or(&[]))?;
+        let len = SENSOR_AT + sensor_words + 1;
+        if data.len() != len {
             return Err(ModelError::Error(format!(
-                "plant state has {} numbers, expected {LEN}",
+                "plant state has {} numbers, expected {len}",
                 data.len()
             )));
         }
@@ -502,8 +511,9 @@ impl Model for PlantModel {
         // Word 0 is the version; the rest as before it was added.
         let d = &data[1..];
         let initialized = flag(1 + 51, "initialised")?;
-        let failed = flag(LEN - 1, "thruster failure begun")?;
-        let sensor = Sensor::deserialize(&d[52..52 + Sensor::WORDS])?;
+        let failed = flag(len - 1, "thruster failure begun")?;
+        let latency = SensorParams::from_values(values).latency;
+        let sensor = Sensor::deserialize(&data[SENSOR_AT..len - 1], latency)?;
         let robot = if initialized {
             Some(
                 Robot::new(&params_from(values))
