@@ -447,13 +447,14 @@ fn disturbances_settle_through_the_packaged_fmus() {
 /// (issue "Robustness study", PD baseline): the packaged FMUs settle the
 /// default scenario with it in both orderings, like the super-twisting law
 /// (both at 9.339 s in the Rust loop over the dynamics crate), and the run
-/// is not the super-twisting run (the switch reaches the law).
+/// is not the super-twisting run (the switch reaches the law). 15 s: the
+/// settled verdict holds the band 5 s after t_s. No command at its limit.
 #[test]
 fn pd_baseline_settles_through_the_packaged_fmus() {
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
-        let mut o = opts(12.0);
+        let mut o = opts(15.0);
         o.ordering = ordering;
         let sta = run(&o).expect("starts");
         o.overrides.push((
@@ -479,6 +480,7 @@ fn pd_baseline_settles_through_the_packaged_fmus() {
             "{ordering:?}: {} N",
             an.max_thrust()
         );
+        assert_eq!(an.saturation.steps, 0, "{ordering:?}: {:?}", an.saturation);
     }
 }
 
@@ -487,15 +489,16 @@ fn pd_baseline_settles_through_the_packaged_fmus() {
 /// controller told 100 ms, and told 200 ms (2x off), both orderings. In the
 /// Rust loop over the dynamics crate these settle at 9.342-9.354 s with at
 /// most 26.9 N (fmu-controller/README.md, "Thruster lag"); without the
-/// controller's time constant the same plant never settles. Bounds: settled
-/// by 10 s, forces below 30 N, all outputs finite.
+/// controller's time constant the same plant never settles. Bounds (15 s
+/// runs, for the verdict's 5 s dwell): settled by 10 s, forces below 30 N,
+/// no command at its limit, all outputs finite.
 #[test]
 fn thruster_lag_settles_through_the_packaged_fmus() {
     use aiauv_master::analysis::{SettleCriterion, analyse};
     use aiauv_master::cosim::Ordering;
     for t_controller in [0.1, 0.2] {
         for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
-            let mut o = opts(12.0);
+            let mut o = opts(15.0);
             o.ordering = ordering;
             o.overrides.push((
                 "plant".into(),
@@ -515,6 +518,7 @@ fn thruster_lag_settles_through_the_packaged_fmus() {
             let t_s = an.settling.as_ref().and_then(|s| s.t_s);
             assert!(t_s.is_some_and(|t| t < 10.0), "{name}: t_s {t_s:?}");
             assert!(an.max_thrust() < 30.0, "{name}: {} N", an.max_thrust());
+            assert_eq!(an.saturation.steps, 0, "{name}: {:?}", an.saturation);
         }
     }
 }
