@@ -95,6 +95,39 @@ pub fn start_values(info: &ModelInfo) -> Values {
     v
 }
 
+/// One parameter value of a named set of parameters (a preset), as a master sets it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParameterValue {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// The parameters (name, value) whose value in `changed` differs from `defaults`, in the
+/// variable table's order: what a preset sets, written as start values for any master.
+pub fn changed_parameters(
+    info: &'static ModelInfo,
+    defaults: &Values,
+    changed: &Values,
+) -> Vec<(&'static str, ParameterValue)> {
+    info.variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .filter_map(|v| {
+            let k = v.value_reference as usize;
+            let value = match v.var_type {
+                VarType::Real { .. } => (changed.real[k] != defaults.real[k])
+                    .then_some(ParameterValue::Real(changed.real[k])),
+                VarType::Integer { .. } => (changed.integer[k] != defaults.integer[k])
+                    .then_some(ParameterValue::Integer(changed.integer[k])),
+                VarType::Boolean { .. } => (changed.boolean[k] != defaults.boolean[k])
+                    .then_some(ParameterValue::Boolean(changed.boolean[k])),
+            };
+            value.map(|x| (v.name.as_str(), x))
+        })
+        .collect()
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Kind {
     Real,

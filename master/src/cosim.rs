@@ -51,7 +51,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use aiauv_controller_model::presets::{ParameterValue, Preset};
-use aiauv_plant_model::presets::{ParameterValue as PlantValue, Preset as PlantPreset};
+use aiauv_plant_model::presets::Preset as PlantPreset;
 use fmi2_export::Model as _;
 
 use aiauv_system::{CONTROLLER_ID, PLANT_ID, ParamValue, SystemDescription};
@@ -67,8 +67,22 @@ use crate::wiring::{self, Recording, StartValues, Transfer, apply_transfers_into
 /// ([`aiauv_controller_model::presets::Preset`]) as start-value overrides of
 /// the system's `controller` component, to go before any other override.
 pub fn preset_overrides(preset: Preset) -> Vec<(String, String, ParamValue)> {
-    preset
-        .parameters()
+    overrides_of(aiauv_system::CONTROLLER, preset.parameters())
+}
+
+/// The FMU parameters of a plant sensor preset
+/// ([`aiauv_plant_model::presets::Preset`]: `navigation-grade`, `mems`) as
+/// start-value overrides of the system's `plant` component.
+pub fn plant_preset_overrides(preset: PlantPreset) -> Vec<(String, String, ParamValue)> {
+    overrides_of(aiauv_system::PLANT, preset.parameters())
+}
+
+/// A preset's parameters as start-value overrides of `component`.
+fn overrides_of(
+    component: &str,
+    parameters: Vec<(&'static str, ParameterValue)>,
+) -> Vec<(String, String, ParamValue)> {
+    parameters
         .into_iter()
         .map(|(name, value)| {
             let v = match value {
@@ -76,24 +90,7 @@ pub fn preset_overrides(preset: Preset) -> Vec<(String, String, ParamValue)> {
                 ParameterValue::Integer(x) => ParamValue::Integer(x),
                 ParameterValue::Boolean(x) => ParamValue::Boolean(x),
             };
-            (aiauv_system::CONTROLLER.to_string(), name.to_string(), v)
-        })
-        .collect()
-}
-
-/// The FMU parameters of a plant sensor preset
-/// ([`aiauv_plant_model::presets::Preset`]: `navigation-grade`, `mems`) as
-/// start-value overrides of the system's `plant` component.
-pub fn plant_preset_overrides(preset: PlantPreset) -> Vec<(String, String, ParamValue)> {
-    preset
-        .parameters()
-        .into_iter()
-        .map(|(name, value)| {
-            let v = match value {
-                PlantValue::Real(x) => ParamValue::Real(x),
-                PlantValue::Integer(x) => ParamValue::Integer(x),
-            };
-            (aiauv_system::PLANT.to_string(), name.to_string(), v)
+            (component.to_string(), name.to_string(), v)
         })
         .collect()
 }

@@ -9,8 +9,9 @@
 use crate::controller::ControllerSettings;
 use crate::model::ControllerModel;
 use crate::settings::{settings_from, values_of};
-use fmi2_export::instance::start_values;
-use fmi2_export::{Causality, Model, Values, VarType};
+pub use fmi2_export::instance::ParameterValue;
+use fmi2_export::instance::{changed_parameters, start_values};
+use fmi2_export::{Model, Values};
 
 /// A named preset of the controller's settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,14 +20,6 @@ pub enum Preset {
     RealRobot,
     /// [`ControllerSettings::for_noisy_measurements`].
     NoisyMeasurements,
-}
-
-/// One FMU parameter value of a preset.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ParameterValue {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
 }
 
 impl Preset {
@@ -78,23 +71,7 @@ impl Preset {
     pub fn parameters(self) -> Vec<(&'static str, ParameterValue)> {
         let info = ControllerModel::info();
         let defaults = start_values(info);
-        let changed = self.values(&defaults);
-        info.variables
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter)
-            .filter_map(|v| {
-                let k = v.value_reference as usize;
-                let value = match v.var_type {
-                    VarType::Real { .. } => (changed.real[k] != defaults.real[k])
-                        .then_some(ParameterValue::Real(changed.real[k])),
-                    VarType::Integer { .. } => (changed.integer[k] != defaults.integer[k])
-                        .then_some(ParameterValue::Integer(changed.integer[k])),
-                    VarType::Boolean { .. } => (changed.boolean[k] != defaults.boolean[k])
-                        .then_some(ParameterValue::Boolean(changed.boolean[k])),
-                };
-                value.map(|x| (v.name.as_str(), x))
-            })
-            .collect()
+        changed_parameters(info, &defaults, &self.values(&defaults))
     }
 }
 

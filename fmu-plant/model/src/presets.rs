@@ -3,8 +3,9 @@
 //! [`SensorParams`] of [`Preset::sensor`] are the one source, the parameters are what they
 //! change from the FMU's own defaults, read back through the variable table.
 
-use fmi2_export::instance::start_values;
-use fmi2_export::{Causality, Model, Values, VarType};
+pub use fmi2_export::instance::ParameterValue;
+use fmi2_export::instance::{changed_parameters, start_values};
+use fmi2_export::{Model, Values};
 
 use crate::PlantModel;
 use crate::sensor::SensorParams;
@@ -17,13 +18,6 @@ pub enum Preset {
     NavigationGrade,
     /// A MEMS AHRS-based navigation and 12-bit joint encoders.
     Mems,
-}
-
-/// One FMU parameter value of a preset.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ParameterValue {
-    Real(f64),
-    Integer(i32),
 }
 
 /// Quantum of an n-bit absolute encoder over one turn: 2 pi / 2^n [rad].
@@ -104,22 +98,7 @@ impl Preset {
     pub fn parameters(self) -> Vec<(&'static str, ParameterValue)> {
         let info = PlantModel::info();
         let defaults = start_values(info);
-        let changed = self.values(&defaults);
-        info.variables
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter)
-            .filter_map(|v| {
-                let k = v.value_reference as usize;
-                let value = match v.var_type {
-                    VarType::Real { .. } => (changed.real[k] != defaults.real[k])
-                        .then_some(ParameterValue::Real(changed.real[k])),
-                    VarType::Integer { .. } => (changed.integer[k] != defaults.integer[k])
-                        .then_some(ParameterValue::Integer(changed.integer[k])),
-                    VarType::Boolean { .. } => None,
-                };
-                value.map(|x| (v.name.as_str(), x))
-            })
-            .collect()
+        changed_parameters(info, &defaults, &self.values(&defaults))
     }
 }
 
