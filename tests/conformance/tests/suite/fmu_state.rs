@@ -196,7 +196,7 @@ fn plant_noise_and_thruster_failure_continue_bit_identically() {
         let has = names("xi_noise_std[1]") && names("thruster_failure_index");
         assert_eq!(
             has,
-            fmu.id == "plant",
+            fmu.id == "aiauv_plant",
             "{}: the sensor and failure parameters",
             fmu.id
         );

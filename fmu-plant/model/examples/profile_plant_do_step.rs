@@ -2,9 +2,9 @@
 //! does not depend on the machine's load, at the defaults or with a sensor grade:
 //!
 //! ```text
-//! cargo build --profile bench -p aiauv-plant-model --example profile_do_step
-//! valgrind --tool=callgrind --toggle-collect='*profile_do_step::measured_steps*' \
-//!     target/release/examples/profile_do_step 2000 [navigation-grade|mems] [drift]
+//! cargo build --profile bench -p aiauv-plant-model --example profile_plant_do_step
+//! valgrind --tool=callgrind --toggle-collect='*profile_plant_do_step::measured_steps*' \
+//!     target/release/examples/profile_plant_do_step 2000 [navigation-grade|mems] [drift]
 //! ```
 //!
 //! Instructions per doStep = the collected total / the step count. A second argument names a
