@@ -632,8 +632,8 @@ PAPER_STEPS = [pytest.param(H, id="1ms"), pytest.param(H / 2, id="0.5ms")]
 def settling_time(run: dict[str, np.ndarray], setpoint: dict[str, tuple[str, float]]) -> float | None:
     """The Rust report's t_s (the verdict of every tier, verdict.py): the last entry of the
     end-effector into the 1 mm / 1 mrad band of the controller's set-point, held to the end for
-    at least 5 s; None otherwise."""
-    return run_verdict(run, setpoint).t_s
+    at least 5 s; None otherwise. Needs only the time and the end-effector pose."""
+    return verdict(run["time"], inside_band(*ee_errors(run, setpoint))).t_s
 
 
 def after_settling_errors(run: dict[str, np.ndarray], t_s: float) -> np.ndarray:
