@@ -82,11 +82,6 @@ impl SettleTrack {
         let last = self.last?;
         self.entry(complete).filter(|&t| last - t >= dwell - 1e-9)
     }
-
-    /// Whether the last sample was inside the band.
-    pub fn inside(&self) -> bool {
-        self.first.is_some() && !self.last_out
-    }
 }
 
 /// The verdict on a run: settling and saturation ([`VerdictTrack::finish`]).
@@ -107,10 +102,6 @@ pub struct Verdict {
 }
 
 impl Verdict {
-    pub fn settled(&self) -> bool {
-        self.t_s.is_some()
-    }
-
     /// Seconds of saturation at sample period `h`.
     pub fn saturated_time(&self, h: f64) -> f64 {
         self.saturated_steps as f64 * h

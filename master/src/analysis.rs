@@ -394,7 +394,6 @@ pub struct OnlineAnalysis {
     rows: u64,
     dofs: [DofTrack; 14],
     thrusters: Vec<(f64, Option<f64>)>,
-    settle: SettleTrack,
     /// First and last end-effector errors, and the run's largest.
     first_ee: Option<(f64, f64)>,
     last_ee: Option<(f64, f64, f64)>,
@@ -422,7 +421,6 @@ impl OnlineAnalysis {
             rows: 0,
             dofs: [DofTrack::START; 14],
             thrusters: Vec::new(),
-            settle: SettleTrack::default(),
             first_ee: None,
             last_ee: None,
             ee_max: None,
@@ -447,7 +445,6 @@ impl OnlineAnalysis {
         self.first_ee.get_or_insert((p, a));
         self.last_ee = Some((t, p, a));
         self.ee_max = fold_max(self.ee_max, p, a);
-        self.settle.push(t, inside);
         if let Some(c) = self.change.as_mut() {
             c.after = fold_max(c.after, p, a);
             c.settle.push(t, inside);
@@ -468,6 +465,7 @@ impl OnlineAnalysis {
             return Err("no samples were recorded".into());
         }
         self.cols.as_ref().map_err(Clone::clone)?;
+        let verdict = self.verdict.finish_with(complete, self.criterion.dwell);
         let settling = self
             .first_ee
             .zip(self.last_ee)
@@ -477,14 +475,15 @@ impl OnlineAnalysis {
                 initial_orientation: a0,
                 final_position: pf,
                 final_orientation: af,
-                t_s: self.settle.t_s(complete, self.criterion.dwell),
+                t_s: verdict.t_s,
             });
         let settled = settling.as_ref().is_some_and(|s| s.t_s.is_some());
-        let verdict = self.verdict.finish_with(complete, self.criterion.dwell);
         let saturation = Saturation {
             steps: verdict.saturated_steps,
             seconds: verdict.saturated_time(self.step),
             last: verdict.last_saturated,
+            // Without the end-effector's columns every row counts as in the
+            // band for the verdict, but nothing has settled.
             after_settling: if settled {
                 verdict.saturated_after_settling
             } else {

@@ -6,6 +6,7 @@
 
 use aiauv_controller_model::ControllerModel;
 use aiauv_dynamics::kinematics::quaternion_from_euler;
+use aiauv_dynamics::verdict::{SETTLE_DWELL, SettleTrack, inside_band};
 use aiauv_plant_model::PlantModel;
 use aiauv_system::{CONNECTIONS, CONTROLLER, PLANT, ParamValue, Scenario, tracking_system};
 use fmi2_export::{Model, Values};
@@ -63,7 +64,8 @@ enum Ordering {
 
 struct Run {
     /// First time from which the end-effector stays within 1 mm and 1 mrad
-    /// of the set-point to the end.
+    /// of the set-point to the end, at least 5 s (the verdict of every tier,
+    /// aiauv_dynamics::verdict).
     t_settled: Option<f64>,
     /// Over the last 5 s: largest end-effector position [m] and orientation
     /// [rad] error.
@@ -114,7 +116,7 @@ fn run(ordering: Ordering, measured_forces_connected: bool) -> Run {
     let q_sp = quaternion_from_euler(&Vector3::from(e_sp));
     let (ee_p, ee_e) = (vr(PLANT, "ee_position[1]"), vr(PLANT, "ee_euler[1]"));
     let thr = vr(CONTROLLER, "tau_thr[1]");
-    let mut t_settled = Some(0.0);
+    let mut settle = SettleTrack::default();
     let (mut ee_position_last, mut ee_angle_last, mut max_thrust) = (0.0f64, 0.0f64, 0.0f64);
     for k in 0..STEPS {
         let t = k as f64 * H;
@@ -141,11 +143,7 @@ fn run(ordering: Ordering, measured_forces_connected: bool) -> Run {
         );
         let dp = (Vector3::from(p_sp) - Vector3::new(p[0], p[1], p[2])).norm();
         let da = q_sp.angle_to(&quaternion_from_euler(&Vector3::new(e[0], e[1], e[2])));
-        if dp > 1e-3 || da > 1e-3 {
-            t_settled = None;
-        } else if t_settled.is_none() {
-            t_settled = Some(t_end);
-        }
+        settle.push(t_end, inside_band(dp, da));
         if t_end > 15.0 {
             ee_position_last = ee_position_last.max(dp);
             ee_angle_last = ee_angle_last.max(da);
@@ -155,7 +153,7 @@ fn run(ordering: Ordering, measured_forces_connected: bool) -> Run {
         }
     }
     Run {
-        t_settled,
+        t_settled: settle.t_s(true, SETTLE_DWELL),
         ee_position_last,
         ee_angle_last,
         max_thrust,
@@ -165,7 +163,7 @@ fn run(ordering: Ordering, measured_forces_connected: bool) -> Run {
 
 fn assert_settles(r: &Run, what: &str) {
     eprintln!(
-        "{what}: settled (1 mm, 1 mrad) at t_s = {:?} s; over the last 5 s ee error {:.3e} m, {:.3e} rad; \
+        "{what}: settled (1 mm, 1 mrad, 5 s) at t_s = {:?} s; over the last 5 s ee error {:.3e} m, {:.3e} rad; \
          max thrust {:.2} N; {} warning(s)",
         r.t_settled,
         r.ee_position_last,

@@ -41,7 +41,6 @@ struct Run {
     /// 1 mrad of the set-point from t_s to the end, at least 5 s; saturated = a step whose
     /// commanded thrust is at `thrust_max` (the allocation clips to exactly the limit).
     verdict: Verdict,
-    t_settled: Option<f64>,
     /// Over the last 5 s: largest end-effector position [m] and orientation [rad] error.
     ee_position_last: f64,
     ee_angle_last: f64,
@@ -100,7 +99,6 @@ fn run(m: Measurement, case: Case, seconds: f64) -> Run {
     let mut r = Run {
         xi: Vec::with_capacity(steps),
         verdict: track.finish(true),
-        t_settled: None,
         ee_position_last: 0.0,
         ee_angle_last: 0.0,
         max_thrust: 0.0,
@@ -135,7 +133,6 @@ fn run(m: Measurement, case: Case, seconds: f64) -> Run {
         );
     }
     r.verdict = track.finish(true);
-    r.t_settled = r.verdict.t_s;
     r.warnings = log.0;
     r
 }
@@ -144,7 +141,7 @@ fn describe(what: &str, r: &Run) {
     eprintln!(
         "{what}: settled (1 mm, 1 mrad, 5 s) at t_s = {:?} s; last 5 s ee error {:.3e} m, {:.3e} rad; \
          max |tau_thr| {:.2} N, {} steps at the limit; {} warning(s)",
-        r.t_settled,
+        r.verdict.t_s,
         r.ee_position_last,
         r.ee_angle_last,
         r.max_thrust,
@@ -189,7 +186,7 @@ fn without_noise_the_sensed_loop_is_the_default_loop() {
 fn measurement_noise_sensitivity_of_the_sensed_loop() {
     let clean = run(Measurement::Sensed, Case::default(), 20.0);
     describe("sensed, exact", &clean);
-    let t_clean = clean.t_settled.expect("the exact loop settles");
+    let t_clean = clean.verdict.t_s.expect("the exact loop settles");
     let case = |noise, bias, quantum| Case {
         noise,
         bias,
@@ -239,7 +236,7 @@ fn measurement_noise_sensitivity_of_the_sensed_loop() {
         eprintln!("  first 5 cm / 50 mrad departure from the exact run: {departure:?} s");
         match bound {
             None => {
-                let t_s = r.t_settled.expect("settles");
+                let t_s = r.verdict.t_s.expect("settles");
                 assert!(
                     (t_s - t_clean).abs() < 0.01,
                     "{label}: t_s {t_s} s against {t_clean} s"
@@ -255,7 +252,10 @@ fn measurement_noise_sensitivity_of_the_sensed_loop() {
                 assert_eq!(departure, None, "{label}");
             }
             Some(b) => {
-                assert_eq!(r.t_settled, None, "{label}: the paper's controller settled");
+                assert_eq!(
+                    r.verdict.t_s, None,
+                    "{label}: the paper's controller settled"
+                );
                 assert!(
                     departure.is_some_and(|d| d <= *b),
                     "{label}: departure {departure:?} s, bound {b} s"
@@ -293,7 +293,7 @@ fn a_stuck_thruster_in_the_loop_is_not_recovered_at_the_defaults() {
     for w in r.warnings.iter().take(3) {
         eprintln!("  {w}");
     }
-    assert_eq!(r.t_settled, None);
+    assert_eq!(r.verdict.t_s, None);
     assert!(r.ee_position_last > 0.5, "{} m", r.ee_position_last);
     assert!(
         r.verdict.saturated_steps as f64 * H >= 6.6,

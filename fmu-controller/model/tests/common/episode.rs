@@ -170,6 +170,10 @@ pub fn run_with(
         failed: None,
     };
     let (mut applied_window, mut commanded_window) = (Window::default(), Window::default());
+    // The verdict of every tier (aiauv_dynamics::verdict), step by step:
+    // settled from the last entry into the band, held for at least the 5 s
+    // dwell; the steps the allocation clipped.
+    let mut track = VerdictTrack::default();
     for k in 0..n {
         let xi = super::xi_of(&s, &mut euler);
         let ee = robot.end_effector_pose(&s.rigid.config);
@@ -202,10 +206,8 @@ pub fn run_with(
             }
         };
         let clipped = out.allocation_status.saturated || out.allocation_status.joint_saturated;
-        if clipped {
-            ep.saturated_steps += 1;
-            ep.last_saturated = Some(k as f64 * h);
-        }
+        let inside = inside_band(dp, da);
+        track.push(k as f64 * h, inside, clipped);
         let st = ctl.state().expect("started");
         if k >= 2 {
             ep.delay_range = (
@@ -220,7 +222,7 @@ pub fn run_with(
             ep.failed = Some(format!("non-finite |xi - xi_d| at step {k}"));
             break;
         }
-        rows.push((k as f64 * h, inside_band(dp, da), err, dp, da, clipped));
+        rows.push((k as f64 * h, err, dp, da));
         let applied = if jacobi { previous } else { out };
         ep.max_commanded = ep.max_commanded.max(applied.tau_thr.amax());
         if k >= n5 {
@@ -249,19 +251,15 @@ pub fn run_with(
         ep.effectiveness_end = st.health.effectiveness;
     }
     ep.delay = ctl.state().map_or(usize::MAX, |st| st.delay);
+    let verdict = track.finish(true);
+    ep.saturated_steps = verdict.saturated_steps as usize;
+    ep.last_saturated = verdict.last_saturated;
     if ep.failed.is_some() {
         return ep;
     }
     (ep.p2p_last5, ep.tv_last5) = applied_window.p2p_and_tv(5.0);
     (ep.p2p_commanded_last5, ep.tv_commanded_last5) = commanded_window.p2p_and_tv(5.0);
     (ep.err_last5, ep.ee_last5) = largest(&rows[n5.min(rows.len())..]);
-    // The verdict of every tier (aiauv_dynamics::verdict): settled from the
-    // last entry into the band, held for at least the 5 s dwell.
-    let mut track = VerdictTrack::default();
-    for r in &rows {
-        track.push(r.0, r.1, r.5);
-    }
-    let verdict = track.finish(true);
     ep.t_s = verdict.t_s;
     ep.saturated_after_settling = verdict.saturated_after_settling as usize;
     if let Some(t_s) = verdict.t_s {
@@ -275,16 +273,15 @@ pub fn run_with(
     ep
 }
 
-/// Per step: time, end effector inside the band, |xi - xi_d|, end-effector
-/// position and angle errors, the allocation clipped.
-type Row = (f64, bool, Vec14, f64, f64, bool);
+/// Per step: time, |xi - xi_d|, end-effector position and angle errors.
+type Row = (f64, Vec14, f64, f64);
 
 /// The largest |xi - xi_d| per element and the largest end-effector
 /// position and angle errors over `rows`.
 fn largest(rows: &[Row]) -> (Vec14, (f64, f64)) {
     rows.iter()
         .fold((Vec14::zeros(), (0.0, 0.0)), |(e, (p, a)), r| {
-            (e.sup(&r.2), (r.3.max(p), r.4.max(a)))
+            (e.sup(&r.1), (r.2.max(p), r.3.max(a)))
         })
 }
 
