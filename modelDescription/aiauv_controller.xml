@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{cde43819-9942-8749-b4c9-d7524bb0bb01}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{fc6b7669-e19c-845c-a4f2-80295c549108}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1168,6 +1168,9 @@
     </ScalarVariable>
     <ScalarVariable name="observer_start_from_model" valueReference="0" description="Start the observer&apos;s x3_hat at the controller model&apos;s acceleration at rest, -J M^-1 g(xi) (gravity and buoyancy), instead of 0: x3_hat moves at most k3 = 6 L per second, and from 0 it needs ~50 ms to learn the bent shape&apos;s roll acceleration while the thrusters saturate. The paper gives no initial estimate" causality="parameter" variability="fixed">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_model" valueReference="1" description="Give the observer and the law (21) the controller model&apos;s dynamics: the observer&apos;s known input is J M^-1 (tau - C zeta - D zeta - g) + J_dot zeta at the estimate, so x3_hat estimates only what the model does not know, and M, J and T are evaluated at the estimate x1_hat instead of the raw sample (a filtered configuration for noisy sensors). false = the paper&apos;s observer, all but J M^-1 tau in the unknown F" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

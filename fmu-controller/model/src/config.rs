@@ -106,6 +106,15 @@ pub struct ControllerSettings {
     /// acceleration the bent default shape has at rest, and the thrusters
     /// saturate meanwhile.
     pub observer_start_from_model: bool,
+    /// Give the observer and the law (21) the controller model's own
+    /// dynamics: the observer's known input becomes
+    /// J M^-1 (tau - n(xi_hat, zeta_hat)) + J_dot zeta_hat (n = C zeta +
+    /// D zeta + g of eq (1), still water), so x3_hat estimates only what the
+    /// model does not know (currents, model error), and the law adds the same
+    /// term to x3_hat; M(q), J(eta2) and T(q) are evaluated at the estimate
+    /// x1_hat instead of the raw sample (README, "Real sensors"). false
+    /// (the paper's): everything but J M^-1 tau is the unknown F of (12).
+    pub observer_model: bool,
     /// Largest credible jump of any element of xi from the observer's
     /// one-step prediction [m or rad]; 0 switches the gate off. A sample
     /// beyond it (a master that hands 0.0 before its first exchange, a
@@ -214,6 +223,7 @@ impl Default for ControllerSettings {
             force_source: ForceSource::OwnOutput,
             output_delay_steps: Some(0),
             observer_start_from_model: true,
+            observer_model: false,
             measurement_gate: MEASUREMENT_GATE_DEFAULT,
             measurement_gate_samples: MEASUREMENT_GATE_SAMPLES_DEFAULT,
             observer_l: Vec14::repeat(6.0),
@@ -255,6 +265,22 @@ pub const REAL_ROBOT_LEVEL_GAIN: f64 = 4.0;
 /// loaded and the shape is why; the middle of the range of gains that
 /// settled every case tried (README, "Settings for the real robot").
 pub const REAL_ROBOT_UNLOAD_GAIN: f64 = 2.0;
+
+/// Observer gain L of the real-robot settings: with it the linear band's
+/// polynomial s^3 + 6 w s^2 + 11 L^(-1/6) w^2 s + 6 w^3 (w the
+/// `observer_bandwidth`) is s^3 + 3 p s^2 + 3 p^2 s + 0.75 p^3 with p = 2 w,
+/// three poles near -p (11 L^(-1/6) = 12): the slowest poles for the
+/// least noise bandwidth, instead of the paper's L = 6, whose band has a
+/// pole at -4.5 w that lets through 1.8x the noise for the same slow pair
+/// (README, "Real sensors").
+pub const REAL_SENSOR_L: f64 = 0.5933;
+/// `observer_bandwidth` of the real-robot settings [rad/s]: x, y, z, and the
+/// angles and joints (poles near 0.8 and 1.6 rad/s).
+pub const REAL_SENSOR_OBSERVER_BANDWIDTH: [f64; 2] = [0.4, 0.8];
+/// `sta_bandwidth` of the real-sensor settings [rad/s]: 4 loses a 20 ms
+/// thruster lag the controller is not told about (87 N peak-to-peak), 2 a
+/// 0.3 m/s current from astern (README, "Real sensors").
+pub const REAL_SENSOR_STA_BANDWIDTH: f64 = 3.0;
 
 /// The measurement-noise settings of README "Measurement noise": observer
 /// bandwidths 5 rad/s on x, y, z and 10 rad/s on the angles and joints, the
@@ -301,6 +327,23 @@ impl ControllerSettings {
         s.reference.unload_gain = REAL_ROBOT_UNLOAD_GAIN;
         s.thruster_fault_detection = true;
         s
+    }
+
+    /// The real-robot settings with the sensor design of README "Real
+    /// sensors" (preset `real-sensors`): the observer given the model's
+    /// dynamics ([`Self::observer_model`]), its linear band with the
+    /// binomial gains of [`REAL_SENSOR_L`] at
+    /// [`REAL_SENSOR_OBSERVER_BANDWIDTH`], and the STA limited to
+    /// [`REAL_SENSOR_STA_BANDWIDTH`] instead of [`REAL_ROBOT_STA_BANDWIDTH`].
+    pub fn for_real_sensors(self) -> Self {
+        let [p, rest] = REAL_SENSOR_OBSERVER_BANDWIDTH;
+        Self {
+            observer_model: true,
+            observer_l: Vec14::repeat(REAL_SENSOR_L),
+            observer_bandwidth: Vec14::from_fn(|i, _| if i < 3 { p } else { rest }),
+            sta_bandwidth: REAL_SENSOR_STA_BANDWIDTH,
+            ..self.for_the_real_robot()
+        }
     }
 
     /// Names the first invalid setting (and, for a rule between two

@@ -38,9 +38,9 @@ use crate::reference::{
 };
 use crate::sta::AdaptiveSuperTwisting;
 use crate::types::{Joints, Mat14, Mat14x7, N_DOF, N_THRUSTERS, Thrusts, Vec14};
-use aiauv_dynamics::Robot;
 use aiauv_dynamics::kinematics::VelocityTransform;
-use nalgebra::{Isometry3, Vector6};
+use aiauv_dynamics::{Robot, State};
+use nalgebra::{Isometry3, Vector3, Vector6};
 use std::ops::AddAssign;
 
 pub use crate::conditioning::{
@@ -180,6 +180,8 @@ struct Stages {
     lag: Option<ThrusterLag>,
     fault_detection: bool,
     observer: ObserverStage<N_DOF>,
+    /// [`ControllerSettings::observer_model`].
+    model_terms: bool,
     reference: ReferenceConfig,
     law: Law,
 }
@@ -194,6 +196,7 @@ impl Stages {
             lag: ThrusterLag::of(s.thruster_time_constant),
             fault_detection: s.thruster_fault_detection,
             observer: ObserverStage::new(&s.observer_l, &s.observer_bandwidth, s.discretization),
+            model_terms: s.observer_model,
             reference: ReferenceConfig::new(s.reference, righting, &s.allocation),
             law: Law::of(s),
         }
@@ -325,7 +328,8 @@ impl Controller {
     /// that does not vanish with the velocity.
     fn initial_state(&self, xi: &Vec14, model: &ModelAt) -> ControllerState {
         let mut observer = SlidingModeObserver::new(xi);
-        if self.settings.observer_start_from_model {
+        // With the model's terms in the observer, g is known: x3_hat starts at 0.
+        if self.settings.observer_start_from_model && !self.stages.model_terms {
             let g = self.robot.restoring_force(&config_from_xi(xi));
             observer.x3_hat = -model.j.apply(&model.chol.solve(&g));
         }
@@ -422,6 +426,21 @@ impl Controller {
             }
             _ => [false; N_THRUSTERS],
         }
+    }
+
+    /// The controller model's acceleration of x2 = J zeta at the estimate
+    /// without the input: J M^-1 (-n(xi_hat, zeta_hat)) + J_dot zeta_hat,
+    /// n = C zeta + D zeta + g of eq (1) in still water, zeta_hat =
+    /// J^-1 x2_hat ([`ControllerSettings::observer_model`]). `model` is at
+    /// x1_hat.
+    fn model_acceleration(&self, observer: &SlidingModeObserver<N_DOF>, model: &ModelAt) -> Vec14 {
+        let zeta = model.j.apply_inverse(&observer.x2_hat);
+        let state = State {
+            config: config_from_xi(&observer.x1_hat),
+            zeta,
+        };
+        let n = self.robot.bias(&state, &Vector3::zeros());
+        model.j.apply_dot(&zeta) - model.j.apply(&model.chol.solve(&n))
     }
 
     /// The observer's known input J M^-1 tau of (10): the generalized force
@@ -537,8 +556,8 @@ impl Controller {
     fn law_stage(
         &self,
         st: &mut ControllerState,
-        z1: &Vec14,
-        z2: &Vec14,
+        (z1, z2): &(Vec14, Vec14),
+        f_hat: &Vec14,
         r_now: &ReferenceSignals,
         r: &ReferenceSignals,
         h: f64,
@@ -553,15 +572,8 @@ impl Controller {
         let sigma = error.sigma(h);
         let law = &self.stages.law;
         let u_sta = law.u(&mut st.sta, &error, &sigma, h);
-        let w = commanded_acceleration(
-            &obs.x2_hat,
-            &obs.x3_hat,
-            z1,
-            z2,
-            &r.x1_d_dot,
-            &r.x2_d_dot,
-            &u_sta,
-        );
+        let w =
+            commanded_acceleration(&obs.x2_hat, f_hat, z1, z2, &r.x1_d_dot, &r.x2_d_dot, &u_sta);
         st.u_sta_sent = u_sta;
         Demand {
             sigma,
@@ -598,7 +610,17 @@ impl Controller {
         check_inputs(xi, setpoint, measured)?;
         let (sample, measurement) = self.gate(xi, h);
         let xi = &sample;
-        let model = self.model_at(xi)?;
+        // The model at the estimate with the model's terms (a filtered
+        // configuration), else at the sample, as the paper (and at a start).
+        let at = match (&self.state, measurement) {
+            (Some(st), MeasurementStatus::Accepted | MeasurementStatus::Gated { .. })
+                if self.stages.model_terms =>
+            {
+                st.observer.x1_hat
+            }
+            _ => *xi,
+        };
+        let model = self.model_at(&at)?;
         let mut st = self.state_for(measurement, xi, &model);
         let forces = condition_forces(
             self.stages.force_source,
@@ -612,18 +634,32 @@ impl Controller {
         let thrusters_found_failed = self.health_stage(&mut st, &forces, h);
 
         // 3. Observer over the step, the measurement held.
-        let known_accel = self.known_acceleration(&st, &forces, &model);
-        let (z1, z2) = self
+        let mut known_accel = self.known_acceleration(&st, &forces, &model);
+        let a_model = self
+            .stages
+            .model_terms
+            .then(|| self.model_acceleration(&st.observer, &model));
+        if let Some(a) = &a_model {
+            known_accel += a;
+        }
+        let z = self
             .stages
             .observer
             .step(&mut st.observer, xi, &known_accel, h);
+        // The estimate of the lumped F of (12) the law (21) cancels: x3_hat,
+        // or with the model's terms their acceleration plus x3_hat, the part
+        // the model does not know.
+        let f_hat = match &a_model {
+            Some(a) => st.observer.x3_hat + a,
+            None => st.observer.x3_hat,
+        };
 
         // 4. Reference.
         let (r_now, r, reference_status) = self.reference_stage(&mut st, setpoint, h)?;
 
         // 5. Law: sigma (15), u_sta, the bracket w and tau of (21).
         let alpha_before = st.sta.alpha;
-        let demand = self.law_stage(&mut st, &z1, &z2, &r_now, &r, h);
+        let demand = self.law_stage(&mut st, &z, &f_hat, &r_now, &r, h);
         let tau = generalized_force_with(&model.m, &model.j, &demand.thrust_demand);
         check_finite("tau", tau.as_slice()).map_err(|_| StepError::Internal("tau"))?;
 

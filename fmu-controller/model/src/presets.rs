@@ -20,16 +20,23 @@ pub enum Preset {
     RealRobot,
     /// [`ControllerSettings::for_noisy_measurements`].
     NoisyMeasurements,
+    /// [`ControllerSettings::for_real_sensors`].
+    RealSensors,
 }
 
 impl Preset {
-    pub const ALL: [Preset; 2] = [Preset::RealRobot, Preset::NoisyMeasurements];
+    pub const ALL: [Preset; 3] = [
+        Preset::RealRobot,
+        Preset::NoisyMeasurements,
+        Preset::RealSensors,
+    ];
 
     /// The name masters and study files use.
     pub fn name(self) -> &'static str {
         match self {
             Preset::RealRobot => "real-robot",
             Preset::NoisyMeasurements => "noisy-measurements",
+            Preset::RealSensors => "real-sensors",
         }
     }
 
@@ -49,6 +56,12 @@ impl Preset {
                 "measured xi with white noise of 1e-4 to 1e-3: the observer's linear band and the STA \
                  bandwidth-limited (fmu-controller/README.md, \"Measurement noise\")"
             }
+            Preset::RealSensors => {
+                "the real-robot settings for a navigation-grade sensor suite (the plant preset \
+                 navigation-grade: noise, held samples, latency): the observer given the model's dynamics, its \
+                 linear band at 0.4 / 0.8 rad/s with binomial gains, the STA limited to 3 rad/s \
+                 (fmu-controller/README.md, \"Real sensors\")"
+            }
         }
     }
 
@@ -57,6 +70,7 @@ impl Preset {
         match self {
             Preset::RealRobot => settings.for_the_real_robot(),
             Preset::NoisyMeasurements => settings.for_noisy_measurements(),
+            Preset::RealSensors => settings.for_real_sensors(),
         }
     }
 
@@ -110,6 +124,20 @@ mod tests {
                 "thruster_fault_detection"
             ]
         );
+        // real-sensors: the real-robot values but the STA bandwidth, plus
+        // L, the observer's bandwidths and its model terms.
+        let sensors = Preset::RealSensors.parameters();
+        assert_eq!(sensors.len(), 8 + 14 + 14 + 1);
+        for p in &real {
+            if p.0 != "sta_bandwidth" {
+                assert!(sensors.contains(p), "{p:?}");
+            }
+        }
+        assert!(sensors.contains(&("sta_bandwidth", ParameterValue::Real(3.0))));
+        assert!(sensors.contains(&("observer_model", ParameterValue::Boolean(true))));
+        assert!(sensors.contains(&("observer_bandwidth[1]", ParameterValue::Real(0.4))));
+        assert!(sensors.contains(&("observer_bandwidth[14]", ParameterValue::Real(0.8))));
+        assert!(sensors.contains(&("L[7]", ParameterValue::Real(0.5933))));
         assert!(real.contains(&("anti_windup", ParameterValue::Integer(2))));
         let noisy = Preset::NoisyMeasurements.parameters();
         assert_eq!(noisy.len(), 15);

@@ -77,7 +77,8 @@ pub mod vr {
 
     /// Boolean value references.
     pub const OBSERVER_START_FROM_MODEL: usize = 0;
-    pub const N_BOOLEAN: usize = 1;
+    pub const OBSERVER_MODEL: usize = 1;
+    pub const N_BOOLEAN: usize = 2;
 }
 
 /// Default end-effector set-point (position NED [m], Euler angles [rad]):
@@ -843,6 +844,17 @@ pub(crate) static VARIABLES: &[Row] = &[
          it needs ~50 ms to learn the bent shape's roll acceleration while the thrusters saturate. \
          The paper gives no initial estimate",
         Kind::Boolean(|s| &mut s.observer_start_from_model),
+    ),
+    row(
+        "observer_model",
+        vr::OBSERVER_MODEL,
+        1,
+        Units::None,
+        "Give the observer and the law (21) the controller model's dynamics: the observer's known input is \
+         J M^-1 (tau - C zeta - D zeta - g) + J_dot zeta at the estimate, so x3_hat estimates only what the model \
+         does not know, and M, J and T are evaluated at the estimate x1_hat instead of the raw sample (a filtered \
+         configuration for noisy sensors). false = the paper's observer, all but J M^-1 tau in the unknown F",
+        Kind::Boolean(|s| &mut s.observer_model),
     ),
 ];
 
