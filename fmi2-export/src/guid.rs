@@ -20,7 +20,7 @@ pub fn guid(info: &ModelInfo) -> Result<String, String> {
     ))
 }
 
-fn format_uuid(hash: &[u8]) -> String {
+pub(crate) fn format_uuid(hash: &[u8]) -> String {
     let mut b = [0u8; 16];
     b.copy_from_slice(hash);
     b[6] = (b[6] & 0x0f) | 0x80; // version 8

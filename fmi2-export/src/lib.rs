@@ -83,6 +83,7 @@
 //! as in every C FMU.
 
 pub mod api;
+pub mod fmi3;
 mod fmustate;
 pub mod guid;
 pub mod instance;

@@ -145,6 +145,9 @@ pub struct ModelInfo {
     pub log_categories: Vec<(&'static str, &'static str)>,
     pub capabilities: Capabilities,
     pub variables: Vec<Variable>,
+    /// How the FMI 3.0 description groups [`Self::variables`] (its arrays and
+    /// terminals); the FMI 2.0 description does not use it.
+    pub fmi3: crate::fmi3::Fmi3Spec,
 }
 
 impl ModelInfo {

@@ -30,13 +30,13 @@ use crate::validate::{effective_initial, validate};
 /// `generationTool` attribute.
 pub const GENERATION_TOOL: &str = concat!("fmi2-export ", env!("CARGO_PKG_VERSION"), " (Rust)");
 
-fn real(x: f64) -> String {
+pub(crate) fn real(x: f64) -> String {
     // Debug is the shortest representation that parses back to the same f64
     // (e.g. "0.1", "1e-9"), which is valid xs:double.
     format!("{x:?}")
 }
 
-fn flag(b: bool) -> &'static str {
+pub(crate) fn flag(b: bool) -> &'static str {
     if b { "true" } else { "false" }
 }
 
@@ -59,16 +59,20 @@ pub fn is_initial_unknown(var: &Variable) -> bool {
     )
 }
 
-type Attrs<'a> = Vec<(&'a str, String)>;
+pub(crate) type Attrs<'a> = Vec<(&'a str, String)>;
 
-fn empty<W: io::Write>(w: &mut Writer<W>, name: &str, attrs: &Attrs<'_>) -> io::Result<()> {
+pub(crate) fn empty<W: io::Write>(
+    w: &mut Writer<W>,
+    name: &str,
+    attrs: &Attrs<'_>,
+) -> io::Result<()> {
     w.create_element(name)
         .with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str())))
         .write_empty()?;
     Ok(())
 }
 
-fn element<W: io::Write>(
+pub(crate) fn element<W: io::Write>(
     w: &mut Writer<W>,
     name: &str,
     attrs: &Attrs<'_>,
@@ -80,7 +84,7 @@ fn element<W: io::Write>(
     Ok(())
 }
 
-fn unit_attrs(u: &Unit) -> Attrs<'static> {
+pub(crate) fn unit_attrs(u: &Unit) -> Attrs<'static> {
     [
         ("kg", u.kg),
         ("m", u.m),
@@ -195,7 +199,10 @@ fn co_simulation_attrs(info: &ModelInfo) -> Attrs<'static> {
     ]
 }
 
-fn unit_definitions<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+pub(crate) fn unit_definitions<W: io::Write>(
+    w: &mut Writer<W>,
+    info: &ModelInfo,
+) -> io::Result<()> {
     element(w, "UnitDefinitions", &vec![], |w| {
         for u in &info.units {
             element(w, "Unit", &vec![("name", u.name.into())], |w| {
@@ -219,7 +226,10 @@ fn log_categories<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Resu
     })
 }
 
-fn default_experiment<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+pub(crate) fn default_experiment<W: io::Write>(
+    w: &mut Writer<W>,
+    info: &ModelInfo,
+) -> io::Result<()> {
     let de = &info.default_experiment;
     empty(
         w,

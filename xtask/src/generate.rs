@@ -1,6 +1,9 @@
 //! `cargo xtask generate` / `cargo xtask check`: the committed generated files.
 //!
-//! - `modelDescription/<modelIdentifier>.xml` for every FMU, from its ModelInfo.
+//! - `modelDescription/<modelIdentifier>.xml` for every FMU, from its ModelInfo,
+//!   and from the same table the FMI 3.0 files `modelDescription/3.0/<id>.xml`
+//!   and `modelDescription/3.0/<id>.terminalsAndIcons.xml` (packaged as
+//!   `terminalsAndIcons/terminalsAndIcons.xml`).
 //! - `system/generated/SystemStructure.ssd` and `OspSystemStructure.xml`:
 //!   copies of the default system's files for review (the packaged
 //!   `aiauv_tracking.ssp` carries the same .ssd).
@@ -65,6 +68,20 @@ pub fn generated_files() -> Result<Vec<(PathBuf, String)>, String> {
             PathBuf::from(format!("modelDescription/{}.xml", info.model_identifier)),
             xml,
         ));
+        // The FMI 3.0 files of the same table (target/fmu/3.0/ packages them).
+        let id = info.model_identifier;
+        let xml3 = fmi2_export::fmi3::xml::model_description(info)
+            .map_err(|e| format!("{} (FMI 3.0): {e}", fmu.package))?;
+        files.push((
+            PathBuf::from(format!("modelDescription/3.0/{id}.xml")),
+            xml3,
+        ));
+        if let Some(terminals) = fmi2_export::fmi3::xml::terminals_and_icons(info)? {
+            files.push((
+                PathBuf::from(format!("modelDescription/3.0/{id}.terminalsAndIcons.xml")),
+                terminals,
+            ));
+        }
     }
     files.push((PathBuf::from(HEADER), header()?));
     let sys = aiauv_system::tracking_system(&aiauv_system::Scenario::default());

@@ -294,6 +294,7 @@ pub fn oscillator_info() -> ModelInfo {
             can_serialize_fmu_state: true,
         },
         variables,
+        fmi3: Default::default(),
     }
 }
 

@@ -13,6 +13,7 @@
 use crate::controller::{AntiWindup, ControlLaw, ControllerSettings, ForceSource};
 use crate::settings::fmu_defaults;
 use aiauv_dynamics::{names, scenario};
+use fmi2_export::fmi3::{Fmi3Spec, Split, Terminal, generalized_split};
 use fmi2_export::{
     Capabilities, Causality, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType, Variability,
 };
@@ -930,5 +931,94 @@ pub(crate) fn build_info() -> ModelInfo {
             can_serialize_fmu_state: true,
         },
         variables: b.finish(),
+        fmi3: fmi3_spec(),
+    }
+}
+
+/// The FMI 3.0 arrays and terminals: every vector laid out like xi = [eta1;
+/// eta2; q] or zeta = [nu1; nu2; dq] split by unit in the paper's names.
+fn fmi3_spec() -> Fmi3Spec {
+    const JOINTS: usize = 8;
+    let split = |array, names: [&str; 3], what: &str| {
+        generalized_split(
+            array,
+            names.map(String::from),
+            ["base position part", "base orientation part", "joint part"]
+                .map(|p| format!("{what}, {p}")),
+            JOINTS,
+        )
+    };
+    let members = |list: &[(&str, &str)]| -> Vec<(String, String)> {
+        list.iter()
+            .map(|(v, m)| (v.to_string(), m.to_string()))
+            .collect()
+    };
+    Fmi3Spec {
+        splits: vec![
+            split("xi", ["eta1", "eta2", "q"], "Measured configuration xi"),
+            split(
+                "xi_d",
+                ["eta1_d", "eta2_d", "q_d"],
+                "Reference configuration xi_d",
+            ),
+            split(
+                "zeta_d",
+                ["nu1_d", "nu2_d", "dq_d"],
+                "Reference velocity zeta_d",
+            ),
+            split(
+                "x1_hat",
+                ["x1_hat_eta1", "x1_hat_eta2", "x1_hat_q"],
+                "Observer estimate x1_hat",
+            ),
+            split(
+                "x2_hat",
+                ["x2_hat_eta1", "x2_hat_eta2", "x2_hat_q"],
+                "Observer estimate x2_hat",
+            ),
+            split(
+                "x3_hat",
+                ["x3_hat_eta1", "x3_hat_eta2", "x3_hat_q"],
+                "Observer estimate x3_hat",
+            ),
+            split(
+                "sigma",
+                ["sigma_eta1", "sigma_eta2", "sigma_q"],
+                "Sliding variable sigma",
+            ),
+            Split {
+                array: "ee_error",
+                parts: vec![
+                    (
+                        "ee_error_position".into(),
+                        3,
+                        "End-effector position error".into(),
+                    ),
+                    (
+                        "ee_error_rotation".into(),
+                        3,
+                        "End-effector orientation error".into(),
+                    ),
+                ],
+            },
+        ],
+        terminals: vec![
+            Terminal {
+                name: "actuators",
+                description: "Actuator bus: thruster forces and joint torques (eq. 2), to the plant",
+                members: members(&[("tau_thr", "tau_thr"), ("tau_q", "tau_q")]),
+            },
+            Terminal {
+                name: "sensors",
+                description: "Sensor bus: the measured configuration xi = [eta1; eta2; q] and the applied forces, from the plant",
+                members: members(&[
+                    ("eta1", "eta1"),
+                    ("eta2", "eta2"),
+                    ("q", "q"),
+                    ("thrust_measured", "thrust"),
+                    ("tau_q_measured", "tau_q"),
+                ]),
+            },
+        ],
     }
 }

@@ -8,6 +8,7 @@ use aiauv_dynamics::{
 };
 use fmi2_export::Causality::{self, Input, Output, Parameter};
 use fmi2_export::Variability::{self, Continuous, Fixed};
+use fmi2_export::fmi3::{Fmi3Spec, Terminal, generalized_split};
 use fmi2_export::{Capabilities, DefaultExperiment, ModelInfo, TableBuilder, Unit, VarType};
 
 use crate::sensor::LATENCY_STEPS_MAX;
@@ -774,6 +775,103 @@ pub(crate) fn build_info() -> ModelInfo {
             can_serialize_fmu_state: true,
         },
         variables: b.finish(),
+        fmi3: fmi3_spec(),
+    }
+}
+
+/// The FMI 3.0 arrays and terminals: every vector laid out like xi = [eta1;
+/// eta2; q] or zeta = [nu1; nu2; dq] split by unit in the paper's names.
+fn fmi3_spec() -> Fmi3Spec {
+    const JOINTS: usize = 8;
+    let pose = |array, suffix: &str, what: &str| {
+        let names = ["eta1", "eta2", "q"].map(|n| format!("{n}{suffix}"));
+        generalized_split(
+            array,
+            names,
+            [
+                format!("{what}base position (NED)"),
+                format!("{what}base orientation (Euler angles)"),
+                format!("{what}joint angles"),
+            ],
+            JOINTS,
+        )
+    };
+    let rate = |array, suffix: &str, what: &str| {
+        let names = ["nu1", "nu2", "dq"].map(|n| format!("{n}{suffix}"));
+        generalized_split(
+            array,
+            names,
+            [
+                format!("{what}base linear velocity (body frame)"),
+                format!("{what}base angular velocity (body frame)"),
+                format!("{what}joint rates"),
+            ],
+            JOINTS,
+        )
+    };
+    let members = |list: &[(&str, &str)]| -> Vec<(String, String)> {
+        list.iter()
+            .map(|(v, m)| (v.to_string(), m.to_string()))
+            .collect()
+    };
+    Fmi3Spec {
+        splits: vec![
+            pose("xi", "", ""),
+            rate("zeta", "", ""),
+            pose("xi0", "_0", "Initial "),
+            rate("zeta0", "_0", "Initial "),
+            pose("xi_measured", "_measured", "Measured "),
+            pose(
+                "xi_noise_std",
+                "_noise_std",
+                "Noise standard deviation of the measured ",
+            ),
+            pose("xi_bias", "_bias", "Bias of the measured "),
+            pose(
+                "xi_quantum",
+                "_quantum",
+                "Quantisation step of the measured ",
+            ),
+            pose(
+                "xi_sample_period",
+                "_sample_period",
+                "Sample period of the measured ",
+            ),
+            pose(
+                "xi_drift_std",
+                "_drift_std",
+                "Drift standard deviation of the measured ",
+            ),
+        ],
+        terminals: vec![
+            Terminal {
+                name: "actuators",
+                description: "Actuator bus: thruster forces and joint torques (eq. 2), from the controller",
+                members: members(&[("tau_thr", "tau_thr"), ("tau_q", "tau_q")]),
+            },
+            Terminal {
+                name: "sensors",
+                description: "Sensor bus: the true configuration xi = [eta1; eta2; q] and the applied forces, to the controller",
+                members: members(&[
+                    ("eta1", "eta1"),
+                    ("eta2", "eta2"),
+                    ("q", "q"),
+                    ("thrust_applied", "thrust"),
+                    ("tau_q_applied", "tau_q"),
+                ]),
+            },
+            Terminal {
+                name: "sensors_measured",
+                description: "Sensor bus with the configuration through the sensor model (eta1_measured, ...), to the controller",
+                members: members(&[
+                    ("eta1_measured", "eta1"),
+                    ("eta2_measured", "eta2"),
+                    ("q_measured", "q"),
+                    ("thrust_applied", "thrust"),
+                    ("tau_q_applied", "tau_q"),
+                ]),
+            },
+        ],
     }
 }
 

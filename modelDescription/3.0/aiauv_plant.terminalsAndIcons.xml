@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiTerminalsAndIcons fmiVersion="3.0">
+  <Terminals>
+    <Terminal name="actuators" matchingRule="bus" description="Actuator bus: thruster forces and joint torques (eq. 2), from the controller">
+      <TerminalMemberVariable variableName="tau_thr" memberName="tau_thr" variableKind="signal"/>
+      <TerminalMemberVariable variableName="tau_q" memberName="tau_q" variableKind="signal"/>
+    </Terminal>
+    <Terminal name="sensors" matchingRule="bus" description="Sensor bus: the true configuration xi = [eta1; eta2; q] and the applied forces, to the controller">
+      <TerminalMemberVariable variableName="eta1" memberName="eta1" variableKind="signal"/>
+      <TerminalMemberVariable variableName="eta2" memberName="eta2" variableKind="signal"/>
+      <TerminalMemberVariable variableName="q" memberName="q" variableKind="signal"/>
+      <TerminalMemberVariable variableName="thrust_applied" memberName="thrust" variableKind="signal"/>
+      <TerminalMemberVariable variableName="tau_q_applied" memberName="tau_q" variableKind="signal"/>
+    </Terminal>
+    <Terminal name="sensors_measured" matchingRule="bus" description="Sensor bus with the configuration through the sensor model (eta1_measured, ...), to the controller">
+      <TerminalMemberVariable variableName="eta1_measured" memberName="eta1" variableKind="signal"/>
+      <TerminalMemberVariable variableName="eta2_measured" memberName="eta2" variableKind="signal"/>
+      <TerminalMemberVariable variableName="q_measured" memberName="q" variableKind="signal"/>
+      <TerminalMemberVariable variableName="thrust_applied" memberName="thrust" variableKind="signal"/>
+      <TerminalMemberVariable variableName="tau_q_applied" memberName="tau_q" variableKind="signal"/>
+    </Terminal>
+  </Terminals>
+</fmiTerminalsAndIcons>
