@@ -29,7 +29,7 @@ use crate::fmustate::{self, Snapshot};
 use crate::instance::{Fail, INSTANCE_MAGIC, Instance, Outcome};
 use crate::logging::Logger;
 use crate::model::Model;
-use crate::state::{Func, State};
+use crate::state::{Api, Func, State};
 use crate::types::*;
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> &str {
@@ -44,7 +44,7 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> &str {
 ///
 /// # Safety
 /// `c` must be null or point to at least 24 readable bytes.
-unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+pub(crate) unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
@@ -60,7 +60,7 @@ unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>
     (magic == INSTANCE_MAGIC && type_id == TypeId::of::<M>()).then(|| unsafe { &mut *p })
 }
 
-fn status_of(outcome: Outcome) -> fmi2Status {
+pub(crate) fn status_of(outcome: Outcome) -> fmi2Status {
     match outcome {
         Ok(s) => s,
         Err(Fail::Discard) => fmi2Status::fmi2Discard,
@@ -68,8 +68,8 @@ fn status_of(outcome: Outcome) -> fmi2Status {
     }
 }
 
-/// The one guard of every function that takes a component.
-unsafe fn guard<M: Model>(
+/// The one guard of every function that takes a component (of either API).
+pub(crate) unsafe fn guard<M: Model>(
     c: fmi2Component,
     func: Func,
     args: fmt::Arguments<'_>,
@@ -85,14 +85,14 @@ unsafe fn guard<M: Model>(
             inst.log.emit(
                 fmi2Status::fmi2OK,
                 "logFmiCalls",
-                format_args!("{}({args})", func.name()),
+                format_args!("{}({args})", func.name_in(inst.api)),
             );
         }
         let state = inst.run.state;
         let outcome = if func.allowed_states().contains(state) {
             body(inst)
         } else {
-            let allowed: Vec<&str> = func.allowed_states().names().collect();
+            let allowed: Vec<&str> = func.allowed_states().names_in(inst.api).collect();
             let why = match (func, state) {
                 (_, State::Fatal) => " (the instance failed fatally; only fmi2FreeInstance is allowed)".to_string(),
                 (Func::CancelStep, _) => {
@@ -102,7 +102,10 @@ unsafe fn guard<M: Model>(
             };
             Err(inst.error(
                 func,
-                format_args!("illegal call sequence: called in state {state}{why}"),
+                format_args!(
+                    "illegal call sequence: called in state {}{why}",
+                    state.name_in(inst.api)
+                ),
             ))
         };
         match outcome {
@@ -121,7 +124,7 @@ unsafe fn guard<M: Model>(
                 "logStatusFatal",
                 format_args!(
                     "{}: internal error (panic: {msg}); the instance is unusable, only fmi2FreeInstance is allowed",
-                    func.name()
+                    func.name_in(inst.api)
                 ),
             );
         }
@@ -131,7 +134,7 @@ unsafe fn guard<M: Model>(
 
 /// A C array as a slice: `n == 0` is an empty slice whatever the pointer
 /// (masters pass NULL then), a null pointer with `n > 0` is an error.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if ptr.is_null() {
@@ -142,7 +145,7 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if ptr.is_null() {
@@ -153,14 +156,14 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-fn null_arg<M: Model>(inst: &mut Instance<M>, func: Func, name: &str, n: usize) -> Fail {
+pub(crate) fn null_arg<M: Model>(inst: &mut Instance<M>, func: Func, name: &str, n: usize) -> Fail {
     inst.error(
         func,
         format_args!("argument {name} is NULL, expected an array of {n} elements"),
     )
 }
 
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     // SAFETY: a non-null fmi2String is NUL-terminated (FMI contract).
     (!p.is_null())
         .then(|| unsafe { CStr::from_ptr(p) }.to_str().ok())
@@ -242,7 +245,7 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: NUL-terminated strings or null.
         let name = unsafe { c_str(instance_name) };
         let mut log = Logger::new(
-            cb.logger,
+            crate::logging::Callback::Fmi2(cb.logger),
             cb.componentEnvironment,
             name.unwrap_or("?"),
             info,
@@ -308,7 +311,7 @@ pub unsafe fn instantiate<M: Model>(
                 ),
             );
         }
-        let inst = Box::new(Instance::<M>::new(log, guid));
+        let inst = Box::new(Instance::<M>::new(log, guid, Api::Fmi2, None));
         Box::into_raw(inst).cast::<c_void>()
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -536,7 +539,7 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-fn require_fmu_state<M: Model>(
+pub(crate) fn require_fmu_state<M: Model>(
     inst: &mut Instance<M>,
     func: Func,
     serialize: bool,

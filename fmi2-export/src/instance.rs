@@ -5,11 +5,12 @@
 
 use std::any::TypeId;
 
+use crate::fmi3::layout::Layout;
 use crate::logging::Logger;
 use crate::model::{
     Causality, Initial, Model, ModelError, ModelInfo, Values, VarType, Variability, Variable,
 };
-use crate::state::{Func, State};
+use crate::state::{Api, Func, State};
 use crate::types::fmi2Status;
 use crate::validate::effective_initial;
 
@@ -149,7 +150,7 @@ impl Kind {
 
 /// In which states fmi2Set* may change this variable (FMI 2.0.4 section 4.2.4,
 /// footnotes of the Co-Simulation table), and the rule in words for messages.
-fn settable_in(var: &Variable, state: State) -> Result<(), &'static str> {
+pub(crate) fn settable_in(var: &Variable, state: State) -> Result<(), &'static str> {
     use State::*;
     if var.variability == Variability::Constant {
         return Err("constants can never be set");
@@ -182,6 +183,28 @@ fn settable_in(var: &Variable, state: State) -> Result<(), &'static str> {
     }
 }
 
+/// The range `[min, max]` of a Real when `v` is outside it (NaN is outside
+/// every range): the one rule of both setters (fmi2SetReal, fmi3SetFloat64).
+pub(crate) fn real_out_of_range(var: &Variable, v: f64) -> Option<(f64, f64)> {
+    let VarType::Real { min, max, .. } = var.var_type else {
+        unreachable!("Real table holds Real variables")
+    };
+    let (lo, hi) = (
+        min.unwrap_or(f64::NEG_INFINITY),
+        max.unwrap_or(f64::INFINITY),
+    );
+    (v.is_nan() || min.is_some_and(|lo| v < lo) || max.is_some_and(|hi| v > hi)).then_some((lo, hi))
+}
+
+/// As [`real_out_of_range`], for an Integer (fmi2SetInteger, fmi3SetInt32).
+pub(crate) fn integer_out_of_range(var: &Variable, v: i32) -> Option<(i32, i32)> {
+    let VarType::Integer { min, max, .. } = var.var_type else {
+        unreachable!("Integer table holds Integer variables")
+    };
+    (min.is_some_and(|lo| v < lo) || max.is_some_and(|hi| v > hi))
+        .then_some((min.unwrap_or(i32::MIN), max.unwrap_or(i32::MAX)))
+}
+
 /// The FMU instance behind an `fmi2Component`. `repr(C)` so that the magic and
 /// the model's type id sit at fixed offsets and can be checked before the rest
 /// of a pointer is trusted.
@@ -196,6 +219,11 @@ pub struct Instance<M: Model> {
     pub(crate) log: Logger,
     pub(crate) info: &'static ModelInfo,
     pub(crate) guid: String,
+    /// The C API the instance was created through (names in messages).
+    pub(crate) api: Api,
+    /// The FMI 3.0 variables (arrays onto the table's value references), for
+    /// an instance of the FMI 3.0 API.
+    pub(crate) layout3: Option<Box<Layout>>,
     /// Table index of each variable, by value reference, per base type.
     real_vars: Vec<usize>,
     integer_vars: Vec<usize>,
@@ -205,7 +233,12 @@ pub struct Instance<M: Model> {
 impl<M: Model> Instance<M> {
     /// `info` must have passed [`crate::validate::validate`] (value references
     /// contiguous per type), which fmi2Instantiate checks first.
-    pub(crate) fn new(log: Logger, guid: String) -> Instance<M> {
+    pub(crate) fn new(
+        log: Logger,
+        guid: String,
+        api: Api,
+        layout3: Option<Box<Layout>>,
+    ) -> Instance<M> {
         let info = M::info();
         let start = start_values(info);
         let mut real_vars = Vec::new();
@@ -229,6 +262,8 @@ impl<M: Model> Instance<M> {
             log,
             info,
             guid,
+            api,
+            layout3,
             real_vars,
             integer_vars,
             boolean_vars,
@@ -248,7 +283,7 @@ impl<M: Model> Instance<M> {
         self.log.emit(
             status,
             status.category(),
-            format_args!("{}: {}", func.name(), message),
+            format_args!("{}: {}", func.name_in(self.api), message),
         );
         fail
     }
@@ -307,7 +342,7 @@ impl<M: Model> Instance<M> {
                     var.value_reference,
                     var.variability.as_str(),
                     var.causality.as_str(),
-                    state
+                    state.name_in(self.api)
                 ),
             )
         })
@@ -316,7 +351,7 @@ impl<M: Model> Instance<M> {
     /// Recomputes outputs if a setter made them stale (initialization mode and
     /// stepping only: in the other readable states no setter can have run, and
     /// in `error` the values are returned as they are, for debugging).
-    fn refresh(&mut self, func: Func) -> Result<(), Fail> {
+    pub(crate) fn refresh(&mut self, func: Func) -> Result<(), Fail> {
         if self.run.dirty
             && matches!(
                 self.run.state,
@@ -373,17 +408,12 @@ impl<M: Model> Instance<M> {
         for (&r, &v) in vr.iter().zip(value) {
             let var = self.variable(F, Kind::Real, r)?;
             self.check_settable(F, var)?;
-            let VarType::Real { min, max, .. } = var.var_type else {
-                unreachable!("Real table holds Real variables")
-            };
-            if v.is_nan() || min.is_some_and(|lo| v < lo) || max.is_some_and(|hi| v > hi) {
+            if let Some((lo, hi)) = real_out_of_range(var, v) {
                 return Err(self.error(
                     F,
                     format_args!(
-                        "value {v:?} for `{}` (vr {r}) is outside its range [{}, {}]; nothing was set",
+                        "value {v:?} for `{}` (vr {r}) is outside its range [{lo}, {hi}]; nothing was set",
                         var.name,
-                        min.unwrap_or(f64::NEG_INFINITY),
-                        max.unwrap_or(f64::INFINITY)
                     ),
                 ));
             }
@@ -400,17 +430,12 @@ impl<M: Model> Instance<M> {
         for (&r, &v) in vr.iter().zip(value) {
             let var = self.variable(F, Kind::Integer, r)?;
             self.check_settable(F, var)?;
-            let VarType::Integer { min, max, .. } = var.var_type else {
-                unreachable!("Integer table holds Integer variables")
-            };
-            if min.is_some_and(|lo| v < lo) || max.is_some_and(|hi| v > hi) {
+            if let Some((lo, hi)) = integer_out_of_range(var, v) {
                 return Err(self.error(
                     F,
                     format_args!(
-                        "value {v} for `{}` (vr {r}) is outside its range [{}, {}]; nothing was set",
+                        "value {v} for `{}` (vr {r}) is outside its range [{lo}, {hi}]; nothing was set",
                         var.name,
-                        min.unwrap_or(i32::MIN),
-                        max.unwrap_or(i32::MAX)
                     ),
                 ));
             }

@@ -55,8 +55,25 @@ pub fn all_log_categories(info: &ModelInfo) -> Vec<(&'static str, &'static str)>
     all
 }
 
+/// The master's logger: FMI 2.0's variadic `fmi2CallbackLogger` or FMI 3.0's
+/// `fmi3LogMessageCallback` (no instance name, no format).
+#[derive(Clone, Copy)]
+pub(crate) enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(crate::fmi3::types::fmi3LogMessageCallback),
+}
+
+impl Callback {
+    fn is_none(self) -> bool {
+        match self {
+            Callback::Fmi2(c) => c.is_none(),
+            Callback::Fmi3(c) => c.is_none(),
+        }
+    }
+}
+
 pub(crate) struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     names: Vec<&'static str>,
@@ -71,6 +88,21 @@ pub(crate) struct Logger {
     text: String,
     /// For a category the model uses without declaring it.
     category_text: String,
+}
+
+/// `fmi2` -> `fmi3` in place (same length, ASCII: no allocation, valid UTF-8).
+fn fmi3_words(text: &mut String) {
+    // SAFETY: only the ASCII byte '2' of "fmi2" is replaced by the ASCII '3'.
+    let bytes = unsafe { text.as_bytes_mut() };
+    let mut i = 0;
+    while i + 4 <= bytes.len() {
+        if &bytes[i..i + 4] == b"fmi2" {
+            bytes[i + 3] = b'3';
+            i += 4;
+        } else {
+            i += 1;
+        }
+    }
 }
 
 /// Replaces interior NULs, which would silently cut a C string short.
@@ -97,7 +129,7 @@ fn c_string_lossy(s: &str) -> CString {
 
 impl Logger {
     pub(crate) fn new(
-        callback: fmi2CallbackLogger,
+        callback: Callback,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         info: &ModelInfo,
@@ -170,14 +202,18 @@ impl Logger {
     }
 
     pub(crate) fn emit(&mut self, status: fmi2Status, category: &str, message: fmt::Arguments<'_>) {
-        let Some(callback) = self.callback else {
-            return;
-        };
-        if !self.wants(status, category) {
+        if self.callback.is_none() || !self.wants(status, category) {
             return;
         }
         self.text.clear();
         let _ = CSafe(&mut self.text).write_fmt(message);
+        if let Callback::Fmi3(_) = self.callback {
+            // The core's messages name FMI 2.0 functions and types
+            // (fmi2ExitInitializationMode, fmi2FMUstate); an FMI 3.0 master
+            // reads the FMI 3.0 names, which the core's own table
+            // (`Func::name_in`) already gives where they differ more.
+            fmi3_words(&mut self.text);
+        }
         self.text.push('\0');
         let category_ptr: *const c_char = match self.category_index(category) {
             Some(i) => self.c_names[i].as_ptr(),
@@ -191,15 +227,23 @@ impl Logger {
         // SAFETY: the master gave us this callback for exactly this use; every
         // pointer argument is a NUL-terminated string that outlives the call, and
         // the one variadic argument matches the "%s" conversion.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                category_ptr,
-                c"%s".as_ptr(),
-                self.text.as_ptr().cast::<c_char>(),
-            );
+        let text = self.text.as_ptr().cast::<c_char>();
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => unsafe {
+                callback(
+                    self.environment,
+                    self.instance_name.as_ptr(),
+                    status,
+                    category_ptr,
+                    c"%s".as_ptr(),
+                    text,
+                );
+            },
+            // SAFETY: as above; FMI 3.0's callback takes the text as is.
+            Callback::Fmi3(Some(callback)) => unsafe {
+                callback(self.environment, status.into(), category_ptr, text);
+            },
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 

@@ -9,6 +9,15 @@
 
 use std::fmt;
 
+/// Which FMI version's C API an instance was created through. The core
+/// (instance, state table, checks, FMU state, logging) is the same for both;
+/// the API only decides the names in messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Api {
+    Fmi2,
+    Fmi3,
+}
+
 /// Where an instance is in its life cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum State {
@@ -44,6 +53,23 @@ impl State {
         State::Fatal,
     ];
 
+    /// The state's name in messages of `api`'s instances: FMI 3.0 calls
+    /// `stepComplete` Step Mode (a discarded step leaves the instance in Step
+    /// Mode with the values of the last communication point, here the
+    /// `stepFailed` row of the table).
+    pub fn name_in(self, api: Api) -> &'static str {
+        match (api, self) {
+            (Api::Fmi2, s) => s.name(),
+            (Api::Fmi3, State::Instantiated) => "Instantiated",
+            (Api::Fmi3, State::InitializationMode) => "Initialization Mode",
+            (Api::Fmi3, State::StepComplete) => "Step Mode",
+            (Api::Fmi3, State::StepFailed) => "Step Mode after a discarded step",
+            (Api::Fmi3, State::Terminated) => "Terminated",
+            (Api::Fmi3, State::Error) => "error (a call returned fmi3Error)",
+            (Api::Fmi3, State::Fatal) => "fatal (a call returned fmi3Fatal)",
+        }
+    }
+
     /// The standard's name of the state, used in log messages.
     pub fn name(self) -> &'static str {
         match self {
@@ -78,13 +104,13 @@ impl fmt::Display for State {
 }
 
 /// A set of states.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct States(u8);
 
 impl States {
     pub const NONE: States = States(0);
 
-    const fn of(states: &[State]) -> States {
+    pub const fn of(states: &[State]) -> States {
         let mut bits = 0;
         let mut i = 0;
         while i < states.len() {
@@ -100,11 +126,42 @@ impl States {
 
     /// Names of the states in the set, for "expected one of ..." messages.
     pub fn names(self) -> impl Iterator<Item = &'static str> {
+        self.names_in(Api::Fmi2)
+    }
+
+    /// As [`Self::names`], in `api`'s words.
+    pub fn names_in(self, api: Api) -> impl Iterator<Item = &'static str> {
         State::ALL
             .into_iter()
             .filter(move |s| self.contains(*s))
-            .map(State::name)
+            .map(move |s| s.name_in(api))
     }
+
+    /// Where values can be read (the getters' column of the table).
+    pub const READABLE: States = States::of(&[
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ]);
+
+    /// Where values can be set (the setters' column; per variable, see `instance.rs`).
+    pub const SETTABLE: States = States::of(&[
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+    ]);
+
+    /// Every state but `fatal`.
+    pub const ANY_BUT_FATAL: States = States::of(&[
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ]);
 }
 
 /// Every exported function that takes an instance (fmi2GetTypesPlatform,
@@ -142,6 +199,9 @@ pub enum Func {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    /// A function of one API only (FMI 3.0's fmi3EnterStepMode, fmi3GetClock,
+    /// ...): its C name and the states it may be called in.
+    Named(&'static str, States),
 }
 
 impl Func {
@@ -179,9 +239,47 @@ impl Func {
         Func::GetStringStatus,
     ];
 
+    /// The exported C name in `api`: FMI 3.0 renamed the typed getters and
+    /// setters (fmi3GetFloat64 for fmi2GetReal, ...), the FMU-state functions
+    /// (FMUState) and merged fmi2SetupExperiment into
+    /// fmi3EnterInitializationMode. Functions FMI 3.0 does not have keep their
+    /// FMI 2.0 name (an FMI 3.0 instance never calls them).
+    pub fn name_in(self, api: Api) -> &'static str {
+        if api == Api::Fmi2 {
+            return self.name();
+        }
+        match self {
+            Func::SetDebugLogging => "fmi3SetDebugLogging",
+            Func::FreeInstance => "fmi3FreeInstance",
+            Func::SetupExperiment | Func::EnterInitializationMode => "fmi3EnterInitializationMode",
+            Func::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Func::Terminate => "fmi3Terminate",
+            Func::Reset => "fmi3Reset",
+            Func::GetReal => "fmi3GetFloat64",
+            Func::GetInteger => "fmi3GetInt32",
+            Func::GetBoolean => "fmi3GetBoolean",
+            Func::GetString => "fmi3GetString",
+            Func::SetReal => "fmi3SetFloat64",
+            Func::SetInteger => "fmi3SetInt32",
+            Func::SetBoolean => "fmi3SetBoolean",
+            Func::SetString => "fmi3SetString",
+            Func::GetFMUstate => "fmi3GetFMUState",
+            Func::SetFMUstate => "fmi3SetFMUState",
+            Func::FreeFMUstate => "fmi3FreeFMUState",
+            Func::SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            Func::SerializeFMUstate => "fmi3SerializeFMUState",
+            Func::DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            Func::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Func::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Func::DoStep => "fmi3DoStep",
+            other => other.name(),
+        }
+    }
+
     /// The exported C name, used in every log message.
     pub fn name(self) -> &'static str {
         match self {
+            Func::Named(name, _) => name,
             Func::SetDebugLogging => "fmi2SetDebugLogging",
             Func::FreeInstance => "fmi2FreeInstance",
             Func::SetupExperiment => "fmi2SetupExperiment",
@@ -230,23 +328,11 @@ impl Func {
     /// second level of the check, in `instance.rs`.
     pub fn allowed_states(self) -> States {
         use State::*;
-        const ANY_BUT_FATAL: States = States::of(&[
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ]);
-        const READABLE: States = States::of(&[
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ]);
-        const SETTABLE: States = States::of(&[Instantiated, InitializationMode, StepComplete]);
+        const ANY_BUT_FATAL: States = States::ANY_BUT_FATAL;
+        const READABLE: States = States::READABLE;
+        const SETTABLE: States = States::SETTABLE;
         match self {
+            Func::Named(_, allowed) => allowed,
             Func::SetDebugLogging => ANY_BUT_FATAL,
             Func::FreeInstance => States::of(&[
                 Instantiated,
