@@ -40,7 +40,7 @@ pub fn build_release() -> Result<(), String> {
         .env("CARGO_ZIGBUILD_ZIG_PATH", &zig)
         .args(["zigbuild", "--release", "--target", PACKAGE_TARGET]);
     for fmu in FMUS {
-        cmd.args(["-p", fmu.package]);
+        cmd.args(["-p", fmu.package, "-p", fmu.package3]);
     }
     let status = cmd
         .status()
@@ -93,6 +93,51 @@ pub fn package_one(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Stri
     Ok((path, guid))
 }
 
+/// The FMI 3.0 FMU of `fmu` in `dir` (target/fmu/3.0/<id>.fmu): the FMI 3.0
+/// modelDescription.xml and terminalsAndIcons.xml of the same table, the FMI
+/// 3.0 library of the same model (glibc 2.17 build) under
+/// `binaries/x86_64-linux/` (FMI 3.0's platform tuple), the documentation.
+pub fn package_one3(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), String> {
+    let info = (fmu.info)();
+    let id = info.model_identifier;
+    let xml = fmi2_export::fmi3::xml::model_description(info)
+        .map_err(|e| format!("{} (FMI 3.0): {e}", fmu.package3))?;
+    let terminals = fmi2_export::fmi3::xml::terminals_and_icons(info)?;
+    let token = fmi2_export::fmi3::xml::instantiation_token(info)?;
+    let html = crate::html::documentation(info, &token, fmu.documentation_html);
+    let so_path = packaged_library(fmu.lib_name3);
+    let so = std::fs::read(&so_path).map_err(|e| format!("reading {}: {e}", so_path.display()))?;
+
+    std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
+    let path = dir.join(format!("{id}.fmu"));
+    let file =
+        std::fs::File::create(&path).map_err(|e| format!("creating {}: {e}", path.display()))?;
+    let mut zip = ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default());
+    let mut entries: Vec<(String, &[u8], u32)> = vec![
+        ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
+        (format!("binaries/x86_64-linux/{id}.so"), &so, 0o755),
+        ("documentation/index.html".into(), html.as_bytes(), 0o644),
+    ];
+    if let Some(t) = &terminals {
+        entries.push((
+            "terminalsAndIcons/terminalsAndIcons.xml".into(),
+            t.as_bytes(),
+            0o644,
+        ));
+    }
+    for (name, data, mode) in entries {
+        zip.start_file(name.as_str(), options.unix_permissions(mode))
+            .map_err(|e| format!("{name}: {e}"))?;
+        zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("finishing {}: {e}", path.display()))?;
+    Ok((path, token))
+}
+
 pub fn run() -> Result<(), String> {
     build_release()?;
     let dir = fmu_dir();
@@ -103,6 +148,14 @@ pub fn run() -> Result<(), String> {
     // The system description (SSP with both FMUs inside, OspSystemStructure.xml)
     // comes from the one connection table (aiauv-system), so it is written after the
     // FMUs it embeds.
+    let dir3 = dir.join("3.0");
+    for fmu in FMUS {
+        let (path, token) = package_one3(fmu, &dir3)?;
+        println!(
+            "wrote {} (FMI 3.0, instantiationToken {token})",
+            path.display()
+        );
+    }
     let written = aiauv_system::write_system_files(&dir)
         .map_err(|e| format!("writing the system files: {e}"))?;
     for path in written {
