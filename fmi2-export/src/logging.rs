@@ -91,7 +91,7 @@ pub(crate) struct Logger {
 }
 
 /// `fmi2` -> `fmi3` in place (same length, ASCII: no allocation, valid UTF-8).
-fn fmi3_words(text: &mut String) {
+fn fmi3_words(text: &mut str) {
     // SAFETY: only the ASCII byte '2' of "fmi2" is replaced by the ASCII '3'.
     let bytes = unsafe { text.as_bytes_mut() };
     let mut i = 0;

@@ -292,7 +292,8 @@ pub fn case_json(
     run_json(&mut j, o, a, error);
     table3_json(&mut j, a, m);
     let settling = a.and_then(|a| a.settling.as_ref());
-    let ee: [(&str, fn(&Settling) -> f64); 4] = [
+    type Field = fn(&Settling) -> f64;
+    let ee: [(&str, Field); 4] = [
         ("initial_ee_position_error", |s| s.initial_position),
         ("initial_ee_orientation_error", |s| s.initial_orientation),
         ("final_ee_position_error", |s| s.final_position),

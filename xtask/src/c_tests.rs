@@ -234,24 +234,7 @@ int main(int argc, char **argv) {
 #[test]
 fn a_c_master_runs_each_fmu() {
     build_fmus();
-    let dir = scratch("c-master");
-    let src = dir.join("master.c");
-    std::fs::write(&src, C_MASTER).unwrap();
-    let exe = dir.join("master");
-    run(Command::new("cc")
-        .args([
-            "-std=c11",
-            "-D_POSIX_C_SOURCE=200809L",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-        ])
-        .arg("-I")
-        .arg(fmi2_headers())
-        .arg(&src)
-        .arg("-o")
-        .arg(&exe)
-        .args(["-ldl", "-lm"]));
+    let exe = compile_master("c-master", C_MASTER, &fmi2_headers());
     for fmu in FMUS {
         let guid = fmi2_export::guid::guid((fmu.info)()).unwrap();
         let out = run(Command::new(&exe)
@@ -331,10 +314,23 @@ int main(int argc, char **argv) {
 #[test]
 fn a_c_master_runs_each_fmi3_fmu() {
     build_fmus();
-    let dir = scratch("c-master3");
-    let src = dir.join("master3.c");
-    std::fs::write(&src, C_MASTER3).unwrap();
-    let exe = dir.join("master3");
+    let exe = compile_master("c-master3", C_MASTER3, &fmi3_headers());
+    for fmu in FMUS {
+        let token = fmi2_export::fmi3::xml::instantiation_token((fmu.info)()).unwrap();
+        let out = run(Command::new(&exe)
+            .arg(packaged_library(fmu.lib_name3))
+            .arg(&token));
+        assert_eq!(out.trim(), "ok", "{}", fmu.package3);
+    }
+}
+
+/// Compiles a C master (`source`) against the official headers in `headers`,
+/// in target/xtask-tests/`name`/; returns the executable.
+fn compile_master(name: &str, source: &str, headers: &Path) -> PathBuf {
+    let dir = scratch(name);
+    let src = dir.join(format!("{name}.c"));
+    std::fs::write(&src, source).unwrap();
+    let exe = dir.join(name);
     run(Command::new("cc")
         .args([
             "-std=c11",
@@ -344,16 +340,10 @@ fn a_c_master_runs_each_fmi3_fmu() {
             "-Werror",
         ])
         .arg("-I")
-        .arg(fmi3_headers())
+        .arg(headers)
         .arg(&src)
         .arg("-o")
         .arg(&exe)
         .args(["-ldl", "-lm"]));
-    for fmu in FMUS {
-        let token = fmi2_export::fmi3::xml::instantiation_token((fmu.info)()).unwrap();
-        let out = run(Command::new(&exe)
-            .arg(packaged_library(fmu.lib_name3))
-            .arg(&token));
-        assert_eq!(out.trim(), "ok", "{}", fmu.package3);
-    }
+    exe
 }

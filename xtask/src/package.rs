@@ -70,19 +70,27 @@ pub fn package_one(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Stri
     let so_path = packaged_library(fmu.lib_name);
     let so = std::fs::read(&so_path).map_err(|e| format!("reading {}: {e}", so_path.display()))?;
 
-    std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
-    let path = dir.join(format!("{id}.fmu"));
+    let entries = vec![
+        ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
+        (format!("binaries/linux64/{id}.so"), &so[..], 0o755),
+        ("documentation/index.html".into(), html.as_bytes(), 0o644),
+    ];
+    let path = write_zip(&dir.join(format!("{id}.fmu")), entries)?;
+    Ok((path, guid))
+}
+
+/// Writes an FMU archive: the entries (name, bytes, unix mode) deflated, with
+/// a fixed date, so that the same inputs give the same bytes.
+fn write_zip(path: &Path, entries: Vec<(String, &[u8], u32)>) -> Result<PathBuf, String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
+    }
     let file =
-        std::fs::File::create(&path).map_err(|e| format!("creating {}: {e}", path.display()))?;
+        std::fs::File::create(path).map_err(|e| format!("creating {}: {e}", path.display()))?;
     let mut zip = ZipWriter::new(file);
     let options = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default());
-    let entries: [(String, &[u8], u32); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
-        (format!("binaries/linux64/{id}.so"), &so, 0o755),
-        ("documentation/index.html".into(), html.as_bytes(), 0o644),
-    ];
     for (name, data, mode) in entries {
         zip.start_file(name.as_str(), options.unix_permissions(mode))
             .map_err(|e| format!("{name}: {e}"))?;
@@ -90,7 +98,7 @@ pub fn package_one(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Stri
     }
     zip.finish()
         .map_err(|e| format!("finishing {}: {e}", path.display()))?;
-    Ok((path, guid))
+    Ok(path.to_path_buf())
 }
 
 /// The FMI 3.0 FMU of `fmu` in `dir` (target/fmu/3.0/<id>.fmu): the FMI 3.0
@@ -108,14 +116,6 @@ pub fn package_one3(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Str
     let so_path = packaged_library(fmu.lib_name3);
     let so = std::fs::read(&so_path).map_err(|e| format!("reading {}: {e}", so_path.display()))?;
 
-    std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
-    let path = dir.join(format!("{id}.fmu"));
-    let file =
-        std::fs::File::create(&path).map_err(|e| format!("creating {}: {e}", path.display()))?;
-    let mut zip = ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default());
     let mut entries: Vec<(String, &[u8], u32)> = vec![
         ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
         (format!("binaries/x86_64-linux/{id}.so"), &so, 0o755),
@@ -128,13 +128,7 @@ pub fn package_one3(fmu: &FmuCrate, dir: &Path) -> Result<(PathBuf, String), Str
             0o644,
         ));
     }
-    for (name, data, mode) in entries {
-        zip.start_file(name.as_str(), options.unix_permissions(mode))
-            .map_err(|e| format!("{name}: {e}"))?;
-        zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
-    }
-    zip.finish()
-        .map_err(|e| format!("finishing {}: {e}", path.display()))?;
+    let path = write_zip(&dir.join(format!("{id}.fmu")), entries)?;
     Ok((path, token))
 }
 

@@ -306,6 +306,7 @@ fn check_n_values<M: Model>(
 type Read<M, T> = fn(&Instance<M>, &Var3, usize) -> T;
 
 /// Every getter of a type the model has: checks, lazy recomputation, copy.
+#[allow(clippy::too_many_arguments)]
 unsafe fn get<M: Model, T>(
     c: fmi3Instance,
     f: Func,
@@ -438,6 +439,7 @@ pub unsafe fn get_boolean<M: Model>(
 ///
 /// # Safety
 /// See the module docs.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn no_such_type<M: Model>(
     c: fmi3Instance,
     name: &'static str,
