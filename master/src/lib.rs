@@ -22,8 +22,12 @@
 //!   thruster forces against the 50 N limit, wall time and real-time factor,
 //!   and PNG figures like the paper's Figures 2-4.
 //!
+//! - [`animation`], [`viewer`]: the report's `animation.gif` and the
+//!   self-contained 3D page `viewer.html`, both from the recorded `xi`
+//!   placed by aiauv-dynamics' forward kinematics.
+//!
 //! The binary `aiauv-master` is the command line (`scenario`, `case`,
-//! `step-study`, `system`); see master/README.md.
+//! `view`, `step-study`, `system`); see master/README.md.
 
 pub mod analysis;
 pub mod animation;
@@ -39,4 +43,5 @@ pub mod record;
 pub mod report;
 pub mod scenario;
 pub mod schedule;
+pub mod viewer;
 mod wiring;

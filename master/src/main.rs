@@ -14,7 +14,8 @@ use aiauv_master::case::{CaseStats, CaseWall, case_json};
 use aiauv_master::cosim::{NamedPreset, Observer, Ordering, RunOptions, run_observed};
 use aiauv_master::error::MasterError;
 use aiauv_master::scenario::{ScenarioArgs, run_scenario, step_study};
-use aiauv_master::schedule::TimedSet;
+use aiauv_master::schedule::{TimedSet, parse_set, parse_set_at};
+use aiauv_master::viewer::{ViewerRecord, view, write_viewer};
 use aiauv_system::layout::{fmu_dir, workspace_root};
 use aiauv_system::{self as system, ParamValue, SSP_FILE};
 
@@ -37,6 +38,13 @@ enum Command {
     /// failed (the JSON, with "failed": true, the FMU's message and the time,
     /// holds the metrics up to there); 2 bad input (no JSON).
     Case(CaseCmd),
+    /// Write viewer.html, a self-contained 3D page of a run, from its CSV.
+    ///
+    /// RUN is a run folder (its timeseries.csv and settings.txt) or a CSV
+    /// written by `scenario`; the settings.txt beside it, if there, gives the
+    /// plant's geometry and the current. Open the page in any browser: it
+    /// needs no network.
+    View(ViewCmd),
     /// Run the scenario for several communication steps; write step_study.md.
     StepStudy(StepStudyCmd),
     /// Benchmark: time every FMU's doStep in the closed loop; print the mean,
@@ -127,6 +135,9 @@ struct ScenarioCmd {
     /// the 20 s scenario, embedded in report.md).
     #[arg(long)]
     no_animation: bool,
+    /// Skip viewer.html (the run in 3D in a browser, from timeseries.csv).
+    #[arg(long)]
+    no_viewer: bool,
     /// No progress output.
     #[arg(long)]
     quiet: bool,
@@ -163,6 +174,20 @@ struct CaseCmd {
     /// Also write the case's animation (as `scenario`'s animation.gif) to FILE.
     #[arg(long, value_name = "FILE")]
     animate: Option<PathBuf>,
+    /// Also write the case's 3D viewer (as `scenario`'s viewer.html, from
+    /// every step's row) to FILE.
+    #[arg(long, value_name = "FILE")]
+    viewer: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct ViewCmd {
+    /// A run folder (with timeseries.csv) or a run's CSV.
+    #[arg(value_name = "RUN_DIR_OR_CSV")]
+    run: PathBuf,
+    /// The page to write [default: viewer.html beside the CSV].
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -214,48 +239,6 @@ fn parse_preset(s: &str) -> Result<NamedPreset, String> {
             "'{s}' is not a preset; expected one of {}",
             names.join(", ")
         )
-    })
-}
-
-fn parse_set(s: &str) -> Result<(String, String, ParamValue), String> {
-    let bad = || format!("'{s}': expected component.variable=value, e.g. controller.L[1]=8");
-    let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
-    let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
-    let v = match value.trim() {
-        "true" => ParamValue::Boolean(true),
-        "false" => ParamValue::Boolean(false),
-        t => match t.parse::<i32>() {
-            Ok(i) if !t.contains('.') && !t.contains('e') => ParamValue::Integer(i),
-            _ => ParamValue::Real(t.parse::<f64>().map_err(|_| bad())?),
-        },
-    };
-    Ok((comp.to_string(), var.to_string(), v))
-}
-
-fn parse_set_at(s: &str) -> Result<TimedSet, String> {
-    let bad = |why: &str| {
-        format!(
-            "'{s}': {why}; expected time:component.variable=value with a time >= 0 s, \
-             e.g. 20:plant.current_ned[1]=0"
-        )
-    };
-    let (t, set) = s
-        .split_once(':')
-        .ok_or_else(|| bad("no ':' after the time"))?;
-    let time = t
-        .trim()
-        .parse::<f64>()
-        .map_err(|_| bad(&format!("'{t}' is not a number")))?;
-    if !(time.is_finite() && time >= 0.0) {
-        return Err(bad(&format!("the time {t} is not a finite number >= 0")));
-    }
-    let (component, variable, value) =
-        parse_set(set).map_err(|_| bad("no component.variable=value after the ':'"))?;
-    Ok(TimedSet {
-        time,
-        component,
-        variable,
-        value,
     })
 }
 
@@ -408,6 +391,7 @@ fn cmd_scenario(a: ScenarioCmd, command: String) -> Result<(), MasterError> {
         csv_every: a.csv_every.map(|n| n as usize),
         plots: !a.no_plots,
         animation: (!a.no_animation).then(AnimationOptions::default),
+        viewer: !a.no_viewer,
         settle,
         command,
     };
@@ -478,9 +462,13 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
     let mut online = OnlineAnalysis::new(settle);
     let mut stats = CaseStats::new();
     let mut frames = AnimationRecord::new(AnimationOptions::default());
+    let mut viewer = ViewerRecord::new();
     let mut observers: Vec<&mut dyn Observer> = vec![&mut online, &mut stats];
     if a.animate.is_some() {
         observers.push(&mut frames);
+    }
+    if a.viewer.is_some() {
+        observers.push(&mut viewer);
     }
     let (outcome, error) = match run_observed(&run, &mut observers) {
         Ok(o) => (Some(o), None),
@@ -506,6 +494,11 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
             .as_ref()
             .and_then(|a| a.settling.as_ref().and_then(|s| s.t_s));
         write_animation(&frames, t_s, path).map_err(MasterError::Other)?;
+    }
+    if let Some(path) = &a.viewer
+        && outcome.is_some()
+    {
+        write_viewer(&viewer, "aiauv-master case", path).map_err(MasterError::Other)?;
     }
     let wall = CaseWall {
         total: t0.elapsed().as_secs_f64(),
@@ -596,6 +589,19 @@ fn cmd_latency(a: LatencyCmd, command: &str) -> Result<(), MasterError> {
     Ok(())
 }
 
+fn cmd_view(a: ViewCmd) -> Result<(), MasterError> {
+    let (path, s) = view(&a.run, a.out.as_deref()).map_err(MasterError::Other)?;
+    eprintln!(
+        "aiauv-master: wrote {} ({} frames, {} rows for the plots, {:.1} MB, {:.2} s)",
+        path.display(),
+        s.frames,
+        s.rows,
+        s.bytes as f64 / 1e6,
+        s.seconds
+    );
+    Ok(())
+}
+
 fn cmd_presets(name: Option<String>) -> Result<(), MasterError> {
     match name {
         Some(n) => {
@@ -643,6 +649,7 @@ fn main() -> ExitCode {
             Err(e) => Err(e),
         },
         Command::Scenario(a) => cmd_scenario(a, command),
+        Command::View(a) => cmd_view(a),
         Command::StepStudy(a) => cmd_step_study(a),
         Command::Latency(a) => cmd_latency(a, &command),
         Command::Presets { name } => cmd_presets(name),

@@ -11,6 +11,9 @@ use crate::error::MasterError;
 use crate::record::PlotRecord;
 pub use crate::report::CSV_DEFAULT_INTERVAL;
 use crate::report::{CsvWriter, ReportContext, report_markdown};
+use crate::viewer::{
+    RunSettings, SETTINGS_FILE, VIEWER_FILE, ViewerStats, read_csv, write_settings, write_viewer,
+};
 use aiauv_system::{Scenario, describe_scenario};
 
 /// Everything `aiauv-master scenario` does.
@@ -24,6 +27,8 @@ pub struct ScenarioArgs {
     pub plots: bool,
     /// Write `animation.gif` (None: no animation).
     pub animation: Option<AnimationOptions>,
+    /// Write `viewer.html` (from the CSV written) and `settings.txt`.
+    pub viewer: bool,
     pub settle: SettleCriterion,
     /// The command line, quoted in the report.
     pub command: String,
@@ -37,6 +42,7 @@ impl ScenarioArgs {
             csv_every: None,
             plots: true,
             animation: Some(AnimationOptions::default()),
+            viewer: true,
             settle: SettleCriterion::default(),
             command: String::new(),
         }
@@ -52,6 +58,8 @@ pub struct ScenarioResult {
     pub plot_error: Option<String>,
     /// The animation written, or why it is missing (None: not asked for).
     pub animation: Option<Result<AnimationStats, String>>,
+    /// The viewer written, or why it is missing (None: not asked for).
+    pub viewer: Option<Result<ViewerStats, String>>,
     pub analysis_error: Option<String>,
 }
 
@@ -67,8 +75,11 @@ impl ScenarioResult {
         if let Some(e) = &self.plot_error {
             return Some(format!("plots: {e}"));
         }
-        match &self.animation {
-            Some(Err(e)) => Some(format!("animation: {e}")),
+        if let Some(Err(e)) = &self.animation {
+            return Some(format!("animation: {e}"));
+        }
+        match &self.viewer {
+            Some(Err(e)) => Some(format!("viewer: {e}")),
             _ => None,
         }
     }
@@ -209,6 +220,19 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
         files.insert(1, (ANIMATION_FILE.to_string(), animation_text(&stats)));
         Ok(stats)
     });
+    let viewer = args.viewer.then(|| {
+        let settings = RunSettings::of_run(&outcome.start_values, &outcome.changes);
+        write_settings(&settings, &args.out.join(SETTINGS_FILE))?;
+        files.push((
+            SETTINGS_FILE.to_string(),
+            "the run's start values and timed changes (as --set / --set-at), for `aiauv-master view`".to_string(),
+        ));
+        let record = read_csv(&args.out.join(csv), Some(settings))?;
+        let title = args.out.join(csv).display().to_string();
+        let stats = write_viewer(&record, &title, &args.out.join(VIEWER_FILE))?;
+        files.insert(1, (VIEWER_FILE.to_string(), viewer_text(&stats)));
+        Ok(stats)
+    });
     let report = "report.md";
     files.insert(0, (report.to_string(), "this report".to_string()));
     let text = report_markdown(
@@ -229,8 +253,19 @@ pub fn run_scenario(args: &ScenarioArgs) -> Result<ScenarioResult, MasterError> 
         files,
         plot_error,
         animation,
+        viewer,
         analysis_error,
     })
+}
+
+/// What the report says of the viewer.
+fn viewer_text(s: &ViewerStats) -> String {
+    format!(
+        "3D viewer: open in a browser (no network needed) to orbit, zoom and play the run, with the reference shape xi_d as a ghost, the thrust arrows, the current and a plot of any DOF; {} frames, {} rows for the plots, {:.1} MB (`aiauv-master view` writes it for any run folder)",
+        s.frames,
+        s.rows,
+        s.bytes as f64 / 1e6
+    )
 }
 
 /// What the report says of the animation.

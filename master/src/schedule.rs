@@ -43,6 +43,52 @@ impl std::fmt::Display for TimedSet {
     }
 }
 
+/// `component.variable=value` (the form of `--set`): a Boolean for
+/// true/false, an Integer for a number without '.' or 'e', else a Real.
+pub fn parse_set(s: &str) -> Result<(String, String, ParamValue), String> {
+    let bad = || format!("'{s}': expected component.variable=value, e.g. controller.L[1]=8");
+    let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
+    let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
+    let v = match value.trim() {
+        "true" => ParamValue::Boolean(true),
+        "false" => ParamValue::Boolean(false),
+        t => match t.parse::<i32>() {
+            Ok(i) if !t.contains('.') && !t.contains('e') => ParamValue::Integer(i),
+            _ => ParamValue::Real(t.parse::<f64>().map_err(|_| bad())?),
+        },
+    };
+    Ok((comp.to_string(), var.to_string(), v))
+}
+
+/// `time:component.variable=value` (the form of `--set-at` and of
+/// [`TimedSet`]'s Display), a time >= 0 s.
+pub fn parse_set_at(s: &str) -> Result<TimedSet, String> {
+    let bad = |why: &str| {
+        format!(
+            "'{s}': {why}; expected time:component.variable=value with a time >= 0 s, \
+             e.g. 20:plant.current_ned[1]=0"
+        )
+    };
+    let (t, set) = s
+        .split_once(':')
+        .ok_or_else(|| bad("no ':' after the time"))?;
+    let time = t
+        .trim()
+        .parse::<f64>()
+        .map_err(|_| bad(&format!("'{t}' is not a number")))?;
+    if !(time.is_finite() && time >= 0.0) {
+        return Err(bad(&format!("the time {t} is not a finite number >= 0")));
+    }
+    let (component, variable, value) =
+        parse_set(set).map_err(|_| bad("no component.variable=value after the ':'"))?;
+    Ok(TimedSet {
+        time,
+        component,
+        variable,
+        value,
+    })
+}
+
 /// A change as the run made it: the request (the value converted to the
 /// variable's type) and the communication point it was applied at.
 #[derive(Clone, Debug, PartialEq)]
