@@ -104,7 +104,11 @@ fn number(x: Option<f64>) -> String {
     }
 }
 
-fn string(s: &str) -> String {
+/// A number of the settling analysis, by its key in the JSON.
+type SettlingField = fn(&Settling) -> f64;
+
+/// A JSON string literal of `s`.
+pub(crate) fn string(s: &str) -> String {
     let mut o = String::with_capacity(s.len() + 2);
     o.push('"');
     for c in s.chars() {
@@ -292,7 +296,7 @@ pub fn case_json(
     run_json(&mut j, o, a, error);
     table3_json(&mut j, a, m);
     let settling = a.and_then(|a| a.settling.as_ref());
-    let ee: [(&str, fn(&Settling) -> f64); 4] = [
+    let ee: [(&str, SettlingField); 4] = [
         ("initial_ee_position_error", |s| s.initial_position),
         ("initial_ee_orientation_error", |s| s.initial_orientation),
         ("final_ee_position_error", |s| s.final_position),

@@ -590,6 +590,13 @@ fn cmd_latency(a: LatencyCmd, command: &str) -> Result<(), MasterError> {
 }
 
 fn cmd_view(a: ViewCmd) -> Result<(), MasterError> {
+    let (csv, _) = aiauv_master::viewer::run_files(&a.run);
+    if !csv.is_file() {
+        return Err(MasterError::Usage(format!(
+            "{} does not exist: give a run folder of `aiauv-master scenario` (with timeseries.csv) or a CSV it wrote",
+            csv.display()
+        )));
+    }
     let (path, s) = view(&a.run, a.out.as_deref()).map_err(MasterError::Other)?;
     eprintln!(
         "aiauv-master: wrote {} ({} frames, {} rows for the plots, {:.1} MB, {:.2} s)",

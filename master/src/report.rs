@@ -118,7 +118,7 @@ impl Observer for CsvWriter {
 
     fn row(&mut self, row: &[f64]) {
         let t0 = Instant::now();
-        if self.rows % self.every() == 0 {
+        if self.rows.is_multiple_of(self.every()) {
             self.write_line(row);
             self.last_written = true;
         } else {

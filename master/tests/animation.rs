@@ -4,6 +4,8 @@
 //! each of the three views; and the GIF decodes to the frames recorded, at
 //! the picture's size.
 
+mod motion;
+
 use std::collections::HashMap;
 
 use aiauv_dynamics::kinematics::quaternion_from_euler;
@@ -12,22 +14,8 @@ use aiauv_master::animation::{
     AnimationOptions, AnimationRecord, JOINT, Scene, frame_geometry, render,
 };
 use aiauv_master::cosim::{Observer, RunStart};
+use motion::xi;
 use nalgebra::{Point3, Translation3, Vector3};
-
-/// A moving, bent, rolled robot: xi at time t.
-fn xi(t: f64) -> [f64; 14] {
-    let mut x = [0.0; 14];
-    x[0] = 0.3 * t;
-    x[1] = -0.2 * t;
-    x[2] = 0.1 * (t * 2.0).sin();
-    x[3] = 0.2 * t;
-    x[4] = -0.1;
-    x[5] = 0.4 + 0.3 * t;
-    for j in 0..8 {
-        x[6 + j] = 0.35 * ((j as f64) + 2.0 * t).sin();
-    }
-    x
-}
 
 fn columns() -> Vec<String> {
     let mut c = vec!["time".to_string()];

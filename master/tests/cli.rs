@@ -740,3 +740,83 @@ fn case_animate_writes_the_cases_animation() {
     }
     assert_eq!(frames, 4, "t = 0, 0.1, 0.2, 0.3 s");
 }
+
+/// `scenario` writes viewer.html and settings.txt and links the page from
+/// the report (`--no-viewer`: neither); `view` of the folder writes the same
+/// page; `case --viewer FILE` writes one of every step; `view` of nothing
+/// exits 2 with a message.
+#[test]
+fn scenario_view_and_case_write_the_viewer() {
+    let out = common::temp_dir("cli-viewer");
+    let p = scenario(
+        &out,
+        &[
+            "--no-plots",
+            "--no-animation",
+            "--stop",
+            "0.3",
+            "--set",
+            "plant.current_ned[1]=0.2",
+        ],
+    );
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("[viewer.html](viewer.html)"), "{report}");
+    let settings = std::fs::read_to_string(out.join("settings.txt")).unwrap();
+    assert!(
+        settings.contains("\nplant.current_ned[1]=0.2\n"),
+        "{settings}"
+    );
+    let page = std::fs::read_to_string(out.join("viewer.html")).unwrap();
+    assert!(page.contains("\"current\":[[null,0.2,0,0]]"));
+    assert!(page.contains("\"rows\":31,"), "the CSV's rows, 10 ms apart");
+    let again = out.join("again.html");
+    let p = master()
+        .arg("view")
+        .arg(&out)
+        .arg("--out")
+        .arg(&again)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    assert_eq!(std::fs::read_to_string(&again).unwrap(), page);
+
+    let off = common::temp_dir("cli-no-viewer");
+    let p = scenario(
+        &off,
+        &[
+            "--no-plots",
+            "--no-animation",
+            "--no-viewer",
+            "--stop",
+            "0.1",
+        ],
+    );
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    assert!(!off.join("viewer.html").exists() && !off.join("settings.txt").exists());
+
+    let html = off.join("case.html");
+    let p = master()
+        .args(["case", "--stop", "0.3", "--system"])
+        .arg(common::ssp())
+        .arg("--viewer")
+        .arg(&html)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("\"rows\":301,"), "every step's row");
+
+    let p = master()
+        .args(["view"])
+        .arg(off.join("nothing"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&p.stderr);
+    assert_eq!(p.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("nothing") && stderr.contains("does not exist"),
+        "{stderr}"
+    );
+    no_panic(&stderr);
+}

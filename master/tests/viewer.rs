@@ -5,29 +5,17 @@
 //! settings'; the plots keep every row; and a long run keeps at most
 //! MAX_FRAMES frames. (The page in a browser: tests/python/test_viewer.py.)
 
+mod motion;
+
 use std::fmt::Write as _;
 use std::path::Path;
 
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_dynamics::{Config, Joints, Params, Robot};
 use aiauv_master::viewer::{MAX_FRAMES, SETTINGS_FILE, VIEWER_FILE, view};
+use motion::xi;
 use nalgebra::{Point3, Vector3};
 use serde_json::Value;
-
-/// A moving, bent, rolled robot.
-fn xi(t: f64) -> [f64; 14] {
-    let mut x = [0.0; 14];
-    x[0] = 0.3 * t;
-    x[1] = -0.2 * t;
-    x[2] = 0.1 * (t * 2.0).sin();
-    x[3] = 0.2 * t;
-    x[4] = -0.1;
-    x[5] = 0.4 + 0.3 * t;
-    for j in 0..8 {
-        x[6 + j] = 0.35 * ((j as f64) + 2.0 * t).sin();
-    }
-    x
-}
 
 /// The reference: another shape.
 fn xi_d(t: f64) -> [f64; 14] {

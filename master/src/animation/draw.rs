@@ -35,7 +35,7 @@ pub fn thrust_colour(fraction: f64) -> RGBColor {
 }
 
 /// The colour of link i (0 = base).
-pub fn link_colour(i: usize) -> RGBColor {
+fn link_colour(i: usize) -> RGBColor {
     match i {
         8 => HEAD,
         i if i % 2 == 1 => JOINT_MODULE,

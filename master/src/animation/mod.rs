@@ -24,7 +24,7 @@ use nalgebra::Point3;
 
 use crate::analysis::columns_of;
 use crate::cosim::{Observer, RunStart};
-pub use draw::{ARROW_AT_LIMIT, JOINT, link_colour, thrust_colour};
+pub use draw::{ARROW_AT_LIMIT, JOINT, thrust_colour};
 pub use encode::{index_of, palette};
 pub use geometry::{
     FrameGeometry, TITLE_PX, View, ViewKind, config_from_xi, frame_geometry, plant_params,
@@ -78,8 +78,6 @@ impl AnimationOptions {
 pub struct Sample {
     pub t: f64,
     pub xi: [f64; 14],
-    /// The controller's reference `xi_d`, where the run records it.
-    pub xi_d: Option<[f64; 14]>,
     /// Thruster forces as applied (`thrust_applied`, else the commanded `tau_thr`).
     pub thrust: [f64; 7],
     /// The controller's `ee_error`: [p_sp - p_ee; rotation vector] in NED.
@@ -89,7 +87,6 @@ pub struct Sample {
 #[derive(Clone, Debug)]
 struct Cols {
     xi: Vec<usize>,
-    xi_d: Option<Vec<usize>>,
     thrust: Vec<usize>,
     ee_error: Option<Vec<usize>>,
 }
@@ -146,7 +143,6 @@ impl Observer for AnimationRecord {
         let c = run.columns;
         self.cols = columns_of(c, "xi", 14).map(|xi| Cols {
             xi,
-            xi_d: columns_of(c, "xi_d", 14),
             thrust: columns_of(c, "thrust_applied", 7)
                 .or_else(|| columns_of(c, "tau_thr", 7))
                 .unwrap_or_default(),
@@ -168,7 +164,6 @@ impl Observer for AnimationRecord {
         self.samples.push(Sample {
             t,
             xi: std::array::from_fn(|i| row[c.xi[i]]),
-            xi_d: c.xi_d.as_ref().map(|x| std::array::from_fn(|i| row[x[i]])),
             thrust: std::array::from_fn(|k| c.thrust.get(k).map_or(0.0, |&j| row[j])),
             ee_error: c
                 .ee_error

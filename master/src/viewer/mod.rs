@@ -28,7 +28,7 @@ use aiauv_system::ParamValue;
 
 use crate::analysis::columns_of;
 use crate::animation::{
-    ARROW_AT_LIMIT, AnimationOptions, AnimationRecord, Scene, frame_geometry, link_colour,
+    ARROW_AT_LIMIT, AnimationOptions, AnimationRecord, FrameGeometry, Scene, frame_geometry,
     thrust_colour,
 };
 use crate::cosim::{Observer, RunStart};
@@ -44,6 +44,13 @@ pub const MAX_FRAMES: usize = 2000;
 const PAGE: &str = include_str!("page.html");
 const DATA_MARK: &str = "__VIEWER_DATA__";
 const TITLE_MARK: &str = "__VIEWER_TITLE__";
+
+/// The links' colours, base first: the animation's (long links dark blue,
+/// joint modules light blue, the head orange).
+const LINK_COLOURS: [&str; N_LINKS] = [
+    "#006699", "#6699cc", "#006699", "#6699cc", "#006699", "#6699cc", "#006699", "#6699cc",
+    "#cc6600",
+];
 
 const DOF_NAMES: [&str; 14] = [
     "x", "y", "z", "phi", "theta", "psi", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8",
@@ -180,6 +187,8 @@ pub struct ViewerRecord {
     settings: Option<RunSettings>,
     xi_cols: Option<Vec<usize>>,
     xi_d_cols: Option<Vec<usize>>,
+    /// `xi_d` of each frame's row (the ghost).
+    frame_xi_d: Vec<[f64; 14]>,
     t: Vec<f64>,
     xi: Vec<Vec<f32>>,
     err: Vec<Vec<f32>>,
@@ -206,6 +215,7 @@ impl ViewerRecord {
             settings: None,
             xi_cols: None,
             xi_d_cols: None,
+            frame_xi_d: Vec::new(),
             t: Vec::new(),
             xi: Vec::new(),
             err: Vec::new(),
@@ -234,11 +244,12 @@ impl Observer for ViewerRecord {
         self.settings = Some(RunSettings::of_run(run.start_values, &[]));
         self.xi_cols = columns_of(run.columns, "xi", 14);
         self.xi_d_cols = columns_of(run.columns, "xi_d", 14);
+        self.frame_xi_d.clear();
         let n = run.rows().min(10_000_000);
         self.t = Vec::with_capacity(n);
-        self.xi = vec![Vec::with_capacity(n); 14];
+        self.xi = (0..14).map(|_| Vec::with_capacity(n)).collect();
         self.err = match self.xi_d_cols {
-            Some(_) => vec![Vec::with_capacity(n); 14],
+            Some(_) => (0..14).map(|_| Vec::with_capacity(n)).collect(),
             None => Vec::new(),
         };
     }
@@ -250,7 +261,13 @@ impl Observer for ViewerRecord {
     }
 
     fn row(&mut self, row: &[f64]) {
+        let before = self.frames.samples().len();
         self.frames.row(row);
+        if let Some(xd) = &self.xi_d_cols
+            && self.frames.samples().len() > before
+        {
+            self.frame_xi_d.push(std::array::from_fn(|i| row[xd[i]]));
+        }
         let Some(xi) = &self.xi_cols else { return };
         self.t.push(row[0]);
         for (i, &c) in xi.iter().enumerate() {
@@ -420,31 +437,28 @@ fn num(s: &mut String, x: f64, decimals: usize) {
 }
 
 fn nums(s: &mut String, xs: impl IntoIterator<Item = f64>, decimals: usize) {
-    s.push('[');
-    for (i, x) in xs.into_iter().enumerate() {
-        if i > 0 {
-            s.push(',');
-        }
-        num(s, x, decimals);
-    }
-    s.push(']');
+    list(s, xs, |s, x| num(s, x, decimals));
 }
 
 /// A JSON string; `<` escaped, so that the data cannot close its script element.
 fn json_str(s: &mut String, text: &str) {
-    s.push('"');
-    for c in text.chars() {
-        match c {
-            '"' => s.push_str("\\\""),
-            '\\' => s.push_str("\\\\"),
-            '<' => s.push_str("\\u003c"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(s, "\\u{:04x}", c as u32);
-            }
-            c => s.push(c),
+    s.push_str(&crate::case::string(text).replace('<', "\\u003c"));
+}
+
+/// A JSON array of `items`, each written by `put`.
+fn list<T>(
+    s: &mut String,
+    items: impl IntoIterator<Item = T>,
+    mut put: impl FnMut(&mut String, T),
+) {
+    s.push('[');
+    for (i, x) in items.into_iter().enumerate() {
+        if i > 0 {
+            s.push(',');
         }
+        put(s, x);
     }
-    s.push('"');
+    s.push(']');
 }
 
 fn base64(bytes: &[u8]) -> String {
@@ -483,108 +497,68 @@ pub const DECIMALS: usize = 5;
 /// The page's data as JSON (what `page.html` reads).
 pub fn data_json(record: &ViewerRecord, title: &str) -> Result<String, String> {
     let frames = record.frames();
-    if frames.samples().is_empty() {
+    let samples = frames.samples();
+    if samples.is_empty() {
         return Err("no frames: the rows have no xi".into());
     }
     let scene = Scene::new(frames)?;
     let params = frames.params();
     let robot = Robot::new(params).map_err(|e| format!("the plant's parameters: {e}"))?;
     let d = DECIMALS;
+    let points = |s: &mut String, g: &FrameGeometry| {
+        nums(s, g.points.iter().flat_map(|p| [p.x, p.y, p.z]), d);
+    };
     let mut s = String::with_capacity(64 * 1024 + 12 * record.rows() * 30);
     s.push_str("{\"title\":");
     json_str(&mut s, title);
-    let _ = write!(s, ",\"radius\":");
-    num(&mut s, params.radius, d);
-    let _ = write!(s, ",\"thrust_max\":");
-    num(&mut s, params.thrust_max, d);
-    let _ = write!(s, ",\"arrow_at_limit\":");
-    num(&mut s, ARROW_AT_LIMIT, d);
-    s.push_str(",\"link_colours\":[");
-    for i in 0..N_LINKS {
-        if i > 0 {
-            s.push(',');
-        }
-        json_str(&mut s, &hex(link_colour(i)));
+    for (key, x) in [
+        ("radius", params.radius),
+        ("thrust_max", params.thrust_max),
+        ("arrow_at_limit", ARROW_AT_LIMIT),
+    ] {
+        let _ = write!(s, ",\"{key}\":");
+        num(&mut s, x, d);
     }
-    s.push_str("],\"thrust_colours\":[");
-    for k in 0..=20 {
-        if k > 0 {
-            s.push(',');
-        }
-        json_str(&mut s, &hex(thrust_colour(k as f64 / 20.0)));
-    }
-    s.push_str("],\"dofs\":[");
-    for (i, n) in DOF_NAMES.iter().enumerate() {
-        if i > 0 {
-            s.push(',');
-        }
-        json_str(&mut s, n);
-    }
-    s.push(']');
+    s.push_str(",\"link_colours\":");
+    list(&mut s, LINK_COLOURS, json_str);
+    s.push_str(",\"thrust_colours\":");
+    list(&mut s, 0..=20, |s, k| {
+        json_str(s, &hex(thrust_colour(k as f64 / 20.0)));
+    });
+    s.push_str(",\"dofs\":");
+    list(&mut s, DOF_NAMES, json_str);
     s.push_str(",\"current\":");
     match record.settings() {
         None => s.push_str("null"),
-        Some(settings) => {
-            s.push('[');
-            for (k, (t, c)) in settings.current().iter().enumerate() {
-                if k > 0 {
-                    s.push(',');
-                }
-                nums(&mut s, [*t, c[0], c[1], c[2]], 6);
-            }
-            s.push(']');
-        }
+        Some(settings) => list(&mut s, settings.current(), |s, (t, c)| {
+            nums(s, [t, c[0], c[1], c[2]], 6);
+        }),
     }
     // The frames.
-    let samples = frames.samples();
     s.push_str(",\"frames\":{\"t\":");
     nums(&mut s, samples.iter().map(|x| x.t), 6);
-    s.push_str(",\"links\":[");
-    for (k, g) in scene.frames.iter().enumerate() {
-        if k > 0 {
-            s.push(',');
-        }
-        nums(&mut s, g.points.iter().flat_map(|p| [p.x, p.y, p.z]), d);
-    }
-    s.push_str("],\"thrusters\":[");
-    for (k, g) in scene.frames.iter().enumerate() {
-        if k > 0 {
-            s.push(',');
-        }
+    s.push_str(",\"links\":");
+    list(&mut s, &scene.frames, |s, g| points(s, g));
+    s.push_str(",\"thrusters\":");
+    list(&mut s, &scene.frames, |s, g| {
         let values = g
             .thrusters
             .iter()
             .flat_map(|(p, a)| [p.x, p.y, p.z, a.x, a.y, a.z]);
-        nums(&mut s, values, d);
-    }
-    s.push_str("],\"thrust\":[");
-    for (k, x) in samples.iter().enumerate() {
-        if k > 0 {
-            s.push(',');
-        }
-        nums(&mut s, x.thrust, 3);
-    }
-    s.push_str("],\"set_point\":[");
-    for (k, p) in scene.set_points.iter().enumerate() {
-        if k > 0 {
-            s.push(',');
-        }
-        match p {
-            Some(p) => nums(&mut s, [p.x, p.y, p.z], d),
-            None => s.push_str("null"),
-        }
-    }
-    s.push_str("],\"ghost\":");
-    if samples.iter().all(|x| x.xi_d.is_some()) {
-        s.push('[');
-        for (k, x) in samples.iter().enumerate() {
-            if k > 0 {
-                s.push(',');
-            }
-            let g = frame_geometry(&robot, x.xi_d.as_ref().unwrap_or(&x.xi));
-            nums(&mut s, g.points.iter().flat_map(|p| [p.x, p.y, p.z]), d);
-        }
-        s.push(']');
+        nums(s, values, d);
+    });
+    s.push_str(",\"thrust\":");
+    list(&mut s, samples, |s, x| nums(s, x.thrust, 3));
+    s.push_str(",\"set_point\":");
+    list(&mut s, &scene.set_points, |s, p| match p {
+        Some(p) => nums(s, [p.x, p.y, p.z], d),
+        None => s.push_str("null"),
+    });
+    s.push_str(",\"ghost\":");
+    if record.frame_xi_d.len() == samples.len() {
+        list(&mut s, &record.frame_xi_d, |s, x| {
+            points(s, &frame_geometry(&robot, x));
+        });
     } else {
         s.push_str("null");
     }
@@ -592,25 +566,16 @@ pub fn data_json(record: &ViewerRecord, title: &str) -> Result<String, String> {
     let _ = write!(s, "}},\"plot\":{{\"rows\":{},\"t\":\"", record.rows());
     let tb: Vec<u8> = record.t.iter().flat_map(|x| x.to_le_bytes()).collect();
     s.push_str(&base64(&tb));
-    s.push_str("\",\"xi\":[");
-    for (i, x) in record.xi.iter().enumerate() {
-        if i > 0 {
-            s.push(',');
-        }
+    let series = |s: &mut String, x: &Vec<f32>| {
         let _ = write!(s, "\"{}\"", f32_base64(x));
-    }
-    s.push_str("],\"err\":");
+    };
+    s.push_str("\",\"xi\":");
+    list(&mut s, &record.xi, series);
+    s.push_str(",\"err\":");
     if record.err.is_empty() {
         s.push_str("null");
     } else {
-        s.push('[');
-        for (i, x) in record.err.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            let _ = write!(s, "\"{}\"", f32_base64(x));
-        }
-        s.push(']');
+        list(&mut s, &record.err, series);
     }
     s.push_str("}}");
     Ok(s)
@@ -700,7 +665,7 @@ mod tests {
         assert_eq!(s, "[1,0,2.5,1.23457,null,-3.1]");
         let mut j = String::new();
         json_str(&mut j, "a\"</script>\n");
-        assert_eq!(j, "\"a\\\"\\u003c/script>\\u000a\"");
+        assert_eq!(j, "\"a\\\"\\u003c/script>\\n\"");
     }
 
     #[test]
