@@ -27,7 +27,7 @@ SYSTEMS = ("default", "sensed")
 EE_AXES = ("dx", "dy", "dz", "droll", "dpitch", "dyaw")
 #: the settings presets: the controller's, then the plant's sensor grades (`aiauv-master presets`;
 #: a test checks the two agree); a plant grade only acts on the sensed system (xi_measured)
-PRESETS = ("real-robot", "noisy-measurements", "navigation-grade", "mems")
+PRESETS = ("real-robot", "noisy-measurements", "real-sensors", "navigation-grade", "mems")
 #: settings that are not FMU variables
 SPECIAL = (
     ["stop", "step", "ordering", "start", "system", "preset", "settle", "set_at", "ee_offset", "ee.position",
