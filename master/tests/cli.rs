@@ -718,20 +718,25 @@ fn scenario_writes_and_embeds_the_animation_unless_told_not_to() {
     assert!(!off.join("animation.gif").exists());
 }
 
+/// A 0.3 s `case` with `flag FILE` (--animate, --viewer), which must succeed.
+fn case_writing(flag: &str, file: &Path) {
+    let p = master()
+        .args(["case", "--stop", "0.3", "--system"])
+        .arg(common::ssp())
+        .arg(flag)
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+}
+
 /// `case --animate FILE` writes the case's animation there (a case writes
 /// none without it, so neither do a study's cases).
 #[test]
 fn case_animate_writes_the_cases_animation() {
     let dir = common::temp_dir("cli-case-animation");
     let gif = dir.join("case.gif");
-    let p = master()
-        .args(["case", "--stop", "0.3", "--system"])
-        .arg(common::ssp())
-        .arg("--animate")
-        .arg(&gif)
-        .output()
-        .unwrap();
-    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    case_writing("--animate", &gif);
     let bytes = std::fs::read(&gif).unwrap();
     let mut d = gif::DecodeOptions::new().read_info(&bytes[..]).unwrap();
     let mut frames = 0;
@@ -796,14 +801,7 @@ fn scenario_view_and_case_write_the_viewer() {
     assert!(!off.join("viewer.html").exists() && !off.join("settings.txt").exists());
 
     let html = off.join("case.html");
-    let p = master()
-        .args(["case", "--stop", "0.3", "--system"])
-        .arg(common::ssp())
-        .arg("--viewer")
-        .arg(&html)
-        .output()
-        .unwrap();
-    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    case_writing("--viewer", &html);
     let page = std::fs::read_to_string(&html).unwrap();
     assert!(page.contains("\"rows\":301,"), "every step's row");
 
