@@ -40,7 +40,7 @@ enum Command {
     Case(CaseCmd),
     /// Write viewer.html, a self-contained 3D page of a run, from its CSV.
     ///
-    /// RUN is a run folder (its timeseries.csv and settings.txt) or a CSV
+    /// RUN_DIR_OR_CSV is a run folder (its timeseries.csv and settings.txt) or a CSV
     /// written by `scenario`; the settings.txt beside it, if there, gives the
     /// plant's geometry and the current. Open the page in any browser: it
     /// needs no network.
