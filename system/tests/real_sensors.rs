@@ -32,15 +32,23 @@ fn apply(component: &str, v: &mut Values, params: &[(&'static str, ParameterValu
 
 /// (settling time into 5 mm / 5 mrad, the last entry; largest position and orientation
 /// error over the last 10 s; largest peak-to-peak of a thruster command over the last 10 s).
-fn run(current: [f64; 2], seconds: f64) -> (Option<f64>, f64, f64, f64) {
+fn run(
+    current: [f64; 2],
+    seconds: f64,
+    sensor: Option<SensorPreset>,
+    extra: impl Fn(&mut Values, &mut Values),
+) -> (Option<f64>, f64, f64, f64) {
     let links = scalar_links(connections(Measurement::Sensed).iter());
     let (mut plant, mut controller) = (PlantModel::new(), ControllerModel::new());
     let mut pv = fmi2_export::instance::start_values(PlantModel::info());
     let mut cv = fmi2_export::instance::start_values(ControllerModel::info());
-    apply(PLANT, &mut pv, &SensorPreset::NavigationGrade.parameters());
+    if let Some(sensor) = sensor {
+        apply(PLANT, &mut pv, &sensor.parameters());
+    }
     apply(CONTROLLER, &mut cv, &Preset::RealSensors.parameters());
     pv.real[vr(PLANT, "current_ned[1]")] = current[0];
     pv.real[vr(PLANT, "current_ned[2]")] = current[1];
+    extra(&mut pv, &mut cv);
     let mut log = Warnings::default();
     plant.exit_initialization(&mut pv, &mut log).unwrap();
     controller.exit_initialization(&mut cv, &mut log).unwrap();
@@ -113,7 +121,8 @@ fn run(current: [f64; 2], seconds: f64) -> (Option<f64>, f64, f64, f64) {
 fn a_current_from_eight_headings_with_a_navigation_grade_sensor() {
     for deg in [0.0f64, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0] {
         let a = deg.to_radians();
-        let (t_s, p, r, p2p) = run([0.3 * a.cos(), 0.3 * a.sin()], 60.0);
+        let nav = Some(SensorPreset::NavigationGrade);
+        let (t_s, p, r, p2p) = run([0.3 * a.cos(), 0.3 * a.sin()], 60.0, nav, |_, _| {});
         eprintln!(
             "{deg} deg: t_s {t_s:?}, last 10 s {:.2} mm {:.2} mrad, {p2p:.2} N p-p",
             p * 1e3,
@@ -122,5 +131,37 @@ fn a_current_from_eight_headings_with_a_navigation_grade_sensor() {
         assert!(t_s.is_some_and(|t| t < 50.0), "{deg} deg: {t_s:?}");
         assert!(p < 3e-3 && r < 5e-3, "{deg} deg: {p} m, {r} rad");
         assert!(p2p < 3.0, "{deg} deg: {p2p} N");
+    }
+}
+
+/// The thrusters the controller is not told about or has wrong, with a perfect sensor (the
+/// issue's bound: settles, at most 1 N peak-to-peak at rest). Measured (settling into 5 mm /
+/// 5 mrad; last 10 s of 60 s):
+///
+/// | plant lag | controller's | t_s [s] | mm | mrad | N p-p |
+/// |---|---|---|---|---|---|
+/// | 20 ms | none (0) | 16.84 | 0.02 | 0.02 | 0.17 |
+/// | 200 ms | 100 ms | 10.42 | 0.00 | 0.00 | 0.00 |
+///
+/// Until the thruster health's fit had run for its 0.2 s window before judging, the 20 ms
+/// lag looked like 0.2 of the command in the first 10 ms, three healthy thrusters were left
+/// out, and the run varied the thrust by 31 N peak-to-peak. Asserted: settled by 30 s, within
+/// 1 mm and 1 mrad, at most 1 N peak-to-peak.
+#[test]
+fn thruster_lag_the_controller_is_not_told_about_or_has_wrong() {
+    for (plant_lag, controller_lag) in [(0.02, 0.0), (0.2, 0.1)] {
+        let (t_s, p, r, p2p) = run([0.0, 0.0], 60.0, None, |pv, cv| {
+            pv.real[vr(PLANT, "thruster_time_constant")] = plant_lag;
+            cv.real[vr(CONTROLLER, "thruster_time_constant")] = controller_lag;
+        });
+        let name = format!("plant lag {plant_lag} s, controller's {controller_lag} s");
+        eprintln!(
+            "{name}: t_s {t_s:?}, last 10 s {:.2} mm {:.2} mrad, {p2p:.2} N p-p",
+            p * 1e3,
+            r * 1e3
+        );
+        assert!(t_s.is_some_and(|t| t < 30.0), "{name}: {t_s:?}");
+        assert!(p < 1e-3 && r < 1e-3, "{name}: {p} m, {r} rad");
+        assert!(p2p <= 1.0, "{name}: {p2p} N");
     }
 }

@@ -31,6 +31,12 @@ pub const HEALTH_TIME_CONSTANT: f64 = 0.2;
 pub const HEALTH_MIN_EXCITATION: f64 = 2.5;
 /// Effectiveness below which a thruster counts as failed.
 pub const HEALTH_FAILED_BELOW: f64 = 0.5;
+/// Time [s] the fit must have run before it may find a thruster failed: one
+/// forgetting time, so that a lag the controller is not told about (or has
+/// wrong) weighs at most its own length in the window. Judged from the first
+/// 10 ms of the start, a 20 ms lag looked like 0.2 of the command and
+/// three healthy thrusters were left out (README, "Real sensors").
+pub const HEALTH_MIN_WINDOW: f64 = HEALTH_TIME_CONSTANT;
 
 /// The estimate and its running sums (part of the FMU state).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -44,6 +50,8 @@ pub struct ThrusterHealth {
     pub(crate) den: Thrusts,
     /// The commands through the controller's lag model (the force expected).
     pub(crate) expected: Thrusts,
+    /// Time the fit has run [s], up to [`HEALTH_MIN_WINDOW`].
+    pub(crate) window: f64,
 }
 
 impl Default for ThrusterHealth {
@@ -54,6 +62,7 @@ impl Default for ThrusterHealth {
             num: Thrusts::zeros(),
             den: Thrusts::zeros(),
             expected: Thrusts::zeros(),
+            window: 0.0,
         }
     }
 }
@@ -77,12 +86,13 @@ impl ThrusterHealth {
     ) -> [bool; N_THRUSTERS] {
         self.expected += (commanded - self.expected) * response_over(lag, h);
         let forget = (-h / HEALTH_TIME_CONSTANT).exp();
+        self.window = (self.window + h).min(HEALTH_MIN_WINDOW);
         let mut found = [false; N_THRUSTERS];
         for k in 0..N_THRUSTERS {
             let c = self.expected[k];
             self.num[k] = forget * self.num[k] + c * measured[k] * h;
             self.den[k] = forget * self.den[k] + c * c * h;
-            if self.den[k] < HEALTH_MIN_EXCITATION {
+            if self.den[k] < HEALTH_MIN_EXCITATION || self.window < HEALTH_MIN_WINDOW {
                 continue;
             }
             let e = (self.num[k] / self.den[k]).clamp(0.0, 1.0);

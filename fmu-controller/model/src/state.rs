@@ -257,6 +257,7 @@ words! {
         "health fit n": Reals<7> = |s| s.state.health.num,
         "health fit d": Reals<7> = |s| s.state.health.den,
         "health expected thrust": Reals<7> = |s| s.state.health.expected,
+        "health fit window": Real = |s| s.state.health.window,
     }
 }
 
@@ -343,12 +344,13 @@ mod tests {
 
     #[test]
     fn layout_is_the_saved_format() {
-        // The format of saved states: 287 words, these fields at these
+        // The format of saved states: 288 words, these fields at these
         // offsets. A change here is a change of the FMU state format (250
         // words before the sustained-saturation report added its one, the
-        // thruster health its 35 and the implausible-force report its one;
-        // a state of an older format is refused by its length).
-        assert_eq!(STATE_LEN, 287);
+        // thruster health its 35 and then its window 1, and the
+        // implausible-force report its one; a state of an older format is
+        // refused by its length).
+        assert_eq!(STATE_LEN, 288);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -381,11 +383,12 @@ mod tests {
             ("health fit n", 261),
             ("health fit d", 268),
             ("health expected thrust", 275),
-            ("ik_damped", 282),
-            ("alloc_damped", 283),
-            ("saturated reported", 284),
-            ("implausible measured forces reported", 285),
-            ("saturated for", 286),
+            ("health fit window", 282),
+            ("ik_damped", 283),
+            ("alloc_damped", 284),
+            ("saturated reported", 285),
+            ("implausible measured forces reported", 286),
+            ("saturated for", 287),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);
