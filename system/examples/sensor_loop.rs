@@ -12,10 +12,15 @@ use aiauv_controller_model::presets::{ParameterValue, Preset as CPreset};
 use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_plant_model::PlantModel;
 use aiauv_plant_model::presets::Preset as PPreset;
-use aiauv_system::{CONTROLLER, Measurement, PLANT, Scenario, array_names, connections};
-use fmi2_export::{Log, Model, ModelInfo, Severity, Values};
+use aiauv_system::{CONTROLLER, Measurement, PLANT, Scenario, connections};
+use fmi2_export::{Log, Model, Severity, Values};
 use nalgebra::Vector3;
 use std::fmt;
+
+// The in-process loop's pieces the system tests use (variable lookup, links, exchange).
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::{exchange, info, scalar_links, vr};
 
 struct Quiet(usize);
 impl Log for Quiet {
@@ -27,21 +32,6 @@ impl Log for Quiet {
             self.0 += 1;
         }
     }
-}
-
-fn info(c: &str) -> &'static ModelInfo {
-    if c == PLANT {
-        PlantModel::info()
-    } else {
-        ControllerModel::info()
-    }
-}
-
-fn vr(c: &str, name: &str) -> usize {
-    info(c)
-        .variable(name)
-        .unwrap_or_else(|| panic!("{c} has no {name}"))
-        .value_reference as usize
 }
 
 fn set(c: &str, v: &mut Values, name: &str, value: &str) {
@@ -130,36 +120,12 @@ fn main() {
         }
         i += 2;
     }
-    let links: Vec<(&str, usize, &str, usize)> = connections(Measurement::Sensed)
-        .iter()
-        .flat_map(|&(from, out, to, inp, n)| {
-            array_names(out, n)
-                .into_iter()
-                .zip(array_names(inp, n))
-                .map(move |(o, i)| (from, vr(from, &o), to, vr(to, &i)))
-        })
-        .collect();
+    let links = scalar_links(connections(Measurement::Sensed).iter());
     let mut plant = PlantModel::new();
     let mut ctrl = ControllerModel::new();
     let mut log = Quiet(0);
     plant.exit_initialization(&mut pv, &mut log).unwrap();
     ctrl.exit_initialization(&mut cv, &mut log).unwrap();
-    let exchange = |pv: &mut Values, cv: &mut Values, to: &str| {
-        for &(from, o, dst, i) in &links {
-            if dst == to {
-                let x = if from == PLANT {
-                    pv.real[o]
-                } else {
-                    cv.real[o]
-                };
-                if dst == PLANT {
-                    pv.real[i] = x
-                } else {
-                    cv.real[i] = x
-                }
-            }
-        }
-    };
     let (p_sp, e_sp) = Scenario::default().ee_setpoint();
     let q_sp = quaternion_from_euler(&Vector3::from(e_sp));
     let (ee_p, ee_e) = (vr(PLANT, "ee_position[1]"), vr(PLANT, "ee_euler[1]"));
@@ -176,14 +142,14 @@ fn main() {
     for k in 0..steps {
         let t = k as f64 * h;
         if jacobi {
-            exchange(&mut pv, &mut cv, CONTROLLER);
-            exchange(&mut pv, &mut cv, PLANT);
+            exchange(&links, &mut pv, &mut cv, CONTROLLER);
+            exchange(&links, &mut pv, &mut cv, PLANT);
             ctrl.do_step(&mut cv, t, h, &mut log).unwrap();
             plant.do_step(&mut pv, t, h, &mut log).unwrap();
         } else {
-            exchange(&mut pv, &mut cv, CONTROLLER);
+            exchange(&links, &mut pv, &mut cv, CONTROLLER);
             ctrl.do_step(&mut cv, t, h, &mut log).unwrap();
-            exchange(&mut pv, &mut cv, PLANT);
+            exchange(&links, &mut pv, &mut cv, PLANT);
             plant.do_step(&mut pv, t, h, &mut log).unwrap();
         }
         let te = (k + 1) as f64 * h;

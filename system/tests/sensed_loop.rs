@@ -11,12 +11,12 @@ use aiauv_dynamics::kinematics::quaternion_from_euler;
 use aiauv_dynamics::verdict::{Verdict, VerdictTrack, inside_band};
 use aiauv_plant_model::PlantModel;
 use aiauv_system::{CONTROLLER, Measurement, PLANT, Scenario, connections};
-use fmi2_export::{Model, Values};
+use fmi2_export::Model;
 use nalgebra::Vector3;
 
 mod common;
 
-use common::{Warnings, scalar_links, vr};
+use common::{Warnings, exchange, scalar_links, vr};
 
 const H: f64 = 1e-3;
 
@@ -70,22 +70,6 @@ fn run(m: Measurement, case: Case, seconds: f64) -> Run {
     let mut log = Warnings::default();
     plant.exit_initialization(&mut pv, &mut log).unwrap();
     controller.exit_initialization(&mut cv, &mut log).unwrap();
-    let exchange = |pv: &mut Values, cv: &mut Values, to: &str| {
-        for &(from, o, dst, i) in &links {
-            if dst == to {
-                let x = if from == PLANT {
-                    pv.real[o]
-                } else {
-                    cv.real[o]
-                };
-                if dst == PLANT {
-                    pv.real[i] = x
-                } else {
-                    cv.real[i] = x
-                }
-            }
-        }
-    };
     let (p_sp, e_sp) = Scenario::default().ee_setpoint();
     let q_sp = quaternion_from_euler(&Vector3::from(e_sp));
     let (ee_p, ee_e, xi) = (
@@ -106,9 +90,9 @@ fn run(m: Measurement, case: Case, seconds: f64) -> Run {
     };
     for k in 0..steps {
         let t = k as f64 * H;
-        exchange(&mut pv, &mut cv, CONTROLLER);
+        exchange(&links, &mut pv, &mut cv, CONTROLLER);
         controller.do_step(&mut cv, t, H, &mut log).unwrap();
-        exchange(&mut pv, &mut cv, PLANT);
+        exchange(&links, &mut pv, &mut cv, PLANT);
         plant.do_step(&mut pv, t, H, &mut log).unwrap();
         let t_end = (k + 1) as f64 * H;
         assert!(

@@ -49,7 +49,8 @@ fn main() {
         .unwrap_or(2000);
     let mut v = start_values();
     if let Some(name) = std::env::args().nth(2) {
-        let preset = Preset::from_name(&name).expect("a preset: real-robot or noisy-measurements");
+        let preset = Preset::from_name(&name)
+            .expect("a preset: real-robot, noisy-measurements or real-sensors");
         v = preset.values(&v);
     }
     let unloading = std::env::args().nth(3).is_some_and(|a| a == "unloading");

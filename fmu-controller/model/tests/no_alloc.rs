@@ -31,12 +31,15 @@ fn do_step_does_not_allocate() {
     // The start shape (|q| = 0.485 rad) is inside the IK bend barrier's range,
     // so that path runs too. One test, so that no other test's allocations
     // land in the count.
-    for (lag, law, bandwidth, fault) in [
-        (0.0, 0, 0.0, false),
-        (0.1, 0, 0.0, false),
-        (0.0, 1, 0.0, false),
-        (0.0, 0, 10.0, false),
-        (0.0, 0, 0.0, true),
+    // And the real-sensor settings' model terms in the observer (one
+    // inverse-dynamics pass per step) with their band.
+    for (lag, law, bandwidth, fault, model) in [
+        (0.0, 0, 0.0, false, false),
+        (0.1, 0, 0.0, false, false),
+        (0.0, 1, 0.0, false, false),
+        (0.0, 0, 10.0, false, false),
+        (0.0, 0, 0.0, true, false),
+        (0.0, 0, 0.8, false, true),
     ] {
         let mut v = start_values::<ControllerModel>();
         let q = [0.2, 0.1, -0.25, -0.1, 0.25, 0.1, -0.2, 0.0];
@@ -45,6 +48,7 @@ fn do_step_does_not_allocate() {
         v.integer[vr::CONTROL_LAW] = law;
         v.real[vr::OBSERVER_BANDWIDTH..vr::OBSERVER_BANDWIDTH + 14].fill(bandwidth);
         v.real[vr::STA_BANDWIDTH] = 0.4 * bandwidth;
+        v.boolean[vr::OBSERVER_MODEL] = model;
         if fault {
             v.integer[vr::THRUSTER_FAULT_DETECTION] = 1;
             v.real[vr::IK_LEVEL_GAIN] = 4.0;
@@ -92,7 +96,7 @@ fn do_step_does_not_allocate() {
         assert_eq!(
             after - before,
             0,
-            "lag {lag}, control_law {law}, bandwidth {bandwidth}, fault {fault}: doStep allocated {} times in 1000 steps",
+            "lag {lag}, control_law {law}, bandwidth {bandwidth}, fault {fault}, model {model}: doStep allocated {} times in 1000 steps",
             after - before
         );
     }

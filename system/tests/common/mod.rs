@@ -63,3 +63,22 @@ pub fn scalar_links<'a>(
         })
         .collect()
 }
+
+/// One exchange of a Gauss-Seidel or Jacobi loop: every link into `to` (PLANT or
+/// CONTROLLER) copies its source's output into `to`'s input.
+pub fn exchange(links: &[(&str, usize, &str, usize)], pv: &mut Values, cv: &mut Values, to: &str) {
+    for &(from, o, dst, i) in links {
+        if dst == to {
+            let x = if from == PLANT {
+                pv.real[o]
+            } else {
+                cv.real[o]
+            };
+            if dst == PLANT {
+                pv.real[i] = x
+            } else {
+                cv.real[i] = x
+            }
+        }
+    }
+}
