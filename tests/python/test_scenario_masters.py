@@ -316,10 +316,17 @@ class Slave:
                 setters[ty](vrs, [conv(v) for v in vals])
 
 
-def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float, tamper=None) -> dict[str, np.ndarray]:
+def fmpy_loop(fmu_dir: Path, ssp: Path, h: float, stop: float, tamper=None,
+              overrides: dict[str, dict] | None = None) -> dict[str, np.ndarray]:  # fmt: skip
     """The .ssd's system stepped by hand, Gauss-Seidel; `tamper(target, t, inputs, values)`,
-    when given, may replace the values each connection carries into `target` at time t."""
+    when given, may replace the values each connection carries into `target` at time t;
+    `overrides` ({component: {variable: value}}, a bool a Boolean, an int an Integer, as
+    `preset()` gives them) replace start values."""
     start_values = ssd_start_values(ssp)
+    for name, values in (overrides or {}).items():
+        for var, v in values.items():
+            kind = "Boolean" if isinstance(v, bool) else "Integer" if isinstance(v, int) else "Real"
+            start_values[name][var] = (kind, v)
     order, outputs = ssd_order_and_outputs(ssp)
     files = {"plant": "aiauv_plant.fmu", "controller": "aiauv_controller.fmu"}
     slaves = {name: Slave(fmu_dir / files[name], name) for name in order}
@@ -1008,3 +1015,32 @@ def test_libcosim_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(
     assert t_s is not None and t_s <= 30.0 - 5.0, results
     assert p < 3e-3 and a < 3e-3 and p2p < 2.5 and sat == 0, results
     assert results["real-robot"][5] > 0.1, results
+
+
+def test_fmpy_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(fmu_dir, master_bin):
+    """Issue 20 in fmpy (the project's FMU2Slave loop of the sensed .ssd, Gauss-Seidel, 1 ms,
+    60 s): the plant's navigation-grade sensor preset with the controller's real-sensors,
+    judged on the plant's true end-effector pose (verdict.ee_errors). Measured: into the 5 mm /
+    5 mrad band at 10.362 s and never out again; over the last 10 s at most 1.18 mm and
+    0.50 mrad, each thruster within 1.97 N peak-to-peak (the Rust master's Gauss-Seidel run, to
+    the digits shown); no
+    command at its limit. Asserted: the Rust master's bounds (settled by 30 s, within 3 mm and
+    3 mrad over the last 10 s, 2.5 N peak-to-peak, none at the limit)."""
+    sensed = fmu_dir / "aiauv_tracking_sensed.ssp"
+    overrides = {"plant": preset(master_bin, "navigation-grade"), "controller": preset(master_bin, "real-sensors")}
+    stop = 60.0
+    run = fmpy_loop(fmu_dir, sensed, H, stop, overrides=overrides)
+    pos, ang = ee_errors(run, ssd_start_values(fmu_dir / "aiauv_tracking.ssp")["controller"])
+    t = run["time"]
+    inside = (pos <= 5e-3) & (ang <= 5e-3)
+    out = np.nonzero(~inside)[0]
+    t_s = None if not inside[-1] else (t[out[-1] + 1] if out.size else t[0])
+    last = t > stop - 10.0
+    thrust = np.column_stack([run[f"tau_thr[{j}]"] for j in range(1, 8)])
+    p2p = np.ptp(thrust[last], axis=0).max()
+    sat = int(saturated_rows(run).sum())
+    print(f"fmpy: t_s {t_s}, last 10 s {pos[last].max() * 1e3:.2f} mm {ang[last].max() * 1e3:.2f} mrad, "
+          f"{p2p:.2f} N p-p, {sat} rows at the limit")  # fmt: skip
+    assert t_s is not None and t_s <= 30.0, t_s
+    assert pos[last].max() < 3e-3 and ang[last].max() < 3e-3, (pos[last].max(), ang[last].max())
+    assert p2p < 2.5 and sat == 0, (p2p, sat)
