@@ -1023,8 +1023,7 @@ def test_fmpy_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(fmu_
     judged on the plant's true end-effector pose (verdict.ee_errors). Measured: into the 5 mm /
     5 mrad band at 10.362 s and never out again; over the last 10 s at most 1.18 mm and
     0.50 mrad, each thruster within 1.97 N peak-to-peak (the Rust master's Gauss-Seidel run, to
-    the digits shown); no
-    command at its limit. Asserted: the Rust master's bounds (settled by 30 s, within 3 mm and
+    the digits shown); no command at its limit. Asserted: the Rust master's bounds (settled by 30 s, within 3 mm and
     3 mrad over the last 10 s, 2.5 N peak-to-peak, none at the limit)."""
     sensed = fmu_dir / "aiauv_tracking_sensed.ssp"
     overrides = {"plant": preset(master_bin, "navigation-grade"), "controller": preset(master_bin, "real-sensors")}
