@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{fc6b7669-e19c-845c-a4f2-80295c549108}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aiauv_controller" guid="{93264937-601f-87b5-8ec6-8bd984c7f560}" description="Trajectory-tracking controller of the Eelume-class AIAUV: inverse-kinematics reference, third-order sliding-mode observer, adaptive super-twisting control and thruster allocation (Borlaug, Pettersen, Gravdahl)" author="AIAUV co-simulation team" version="0.1.0" copyright="AIAUV co-simulation team" license="MIT OR Apache-2.0" generationTool="fmi2-export 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="aiauv_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1147,6 +1147,54 @@
     </ScalarVariable>
     <ScalarVariable name="ik_unload_gain" valueReference="364" description="Gain k_u of the IK null-space unloading term: while the largest thrust is above half of thrust_max and so is the thrust the reference&apos;s shape needs (to hold its gravity and buoyancy, or for a 1 N.m roll correction), the reference descends that needed thrust in the end-effector task&apos;s null space: the body takes the shape the thrusters hold most easily, which near the straight body means bending for roll authority. 0 (default) = off" causality="parameter" variability="fixed">
       <Real unit="1/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[1]" valueReference="365" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 1 (x)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[2]" valueReference="366" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 2 (y)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[3]" valueReference="367" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 3 (z)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[4]" valueReference="368" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 4 (phi)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[5]" valueReference="369" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 5 (theta)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[6]" valueReference="370" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 6 (psi)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[7]" valueReference="371" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 7 (q1)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[8]" valueReference="372" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 8 (q2)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[9]" valueReference="373" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 9 (q3)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[10]" valueReference="374" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 10 (q4)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[11]" valueReference="375" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 11 (q5)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[12]" valueReference="376" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 12 (q6)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[13]" valueReference="377" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 13 (q7)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_threshold[14]" valueReference="378" description="Schedule of the observer&apos;s linear band: where the mean of the one-step prediction error over observer_innovation_time reaches this value (and twice the error&apos;s RMS over 60 times as long) the band&apos;s bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel 14 (q8)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_gain_max" valueReference="379" description="Largest scale of the observer band&apos;s bandwidth under its innovation schedule (&gt;= 1)" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_innovation_time" valueReference="380" description="Low-pass time of the innovation&apos;s mean of the observer band&apos;s schedule" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="output_delay_steps" valueReference="0" description="Steps between an output and the step over which the plant applies it: 0 = Gauss-Seidel master stepping the controller first, 1 = Jacobi master (the STA then acts on sigma predicted one step ahead by (22), and, with observer_force_source = 0, the observer is fed the output of two steps back), -1 = detect it every step from which output the measured forces echo (default; needs observer_force_source = 1; with the measured-force inputs not connected it falls back to 0)" causality="parameter" variability="fixed">
       <Integer min="-1" max="1" start="-1"/>

@@ -904,11 +904,11 @@ fn at_rest(out: &aiauv_master::cosim::RunOutcome, stop: f64) -> AtRest {
 /// sensed system, 60 s at 1 ms, both orderings, judged on the plant's true pose.
 ///
 /// With the preset `real-sensors` (fmu-controller/README.md, "Real sensors"), measured in
-/// both orderings: settled into 5 mm / 5 mrad at 10.362 s; over the last 10 s at most
-/// 1.18 / 1.19 mm and 0.50 mrad (RMS 0.59 mm, 0.29 mrad), each thruster within 1.97 / 1.98 N
-/// peak-to-peak and 8.3 N/s, never at its limit. Asserted: the issue's bounds (settled by 30 s, within
-/// 3 mm and 3 mrad, RMS within 1 mm and 1 mrad, 2.5 N peak-to-peak (the issue asks 2 N: the
-/// measured 1.98 N is at it, README "Real sensors" says so), 50 N/s, no step at the limit).
+/// both orderings: settled into 5 mm / 5 mrad at 10.363 / 10.362 s; over the last 10 s at
+/// most 1.18 / 1.19 mm and 0.50 mrad (RMS 0.59 mm, 0.29 mrad), each thruster within 1.98 N
+/// peak-to-peak and 8.4 N/s, never at its limit. Asserted: the issue's bounds (settled by 30 s,
+/// within 3 mm and 3 mrad, RMS within 1 mm and 1 mrad, 2.5 N peak-to-peak (the issue asks 2 N:
+/// the measured 1.98 N is at it, README "Real sensors" says so), 50 N/s, no step at the limit).
 /// With the real-robot settings alone the robot is lost (measured 2.8 / 3.4 m off over the
 /// last 10 s, commands at their limit on 58 353-58 475 of the 60 000 steps; asserted: not
 /// settled, or more than 0.1 m off).

@@ -94,13 +94,15 @@ fn run(
 ///
 /// | deg | 0 | 45 | 90 | 135 | 180 | 225 | 270 | 315 |
 /// |---|---|---|---|---|---|---|---|---|
-/// | t_s [s] | 19.7 | 28.2 | 36.3 | 32.7 | 30.0 | 32.2 | 44.5 | 42.9 |
-/// | mm | 1.10 | 1.47 | 1.15 | 1.01 | 0.86 | 0.88 | 1.05 | 1.17 |
-/// | mrad | 0.99 | 2.25 | 1.87 | 1.50 | 1.25 | 1.95 | 3.60 | 3.17 |
-/// | N p-p | 1.98 | 2.15 | 1.20 | 1.27 | 1.91 | 1.96 | 1.20 | 1.18 |
+/// | t_s [s] | 14.7 | 20.7 | 19.5 | 18.1 | 22.2 | 16.3 | 18.3 | 14.1 |
+/// | mm | 1.16 | 1.71 | 1.13 | 0.85 | 1.10 | 0.80 | 0.67 | 0.65 |
+/// | mrad | 1.03 | 2.32 | 1.07 | 0.71 | 0.95 | 0.94 | 0.74 | 0.62 |
+/// | N p-p | 1.99 | 1.97 | 2.03 | 2.07 | 1.93 | 1.84 | 1.83 | 1.83 |
 ///
-/// Asserted: settled by 50 s (the issue asks 30 s: the observer at 0.4 / 0.8 rad/s learns
-/// the current in 20-45 s, README "Real sensors"), within 3 mm and 5 mrad, 3 N peak-to-peak.
+/// Before the observer's band was scheduled on its innovation (a fixed 0.4 / 0.8 rad/s) the
+/// current took 19.7-44.5 s to learn and left up to 3.6 mrad. Asserted: the issue's bounds,
+/// settled by 30 s within 3 mm and 3 mrad; the thrust at 2.5 N peak-to-peak (the issue's 2 N
+/// is missed by up to 0.07 N under a current: README "Real sensors").
 #[test]
 fn a_current_from_eight_headings_with_a_navigation_grade_sensor() {
     for deg in [0.0f64, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0] {
@@ -112,9 +114,9 @@ fn a_current_from_eight_headings_with_a_navigation_grade_sensor() {
             p * 1e3,
             r * 1e3
         );
-        assert!(t_s.is_some_and(|t| t < 50.0), "{deg} deg: {t_s:?}");
-        assert!(p < 3e-3 && r < 5e-3, "{deg} deg: {p} m, {r} rad");
-        assert!(p2p < 3.0, "{deg} deg: {p2p} N");
+        assert!(t_s.is_some_and(|t| t < 30.0), "{deg} deg: {t_s:?}");
+        assert!(p < 3e-3 && r < 3e-3, "{deg} deg: {p} m, {r} rad");
+        assert!(p2p < 2.5, "{deg} deg: {p2p} N");
     }
 }
 

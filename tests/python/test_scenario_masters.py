@@ -983,8 +983,8 @@ def test_libcosim_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(
     real-sensors (fmu-controller/README.md, "Real sensors"), judged on the plant's true
     end-effector pose (ee_position, ee_euler; verdict.ee_errors) against the set-point.
     Measured: into the 5 mm / 5 mrad band at 10.362 s and never out again; over the last 10 s
-    at most 1.08 mm and 0.43 mrad, each thruster within 2.30 N peak-to-peak (above the issue's
-    2 N; the Rust master's runs give 1.97-1.98 N); no command at its limit. Asserted: settled
+    at most 1.08 mm and 0.43 mrad, each thruster within 2.31 N peak-to-peak (above the issue's
+    2 N; the Rust master's runs give 1.98 N); no command at its limit. Asserted: settled
     (5 s of dwell) by 25 s, within 3 mm and 3 mrad, 2.5 N peak-to-peak, no row at the limit.
     With the real-robot settings alone the robot is lost (measured 1.55 m off at the end, 29 133
     rows at the limit; asserted more than 0.1 m)."""
@@ -1021,8 +1021,8 @@ def test_fmpy_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(fmu_
     """Issue 20 in fmpy (the project's FMU2Slave loop of the sensed .ssd, Gauss-Seidel, 1 ms,
     60 s): the plant's navigation-grade sensor preset with the controller's real-sensors,
     judged on the plant's true end-effector pose (verdict.ee_errors). Measured: into the 5 mm /
-    5 mrad band at 10.362 s and never out again; over the last 10 s at most 1.18 mm and
-    0.50 mrad, each thruster within 1.97 N peak-to-peak (the Rust master's Gauss-Seidel run, to
+    5 mrad band at 10.363 s and never out again; over the last 10 s at most 1.18 mm and
+    0.50 mrad, each thruster within 1.98 N peak-to-peak (the Rust master's Gauss-Seidel run, to
     the digits shown); no command at its limit. Asserted: the Rust master's bounds (settled by 30 s, within 3 mm and
     3 mrad over the last 10 s, 2.5 N peak-to-peak, none at the limit)."""
     sensed = fmu_dir / "aiauv_tracking_sensed.ssp"

@@ -115,6 +115,16 @@ pub struct ControllerSettings {
     /// x1_hat instead of the raw sample (README, "Real sensors"). false
     /// (the paper's): everything but J M^-1 tau is the unknown F of (12).
     pub observer_model: bool,
+    /// Innovation threshold per element of xi [m or rad] of the linear
+    /// band's schedule ([`crate::observer::InnovationSchedule`]; README,
+    /// "Real sensors"): the band's bandwidth doubles where the innovation's
+    /// mean over [`Self::observer_innovation_time`] reaches it, and grows to
+    /// [`Self::observer_gain_max`] times. 0 (default): fixed.
+    pub observer_innovation_threshold: Vec14,
+    /// Largest scale of the band's bandwidth (>= 1).
+    pub observer_gain_max: f64,
+    /// Low-pass time of the innovation's mean [s] (> 0).
+    pub observer_innovation_time: f64,
     /// Largest credible jump of any element of xi from the observer's
     /// one-step prediction [m or rad]; 0 switches the gate off. A sample
     /// beyond it (a master that hands 0.0 before its first exchange, a
@@ -224,6 +234,9 @@ impl Default for ControllerSettings {
             output_delay_steps: Some(0),
             observer_start_from_model: true,
             observer_model: false,
+            observer_innovation_threshold: Vec14::zeros(),
+            observer_gain_max: 1.0,
+            observer_innovation_time: 0.5,
             measurement_gate: MEASUREMENT_GATE_DEFAULT,
             measurement_gate_samples: MEASUREMENT_GATE_SAMPLES_DEFAULT,
             observer_l: Vec14::repeat(6.0),
@@ -277,6 +290,20 @@ pub const REAL_SENSOR_L: f64 = 0.5933;
 /// `observer_bandwidth` of the real-robot settings [rad/s]: x, y, z, and the
 /// angles and joints (poles near 0.8 and 1.6 rad/s).
 pub const REAL_SENSOR_OBSERVER_BANDWIDTH: [f64; 2] = [0.4, 0.8];
+/// `observer_innovation_threshold` of the real-sensor settings [m, rad]: x y z,
+/// roll and pitch, heading, joints. About 6-8 standard deviations of the
+/// innovation's mean at rest with the navigation grade (1 mm held at 100 Hz
+/// averaged over 0.5 s: sigma / 10), so that noise leaves the bandwidth near
+/// omega_o and a current the observer has not learnt raises it. At 4-5
+/// standard deviations noise raised the band at rest (2.10 N peak-to-peak
+/// instead of 2.00) and the band, raised too often, left a 180 deg current
+/// converging at 60 s (2.98 mm instead of 0.96); at 10 the current settles
+/// later (21.9 s instead of 17.6 s at 180 deg).
+pub const REAL_SENSOR_INNOVATION_THRESHOLD: [f64; 4] = [8e-4, 3.2e-4, 6.4e-4, 2.4e-4];
+/// `observer_gain_max` of the real-sensor settings.
+pub const REAL_SENSOR_GAIN_MAX: f64 = 4.0;
+/// `observer_innovation_time` of the real-sensor settings [s].
+pub const REAL_SENSOR_INNOVATION_TIME: f64 = 0.5;
 /// `sta_bandwidth` of the real-sensor settings [rad/s]: 4 loses a 20 ms
 /// thruster lag the controller is not told about (87 N peak-to-peak), 2 a
 /// 0.3 m/s current from astern (README, "Real sensors").
@@ -337,8 +364,17 @@ impl ControllerSettings {
     /// [`REAL_SENSOR_STA_BANDWIDTH`] instead of [`REAL_ROBOT_STA_BANDWIDTH`].
     pub fn for_real_sensors(self) -> Self {
         let [p, rest] = REAL_SENSOR_OBSERVER_BANDWIDTH;
+        let [tp, ta, ty, tq] = REAL_SENSOR_INNOVATION_THRESHOLD;
         Self {
             observer_model: true,
+            observer_innovation_threshold: Vec14::from_fn(|i, _| match i {
+                0..3 => tp,
+                3..5 => ta,
+                5 => ty,
+                _ => tq,
+            }),
+            observer_gain_max: REAL_SENSOR_GAIN_MAX,
+            observer_innovation_time: REAL_SENSOR_INNOVATION_TIME,
             observer_l: Vec14::repeat(REAL_SENSOR_L),
             observer_bandwidth: Vec14::from_fn(|i, _| if i < 3 { p } else { rest }),
             sta_bandwidth: REAL_SENSOR_STA_BANDWIDTH,
@@ -352,6 +388,7 @@ impl ControllerSettings {
         self.validate_gains()?;
         self.validate_delay_and_lag()?;
         self.validate_bandwidths()?;
+        self.validate_schedule()?;
         self.validate_gate()?;
         self.reference.validate()?;
         self.validate_allocation()
@@ -417,6 +454,30 @@ impl ControllerSettings {
                  for the measured thrust"
                     .to_string(),
             );
+        }
+        Ok(())
+    }
+
+    fn validate_schedule(&self) -> Result<(), String> {
+        for (i, &x) in self.observer_innovation_threshold.iter().enumerate() {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!(
+                    "observer_innovation_threshold[{}] = {x}, expected a finite value >= 0 (0 = fixed)",
+                    i + 1
+                ));
+            }
+        }
+        let g = self.observer_gain_max;
+        if !(g.is_finite() && (1.0..=100.0).contains(&g)) {
+            return Err(format!(
+                "observer_gain_max = {g}, expected a value in 1..=100"
+            ));
+        }
+        let t = self.observer_innovation_time;
+        if !(t.is_finite() && t > 0.0 && t <= 100.0) {
+            return Err(format!(
+                "observer_innovation_time = {t}, expected a value in (0, 100] s"
+            ));
         }
         Ok(())
     }

@@ -32,7 +32,7 @@ use crate::control_law::{Law, TrackingError, commanded_acceleration, generalized
 use crate::health::ThrusterHealth;
 use crate::lag::ThrusterLag;
 use crate::linalg::CholeskyFactor;
-use crate::observer::{ObserverStage, SlidingModeObserver};
+use crate::observer::{Innovation, InnovationSchedule, ObserverStage, SlidingModeObserver};
 use crate::reference::{
     ReferenceConfig, ReferenceSignals, ReferenceState, ReferenceStatus, config_from_xi,
 };
@@ -126,6 +126,9 @@ pub struct ControllerState {
     pub u_sta_sent: Vec14,
     /// Each thruster's estimated effectiveness ([`crate::health`]).
     pub health: ThrusterHealth,
+    /// The innovation's mean and spread of the observer's schedule
+    /// ([`crate::observer::InnovationSchedule`]; zeros without one).
+    pub innovation: Innovation<14>,
 }
 
 /// Outputs and diagnostics of a step.
@@ -195,7 +198,17 @@ impl Stages {
             force_source: s.force_source,
             lag: ThrusterLag::of(s.thruster_time_constant),
             fault_detection: s.thruster_fault_detection,
-            observer: ObserverStage::new(&s.observer_l, &s.observer_bandwidth, s.discretization),
+            observer: ObserverStage::new(&s.observer_l, &s.observer_bandwidth, s.discretization)
+                .with_schedule(
+                    s.observer_innovation_threshold
+                        .iter()
+                        .any(|&x| x > 0.0)
+                        .then_some(InnovationSchedule {
+                            threshold: s.observer_innovation_threshold,
+                            gain_max: s.observer_gain_max,
+                            time: s.observer_innovation_time,
+                        }),
+                ),
             model_terms: s.observer_model,
             reference: ReferenceConfig::new(s.reference, righting, &s.allocation),
             law: Law::of(s),
@@ -345,6 +358,7 @@ impl Controller {
             delay: self.stages.delay.initial(),
             u_sta_sent: Vec14::zeros(),
             health: ThrusterHealth::default(),
+            innovation: Innovation::zeros(),
         }
     }
 
@@ -642,10 +656,10 @@ impl Controller {
         if let Some(a) = &a_model {
             known_accel += a;
         }
-        let z = self
-            .stages
-            .observer
-            .step(&mut st.observer, xi, &known_accel, h);
+        let z =
+            self.stages
+                .observer
+                .step(&mut st.observer, &mut st.innovation, xi, &known_accel, h);
         // The estimate of the lumped F of (12) the law (21) cancels: x3_hat,
         // or with the model's terms their acceleration plus x3_hat, the part
         // the model does not know.

@@ -91,6 +91,76 @@ pub fn observer_band<const N: usize>(
     })
 }
 
+/// The innovation schedule of the linear band (README, "Real sensors"): the
+/// one-step prediction error r of each channel, low-passed over `time`, is
+/// its innovation's mean m, which noise averages away and a disturbance the
+/// observer has not yet learnt does not. The band's bandwidth is scaled by
+/// g = min(1 + (m / c)^2, gain_max) (its linear gains l1, l2, l3 by g, g^2,
+/// g^3), c = max(threshold, [`SPREAD_MULTIPLE`] RMS(r)): near omega_o at
+/// rest, up to gain_max omega_o while the estimate lags, and never raised by
+/// a sensor noisier than the threshold's design.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InnovationSchedule<const N: usize> {
+    /// m at which g = 2 [m or rad]; 0: that channel's bandwidth is fixed.
+    pub threshold: SVector<f64, N>,
+    pub gain_max: f64,
+    /// Low-pass time of m [s].
+    pub time: f64,
+}
+
+/// The schedule's memory of each channel's innovation: its mean m over the
+/// schedule's `time`, and its spread, the mean of r^2 (the prediction error
+/// squared) over [`SPREAD_TIMES`] times as long.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Innovation<const N: usize> {
+    pub mean: SVector<f64, N>,
+    pub spread: SVector<f64, N>,
+}
+
+impl<const N: usize> Innovation<N> {
+    pub fn zeros() -> Self {
+        Self {
+            mean: SVector::zeros(),
+            spread: SVector::zeros(),
+        }
+    }
+}
+
+/// How much longer than m's time the spread is averaged over (30 s at the
+/// real-sensor settings' 0.5 s): the sensor's noise, not a disturbance's
+/// transient of a few seconds.
+pub const SPREAD_TIMES: f64 = 60.0;
+/// The threshold a channel's m must pass is at least this many times the
+/// RMS of its prediction error (README, "Real sensors"): where the sensor
+/// is noisier than the threshold was designed for, its noise raises the
+/// threshold instead of the band. With the MEMS grade the fixed thresholds
+/// alone raised the band on noise and lost the robot (2 m off, thrusters at
+/// their limit); 1x left 32 steps at the limit, 2x none, 3x slowed a 45 deg
+/// current's settling with the navigation grade from 14.5 s to 22.4 s.
+pub const SPREAD_MULTIPLE: f64 = 2.0;
+
+impl<const N: usize> InnovationSchedule<N> {
+    /// Advances the innovation's memory with the prediction error `r` over
+    /// `dt` and returns each channel's bandwidth scale g.
+    pub fn scale(&self, inn: &mut Innovation<N>, r: &SVector<f64, N>, dt: f64) -> SVector<f64, N> {
+        let a = (dt / self.time).min(1.0);
+        let b = (dt / (SPREAD_TIMES * self.time)).min(1.0);
+        SVector::from_fn(|i, _| {
+            let m = &mut inn.mean[i];
+            *m += a * (r[i] - *m);
+            let s = &mut inn.spread[i];
+            *s += b * (r[i] * r[i] - *s);
+            let thr = self.threshold[i];
+            if thr > 0.0 {
+                let thr = thr.max(SPREAD_MULTIPLE * s.sqrt());
+                (1.0 + (*m / thr).powi(2)).min(self.gain_max)
+            } else {
+                1.0
+            }
+        })
+    }
+}
+
 /// The observer stage of the controller's step: the gains with their band,
 /// the discretisation, and the channels whose band keeps their injections
 /// out of the control law, all fixed at construction.
@@ -102,6 +172,8 @@ pub struct ObserverStage<const N: usize> {
     /// linear observer's corrections of measurement noise, which the law
     /// (21) would pass straight into the thrust, so it leaves them out.
     banded: [bool; N],
+    /// The band's innovation schedule (implicit scheme only), if any.
+    schedule: Option<InnovationSchedule<N>>,
 }
 
 impl<const N: usize> ObserverStage<N> {
@@ -111,15 +183,24 @@ impl<const N: usize> ObserverStage<N> {
             gains: ObserverGains::with_band(l, &observer_band(l, omega_o)),
             scheme,
             banded: std::array::from_fn(|i| omega_o[i] > 0.0),
+            schedule: None,
         }
+    }
+
+    /// [`Self::new`] with the band's bandwidth scheduled on the innovation.
+    pub fn with_schedule(self, schedule: Option<InnovationSchedule<N>>) -> Self {
+        Self { schedule, ..self }
     }
 
     /// Advance `observer` over the step `dt` with the measurement `x1` and
     /// the known input acceleration held, and return the injections z1, z2
     /// at the end of the step, as the control law (21) takes them.
+    /// `innovation` is the schedule's innovation mean (untouched without
+    /// one).
     pub fn step(
         &self,
         observer: &mut SlidingModeObserver<N>,
+        innovation: &mut Innovation<N>,
         x1: &SVector<f64, N>,
         known_accel: &SVector<f64, N>,
         dt: f64,
@@ -128,7 +209,11 @@ impl<const N: usize> ObserverStage<N> {
             // The implicit step solves for the end-of-step error, so it also
             // gives the injections at the end of the step.
             Discretization::Implicit => {
-                observer.step_implicit_injections(x1, known_accel, &self.gains, dt)
+                let scale = self.schedule.map(|s| {
+                    let r = observer.prediction_error(x1, known_accel, dt);
+                    s.scale(innovation, &r, dt)
+                });
+                observer.step_implicit_scaled(x1, known_accel, &self.gains, dt, scale.as_ref())
             }
             Discretization::Explicit => {
                 observer.step(x1, known_accel, &self.gains, dt);
@@ -293,7 +378,38 @@ impl<const N: usize> SlidingModeObserver<N> {
         gains: &ObserverGains<N>,
         dt: f64,
     ) -> Injections<N> {
+        self.step_implicit_scaled(x1, known_accel, gains, dt, None)
+    }
+
+    /// The one-step prediction error r = x1 - x1_hat - dt x2_hat -
+    /// dt^2 (x3_hat + u) / 2 of every channel, before the step.
+    pub fn prediction_error(
+        &self,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        dt: f64,
+    ) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| {
+            x1[i]
+                - self.x1_hat[i]
+                - dt * self.x2_hat[i]
+                - 0.5 * dt * dt * (self.x3_hat[i] + known_accel[i])
+        })
+    }
+
+    /// [`Self::step_implicit_injections`] with the linear band's bandwidth of
+    /// each channel scaled by `scale` (its gains l1, l2, l3 by g, g^2, g^3;
+    /// [`InnovationSchedule`]); None or g = 1: the band as it is.
+    pub fn step_implicit_scaled(
+        &mut self,
+        x1: &SVector<f64, N>,
+        known_accel: &SVector<f64, N>,
+        gains: &ObserverGains<N>,
+        dt: f64,
+        scale: Option<&SVector<f64, N>>,
+    ) -> Injections<N> {
         let mut r = [0.0; N];
+        let mut g = [1.0; N];
         let mut s = [0.0; N];
         let mut c = [0.0; N];
         let mut a = [0.0; N];
@@ -317,6 +433,18 @@ impl<const N: usize> SlidingModeObserver<N> {
                     // +-delta give z1' = k1 delta^(2/3) e1' / delta, ...,
                     // z3' = k3 e1' / delta, written below through c and s.
                     s[i] = r[i] / r_band;
+                    if let Some(scale) = scale
+                        && scale[i] != 1.0
+                    {
+                        // The linear step with the gains g l1, g^2 l2, g^3 l3:
+                        // e1' (1 + dt g l1 + dt^2 g^2 l2 + dt^3 g^3 l3) = r.
+                        let gi = scale[i];
+                        let (l1, l2, l3) = gains.band_gains(i);
+                        let (a, b, c) =
+                            (dt * gi * l1, (dt * gi).powi(2) * l2, (dt * gi).powi(3) * l3);
+                        s[i] = r[i] / (1.0 + a + b + c) / d;
+                        g[i] = gi;
+                    }
                     band[i] = true;
                     continue;
                 }
@@ -357,7 +485,16 @@ impl<const N: usize> SlidingModeObserver<N> {
                 // e1' = delta s with s = r / r_band in [-1, 1]; the
                 // injections are k_i delta^((3 - i) / 3) s.
                 let (d, dc) = (gains.band[i], gains.band_cbrt[i]);
-                let (z1, z2, z3) = (k1 * dc * dc * s[i], k2 * dc * s[i], k3 * s[i]);
+                let (z1, z2, z3) = if g[i] == 1.0 {
+                    (k1 * dc * dc * s[i], k2 * dc * s[i], k3 * s[i])
+                } else {
+                    let gi = g[i];
+                    (
+                        gi * k1 * dc * dc * s[i],
+                        gi * gi * k2 * dc * s[i],
+                        gi * gi * gi * k3 * s[i],
+                    )
+                };
                 let x3 = self.x3_hat[i];
                 self.x2_hat[i] += dt * (x3 + known_accel[i] + z2) + 1.5 * dt * dt * z3;
                 self.x3_hat[i] = x3 + dt * z3;
@@ -760,6 +897,85 @@ mod tests {
         );
         // Measured: 9.5e-2 against 1.8e-3 (53x).
         assert!(paper > 20.0 * got, "paper {paper:e}, banded {got:e}");
+    }
+
+    /// The real-sensor band (L = 0.5933, omega_o = 0.8 rad/s) with and without
+    /// its innovation schedule (threshold 3.2e-4 on channel 0, none on
+    /// channel 1; gain_max 4, 0.5 s), fed `x1(t)` for `n` steps of 1 ms:
+    /// returns each observer's x3_hat history and the mean scale of channel 0.
+    fn scheduled_run(n: usize, x1: impl Fn(usize) -> V2) -> (Vec<V2>, Vec<V2>, f64) {
+        let (l, w) = (V2::repeat(0.5933), V2::repeat(0.8));
+        let fixed = ObserverStage::new(&l, &w, Discretization::Implicit);
+        let schedule = InnovationSchedule {
+            threshold: V2::new(3.2e-4, 0.0),
+            gain_max: 4.0,
+            time: 0.5,
+        };
+        let scheduled = fixed.with_schedule(Some(schedule));
+        let (mut a, mut b) = (
+            SlidingModeObserver::<2>::new(&x1(0)),
+            SlidingModeObserver::<2>::new(&x1(0)),
+        );
+        let (mut ma, mut mb) = (Innovation::zeros(), Innovation::zeros());
+        let (mut xa, mut xb, mut g) = (Vec::new(), Vec::new(), 0.0);
+        for k in 1..=n {
+            let y = x1(k);
+            fixed.step(&mut a, &mut ma, &y, &V2::zeros(), 1e-3);
+            scheduled.step(&mut b, &mut mb, &y, &V2::zeros(), 1e-3);
+            g += schedule.scale(&mut mb.clone(), &V2::zeros(), 0.0)[0];
+            xa.push(a.x3_hat);
+            xb.push(b.x3_hat);
+        }
+        assert_eq!(
+            ma,
+            Innovation::zeros(),
+            "the fixed stage keeps no innovation"
+        );
+        (xa, xb, g / n as f64)
+    }
+
+    #[test]
+    fn the_schedule_raises_the_band_for_a_disturbance_and_not_for_noise() {
+        // An unknown constant acceleration of 0.05 from rest on both
+        // channels: the scheduled channel 0 learns it (x3_hat within 10 %)
+        // at least 1.5x sooner; channel 1, without a threshold, is the fixed
+        // band's to the bit.
+        let acc = 0.05;
+        let (fixed, sched, _) = scheduled_run(30_000, |k| {
+            let t = k as f64 * 1e-3;
+            V2::repeat(0.5 * acc * t * t)
+        });
+        let learnt = |x: &[V2], i: usize| {
+            let last_out = x.iter().rposition(|v| (v[i] - acc).abs() > 0.1 * acc);
+            last_out.map_or(0.0, |k| (k + 1) as f64 * 1e-3)
+        };
+        let (tf, ts) = (learnt(&fixed, 0), learnt(&sched, 0));
+        // Measured: 4.79 s fixed, 1.94 s scheduled.
+        assert!(ts > 0.0 && ts * 1.5 < tf, "scheduled {ts} s, fixed {tf} s");
+        assert!(fixed.iter().zip(&sched).all(|(a, b)| a[1] == b[1]));
+        // White noise at rest (the navigation grade's 5e-4 rad): the scale
+        // stays near 1 and x3_hat's spread is the fixed band's.
+        let mut rng = aiauv_dynamics::rng::SplitMix64::new(7);
+        let noise: Vec<f64> = (0..=60_000).map(|_| 5e-4 * rng.normal_pair().0).collect();
+        let (fixed, sched, g) = scheduled_run(60_000, |k| V2::repeat(noise[k]));
+        let std =
+            |x: &[V2]| (x[10_000..].iter().map(|v| v[0] * v[0]).sum::<f64>() / 50_000.0).sqrt();
+        let (sf, ss) = (std(&fixed), std(&sched));
+        // Measured: mean scale 1.0002, x3_hat std 1.001x the fixed band's.
+        assert!(g < 1.1, "mean scale {g}");
+        assert!(ss < 1.2 * sf, "x3_hat std {ss:e} scheduled, {sf:e} fixed");
+        // Ten times that noise held at 50 Hz (a MEMS unit where the
+        // threshold was designed for the navigation grade): on the threshold
+        // alone the mean scale is 2.10 (SPREAD_MULTIPLE = 0); the spread
+        // keeps the band down.
+        let (fixed, sched, g) = scheduled_run(60_000, |k| V2::repeat(10.0 * noise[k / 20 * 20]));
+        let (sf, ss) = (std(&fixed), std(&sched));
+        // Measured: mean scale 1.007, x3_hat std 1.012x the fixed band's.
+        assert!(g < 1.2, "mean scale {g} at 10x the noise");
+        assert!(
+            ss < 1.2 * sf,
+            "x3_hat std {ss:e} scheduled, {sf:e} fixed, 10x the noise"
+        );
     }
 
     #[test]

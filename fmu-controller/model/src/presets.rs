@@ -127,7 +127,8 @@ mod tests {
         // real-sensors: the real-robot values but the STA bandwidth, plus
         // L, the observer's bandwidths and its model terms.
         let sensors = Preset::RealSensors.parameters();
-        assert_eq!(sensors.len(), 8 + 14 + 14 + 1);
+        // (observer_innovation_time keeps its default 0.5 s.)
+        assert_eq!(sensors.len(), 8 + 14 + 14 + 14 + 1 + 1);
         for p in &real {
             if p.0 != "sta_bandwidth" {
                 assert!(sensors.contains(p), "{p:?}");

@@ -24,7 +24,7 @@
 use crate::allocation::{AllocationStatus, Allocator};
 use crate::controller::{Controller, ControllerOutput, ControllerState, MeasurementStatus, Vec15};
 use crate::health::ThrusterHealth;
-use crate::observer::SlidingModeObserver;
+use crate::observer::{Innovation, SlidingModeObserver};
 use crate::reference::{ReferenceState, ReferenceStatus};
 use crate::settings::build_controller;
 use crate::sta::AdaptiveSuperTwisting;
@@ -206,6 +206,7 @@ impl Started {
                 delay: 0,
                 u_sta_sent: z,
                 health: ThrusterHealth::default(),
+                innovation: Innovation::zeros(),
             },
             output: ControllerOutput {
                 tau_thr: Thrusts::zeros(),
@@ -258,6 +259,8 @@ words! {
         "health fit d": Reals<7> = |s| s.state.health.den,
         "health expected thrust": Reals<7> = |s| s.state.health.expected,
         "health fit window": Real = |s| s.state.health.window,
+        "observer innovation": Reals<14> = |s| s.state.innovation.mean,
+        "observer innovation spread": Reals<14> = |s| s.state.innovation.spread,
     }
 }
 
@@ -344,13 +347,13 @@ mod tests {
 
     #[test]
     fn layout_is_the_saved_format() {
-        // The format of saved states: 288 words, these fields at these
+        // The format of saved states: 316 words, these fields at these
         // offsets. A change here is a change of the FMU state format (250
         // words before the sustained-saturation report added its one, the
-        // thruster health its 35 and then its window 1, and the
-        // implausible-force report its one; a state of an older format is
-        // refused by its length).
-        assert_eq!(STATE_LEN, 288);
+        // thruster health its 35 and then its window 1, the observer's
+        // innovation schedule 28, and the implausible-force report its one;
+        // a state of an older format is refused by its length).
+        assert_eq!(STATE_LEN, 316);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -384,11 +387,13 @@ mod tests {
             ("health fit d", 268),
             ("health expected thrust", 275),
             ("health fit window", 282),
-            ("ik_damped", 283),
-            ("alloc_damped", 284),
-            ("saturated reported", 285),
-            ("implausible measured forces reported", 286),
-            ("saturated for", 287),
+            ("observer innovation", 283),
+            ("observer innovation spread", 297),
+            ("ik_damped", 311),
+            ("alloc_damped", 312),
+            ("saturated reported", 313),
+            ("implausible measured forces reported", 314),
+            ("saturated for", 315),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);

@@ -64,7 +64,10 @@ pub mod vr {
     pub const IK_LEVEL_GAIN: usize = 356;
     pub const THRUSTER_EFFECTIVENESS: usize = 357;
     pub const IK_UNLOAD_GAIN: usize = 364;
-    pub const N_REAL: usize = 365;
+    pub const OBSERVER_INNOVATION_THRESHOLD: usize = 365;
+    pub const OBSERVER_GAIN_MAX: usize = 379;
+    pub const OBSERVER_INNOVATION_TIME: usize = 380;
+    pub const N_REAL: usize = 381;
 
     /// Integer value references (the export layer numbers each base type
     /// from 0 without gaps).
@@ -718,6 +721,30 @@ pub(crate) static VARIABLES: &[Row] = &[
          for roll authority. 0 (default) = off",
         |s| one(&mut s.reference.unload_gain),
     ),
+    channels(
+        "observer_innovation_threshold",
+        vr::OBSERVER_INNOVATION_THRESHOLD,
+        Units::Xi,
+        "Schedule of the observer's linear band: where the mean of the one-step prediction error over \
+         observer_innovation_time reaches this value (and twice the error's RMS over 60 times as long) the \
+         band's bandwidth is doubled, up to observer_gain_max times (noise averages out of the mean, a \
+         disturbance not yet learnt does not). 0 (default) = fixed bandwidth; channel {i} ({xi})",
+        |s| s.observer_innovation_threshold.as_mut_slice(),
+    ),
+    real(
+        "observer_gain_max",
+        vr::OBSERVER_GAIN_MAX,
+        Units::None,
+        "Largest scale of the observer band's bandwidth under its innovation schedule (>= 1)",
+        |s| one(&mut s.observer_gain_max),
+    ),
+    real(
+        "observer_innovation_time",
+        vr::OBSERVER_INNOVATION_TIME,
+        Units::All("s"),
+        "Low-pass time of the innovation's mean of the observer band's schedule",
+        |s| one(&mut s.observer_innovation_time),
+    ),
     integer(
         "output_delay_steps",
         vr::OUTPUT_DELAY_STEPS,
@@ -992,6 +1019,15 @@ fn fmi3_spec() -> Fmi3Spec {
                 "x3_hat",
                 ["x3_hat_eta1", "x3_hat_eta2", "x3_hat_q"],
                 "Observer estimate x3_hat",
+            ),
+            split(
+                "observer_innovation_threshold",
+                [
+                    "observer_innovation_threshold_eta1",
+                    "observer_innovation_threshold_eta2",
+                    "observer_innovation_threshold_q",
+                ],
+                "Observer innovation threshold",
             ),
             split(
                 "sigma",

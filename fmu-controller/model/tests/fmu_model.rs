@@ -50,7 +50,19 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
     assert_eq!(by_name("sta_bandwidth"), vr::IK_LEVEL_GAIN - 1);
     assert_eq!(by_name("ik_level_gain"), vr::THRUSTER_EFFECTIVENESS - 1);
     assert_eq!(by_name("thruster_effectiveness[7]"), vr::IK_UNLOAD_GAIN - 1);
-    assert_eq!(by_name("ik_unload_gain"), vr::N_REAL - 1);
+    assert_eq!(
+        by_name("ik_unload_gain"),
+        vr::OBSERVER_INNOVATION_THRESHOLD - 1
+    );
+    assert_eq!(
+        by_name("observer_innovation_threshold[14]"),
+        vr::OBSERVER_GAIN_MAX - 1
+    );
+    assert_eq!(
+        by_name("observer_gain_max"),
+        vr::OBSERVER_INNOVATION_TIME - 1
+    );
+    assert_eq!(by_name("observer_innovation_time"), vr::N_REAL - 1);
     assert_eq!(by_name("control_law"), vr::CONTROL_LAW);
     assert_eq!(by_name("anti_windup"), vr::ANTI_WINDUP);
     assert!(info.variable("observer_substeps").is_none());
