@@ -302,6 +302,54 @@ fn check_n_values<M: Model>(
     ))
 }
 
+/// The opening every getter and setter shares: the guard, the two arrays
+/// (`values` turns the values pointer into a slice, `None` if NULL), every
+/// value reference of type `base`, `nValues` the number of their values;
+/// then `body` with the layout, the value references, the values and their
+/// number.
+#[allow(clippy::too_many_arguments)]
+unsafe fn access<M: Model, V>(
+    c: fmi3Instance,
+    f: Func,
+    base: &'static str,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    n_values: usize,
+    values: impl FnOnce() -> Option<V>,
+    body: impl FnOnce(&mut Instance<M>, &Layout, &[u32], V, usize) -> Outcome,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(
+            c,
+            f,
+            format_args!("nValueReferences={nvr}, nValues={n_values}"),
+            |inst| {
+                let Some(vrs) = slice(vrs, nvr) else {
+                    return Err(null_arg(inst, f, "valueReferences", nvr));
+                };
+                let Some(values) = values() else {
+                    return Err(null_arg(inst, f, "values", n_values));
+                };
+                with_layout(inst, |inst, layout| {
+                    let total = count_values(inst, f, layout, base, vrs)?;
+                    check_n_values(inst, f, total, n_values, nvr)?;
+                    body(inst, layout, vrs, values, total)
+                })
+            },
+        )
+    }
+    .into()
+}
+
+/// The elements of the variables `vrs` in the order of their values: the
+/// variable and the element's index in it.
+fn elements<'a>(layout: &'a Layout, vrs: &'a [u32]) -> impl Iterator<Item = (&'a Var3, usize)> {
+    vrs.iter().flat_map(|&vr| {
+        let var = &layout.vars[vr as usize];
+        (0..var.len()).map(move |e| (var, e))
+    })
+}
+
 /// How a getter reads one element of a variable from the instance.
 type Read<M, T> = fn(&Instance<M>, &Var3, usize) -> T;
 
@@ -318,35 +366,23 @@ unsafe fn get<M: Model, T>(
     read: Read<M, T>,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(
+        access::<M, _>(
             c,
             f,
-            format_args!("nValueReferences={nvr}, nValues={n_values}"),
-            |inst| {
-                let Some(vrs) = slice(vrs, nvr) else {
-                    return Err(null_arg(inst, f, "valueReferences", nvr));
-                };
-                let Some(out) = slice_mut(values, n_values) else {
-                    return Err(null_arg(inst, f, "values", n_values));
-                };
-                with_layout(inst, |inst, layout| {
-                    let total = count_values(inst, f, layout, base, vrs)?;
-                    check_n_values(inst, f, total, n_values, nvr)?;
-                    inst.refresh(f)?;
-                    let mut k = 0;
-                    for &vr in vrs {
-                        let var = &layout.vars[vr as usize];
-                        for e in 0..var.len() {
-                            out[k] = read(inst, var, e);
-                            k += 1;
-                        }
-                    }
-                    Ok(fmi2Status::fmi2OK)
-                })
+            base,
+            vrs,
+            nvr,
+            n_values,
+            || slice_mut(values, n_values),
+            |inst, layout, vrs, out, _| {
+                inst.refresh(f)?;
+                for (k, (var, e)) in elements(layout, vrs).enumerate() {
+                    out[k] = read(inst, var, e);
+                }
+                Ok(fmi2Status::fmi2OK)
             },
         )
     }
-    .into()
 }
 
 fn read_float64<M: Model>(inst: &Instance<M>, var: &Var3, e: usize) -> f64 {
@@ -458,27 +494,20 @@ pub unsafe fn no_such_type<M: Model>(
             States::READABLE
         },
     );
+    // No variable has type `base`: a value reference is an error, and the
+    // number of values of none is 0.
     unsafe {
-        guard::<M>(
+        access::<M, _>(
             c,
             f,
-            format_args!("nValueReferences={nvr}, nValues={n_values}"),
-            |inst| {
-                let Some(vrs) = slice(vrs, nvr) else {
-                    return Err(null_arg(inst, f, "valueReferences", nvr));
-                };
-                if slice(values.cast::<u8>(), n_values).is_none() {
-                    return Err(null_arg(inst, f, "values", n_values));
-                }
-                with_layout(inst, |inst, layout| {
-                    count_values(inst, f, layout, base, vrs)?;
-                    check_n_values(inst, f, 0, n_values, nvr)?;
-                    Ok(fmi2Status::fmi2OK)
-                })
-            },
+            base,
+            vrs,
+            nvr,
+            n_values,
+            || slice(values.cast::<u8>(), n_values),
+            |_, _, _, _, _| Ok(fmi2Status::fmi2OK),
         )
     }
-    .into()
 }
 
 /// The message of a variable that cannot be set in the current state.
@@ -518,64 +547,52 @@ unsafe fn set<M: Model, T: Copy + std::fmt::Debug>(
     write: Write<M, T>,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(
+        access::<M, _>(
             c,
             f,
-            format_args!("nValueReferences={nvr}, nValues={n_values}"),
-            |inst| {
-                let Some(vrs) = slice(vrs, nvr) else {
-                    return Err(null_arg(inst, f, "valueReferences", nvr));
-                };
-                let Some(values) = slice(values, n_values) else {
-                    return Err(null_arg(inst, f, "values", n_values));
-                };
-                with_layout(inst, |inst, layout| {
-                    let total = count_values(inst, f, layout, base, vrs)?;
-                    check_n_values(inst, f, total, n_values, nvr)?;
-                    let mut k = 0;
-                    for &vr in vrs {
-                        let var = &layout.vars[vr as usize];
-                        let Some(row) = var.first(inst.info) else {
-                            return Err(not_settable(
-                                inst,
+            base,
+            vrs,
+            nvr,
+            n_values,
+            || slice(values, n_values),
+            |inst, layout, vrs, values, total| {
+                let mut k = 0;
+                for &vr in vrs {
+                    let var = &layout.vars[vr as usize];
+                    let Some(row) = var.first(inst.info) else {
+                        return Err(not_settable(
+                            inst,
+                            f,
+                            var,
+                            "the independent variable (time) can never be set",
+                        ));
+                    };
+                    if let Err(rule) = settable_in(row, inst.run.state) {
+                        return Err(not_settable(inst, f, var, rule));
+                    }
+                    for e in 0..var.len() {
+                        let v = values[k];
+                        k += 1;
+                        let element = &inst.info.variables[var.rows[e]];
+                        if let Err(range) = check(element, v) {
+                            return Err(inst.error(
                                 f,
-                                var,
-                                "the independent variable (time) can never be set",
+                                format_args!(
+                                    "value {v:?} for `{}` (vr {vr}) is outside its range {range}; nothing was set",
+                                    var.element_name(e)
+                                ),
                             ));
-                        };
-                        if let Err(rule) = settable_in(row, inst.run.state) {
-                            return Err(not_settable(inst, f, var, rule));
-                        }
-                        for e in 0..var.len() {
-                            let v = values[k];
-                            k += 1;
-                            let element = &inst.info.variables[var.rows[e]];
-                            if let Err(range) = check(element, v) {
-                                return Err(inst.error(
-                                    f,
-                                    format_args!(
-                                        "value {v:?} for `{}` (vr {vr}) is outside its range {range}; nothing was set",
-                                        var.element_name(e)
-                                    ),
-                                ));
-                            }
                         }
                     }
-                    let mut k = 0;
-                    for &vr in vrs {
-                        let var = &layout.vars[vr as usize];
-                        for e in 0..var.len() {
-                            write(inst, var, e, values[k]);
-                            k += 1;
-                        }
-                    }
-                    inst.run.dirty |= total > 0;
-                    Ok(fmi2Status::fmi2OK)
-                })
+                }
+                for (k, (var, e)) in elements(layout, vrs).enumerate() {
+                    write(inst, var, e, values[k]);
+                }
+                inst.run.dirty |= total > 0;
+                Ok(fmi2Status::fmi2OK)
             },
         )
     }
-    .into()
 }
 
 fn check_float64(var: &crate::model::Variable, v: f64) -> Result<(), String> {
