@@ -18,6 +18,7 @@
 
 pub mod budget;
 pub mod ffi;
+pub mod fmi3;
 pub mod fmus;
 pub mod inst;
 pub mod logging;

@@ -174,10 +174,10 @@ impl ModelDescription {
     }
 }
 
-type Attrs = BTreeMap<String, String>;
+pub(crate) type Attrs = BTreeMap<String, String>;
 
 /// The attributes of a start tag, unescaped.
-fn attributes(e: &BytesStart<'_>) -> Result<Attrs, String> {
+pub(crate) fn attributes(e: &BytesStart<'_>) -> Result<Attrs, String> {
     let mut attrs = BTreeMap::new();
     for a in e.attributes() {
         let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
