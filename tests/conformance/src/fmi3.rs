@@ -16,7 +16,6 @@
 
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::PathBuf;
-use std::process::Command;
 use std::ptr::{null, null_mut};
 use std::sync::{Mutex, OnceLock};
 
@@ -24,7 +23,7 @@ use libloading::Library;
 use quick_xml::Reader;
 use quick_xml::events::Event;
 
-use crate::fmus::{target_dir, workspace_root};
+use crate::fmus::{lib_dir, library_and_description};
 use crate::md::attributes;
 
 pub type Instance3 = *mut c_void;
@@ -272,39 +271,14 @@ pub const FMU3_CRATES: [(&str, &str); 2] = [
 ];
 
 fn load() -> Result<Vec<Fmu3>, String> {
-    let lib_dir = match std::env::var_os("AIAUV_CONFORMANCE_LIB_DIR") {
-        Some(dir) => workspace_root().join(dir),
-        None => {
-            if std::env::var_os("AIAUV_CONFORMANCE_NO_BUILD").is_none() {
-                let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-                let mut cmd = Command::new(cargo);
-                cmd.current_dir(workspace_root())
-                    .args(["build", "--release", "--quiet"]);
-                for (package, _) in FMU3_CRATES {
-                    cmd.args(["-p", package]);
-                }
-                let status = cmd.status().map_err(|e| format!("{cmd:?}: {e}"))?;
-                if !status.success() {
-                    return Err(format!("{cmd:?} failed ({status})"));
-                }
-            }
-            target_dir().join("release")
-        }
-    };
+    let lib_dir = lib_dir(&FMU3_CRATES.map(|(package, _)| package))?;
     let mut out = Vec::new();
     for (package, id) in FMU3_CRATES {
-        let so = lib_dir.join(format!("lib{id}_fmi3.so"));
-        if !so.is_file() {
-            return Err(format!(
-                "{} is missing: run `cargo build --release -p {package}`",
-                so.display()
-            ));
-        }
-        let xml_path = workspace_root()
-            .join("modelDescription/3.0")
-            .join(format!("{id}.xml"));
-        let xml = std::fs::read_to_string(&xml_path)
-            .map_err(|e| format!("{}: {e}", xml_path.display()))?;
+        let (so, xml_path, xml) = library_and_description(
+            lib_dir.join(format!("lib{id}_fmi3.so")),
+            &format!("cargo build --release -p {package}"),
+            &format!("modelDescription/3.0/{id}.xml"),
+        )?;
         let md = Md3::parse(&xml).map_err(|e| format!("{}: {e}", xml_path.display()))?;
         let api = Api3::load(&so)?;
         out.push(Fmu3 { id, so, md, api });

@@ -42,7 +42,7 @@ pub fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
-pub(crate) fn target_dir() -> PathBuf {
+fn target_dir() -> PathBuf {
     match std::env::var_os("CARGO_TARGET_DIR") {
         Some(d) if Path::new(&d).is_absolute() => PathBuf::from(d),
         Some(d) => workspace_root().join(d),
@@ -50,47 +50,57 @@ pub(crate) fn target_dir() -> PathBuf {
     }
 }
 
-fn build() -> Result<(), String> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let mut cmd = Command::new(cargo);
-    cmd.current_dir(workspace_root())
-        .args(["build", "--release", "--quiet"]);
-    for (package, _) in FMU_CRATES {
-        cmd.args(["-p", package]);
+/// The folder of the libraries under test: `AIAUV_CONFORMANCE_LIB_DIR`, or
+/// target/release after `cargo build --release -p <packages>` (unless
+/// `AIAUV_CONFORMANCE_NO_BUILD` is set).
+pub(crate) fn lib_dir(packages: &[&str]) -> Result<PathBuf, String> {
+    if let Some(dir) = std::env::var_os("AIAUV_CONFORMANCE_LIB_DIR") {
+        return Ok(workspace_root().join(dir));
     }
-    let status = cmd
-        .status()
-        .map_err(|e| format!("cannot run {cmd:?}: {e}"))?;
-    if !status.success() {
-        return Err(format!("{cmd:?} failed ({status})"));
+    if std::env::var_os("AIAUV_CONFORMANCE_NO_BUILD").is_none() {
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let mut cmd = Command::new(cargo);
+        cmd.current_dir(workspace_root())
+            .args(["build", "--release", "--quiet"]);
+        for package in packages {
+            cmd.args(["-p", package]);
+        }
+        let status = cmd
+            .status()
+            .map_err(|e| format!("cannot run {cmd:?}: {e}"))?;
+        if !status.success() {
+            return Err(format!("{cmd:?} failed ({status})"));
+        }
     }
-    Ok(())
+    Ok(target_dir().join("release"))
+}
+
+/// The library `so` (an error that says to run `cargo <build>` if it is
+/// missing) and the text of the modelDescription `xml` (relative to the
+/// workspace root) with its path.
+pub(crate) fn library_and_description(
+    so: PathBuf,
+    build: &str,
+    xml: &str,
+) -> Result<(PathBuf, PathBuf, String), String> {
+    if !so.is_file() {
+        return Err(format!("{} is missing: run `{build}`", so.display()));
+    }
+    let xml_path = workspace_root().join(xml);
+    let text =
+        std::fs::read_to_string(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    Ok((so, xml_path, text))
 }
 
 fn load() -> Result<Vec<Fmu>, String> {
-    let lib_dir = match std::env::var_os("AIAUV_CONFORMANCE_LIB_DIR") {
-        Some(dir) => workspace_root().join(dir),
-        None => {
-            if std::env::var_os("AIAUV_CONFORMANCE_NO_BUILD").is_none() {
-                build()?;
-            }
-            target_dir().join("release")
-        }
-    };
+    let lib_dir = lib_dir(&FMU_CRATES.map(|(package, _)| package))?;
     let mut out = Vec::new();
     for (_, id) in FMU_CRATES {
-        let so = lib_dir.join(format!("lib{id}.so"));
-        if !so.is_file() {
-            return Err(format!(
-                "{} is missing: run `cargo build --release -p fmu-plant -p fmu-controller` (or `cargo xtask package-fmu`)",
-                so.display()
-            ));
-        }
-        let xml_path = workspace_root()
-            .join("modelDescription")
-            .join(format!("{id}.xml"));
-        let xml = std::fs::read_to_string(&xml_path)
-            .map_err(|e| format!("{}: {e}", xml_path.display()))?;
+        let (so, xml_path, xml) = library_and_description(
+            lib_dir.join(format!("lib{id}.so")),
+            "cargo build --release -p fmu-plant -p fmu-controller` (or `cargo xtask package-fmu",
+            &format!("modelDescription/{id}.xml"),
+        )?;
         let md =
             ModelDescription::parse(&xml).map_err(|e| format!("{}: {e}", xml_path.display()))?;
         if md.model_identifier != id {
