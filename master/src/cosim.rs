@@ -169,6 +169,12 @@ pub struct RunOptions {
     pub print_warnings: bool,
     /// Keep the wall time of every doStep ([`Timing::latencies`]).
     pub record_latencies: bool,
+    /// Run the FMI 3.0 FMUs (`3.0/<file>` beside the system file, as `cargo
+    /// xtask package-fmu` writes them) instead of the FMUs the system file
+    /// names; the connections, parameters and outputs stay the .ssd's (FMI
+    /// 2.0 names, mapped onto the FMI 3.0 arrays, see [`crate::fmu`]). An
+    /// FMI 3.0 archive named by the system file itself runs as 3.0 either way.
+    pub fmi3: bool,
 }
 
 /// The master's stepping order.
@@ -197,6 +203,7 @@ impl RunOptions {
             ee_offset: None,
             print_warnings: true,
             record_latencies: false,
+            fmi3: false,
         }
     }
 }
@@ -362,6 +369,17 @@ pub fn source_guid(model_identifier: &str) -> Option<String> {
     fmi2_export::guid::guid(info).ok()
 }
 
+/// instantiationToken the current sources give to one of the project's FMI
+/// 3.0 FMUs.
+pub fn source_token(model_identifier: &str) -> Option<String> {
+    let info = match model_identifier {
+        PLANT_ID => aiauv_plant_model::PlantModel::info(),
+        CONTROLLER_ID => aiauv_controller_model::ControllerModel::info(),
+        _ => return None,
+    };
+    fmi2_export::fmi3::xml::instantiation_token(info).ok()
+}
+
 /// Checks a step size against the run's span; returns the number of steps.
 pub fn steps_for(start: f64, stop: f64, h: f64) -> Result<u64, MasterError> {
     if !(h.is_finite() && h > 0.0) {
@@ -440,8 +458,12 @@ fn load_fmus(
     for c in &sys.components {
         let (label, bytes) = &files.fmus[&c.source];
         let fmu = Fmu::load(&c.name, label, bytes)?;
+        let expected = match fmu.fmi_version {
+            3 => source_token(&fmu.model_identifier),
+            _ => source_guid(&fmu.model_identifier),
+        };
         if check_fresh
-            && let Some(expected) = source_guid(&fmu.model_identifier)
+            && let Some(expected) = expected
             && expected != fmu.guid
         {
             return Err(MasterError::StaleFmu {
@@ -694,7 +716,10 @@ struct Setup {
 
 /// Reads the files, loads the FMUs and resolves every name.
 fn set_up(opts: &RunOptions) -> Result<Setup, MasterError> {
-    let (sys, files) = read_system_files(&opts.system)?;
+    let (sys, mut files) = read_system_files(&opts.system)?;
+    if opts.fmi3 {
+        files.use_fmi3_beside(&opts.system)?;
+    }
     let span = Span::of(&sys, opts, &files.ssd_label)?;
     let fmus = load_fmus(&sys, &files, opts.check_fresh)?;
     let transfers = wiring::transfers(&sys, &fmus)?;

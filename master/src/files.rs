@@ -17,6 +17,26 @@ pub struct SystemFiles {
     pub fmus: HashMap<String, (String, Vec<u8>)>,
 }
 
+impl SystemFiles {
+    /// Replaces every FMU by the FMI 3.0 archive of the same name in `3.0/`
+    /// beside the system file `system` (target/fmu/3.0/aiauv_plant.fmu).
+    pub fn use_fmi3_beside(&mut self, system: &Path) -> Result<(), MasterError> {
+        let dir = system.parent().unwrap_or(Path::new(".")).join("3.0");
+        for (label, bytes) in self.fmus.values_mut() {
+            let p = dir.join(&*label);
+            if !p.is_file() {
+                return Err(MasterError::Missing {
+                    path: p,
+                    what: format!("the FMI 3.0 build of {label} (--fmi 3)"),
+                });
+            }
+            *bytes = std::fs::read(&p).map_err(io_err(&p))?;
+            *label = format!("3.0/{label}");
+        }
+        Ok(())
+    }
+}
+
 fn io_err(path: &Path) -> impl Fn(std::io::Error) -> MasterError + '_ {
     move |error| MasterError::Io {
         path: path.to_path_buf(),

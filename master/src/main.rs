@@ -19,7 +19,7 @@ use aiauv_master::viewer::{ViewerRecord, view, write_viewer};
 use aiauv_system::layout::{fmu_dir, workspace_root};
 use aiauv_system::{self as system, ParamValue, SSP_FILE};
 
-/// The project's fixed-step FMI 2.0 co-simulation master for the AIAUV
+/// The project's fixed-step FMI 2.0 and 3.0 co-simulation master for the AIAUV
 /// tracking system (plant and super-twisting controller FMUs).
 #[derive(Parser)]
 #[command(name = "aiauv-master", version, arg_required_else_help = true)]
@@ -113,6 +113,11 @@ struct RunArgs {
     /// Run FMUs whose GUID differs from the sources' (not recommended).
     #[arg(long)]
     no_fresh_check: bool,
+    /// FMI version of the FMUs to run: 3 runs the FMI 3.0 builds in 3.0/
+    /// beside the system file (target/fmu/3.0/*.fmu) through the same
+    /// connections. An FMI 3.0 FMU the system file names runs as 3.0 anyway.
+    #[arg(long, value_name = "VERSION", default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    fmi: u8,
 }
 
 #[derive(Args)]
@@ -375,6 +380,7 @@ impl RunArgs {
         o.check_fresh = !self.no_fresh_check;
         o.ordering = self.ordering;
         o.fmu_logging = self.fmu_logging;
+        o.fmi3 = self.fmi == 3;
         Ok((o, self.settle))
     }
 }

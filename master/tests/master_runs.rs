@@ -957,3 +957,60 @@ fn a_navigation_grade_sensor_is_held_with_the_real_sensor_settings() {
         }
     }
 }
+
+/// The paper's scenario (the default .ssp: its start values, connections and
+/// outputs) through the FMI 3.0 pair, whose arrays the master maps onto the
+/// .ssd's FMI 2.0 names, gives the CSV of the FMI 2.0 pair byte for byte
+/// (every step written), in both orderings. 2 s (2000 steps) keeps it short.
+#[test]
+fn the_fmi3_pair_gives_the_csv_of_the_fmi2_pair_bit_for_bit_in_both_orderings() {
+    common::fmi3_dir();
+    let dir = common::temp_dir("fmi3-csv");
+    for ordering in [
+        aiauv_master::cosim::Ordering::GaussSeidel,
+        aiauv_master::cosim::Ordering::Jacobi,
+    ] {
+        let mut csv = Vec::new();
+        for fmi3 in [false, true] {
+            let mut o = opts(2.0);
+            o.ordering = ordering;
+            o.fmi3 = fmi3;
+            let out = run(&o).unwrap_or_else(|e| panic!("{ordering:?}, fmi3 {fmi3}: {e}"));
+            assert!(
+                out.failure.is_none(),
+                "{ordering:?}, fmi3 {fmi3}: {:?}",
+                out.failure
+            );
+            assert_eq!(out.steps_done, 2000);
+            let path = dir.join(format!("{ordering:?}-{fmi3}.csv"));
+            aiauv_master::report::write_csv(&out, &path, 1).unwrap();
+            csv.push(std::fs::read(&path).unwrap());
+        }
+        assert!(
+            csv[0].len() > 100_000,
+            "{ordering:?}: {} bytes",
+            csv[0].len()
+        );
+        assert!(
+            csv[0] == csv[1],
+            "{ordering:?}: the FMI 3.0 pair's CSV differs from the FMI 2.0 pair's"
+        );
+    }
+}
+
+#[test]
+fn fmi3_without_the_3_0_files_says_where_they_belong() {
+    let d = common::temp_dir("no-fmi3");
+    common::package_into(&d);
+    let mut o = RunOptions::new(d.join(aiauv_system::SSP_FILE));
+    o.stop = Some(0.01);
+    o.fmi3 = true;
+    let Err(e) = run(&o) else {
+        panic!("ran without the 3.0 files")
+    };
+    let e = message(&e);
+    assert!(
+        e.contains("3.0/aiauv_") && e.contains("FMI 3.0 build"),
+        "{e}"
+    );
+}

@@ -23,8 +23,9 @@ pub fn fmu_infos() -> [(&'static str, &'static ModelInfo); 2] {
     ]
 }
 
-/// The release shared library `lib<id>.so` of an FMU, built once per test
-/// process by `cargo build --release -p fmu-plant -p fmu-controller` (cargo
+/// The release shared library `lib<id>.so` of an FMU (`lib<id>_fmi3.so`: its
+/// FMI 3.0 build), built once per test process by `cargo build --release -p
+/// fmu-plant -p fmu-controller` and their `-fmi3` packages (cargo
 /// decides from the sources, so a test never runs a stale library). This is
 /// the native build; `cargo xtask package-fmu` links the same sources for
 /// glibc 2.17 into target/x86_64-unknown-linux-gnu/release, a separate
@@ -43,6 +44,10 @@ pub fn shared_library(id: &str) -> PathBuf {
                 "fmu-plant",
                 "-p",
                 "fmu-controller",
+                "-p",
+                "fmu-plant-fmi3",
+                "-p",
+                "fmu-controller-fmi3",
             ])
             .status()
             .expect("cargo runs");
@@ -60,6 +65,26 @@ pub fn shared_library(id: &str) -> PathBuf {
 
 /// Writes `<dir>/<id>.fmu` from a modelDescription text and a shared library.
 pub fn write_fmu(dir: &Path, id: &str, model_description: &str, so: &Path) {
+    write_fmu_with(dir, id, model_description, so, "linux64");
+}
+
+/// The FMI 3.0 FMUs, as `cargo xtask package-fmu` writes them, in `3.0/`
+/// of [`fmu_dir`] (where `RunOptions::fmi3` looks for them).
+pub fn fmi3_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = fmu_dir().join("3.0");
+        std::fs::create_dir_all(&d).unwrap();
+        for (id, info) in fmu_infos() {
+            let xml = fmi2_export::fmi3::xml::model_description(info).expect("model description");
+            let so = shared_library(&format!("{id}_fmi3"));
+            write_fmu_with(&d, id, &xml, &so, "x86_64-linux");
+        }
+        d
+    })
+}
+
+fn write_fmu_with(dir: &Path, id: &str, model_description: &str, so: &Path, platform: &str) {
     use zip::write::SimpleFileOptions;
     let f = std::fs::File::create(dir.join(format!("{id}.fmu"))).unwrap();
     let mut zip = zip::ZipWriter::new(f);
@@ -67,7 +92,7 @@ pub fn write_fmu(dir: &Path, id: &str, model_description: &str, so: &Path) {
     zip.start_file("modelDescription.xml", o).unwrap();
     zip.write_all(model_description.as_bytes()).unwrap();
     zip.start_file(
-        format!("binaries/linux64/{id}.so"),
+        format!("binaries/{platform}/{id}.so"),
         o.unix_permissions(0o755),
     )
     .unwrap();
