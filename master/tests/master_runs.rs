@@ -914,32 +914,10 @@ fn at_rest(out: &aiauv_master::cosim::RunOutcome, stop: f64) -> AtRest {
 /// settled, or more than 0.1 m off).
 #[test]
 fn a_navigation_grade_sensor_is_held_with_the_real_sensor_settings() {
-    use aiauv_master::cosim::{NamedPreset, Ordering};
-    let stop = 60.0;
-    let preset = |n: &str| NamedPreset::from_name(n).expect("a preset").overrides();
+    use aiauv_master::cosim::Ordering;
     for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
         for controller in ["real-sensors", "real-robot"] {
-            let mut o = RunOptions::new(common::sensed_ssp());
-            o.stop = Some(stop);
-            o.ordering = ordering;
-            o.overrides = preset("navigation-grade");
-            o.overrides.extend(preset(controller));
-            let out = run(&o).expect("starts");
-            assert!(out.failure.is_none(), "{:?}", out.failure);
-            let r = at_rest(&out, stop);
-            let name = format!("{ordering:?}, {controller}");
-            eprintln!(
-                "{name}: t_s {:?}, last 10 s max {:.2} mm {:.2} mrad, RMS {:.2} mm {:.2} mrad, \
-                 p-p {:.2} N, {:.1} N/s, {} steps at the limit",
-                r.t_s,
-                r.max.0 * 1e3,
-                r.max.1 * 1e3,
-                r.rms.0 * 1e3,
-                r.rms.1 * 1e3,
-                r.p2p,
-                r.tv_per_s,
-                r.saturated_steps
-            );
+            let (name, r) = sensed_at_rest(ordering, &["navigation-grade", controller]);
             if controller == "real-sensors" {
                 assert!(r.t_s.is_some_and(|t| t < 30.0), "{name}: {:?}", r.t_s);
                 assert!(r.max.0 < 3e-3 && r.max.1 < 3e-3, "{name}: {:?}", r.max);
@@ -955,6 +933,62 @@ fn a_navigation_grade_sensor_is_held_with_the_real_sensor_settings() {
                 assert!(r.t_s.is_none() || r.max.0 > 0.1, "{name}: held");
             }
         }
+    }
+}
+
+/// The sensed system through the packaged FMUs in the Rust master, 60 s at 1 ms, with the
+/// named presets applied in order, judged at rest on the plant's true pose (printed).
+fn sensed_at_rest(ordering: aiauv_master::cosim::Ordering, presets: &[&str]) -> (String, AtRest) {
+    use aiauv_master::cosim::NamedPreset;
+    let stop = 60.0;
+    let mut o = RunOptions::new(common::sensed_ssp());
+    o.stop = Some(stop);
+    o.ordering = ordering;
+    for p in presets {
+        o.overrides
+            .extend(NamedPreset::from_name(p).expect("a preset").overrides());
+    }
+    let out = run(&o).expect("starts");
+    assert!(out.failure.is_none(), "{:?}", out.failure);
+    let r = at_rest(&out, stop);
+    let name = format!("{ordering:?}, {}", presets.join(" + "));
+    eprintln!(
+        "{name}: t_s {:?}, last 10 s max {:.2} mm {:.2} mrad, RMS {:.2} mm {:.2} mrad, \
+         p-p {:.2} N, {:.1} N/s, {} steps at the limit",
+        r.t_s,
+        r.max.0 * 1e3,
+        r.max.1 * 1e3,
+        r.rms.0 * 1e3,
+        r.rms.1 * 1e3,
+        r.p2p,
+        r.tv_per_s,
+        r.saturated_steps
+    );
+    (name, r)
+}
+
+/// Issue 20's MEMS grade (the plant preset `mems`: 1 cm x y z, 3.5e-3 rad roll and pitch,
+/// 1.7e-2 rad heading, the pose held at 50 Hz, 12-bit joint encoders, 20 ms latency) with
+/// `real-sensors`, through the packaged FMUs, both orderings: a known limit, held here so that
+/// it does not get worse. The issue asks 2 cm, 10 mrad and 5 N peak-to-peak; measured over
+/// the last 10 s of 60 s, Gauss-Seidel / Jacobi: never settled, at most 35.4 / 36.2 mm and
+/// 12.1 / 12.4 mrad, 38.2 / 36.1 N peak-to-peak, 120 N/s, 1 / 3 steps at the limit in the
+/// run. With the innovation schedule on its thresholds alone (no RMS term) the robot was
+/// lost, 2 m off. Asserted: within 5 cm and 20 mrad, 50 N peak-to-peak, 150 N/s, at most
+/// 20 steps at the limit (about 1.4x the measured: a regression, not the issue's bound).
+#[test]
+fn a_mems_grade_sensor_is_not_lost_with_the_real_sensor_settings() {
+    use aiauv_master::cosim::Ordering;
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        let (name, r) = sensed_at_rest(ordering, &["mems", "real-sensors"]);
+        assert!(r.max.0 < 0.05 && r.max.1 < 0.02, "{name}: {:?}", r.max);
+        assert!(
+            r.p2p < 50.0 && r.tv_per_s < 150.0,
+            "{name}: {} N {} N/s",
+            r.p2p,
+            r.tv_per_s
+        );
+        assert!(r.saturated_steps <= 20, "{name}: {}", r.saturated_steps);
     }
 }
 

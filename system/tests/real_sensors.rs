@@ -151,3 +151,88 @@ fn thruster_lag_the_controller_is_not_told_about_or_has_wrong() {
         assert!(p2p <= 1.0, "{name}: {p2p} N");
     }
 }
+
+/// A drifting sensor (first-order Gauss-Markov, 5 mm on x y z and 1 mrad on the angles and
+/// joints, 30 s; no other error): the true end-effector error follows the drift and nothing
+/// else - no chattering, no saturation. The controller holds the end effector of the
+/// configuration it measures: the pose the sensor reports (the plant's kinematics on
+/// `xi_measured`, the controller's belief) stays near the set-point, off only by the part of
+/// the drift faster than the loop (a Gauss-Markov process has increments at every frequency:
+/// above 0.4 rad/s a 30 s, 5 mm one keeps sigma sqrt(2 / (pi 0.4 30)) = 1.2 mm), and the
+/// true pose is off by what the drift moves the end effector. Measured over the last 10 s of
+/// 60 s: belief within 5.27 mm / 5.24 mrad of the set-point, true pose 15.6 mm / 4.81 mrad
+/// off; thrust 9.0 N peak-to-peak, 14.1 N/s total variation summed over the 7 thrusters
+/// (the navigation grade's white noise gives 31 N/s), 0 steps at the limit. Asserted: belief
+/// within 8 mm / 8 mrad, the true position error beyond the belief's, total variation below
+/// 20 N/s, none at the limit.
+#[test]
+fn a_drifting_sensor_moves_the_true_pose_by_the_drift_and_nothing_else() {
+    let robot = aiauv_dynamics::Robot::new(&aiauv_dynamics::Params::default()).unwrap();
+    let links = scalar_links(connections(Measurement::Sensed).iter());
+    let (mut plant, mut controller) = (PlantModel::new(), ControllerModel::new());
+    let mut pv = fmi2_export::instance::start_values(PlantModel::info());
+    let mut cv = fmi2_export::instance::start_values(ControllerModel::info());
+    apply(CONTROLLER, &mut cv, &Preset::RealSensors.parameters());
+    let drift = vr(PLANT, "xi_drift_std[1]");
+    for i in 0..14 {
+        pv.real[drift + i] = if i < 3 { 5e-3 } else { 1e-3 };
+    }
+    pv.real[vr(PLANT, "xi_drift_time")] = 30.0;
+    let mut log = Warnings::default();
+    plant.exit_initialization(&mut pv, &mut log).unwrap();
+    controller.exit_initialization(&mut cv, &mut log).unwrap();
+    let (p_sp, e_sp) = Scenario::default().ee_setpoint();
+    let q_sp = quaternion_from_euler(&Vector3::from(e_sp));
+    let error = |p: Vector3<f64>, q: &nalgebra::UnitQuaternion<f64>| {
+        ((Vector3::from(p_sp) - p).norm(), q_sp.angle_to(q))
+    };
+    let (ee_p, ee_e) = (vr(PLANT, "ee_position[1]"), vr(PLANT, "ee_euler[1]"));
+    let xm = vr(PLANT, "xi_measured[1]");
+    let thr = vr(CONTROLLER, "tau_thr[1]");
+    let thrust_max = cv.real[vr(CONTROLLER, "thrust_max")];
+    let (seconds, mut measured, mut truth) = (60.0, (0.0f64, 0.0f64), (0.0f64, 0.0f64));
+    let (mut lo, mut hi, mut tv, mut prev, mut at_limit) =
+        ([f64::MAX; 7], [f64::MIN; 7], 0.0, None::<[f64; 7]>, 0);
+    for k in 0..(seconds / H).round() as usize {
+        let t = k as f64 * H;
+        exchange(&links, &mut pv, &mut cv, CONTROLLER);
+        controller.do_step(&mut cv, t, H, &mut log).unwrap();
+        exchange(&links, &mut pv, &mut cv, PLANT);
+        plant.do_step(&mut pv, t, H, &mut log).unwrap();
+        let f: [f64; 7] = std::array::from_fn(|j| cv.real[thr + j]);
+        at_limit += usize::from(f.iter().any(|x| x.abs() >= thrust_max));
+        if t + H <= seconds - 10.0 {
+            continue;
+        }
+        let xi = &pv.real[xm..xm + 14];
+        let ee = robot.end_effector_pose(&aiauv_dynamics::Config {
+            eta1: Vector3::new(xi[0], xi[1], xi[2]),
+            orientation: quaternion_from_euler(&Vector3::new(xi[3], xi[4], xi[5])),
+            q: aiauv_dynamics::Joints::from_column_slice(&xi[6..14]),
+        });
+        let m = error(ee.translation.vector, &ee.rotation);
+        let (p, e) = (&pv.real[ee_p..ee_p + 3], &pv.real[ee_e..ee_e + 3]);
+        let e = quaternion_from_euler(&Vector3::new(e[0], e[1], e[2]));
+        let r = error(Vector3::new(p[0], p[1], p[2]), &e);
+        measured = (measured.0.max(m.0), measured.1.max(m.1));
+        truth = (truth.0.max(r.0), truth.1.max(r.1));
+        for j in 0..7 {
+            (lo[j], hi[j]) = (lo[j].min(f[j]), hi[j].max(f[j]));
+        }
+        if let Some(p) = prev {
+            tv += (0..7).map(|j| (f[j] - p[j]).abs()).sum::<f64>() / 10.0;
+        }
+        prev = Some(f);
+    }
+    let p2p = (0..7).map(|j| hi[j] - lo[j]).fold(0.0, f64::max);
+    eprintln!(
+        "measured pose {:.2} mm {:.2} mrad, true {:.2} mm {:.2} mrad, {p2p:.2} N p-p, {tv:.2} N/s, {at_limit} at the limit",
+        measured.0 * 1e3,
+        measured.1 * 1e3,
+        truth.0 * 1e3,
+        truth.1 * 1e3
+    );
+    assert!(measured.0 < 8e-3 && measured.1 < 8e-3, "{measured:?}");
+    assert!(truth.0 > measured.0, "{truth:?} vs {measured:?}");
+    assert!(tv < 20.0 && at_limit == 0, "{tv} N/s, {at_limit}");
+}

@@ -420,10 +420,13 @@ def test_the_shipped_studies_validate(variables):
     # Every shipped study file, the ones a new study adds included.
     shipped = sorted(p.stem for p in (REPO / "studies").glob("*.toml"))
     assert shipped == ["current-off", "disturbances", "envelope", "model-error", "quick", "real-robot",
-                       "real-robot-disturbances"], shipped  # fmt: skip
+                       "real-robot-disturbances", "sensors"], shipped  # fmt: skip
     for name in shipped:
         s = load_study(REPO / "studies" / f"{name}.toml", variables)
         assert s.cases, name
+    sensors = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "sensors.toml", variables).groups}
+    assert sensors == {"paper-and-pd": 16, "real-robot": 8, "real-sensors": 8, "current": 16, "model-error": 4,
+                       "thruster-lag": 4, "drift": 2, "noise-level": 5}, sensors  # fmt: skip
     sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}
     assert sizes == {"axes": 96, "combined": 80}
     assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 400
