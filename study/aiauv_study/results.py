@@ -153,14 +153,14 @@ class Store:
 
 
 def input_row(case) -> dict:
-    """The inputs of a case as columns: stop, step, ordering, start, system, preset (names
+    """The inputs of a case as columns: stop, step, ordering, start, system, fmi, preset (names
     joined by "+", null without one), settle, the timed
     changes (`set_at`: the master's --set-at values separated by spaces, null without
     any), the end-effector offset (ee_dx ... ee_dyaw, null when the scenario's set-point
     is used) and every FMU start value it sets."""
     i = case.inputs
     r = {"stop": i["stop"], "step": i["step"], "ordering": i["ordering"], "start": i["start"],
-         "system": i.get("system", "default"), "preset": "+".join(preset_list(i.get("preset"))) or None,
+         "system": i.get("system", "default"), "fmi": i.get("fmi", 2), "preset": "+".join(preset_list(i.get("preset"))) or None,
          "settle_position": i["settle"][0], "settle_orientation": i["settle"][1],
          "set_at": " ".join(set_at_args(i.get("set_at", []))) or None}  # fmt: skip
     off = i["ee_offset"]
@@ -172,7 +172,7 @@ def input_row(case) -> dict:
 
 def input_columns(study, variables) -> list[tuple[str, pa.DataType]]:
     cols = [("stop", pa.float64()), ("step", pa.float64()), ("ordering", pa.string()), ("start", pa.string()),
-            ("system", pa.string()), ("preset", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64()),
+            ("system", pa.string()), ("fmi", pa.int64()), ("preset", pa.string()), ("settle_position", pa.float64()), ("settle_orientation", pa.float64()),
             ("set_at", pa.string())]  # fmt: skip
     cols += [(f"ee_{a}", pa.float64()) for a in ("dx", "dy", "dz", "droll", "dpitch", "dyaw")]
     names: dict[str, pa.DataType] = {}

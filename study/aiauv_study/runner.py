@@ -39,6 +39,8 @@ def load_assets(master: Path, fmu_dir: Path) -> dict:
     paths = {worker.MASTER: master}
     paths.update({f: fmu_dir / f for f in worker.SSPS.values()})
     paths.update({f: fmu_dir / f for f in COMPONENTS.values()})
+    # The FMI 3.0 builds, in 3.0/ beside the 2.0 ones as the master's --fmi 3 looks for them.
+    paths.update({f"3.0/{f}": fmu_dir / "3.0" / f for f in COMPONENTS.values()})
     missing = [str(p) for p in paths.values() if not p.is_file()]
     if missing:
         raise RunError(f"missing {', '.join(missing)}: run `cargo xtask package-fmu` and "

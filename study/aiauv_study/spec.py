@@ -30,8 +30,8 @@ EE_AXES = ("dx", "dy", "dz", "droll", "dpitch", "dyaw")
 PRESETS = ("real-robot", "noisy-measurements", "real-sensors", "navigation-grade", "mems")
 #: settings that are not FMU variables
 SPECIAL = (
-    ["stop", "step", "ordering", "start", "system", "preset", "settle", "set_at", "ee_offset", "ee.position",
-     "ee.orientation"]
+    ["stop", "step", "ordering", "start", "system", "fmi", "preset", "settle", "set_at", "ee_offset",
+     "ee.position", "ee.orientation"]
     + [f"ee.{a}" for a in EE_AXES]
 )
 STUDY_KEYS = ("name", "description")
@@ -39,7 +39,10 @@ GROUP_KEYS = ("name", "description", "mode", "vary", "cross", "set", "draws", "s
 MODES = ("grid", "each", "zip", "random")
 SPEC_KEYS = ("uniform", "relative", "choice", "ball")
 DEFAULTS = {"stop": 20.0, "step": 0.001, "ordering": "gauss-seidel", "start": "bent",
-            "system": "default", "settle": [0.001, 0.001]}  # fmt: skip
+            "system": "default", "fmi": 2, "settle": [0.001, 0.001]}  # fmt: skip
+#: the FMI versions a case can run: the 2.0 FMUs, or the 3.0 ones (in 3.0/ beside them) through the
+#: same system file (`aiauv-master case --fmi 3`)
+FMI_VERSIONS = (2, 3)
 
 
 class StudyError(Exception):
@@ -64,6 +67,8 @@ class Case:
         i = self.inputs
         a = ["--stop", repr(i["stop"]), "--step", repr(i["step"]), "--ordering", i["ordering"],
              "--settle", f"{i['settle'][0]!r},{i['settle'][1]!r}", "--start", i["start"]]  # fmt: skip
+        if i.get("fmi", 2) != 2:
+            a += ["--fmi", str(i["fmi"])]
         if i["ee_offset"] is not None:
             a += ["--ee-offset", ",".join(repr(float(x)) for x in i["ee_offset"])]
         for p in preset_list(i.get("preset")):
@@ -273,6 +278,10 @@ class Validator:
             if value not in SYSTEMS:
                 bad(" or ".join(f'"{o}"' for o in SYSTEMS))
             return value
+        if key == "fmi":
+            if isinstance(value, bool) or value not in FMI_VERSIONS:
+                bad(" or ".join(str(v) for v in FMI_VERSIONS))
+            return value
         if key == "preset":
             names = [value] if isinstance(value, str) else value
             if not isinstance(names, list) or not names or any(n not in PRESETS for n in names):
@@ -388,7 +397,7 @@ def _settings(inputs_flat: dict) -> dict:
     fmu = {}
     set_at = []
     for k, v in inputs_flat.items():
-        if k in ("stop", "step", "ordering", "start", "system", "preset", "settle"):
+        if k in ("stop", "step", "ordering", "start", "system", "fmi", "preset", "settle"):
             s[k] = v
         elif k == "set_at":
             set_at = v
@@ -409,6 +418,8 @@ def _settings(inputs_flat: dict) -> dict:
     # Only when not the default, so the default system's case ids stay what they were.
     if s["system"] != "default":
         out["system"] = s["system"]
+    if s["fmi"] != 2:
+        out["fmi"] = s["fmi"]
     if "preset" in s:
         out["preset"] = s["preset"]
     if set_at:

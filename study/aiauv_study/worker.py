@@ -45,6 +45,7 @@ def install(assets: dict) -> Path:
         tmp = Path(tempfile.mkdtemp(prefix=f"aiauv-study-{digest}-", dir=root.parent))
         for name, data in assets["files"].items():
             p = tmp / name
+            p.parent.mkdir(parents=True, exist_ok=True)
             p.write_bytes(data)
             if name == MASTER:
                 p.chmod(0o755)

@@ -363,7 +363,36 @@ system = ["default", "sensed", "sensed"]
     assert any(rows[0][k] != rows[2][k] for k in metrics)
 
 
+def test_fmi_3_cases_give_the_fmi_2_results(fmu_dir, master, tmp_path):
+    # fmi = 3 runs the case through the FMI 3.0 FMUs (aiauv-master case --fmi 3, the 3.0 archives
+    # shipped to the workers in 3.0/): the same maths, so every metric equals the 2.0 run's, on
+    # the default and the sensed system (with noise, seeded), with a preset; the column says which.
+    study = tmp_path / "fmi.toml"
+    study.write_text("""[study]
+stop = 1.0
+
+[[group]]
+name = "versions"
+mode = "zip"
+[group.vary]
+fmi = [2, 3, 2, 3]
+system = ["default", "default", "sensed", "sensed"]
+preset = ["real-robot", "real-robot", "navigation-grade", "navigation-grade"]
+""")
+    s = run_study(study, workers=1, out=tmp_path / "out", master=master, fmu_dir=fmu_dir, dashboard=False,
+                  progress=False)  # fmt: skip
+    assert s["computed"] == 4 and s["failed"] == 0, s
+    rows = {r["index"]: r for r in pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()}
+    assert [rows[i]["fmi"] for i in range(4)] == [2, 3, 2, 3]
+    metrics = [k for k in rows[0] if k.startswith(("rms_", "max_", "ee_final")) and isinstance(rows[0][k], float)]
+    assert metrics, sorted(rows[0])
+    for a, b in [(0, 1), (2, 3)]:
+        assert all(rows[a][k] == rows[b][k] for k in metrics), [(k, rows[a][k], rows[b][k]) for k in metrics]
+    assert any(rows[0][k] != rows[2][k] for k in metrics)
+
+
 BAD = [
+    ("bad fmi version", '[group.set]\nfmi = 4', 7, "expected 2 or 3"),
     ("unknown variable", '[group.vary]\n"plant.added_mass_cx" = [1.0]', 7,
      "aiauv_plant.fmu has no variable 'added_mass_cx' (close: added_mass_ca"),
     ("out of range", '[group.vary]\n"controller.control_law" = [0, 5]', 7,
