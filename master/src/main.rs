@@ -81,12 +81,12 @@ struct RunArgs {
     /// The .ssp or .ssd to run [default: target/fmu/aiauv_tracking.ssp].
     #[arg(long, value_name = "FILE")]
     system: Option<PathBuf>,
-    /// Start from a settings preset: the controller's real-robot or
-    /// noisy-measurements, the plant's sensor grade navigation-grade or mems
-    /// (`aiauv-master presets` lists what each sets); repeatable, applied in
-    /// order (`--preset real-robot --preset noisy-measurements`: the noise
-    /// settings' sta_bandwidth replaces the real robot's). Set before every
-    /// --set, which may change them.
+    /// Start from a settings preset: the controller's real-robot,
+    /// noisy-measurements or real-sensors, the plant's sensor grade
+    /// navigation-grade or mems (`aiauv-master presets` lists what each sets);
+    /// repeatable, applied in order (`--preset navigation-grade --preset
+    /// real-sensors`: a sensor grade and the controller made for it). Set
+    /// before every --set, which may change them.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     preset: Vec<NamedPreset>,
     /// Extra start value, e.g. --set controller.L[1]=8 (repeatable).
