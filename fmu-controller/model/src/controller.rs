@@ -613,6 +613,37 @@ impl Controller {
     /// [`Self::step`] with the forces the plant reports it applied over the
     /// step just ended, used by the observer when the settings say
     /// [`ForceSource::Measured`]. The stages of the module docs, in order.
+    /// The observer over the step with the measurement `xi` held: its
+    /// injections z1, z2 at the end of the step, and the estimate of the lumped F of (12) the law (21)
+    /// cancels: x3_hat, or with the model's terms their acceleration plus
+    /// x3_hat, the part the model does not know.
+    fn observer_stage(
+        &self,
+        st: &mut ControllerState,
+        forces: &ConditionedForces,
+        model: &ModelAt,
+        xi: &Vec14,
+        h: f64,
+    ) -> ((Vec14, Vec14), Vec14) {
+        let mut known_accel = self.known_acceleration(st, forces, model);
+        let a_model = self
+            .stages
+            .model_terms
+            .then(|| self.model_acceleration(&st.observer, model));
+        if let Some(a) = &a_model {
+            known_accel += a;
+        }
+        let z =
+            self.stages
+                .observer
+                .step(&mut st.observer, &mut st.innovation, xi, &known_accel, h);
+        let f_hat = match &a_model {
+            Some(a) => st.observer.x3_hat + a,
+            None => st.observer.x3_hat,
+        };
+        (z, f_hat)
+    }
+
     pub fn step_with(
         &mut self,
         xi: &Vec14,
@@ -648,25 +679,7 @@ impl Controller {
         let thrusters_found_failed = self.health_stage(&mut st, &forces, h);
 
         // 3. Observer over the step, the measurement held.
-        let mut known_accel = self.known_acceleration(&st, &forces, &model);
-        let a_model = self
-            .stages
-            .model_terms
-            .then(|| self.model_acceleration(&st.observer, &model));
-        if let Some(a) = &a_model {
-            known_accel += a;
-        }
-        let z =
-            self.stages
-                .observer
-                .step(&mut st.observer, &mut st.innovation, xi, &known_accel, h);
-        // The estimate of the lumped F of (12) the law (21) cancels: x3_hat,
-        // or with the model's terms their acceleration plus x3_hat, the part
-        // the model does not know.
-        let f_hat = match &a_model {
-            Some(a) => st.observer.x3_hat + a,
-            None => st.observer.x3_hat,
-        };
+        let (z, f_hat) = self.observer_stage(&mut st, &forces, &model, xi, h);
 
         // 4. Reference.
         let (r_now, r, reference_status) = self.reference_stage(&mut st, setpoint, h)?;

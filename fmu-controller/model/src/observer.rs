@@ -239,6 +239,16 @@ pub struct Injections<const N: usize> {
     pub z3: SVector<f64, N>,
 }
 
+impl<const N: usize> Injections<N> {
+    pub fn zeros() -> Self {
+        Self {
+            z1: SVector::zeros(),
+            z2: SVector::zeros(),
+            z3: SVector::zeros(),
+        }
+    }
+}
+
 /// State of the observer: the estimates x1_hat (configuration), x2_hat
 /// (x1's time derivative) and x3_hat (the unknown part F of x2's derivative).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -264,11 +274,7 @@ impl<const N: usize> SlidingModeObserver<N> {
     /// |e|^(2/3) is computed as (|e|^(1/3))^2: one cube root per channel, which
     /// matters because this runs several times per communication step.
     pub fn injections(&self, x1: &SVector<f64, N>, gains: &ObserverGains<N>) -> Injections<N> {
-        let mut z = Injections {
-            z1: SVector::zeros(),
-            z2: SVector::zeros(),
-            z3: SVector::zeros(),
-        };
+        let mut z = Injections::zeros();
         for i in 0..N {
             let e1 = x1[i] - self.x1_hat[i];
             let s = sgn(e1);
@@ -436,14 +442,8 @@ impl<const N: usize> SlidingModeObserver<N> {
                     if let Some(scale) = scale
                         && scale[i] != 1.0
                     {
-                        // The linear step with the gains g l1, g^2 l2, g^3 l3:
-                        // e1' (1 + dt g l1 + dt^2 g^2 l2 + dt^3 g^3 l3) = r.
-                        let gi = scale[i];
-                        let (l1, l2, l3) = gains.band_gains(i);
-                        let (a, b, c) =
-                            (dt * gi * l1, (dt * gi).powi(2) * l2, (dt * gi).powi(3) * l3);
-                        s[i] = r[i] / (1.0 + a + b + c) / d;
-                        g[i] = gi;
+                        g[i] = scale[i];
+                        s[i] = scaled_band_share(gains, i, r[i], dt, g[i]);
                     }
                     band[i] = true;
                     continue;
@@ -474,27 +474,14 @@ impl<const N: usize> SlidingModeObserver<N> {
                 break;
             }
         }
-        let mut z = Injections {
-            z1: SVector::zeros(),
-            z2: SVector::zeros(),
-            z3: SVector::zeros(),
-        };
+        let mut z = Injections::zeros();
         for i in 0..N {
             let (k1, k2, k3) = (gains.k1[i], gains.k2[i], gains.k3[i]);
             if band[i] {
                 // e1' = delta s with s = r / r_band in [-1, 1]; the
                 // injections are k_i delta^((3 - i) / 3) s.
-                let (d, dc) = (gains.band[i], gains.band_cbrt[i]);
-                let (z1, z2, z3) = if g[i] == 1.0 {
-                    (k1 * dc * dc * s[i], k2 * dc * s[i], k3 * s[i])
-                } else {
-                    let gi = g[i];
-                    (
-                        gi * k1 * dc * dc * s[i],
-                        gi * gi * k2 * dc * s[i],
-                        gi * gi * gi * k3 * s[i],
-                    )
-                };
+                let d = gains.band[i];
+                let (z1, z2, z3) = band_injections(gains, i, s[i], g[i]);
                 let x3 = self.x3_hat[i];
                 self.x2_hat[i] += dt * (x3 + known_accel[i] + z2) + 1.5 * dt * dt * z3;
                 self.x3_hat[i] = x3 + dt * z3;
@@ -516,6 +503,43 @@ impl<const N: usize> SlidingModeObserver<N> {
             z.z3[i] = k3 * se;
         }
         z
+    }
+}
+
+/// The band's e1' / delta of channel `i` for the prediction error `r` with
+/// its linear gains scaled to g l1, g^2 l2, g^3 l3 ([`InnovationSchedule`]):
+/// e1' (1 + dt g l1 + dt^2 g^2 l2 + dt^3 g^3 l3) = r.
+fn scaled_band_share<const N: usize>(
+    gains: &ObserverGains<N>,
+    i: usize,
+    r: f64,
+    dt: f64,
+    g: f64,
+) -> f64 {
+    let (l1, l2, l3) = gains.band_gains(i);
+    let (a, b, c) = (dt * g * l1, (dt * g).powi(2) * l2, (dt * g).powi(3) * l3);
+    r / (1.0 + a + b + c) / gains.band[i]
+}
+
+/// The band's injections of channel `i` at e1' = delta s: k_i delta^((3 - i)
+/// / 3) s, each scaled by g^i under the innovation schedule (g = 1: as the
+/// band is, to the bit).
+fn band_injections<const N: usize>(
+    gains: &ObserverGains<N>,
+    i: usize,
+    s: f64,
+    g: f64,
+) -> (f64, f64, f64) {
+    let (k1, k2, k3) = (gains.k1[i], gains.k2[i], gains.k3[i]);
+    let dc = gains.band_cbrt[i];
+    if g == 1.0 {
+        (k1 * dc * dc * s, k2 * dc * s, k3 * s)
+    } else {
+        (
+            g * k1 * dc * dc * s,
+            g * g * k2 * dc * s,
+            g * g * g * k3 * s,
+        )
     }
 }
 
