@@ -516,22 +516,7 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
         error.as_ref(),
         wall,
     );
-    match &a.json {
-        Some(path) => std::fs::write(path, &text).map_err(|error| MasterError::Io {
-            path: path.clone(),
-            error,
-        })?,
-        None => {
-            use std::io::Write as _;
-            let mut out = std::io::stdout().lock();
-            out.write_all(text.as_bytes())
-                .and_then(|()| out.flush())
-                .map_err(|error| MasterError::Io {
-                    path: "<stdout>".into(),
-                    error,
-                })?;
-        }
-    }
+    write_case_json(a.json.as_ref(), &text)?;
     let failure = error
         .as_ref()
         .or(outcome.as_ref().and_then(|o| o.failure.as_ref()));
@@ -542,6 +527,26 @@ fn cmd_case(a: CaseCmd) -> Result<u8, MasterError> {
         }
         None => 0,
     })
+}
+
+/// The case's JSON into `path`, or onto stdout without one.
+fn write_case_json(path: Option<&PathBuf>, text: &str) -> Result<(), MasterError> {
+    match path {
+        Some(path) => std::fs::write(path, text).map_err(|error| MasterError::Io {
+            path: path.clone(),
+            error,
+        }),
+        None => {
+            use std::io::Write as _;
+            let mut out = std::io::stdout().lock();
+            out.write_all(text.as_bytes())
+                .and_then(|()| out.flush())
+                .map_err(|error| MasterError::Io {
+                    path: "<stdout>".into(),
+                    error,
+                })
+        }
+    }
 }
 
 fn cmd_step_study(a: StepStudyCmd) -> Result<(), MasterError> {

@@ -172,6 +172,58 @@ fn array_description(info: &ModelInfo, rows: &[usize], part: Option<&str>) -> St
     }
 }
 
+/// The rows of the table that make one FMI 3.0 variable, from row `i`: the
+/// elements `a[1]`, `a[2]`, ... of an array in order, or the scalar alone.
+fn element_group(rows: &[Variable], i: usize) -> Result<Vec<usize>, String> {
+    let v = &rows[i];
+    match split_name(&v.name) {
+        Some((array, 1)) => {
+            let mut g = vec![i];
+            while let Some(next) = rows.get(i + g.len()) {
+                match split_name(&next.name) {
+                    Some((a, k)) if a == array && k == g.len() + 1 => g.push(i + g.len()),
+                    _ => break,
+                }
+            }
+            Ok(g)
+        }
+        Some((array, k)) => Err(format!(
+            "`{}`: element {k} of `{array}` does not follow `{array}[{}]`",
+            v.name,
+            k - 1
+        )),
+        None => Ok(vec![i]),
+    }
+}
+
+/// An FMI 3.0 array has one unit, type, causality, variability and range:
+/// the rows `part` of the array `name` must share them.
+fn check_one_shape(info: &ModelInfo, name: &str, part: &[usize]) -> Result<(), String> {
+    let first = &info.variables[part[0]];
+    let Some(other) = part
+        .iter()
+        .map(|&r| &info.variables[r])
+        .find(|e| shape(e) != shape(first))
+    else {
+        return Ok(());
+    };
+    let what = if unit_of(other) != unit_of(first) {
+        format!(
+            "mixes units ({} is {:?}, {} is {:?}): name its parts in the model's FMI 3.0 splits",
+            first.name,
+            unit_of(first),
+            other.name,
+            unit_of(other)
+        )
+    } else {
+        format!(
+            "mixes types, causalities, variabilities or ranges ({} and {})",
+            first.name, other.name
+        )
+    };
+    Err(format!("FMI 3.0 array `{name}` {what}"))
+}
+
 /// The layout of `info`: validated (one unit and shape per array, every split
 /// matching its vector, names unique, terminal members existing).
 pub fn layout(info: &ModelInfo) -> Result<Layout, String> {
@@ -190,26 +242,7 @@ pub fn layout(info: &ModelInfo) -> Result<Layout, String> {
     let mut i = 0;
     while i < rows.len() {
         let v = &rows[i];
-        let group: Vec<usize> = match split_name(&v.name) {
-            Some((array, 1)) => {
-                let mut g = vec![i];
-                while let Some(next) = rows.get(i + g.len()) {
-                    match split_name(&next.name) {
-                        Some((a, k)) if a == array && k == g.len() + 1 => g.push(i + g.len()),
-                        _ => break,
-                    }
-                }
-                g
-            }
-            Some((array, k)) => {
-                return Err(format!(
-                    "`{}`: element {k} of `{array}` does not follow `{array}[{}]`",
-                    v.name,
-                    k - 1
-                ));
-            }
-            None => vec![i],
-        };
+        let group = element_group(rows, i)?;
         i += group.len();
         let mut push = |name: String, rows_of: &[usize], description: String, array: bool| {
             let vr = vars.len() as u32;
@@ -249,28 +282,7 @@ pub fn layout(info: &ModelInfo) -> Result<Layout, String> {
         for (name, n, description) in parts {
             let part = &group[at..at + n];
             at += n;
-            let first = &info.variables[part[0]];
-            if let Some(other) = part
-                .iter()
-                .map(|&r| &info.variables[r])
-                .find(|e| shape(e) != shape(first))
-            {
-                let what = if unit_of(other) != unit_of(first) {
-                    format!(
-                        "mixes units ({} is {:?}, {} is {:?}): name its parts in the model's FMI 3.0 splits",
-                        first.name,
-                        unit_of(first),
-                        other.name,
-                        unit_of(other)
-                    )
-                } else {
-                    format!(
-                        "mixes types, causalities, variabilities or ranges ({} and {})",
-                        first.name, other.name
-                    )
-                };
-                return Err(format!("FMI 3.0 array `{name}` {what}"));
-            }
+            check_one_shape(info, &name, part)?;
             let description = array_description(info, part, Some(&description));
             push(name, part, description, true);
         }

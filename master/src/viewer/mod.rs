@@ -292,6 +292,25 @@ pub fn run_files(path: &Path) -> (PathBuf, PathBuf) {
     (csv, dir.join(SETTINGS_FILE))
 }
 
+/// Which of `columns` the page uses: time, xi, xi_d, the thrusts and the
+/// end-effector error.
+fn wanted_columns(columns: &[String]) -> Vec<bool> {
+    let mut wanted = vec![false; columns.len()];
+    wanted[0] = true;
+    for (name, n) in [
+        ("xi", 14),
+        ("xi_d", 14),
+        ("thrust_applied", 7),
+        ("tau_thr", 7),
+        ("ee_error", 6),
+    ] {
+        for c in columns_of(columns, name, n).into_iter().flatten() {
+            wanted[c] = true;
+        }
+    }
+    wanted
+}
+
 /// Reads a run's CSV (as `scenario` writes it: a header of column names,
 /// `time` first, then one row per line) into a [`ViewerRecord`], with the
 /// run's settings if known (None: the plant's defaults, current unknown).
@@ -338,19 +357,7 @@ pub fn read_csv(csv: &Path, settings: Option<RunSettings>) -> Result<ViewerRecor
     if rows == 0 {
         return Err(bad("no rows".into()));
     }
-    let mut wanted = vec![false; columns.len()];
-    wanted[0] = true;
-    for (name, n) in [
-        ("xi", 14),
-        ("xi_d", 14),
-        ("thrust_applied", 7),
-        ("tau_thr", 7),
-        ("ee_error", 6),
-    ] {
-        for c in columns_of(&columns, name, n).into_iter().flatten() {
-            wanted[c] = true;
-        }
-    }
+    let wanted = wanted_columns(&columns);
     let step = if second.is_finite() {
         second - first
     } else {
