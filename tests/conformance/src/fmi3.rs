@@ -172,6 +172,8 @@ pub struct Var3 {
 
 pub struct Md3 {
     pub token: String,
+    /// The token as a C string.
+    pub token_c: CString,
     pub vars: Vec<Var3>,
 }
 
@@ -235,8 +237,10 @@ impl Md3 {
         for v in &mut vars {
             v.size = v.size.max(1);
         }
+        let token: String = token.ok_or("no instantiationToken")?;
         Ok(Md3 {
-            token: token.ok_or("no instantiationToken")?,
+            token_c: CString::new(token.as_str()).map_err(|e| e.to_string())?,
+            token,
             vars,
         })
     }
@@ -333,6 +337,38 @@ unsafe extern "C" fn log_message(
         .push((status, category, message));
 }
 
+/// The arguments of fmi3InstantiateCoSimulation a test varies (the
+/// intermediate-update callback is always NULL).
+pub struct Args3<'a> {
+    pub name: Option<&'a CStr>,
+    pub token: Option<&'a CStr>,
+    pub resource: Option<&'a CStr>,
+    pub visible: bool,
+    pub logging_on: bool,
+    pub event_mode_used: bool,
+    pub early_return_allowed: bool,
+    pub required: Vec<u32>,
+    /// A logMessage callback (else NULL).
+    pub logger: bool,
+}
+
+impl<'a> Args3<'a> {
+    /// A well-behaved master's: this FMU's token, no resources, no flags.
+    pub fn new(fmu: &'a Fmu3, name: &'a CStr) -> Args3<'a> {
+        Args3 {
+            name: Some(name),
+            token: Some(fmu.md.token_c.as_c_str()),
+            resource: None,
+            visible: false,
+            logging_on: false,
+            event_mode_used: false,
+            early_return_allowed: false,
+            required: Vec::new(),
+            logger: true,
+        }
+    }
+}
+
 /// One FMI 3.0 Co-Simulation instance; fmi3FreeInstance on drop.
 pub struct Inst3 {
     pub fmu: &'static Fmu3,
@@ -346,34 +382,48 @@ unsafe impl Send for Inst3 {}
 impl Inst3 {
     /// fmi3InstantiateCoSimulation as a well-behaved master calls it.
     pub fn new(fmu: &'static Fmu3) -> Inst3 {
-        let log = Box::<Log3>::default();
         let name = CString::new("conformance3").unwrap();
-        let token = CString::new(fmu.md.token.as_str()).unwrap();
+        Inst3::with(fmu, &Args3::new(fmu, &name)).unwrap_or_else(|log| {
+            panic!(
+                "{}: fmi3InstantiateCoSimulation returned NULL: {log:?}",
+                fmu.id
+            )
+        })
+    }
+
+    /// fmi3InstantiateCoSimulation with `args`; the messages of a refusal
+    /// (NULL) as the error.
+    pub fn with(fmu: &'static Fmu3, args: &Args3) -> Result<Inst3, Vec<(Status, String, String)>> {
+        let log = Box::<Log3>::default();
         let env = std::ptr::from_ref::<Log3>(&log).cast_mut().cast::<c_void>();
-        // SAFETY: valid strings, callback and environment.
+        let opt = |s: Option<&CStr>| s.map_or(null(), CStr::as_ptr);
+        // SAFETY: strings NUL-terminated or NULL, `required` as long as passed,
+        // the environment outlives the instance.
         let c = unsafe {
             (fmu.api.instantiate)(
-                name.as_ptr(),
-                token.as_ptr(),
-                null(),
-                false,
-                false,
-                false,
-                false,
-                null(),
-                0,
+                opt(args.name),
+                opt(args.token),
+                opt(args.resource),
+                args.visible,
+                args.logging_on,
+                args.event_mode_used,
+                args.early_return_allowed,
+                if args.required.is_empty() {
+                    null()
+                } else {
+                    args.required.as_ptr()
+                },
+                args.required.len(),
                 env,
-                Some(log_message),
+                if args.logger { Some(log_message) } else { None },
                 null(),
             )
         };
-        assert!(
-            !c.is_null(),
-            "{}: fmi3InstantiateCoSimulation returned NULL: {:?}",
-            fmu.id,
-            log.take()
-        );
-        Inst3 { fmu, c, log }
+        if c.is_null() {
+            Err(log.take())
+        } else {
+            Ok(Inst3 { fmu, c, log })
+        }
     }
 
     /// fmi3EnterInitializationMode(start 0, no stop time).
@@ -442,11 +492,16 @@ impl Inst3 {
     /// Sets every Float64 input to a value of step `k` (small, varied), so
     /// that the dynamics and the controller move.
     pub fn drive(&mut self, k: usize) {
+        self.drive_scaled(k, 1.0);
+    }
+
+    /// As [`Inst3::drive`], the values times `scale` (instances differ).
+    pub fn drive_scaled(&mut self, k: usize, scale: f64) {
         let ins = self.fmu.md.float64("input");
         let vrs: Vec<u32> = ins.iter().map(|v| v.vr).collect();
         let n: usize = ins.iter().map(|v| v.size).sum();
         let values: Vec<f64> = (0..n)
-            .map(|i| 0.05 * ((k * 7 + i * 13) % 17) as f64 / 17.0)
+            .map(|i| scale * (0.05 * ((k * 7 + i * 13) % 17) as f64 / 17.0))
             .collect();
         let s = self.set_f64(&vrs, &values);
         assert_eq!(s, OK, "{}: {:?}", self.fmu.id, self.log.take());
@@ -454,9 +509,21 @@ impl Inst3 {
 
     /// `n` steps of `h` from `t0`, driven; the outputs after each.
     pub fn run(&mut self, t0: f64, h: f64, k0: usize, n: usize) -> Vec<Vec<u64>> {
+        self.run_scaled(t0, h, k0, n, 1.0)
+    }
+
+    /// As [`Inst3::run`] with the inputs of [`Inst3::drive_scaled`].
+    pub fn run_scaled(
+        &mut self,
+        t0: f64,
+        h: f64,
+        k0: usize,
+        n: usize,
+        scale: f64,
+    ) -> Vec<Vec<u64>> {
         (0..n)
             .map(|k| {
-                self.drive(k0 + k);
+                self.drive_scaled(k0 + k, scale);
                 let (s, _) = self.step(t0 + k as f64 * h, h);
                 assert_eq!(s, OK, "{}: {:?}", self.fmu.id, self.log.take());
                 self.outputs()
@@ -488,6 +555,22 @@ impl Inst3 {
         let s = unsafe { (self.fmu.api.serialize_fmu_state)(self.c, st, buf.as_mut_ptr(), size) };
         assert_eq!(s, OK, "{}: {:?}", self.fmu.id, self.log.take());
         buf
+    }
+
+    /// fmi3DeserializeFMUState of `bytes` into a new state. The bytes are
+    /// copied into an allocation of exactly their length (NULL if empty), so
+    /// that valgrind flags any read past the end.
+    pub fn deserialize(&mut self, bytes: &[u8]) -> (Status, State3) {
+        let exact: Box<[u8]> = bytes.into();
+        let p = if exact.is_empty() {
+            null()
+        } else {
+            exact.as_ptr()
+        };
+        let mut st = null_mut();
+        // SAFETY: a buffer of exact.len() bytes, a valid out pointer.
+        let s = unsafe { (self.fmu.api.deserialize_fmu_state)(self.c, p, exact.len(), &mut st) };
+        (s, st)
     }
 
     /// Whether an error message that names `function` was logged (and clears the log).

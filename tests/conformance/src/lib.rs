@@ -17,6 +17,7 @@
 //! valgrind.
 
 pub mod budget;
+pub mod corrupt;
 pub mod ffi;
 pub mod fmi3;
 pub mod fmus;

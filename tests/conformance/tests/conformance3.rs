@@ -16,6 +16,8 @@ use std::ptr::{null, null_mut};
 
 use aiauv_conformance::fmi3::*;
 
+mod suite3;
+
 const H: f64 = 1e-3;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -10,12 +10,11 @@
 use std::ptr::null_mut;
 
 use aiauv_conformance::budget;
+use aiauv_conformance::corrupt;
 use aiauv_conformance::ffi::*;
 use aiauv_conformance::fmus::Fmu;
 use aiauv_conformance::inst::{Drive, Instance, assert_same_bits, run};
-use aiauv_conformance::rng::Rng;
 use aiauv_conformance::standard::State;
-use sha2::{Digest, Sha256};
 
 use super::*;
 
@@ -402,25 +401,14 @@ fn sample_bytes(fmu: &'static Fmu) -> Vec<u8> {
 fn truncated_and_extended_serialized_states_are_rejected() {
     each_fmu(|fmu| {
         let bytes = sample_bytes(fmu);
-        // Every truncation length (a stride under valgrind).
-        let stride = budget::count(1, 17);
-        let mut tried = 0;
-        for len in (0..bytes.len()).step_by(stride) {
-            assert_rejected(
-                fmu,
-                &bytes[..len],
-                &format!("truncated to {len} of {}", bytes.len()),
-            );
-            tried += 1;
-        }
-        for extra in [1usize, 7, 64] {
-            let mut longer = bytes.clone();
-            longer.extend(std::iter::repeat_n(0u8, extra));
-            assert_rejected(fmu, &longer, &format!("{extra} trailing bytes"));
+        let cases = corrupt::truncations(&bytes);
+        for (what, b) in &cases {
+            assert_rejected(fmu, b, what);
         }
         eprintln!(
-            "{}: {tried} truncations of a {}-byte state rejected",
+            "{}: {} truncations and extensions of a {}-byte state rejected",
             fmu.id,
+            cases.len(),
             bytes.len()
         );
     });
@@ -430,119 +418,24 @@ fn truncated_and_extended_serialized_states_are_rejected() {
 fn bit_flipped_serialized_states_are_rejected() {
     each_fmu(|fmu| {
         let bytes = sample_bytes(fmu);
-        let mut rng = Rng::new(0xF11F ^ bytes.len() as u64);
-        // One random bit in every byte (a stride under valgrind), then random
-        // multi-bit corruptions anywhere.
-        let stride = budget::count(1, 23);
-        let mut tried = 0;
-        for pos in (0..bytes.len()).step_by(stride) {
-            let mut b = bytes.clone();
-            b[pos] ^= 1 << rng.below(8);
-            assert_rejected(fmu, &b, &format!("bit flip in byte {pos}"));
-            tried += 1;
+        let cases = corrupt::bit_flips(&bytes, budget::count(500, 30));
+        for (what, b) in &cases {
+            assert_rejected(fmu, b, what);
         }
-        for _ in 0..budget::count(500, 30) {
-            let mut b = bytes.clone();
-            for _ in 0..1 + rng.below(8) {
-                let pos = rng.below(b.len());
-                b[pos] ^= (1 + rng.below(255)) as u8;
-            }
-            assert_rejected(fmu, &b, "random corruption");
-            tried += 1;
-        }
-        eprintln!("{}: {tried} corrupted states rejected", fmu.id);
+        eprintln!("{}: {} corrupted states rejected", fmu.id, cases.len());
     });
-}
-
-/// The serialized layout of fmi2-export (fmustate.rs, format version 1):
-/// magic, version, GUID, four counts, four flag bytes, five f64, the values,
-/// the model words, SHA-256. Crafting data with a valid checksum tests the
-/// checks behind it; a master (or an attacker) can compute a SHA-256 too.
-struct Layout {
-    counts: usize,
-    flags: usize,
-    payload_end: usize,
-}
-
-fn layout(bytes: &[u8]) -> Layout {
-    assert_eq!(
-        &bytes[..8],
-        b"FMI2STAT",
-        "serialized layout changed: update this test with fmi2-export/src/fmustate.rs"
-    );
-    assert_eq!(
-        u32::from_le_bytes(bytes[8..12].try_into().unwrap()),
-        1,
-        "format version changed"
-    );
-    let g = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-    let counts = 16 + g;
-    Layout {
-        counts,
-        flags: counts + 16,
-        payload_end: bytes.len() - 32,
-    }
-}
-
-fn reseal(mut b: Vec<u8>) -> Vec<u8> {
-    let end = b.len() - 32;
-    let digest = Sha256::digest(&b[..end]);
-    b[end..].copy_from_slice(&digest);
-    b
 }
 
 #[test]
 fn crafted_serialized_states_with_valid_checksums_are_rejected() {
     each_fmu(|fmu| {
         let bytes = sample_bytes(fmu);
-        let l = layout(&bytes);
         // The untouched data, resealed, is accepted: the crafting is sound.
         let inst = Instance::new(fmu);
-        let (st, s) = inst.deserialize(&reseal(bytes.clone()));
+        let (st, s) = inst.deserialize(&corrupt::reseal(bytes.clone()));
         assert_eq!(st, OK);
         inst.free_state(s);
-        let set_u32 =
-            |b: &mut Vec<u8>, at: usize, v: u32| b[at..at + 4].copy_from_slice(&v.to_le_bytes());
-        let mut cases: Vec<(String, Vec<u8>)> = Vec::new();
-        for (k, name) in ["Real", "Integer", "Boolean", "model-state"]
-            .iter()
-            .enumerate()
-        {
-            for v in [0u32, 1, u32::MAX, u32::MAX / 8] {
-                let mut b = bytes.clone();
-                let at = l.counts + 4 * k;
-                let old = u32::from_le_bytes(b[at..at + 4].try_into().unwrap());
-                if v == old {
-                    continue;
-                }
-                set_u32(&mut b, at, v);
-                cases.push((format!("{name} count {old} -> {v}"), reseal(b)));
-            }
-        }
-        for (k, name) in ["state", "dirty flag", "stopTimeDefined", "fixed-step flag"]
-            .iter()
-            .enumerate()
-        {
-            for v in [2u8, 6, 7, 0xFF] {
-                if k == 0 && v == 2 {
-                    continue; // 2 = stepComplete, a valid state
-                }
-                let mut b = bytes.clone();
-                b[l.flags + k] = v;
-                cases.push((format!("{name} byte {v}"), reseal(b)));
-            }
-        }
-        // A model state one word short (the counts still say the old number
-        // of words, so the length no longer matches), and a wrong GUID.
-        let mut short = bytes.clone();
-        short.drain(l.payload_end - 8..l.payload_end);
-        cases.push(("a model word removed".into(), reseal(short)));
-        let mut guid = bytes.clone();
-        guid[17] ^= 0x01;
-        cases.push(("another GUID".into(), reseal(guid)));
-        let mut version = bytes.clone();
-        set_u32(&mut version, 8, 2);
-        cases.push(("format version 2".into(), reseal(version)));
+        let cases = corrupt::crafted(&bytes);
         for (what, b) in &cases {
             assert_rejected(fmu, b, what);
         }
@@ -555,34 +448,21 @@ fn crafted_serialized_states_with_valid_checksums_are_rejected() {
 #[test]
 fn crafted_non_finite_model_words_never_reach_outputs_with_ok() {
     each_fmu(|fmu| {
-        let bytes = sample_bytes(fmu);
-        let l = layout(&bytes);
-        let n_words =
-            u32::from_le_bytes(bytes[l.counts + 12..l.counts + 16].try_into().unwrap()) as usize;
-        let words_at = l.payload_end - 8 * n_words;
-        let mut lies = Vec::new();
-        for w in 0..n_words {
-            for x in [f64::NAN, f64::INFINITY] {
-                let mut b = bytes.clone();
-                b[words_at + 8 * w..words_at + 8 * w + 8].copy_from_slice(&x.to_le_bytes());
-                let b = reseal(b);
-                let inst = Instance::new(fmu);
-                let (st, s) = inst.deserialize(&b);
-                if st != OK {
-                    continue;
-                }
-                assert_eq!(inst.set_state(s), OK);
-                inst.free_state(s);
-                let (_, t) = inst.last_successful_time();
-                let st = inst.do_step(t, h(fmu));
-                if st == OK {
-                    let (s2, out) = inst.get_reals(&fmu.md.output_vrs());
-                    if s2 == OK && out.iter().any(|y| y.is_nan()) {
-                        lies.push(format!("model word {w} = {x}"));
-                    }
-                }
+        let lies = corrupt::nan_lies(&sample_bytes(fmu), |b| {
+            let inst = Instance::new(fmu);
+            let (st, s) = inst.deserialize(b);
+            if st != OK {
+                return None;
             }
-        }
+            assert_eq!(inst.set_state(s), OK);
+            inst.free_state(s);
+            let (_, t) = inst.last_successful_time();
+            if inst.do_step(t, h(fmu)) != OK {
+                return None;
+            }
+            let (s2, out) = inst.get_reals(&fmu.md.output_vrs());
+            (s2 == OK).then_some(out)
+        });
         assert!(
             lies.is_empty(),
             "{}: a restored state gave NaN outputs with fmi2OK: {lies:?}",
