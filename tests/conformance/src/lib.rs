@@ -21,6 +21,7 @@ pub mod corrupt;
 pub mod ffi;
 pub mod fmi3;
 pub mod fmus;
+pub mod forms;
 pub mod inst;
 pub mod logging;
 pub mod md;

@@ -7,6 +7,7 @@ use std::ptr::{null, null_mut};
 
 use aiauv_conformance::ffi::*;
 use aiauv_conformance::fmus::Fmu;
+use aiauv_conformance::forms;
 use aiauv_conformance::inst::{Drive, Instance, assert_same_bits, resource_uri, run};
 use aiauv_conformance::logging::{Env, Recorder, callbacks};
 use aiauv_conformance::md::BaseType;
@@ -581,30 +582,7 @@ fn instantiate_refuses_wrong_guids_types_and_names_with_a_message() {
     each_fmu(|fmu| {
         let other = super::fmus().iter().find(|f| f.id != fmu.id).unwrap();
         let guid = fmu.md.guid.clone();
-        let wrong_guids: Vec<(String, Option<CString>)> = vec![
-            ("NULL".into(), None),
-            ("empty".into(), Some(CString::new("").unwrap())),
-            (
-                "the other FMU's".into(),
-                Some(CString::new(other.md.guid.as_str()).unwrap()),
-            ),
-            (
-                "upper case".into(),
-                Some(CString::new(guid.to_uppercase()).unwrap()),
-            ),
-            (
-                "without braces".into(),
-                Some(CString::new(guid.trim_matches(|c| c == '{' || c == '}')).unwrap()),
-            ),
-            (
-                "with a trailing space".into(),
-                Some(CString::new(format!("{guid} ")).unwrap()),
-            ),
-            (
-                "one digit off".into(),
-                Some(CString::new(guid.replacen(|c: char| c.is_ascii_digit(), "x", 1)).unwrap()),
-            ),
-        ];
+        let wrong_guids = forms::wrong_identities(&guid, &other.md.guid);
         let good = CString::new(guid.as_str()).unwrap();
         let try_instantiate = |name: Option<&CString>, kind: i32, guid: Option<&CString>| {
             let rec = Recorder::default();
@@ -703,15 +681,7 @@ fn instantiate_refuses_wrong_guids_types_and_names_with_a_message() {
 fn instance_names_and_flags_masters_pass() {
     each_fmu(|fmu| {
         let reference = reference_run(fmu, 3);
-        let long = "n".repeat(10_000);
-        for name in [
-            "",
-            "/tmp/some dir/aiauv_plant.fmu",
-            "C:\\models\\fmu",
-            "100%s %n %d",
-            "ünïcödé",
-            long.as_str(),
-        ] {
+        for name in &forms::instance_names() {
             for logging_on in [false, true] {
                 let inst = Instance::with(fmu, name, Some(&resource_uri()), logging_on);
                 inst.init();
@@ -730,7 +700,7 @@ fn instance_names_and_flags_masters_pass() {
                     .find(|m| m.status == ERROR)
                     .expect("an error message");
                 assert_eq!(
-                    m.instance, name,
+                    &m.instance, name,
                     "{}: instanceName passed to the logger",
                     fmu.id
                 );
@@ -775,46 +745,7 @@ fn instance_names_and_flags_masters_pass() {
 /// simulates exactly as with no location at all.
 #[test]
 fn resource_locations_in_each_form() {
-    let root = aiauv_conformance::fmus::workspace_root();
-    let root = root.display();
-    let forms: Vec<(String, Option<String>)> = vec![
-        ("NULL".into(), None),
-        ("empty".into(), Some(String::new())),
-        ("file:///".into(), Some(format!("file://{root}"))),
-        ("file:////".into(), Some(format!("file:///{root}"))),
-        ("file:/".into(), Some(format!("file:{root}"))),
-        (
-            "file://localhost/".into(),
-            Some(format!("file://localhost{root}")),
-        ),
-        (
-            "trailing slash".into(),
-            Some(format!("file://{root}/resources/")),
-        ),
-        (
-            "percent-encoded".into(),
-            Some("file:///tmp/fmu%20dir/r%C3%A9sources".into()),
-        ),
-        (
-            "bad percent escape".into(),
-            Some("file:///tmp/%zz%2".into()),
-        ),
-        (
-            "Windows drive".into(),
-            Some("file:///C:/Users/me/fmu/resources".into()),
-        ),
-        (
-            "remote host".into(),
-            Some("file://server/share/resources".into()),
-        ),
-        ("http".into(), Some("http://example.org/resources".into())),
-        ("plain path".into(), Some("/tmp/resources".into())),
-        ("relative".into(), Some("resources".into())),
-        (
-            "very long".into(),
-            Some(format!("file:///{}", "d/".repeat(20_000))),
-        ),
-    ];
+    let forms = forms::resource_locations();
     each_fmu(|fmu| {
         let reference = reference_run(fmu, 3);
         for (what, uri) in &forms {

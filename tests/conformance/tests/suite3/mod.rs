@@ -3,3 +3,4 @@
 //! and threads, and a seeded fuzz of call sequences.
 
 mod fmu_state;
+mod instantiate;
