@@ -25,5 +25,6 @@ pub mod forms;
 pub mod inst;
 pub mod logging;
 pub mod md;
+pub mod parallel;
 pub mod rng;
 pub mod standard;

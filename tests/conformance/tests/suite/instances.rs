@@ -4,12 +4,11 @@
 //! threads, and fmi2FreeInstance works in every state without fmi2Terminate
 //! (valgrind checks that it frees everything).
 
-use std::sync::{Arc, Barrier};
-
 use aiauv_conformance::budget;
 use aiauv_conformance::ffi::*;
 use aiauv_conformance::fmus::Fmu;
 use aiauv_conformance::inst::{Drive, Instance, assert_same_bits, run};
+use aiauv_conformance::parallel;
 use aiauv_conformance::standard::State;
 
 use super::*;
@@ -149,52 +148,28 @@ fn instances_driven_from_several_threads_match_their_runs_alone() {
     const PER_THREAD: usize = 4;
     let n = budget::count(100, 10);
     let fmus = super::fmus();
-    let barrier = Arc::new(Barrier::new(THREADS));
-    let handles: Vec<_> = (0..THREADS)
-        .map(|t| {
-            let barrier = barrier.clone();
-            std::thread::spawn(move || {
-                let mine: Vec<(usize, Instance)> = (0..PER_THREAD)
-                    .map(|k| {
-                        let id = t * PER_THREAD + k;
-                        let inst = Instance::new(&fmus[k % fmus.len()]);
-                        inst.init();
-                        (id, inst)
-                    })
-                    .collect();
-                barrier.wait();
-                let mut outs: Vec<Vec<u64>> = vec![Vec::new(); PER_THREAD];
-                for step in 0..n {
-                    for (j, (id, inst)) in mine.iter().enumerate() {
-                        let fmu = inst.fmu;
-                        outs[j].extend(run(
-                            inst,
-                            &Drive::new(fmu),
-                            0.5 + *id as f64 / 16.0,
-                            step,
-                            1,
-                            h(fmu),
-                        ));
-                    }
-                }
-                mine.into_iter()
-                    .map(|(id, inst)| (id, inst.fmu))
-                    .zip(outs)
-                    .collect::<Vec<_>>()
-            })
-        })
-        .collect();
+    let scale = |id: usize| 0.5 + id as f64 / 16.0;
+    let results = parallel::in_threads(
+        THREADS,
+        PER_THREAD,
+        n,
+        |id| {
+            let inst = Instance::new(&fmus[id % fmus.len()]);
+            inst.init();
+            inst
+        },
+        |inst, id, step| run(inst, &Drive::new(inst.fmu), scale(id), step, 1, h(inst.fmu)),
+    );
     let mut checked = 0;
-    for handle in handles {
-        for ((id, fmu), out) in handle.join().expect("a driving thread panicked") {
-            assert_same_bits(
-                fmu,
-                &alone(fmu, 0.5 + id as f64 / 16.0, n),
-                &out,
-                &format!("instance {id} driven from a thread"),
-            );
-            checked += 1;
-        }
+    for (id, inst, out) in results {
+        let fmu = inst.fmu;
+        assert_same_bits(
+            fmu,
+            &alone(fmu, scale(id), n),
+            &out,
+            &format!("instance {id} driven from a thread"),
+        );
+        checked += 1;
     }
     assert_eq!(checked, THREADS * PER_THREAD);
     eprintln!(

@@ -3,4 +3,5 @@
 //! and threads, and a seeded fuzz of call sequences.
 
 mod fmu_state;
+mod instances;
 mod instantiate;
