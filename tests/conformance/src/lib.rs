@@ -22,6 +22,7 @@ pub mod ffi;
 pub mod fmi3;
 pub mod fmus;
 pub mod forms;
+pub mod fuzz;
 pub mod inst;
 pub mod logging;
 pub mod md;

@@ -44,9 +44,16 @@ fn allowed(function: &str) -> &'static [S3] {
         "fmi3EnterInitializationMode" => &[Instantiated],
         "fmi3ExitInitializationMode" => &[InitializationMode],
         "fmi3DoStep" | "fmi3Terminate" => &[StepMode],
-        "fmi3GetFloat64" => &[InitializationMode, StepMode, Terminated],
-        "fmi3SetFloat64" => &[Instantiated, InitializationMode, StepMode],
-        "fmi3Reset" | "fmi3SetDebugLogging" | "fmi3GetFMUState" => &STATES,
+        "fmi3GetFloat64" | "fmi3GetInt32" => &[InitializationMode, StepMode, Terminated],
+        "fmi3SetFloat64" | "fmi3SetInt32" => &[Instantiated, InitializationMode, StepMode],
+        "fmi3Reset"
+        | "fmi3SetDebugLogging"
+        | "fmi3GetFMUState"
+        | "fmi3SetFMUState"
+        | "fmi3FreeFMUState"
+        | "fmi3SerializedFMUStateSize"
+        | "fmi3SerializeFMUState"
+        | "fmi3DeserializeFMUState" => &STATES,
         // Event Mode functions: the FMU never is in Event Mode.
         "fmi3EnterEventMode" | "fmi3EnterStepMode" | "fmi3UpdateDiscreteStates" => &[],
         other => panic!("no rule for {other}"),

@@ -18,32 +18,21 @@
 //! FMU; default 2000, 120 under valgrind). A failure prints the seed, the
 //! sequence number and its last calls, so it replays exactly.
 
-use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
 use aiauv_conformance::budget;
 use aiauv_conformance::ffi::*;
 use aiauv_conformance::fmus::Fmu;
+use aiauv_conformance::fuzz::{
+    self, Saved, Stats, WORK_PARAMETERS, check_call, comm_point, start_time, step_size, stop_time,
+};
 use aiauv_conformance::inst::{Drive, Instance, resource_uri, run};
 use aiauv_conformance::md::BaseType;
 use aiauv_conformance::rng::Rng;
 use aiauv_conformance::standard::{State, allowed};
 
 use super::*;
-
-/// Parameters whose value sets the amount of work per step: a random value
-/// (1e-300 s) would make one fmi2DoStep run for ever. That hang is pinned by
-/// `stepping::absurd_step_sizes_return_in_bounded_time`; the fuzzer leaves
-/// these at their start values so that it can explore everything else.
-const WORK_PARAMETERS: [&str; 1] = ["dt_internal"];
-
-/// An FMU state owned by the sequence, with what the shadow knows of it.
-struct Saved {
-    ptr: FmuState,
-    state: State,
-    time: f64,
-}
 
 struct Serialized {
     bytes: Vec<u8>,
@@ -103,51 +92,29 @@ impl Sequence<'_> {
         (0..n).map(|_| self.vr(base)).collect()
     }
 
-    fn maybe_null<T>(&mut self, p: *const T) -> *const T {
-        if self.rng.chance(0.05) { null() } else { p }
-    }
-
-    fn maybe_null_mut<T>(&mut self, p: *mut T) -> *mut T {
-        if self.rng.chance(0.05) { null_mut() } else { p }
-    }
-
     /// One random call; returns (function, status).
     fn step(&mut self) -> (&'static str, Status) {
         let fmu = self.fmu;
         let a = fmu.api;
         let c = self.inst.c;
-        // Two thirds of the calls follow a master's usual path from the shadow
-        // state (else random calls would leave the instance in `error` most
-        // of the time); the rest are any call at all.
-        let op = if self.rng.chance(0.65) {
-            let path: &[usize] = match self.state {
-                State::Instantiated => &[40, 40, 1, 1, 22],
-                State::InitializationMode => &[3, 3, 7, 41, 22],
-                State::StepComplete => &[42, 42, 42, 41, 41, 43, 7, 22, 24, 25, 27, 5],
-                State::StepFailed => &[7, 22, 6, 27, 5],
-                State::Terminated => &[6, 7, 22],
-                _ => &[6, 6, 22, 7],
-            };
-            *self.rng.pick(path)
-        } else {
-            self.rng.below(32)
-        };
+        let paths: [&[usize]; 6] = [
+            &[40, 40, 1, 1, 22],
+            &[3, 3, 7, 41, 22],
+            &[42, 42, 42, 41, 41, 43, 7, 22, 24, 25, 27, 5],
+            &[7, 22, 6, 27, 5],
+            &[6, 7, 22],
+            &[6, 6, 22, 7],
+        ];
+        let op = fuzz::pick_op(&mut self.rng, self.state, paths, 32);
         // SAFETY (whole match): every pointer is NULL or valid for the length
         // passed, as the standard requires of a master; the FMU must cope with
         // everything else that is random here.
         unsafe {
             match op {
                 0 => {
-                    let start = *self.rng.pick(&[0.0, 0.0, 0.0, 1.0, -1.0, f64::NAN, 1e300]);
+                    let start = start_time(&mut self.rng);
                     let stop_defined = self.rng.chance(0.5);
-                    let stop = *self.rng.pick(&[
-                        start + 1.0,
-                        start + 0.05,
-                        start - 1.0,
-                        f64::NAN,
-                        f64::INFINITY,
-                        start,
-                    ]);
+                    let stop = stop_time(&mut self.rng, start);
                     let s = (a.setup_experiment)(
                         c,
                         self.rng.chance(0.5) as i32,
@@ -191,8 +158,8 @@ impl Sequence<'_> {
                         self.vrs(BaseType::Real)
                     };
                     let mut out = vec![0.0f64; vrs.len()];
-                    let pv = self.maybe_null(vrs.as_ptr());
-                    let po = self.maybe_null_mut(out.as_mut_ptr());
+                    let pv = self.rng.maybe_null(vrs.as_ptr());
+                    let po = self.rng.maybe_null_mut(out.as_mut_ptr());
                     let s = (a.get_real)(c, pv, vrs.len(), po);
                     self.log.push(format!("GetReal({vrs:?})"));
                     if s == OK
@@ -214,8 +181,8 @@ impl Sequence<'_> {
                     let vrs = self.vrs(BaseType::Real);
                     let values: Vec<f64> =
                         (0..vrs.len()).map(|_| self.rng.hostile_real()).collect();
-                    let pv = self.maybe_null(vrs.as_ptr());
-                    let px = self.maybe_null(values.as_ptr());
+                    let pv = self.rng.maybe_null(vrs.as_ptr());
+                    let px = self.rng.maybe_null(values.as_ptr());
                     self.log.push(format!("SetReal({vrs:?}, {values:?})"));
                     ("fmi2SetReal", (a.set_real)(c, pv, vrs.len(), px))
                 }
@@ -359,23 +326,23 @@ impl Sequence<'_> {
                     let f = match self.rng.below(6) {
                         0 => (
                             "fmi2GetStatus",
-                            (a.get_status)(c, kind, self.maybe_null_mut(&mut st)),
+                            (a.get_status)(c, kind, self.rng.maybe_null_mut(&mut st)),
                         ),
                         1 => (
                             "fmi2GetRealStatus",
-                            (a.get_real_status)(c, kind, self.maybe_null_mut(&mut r)),
+                            (a.get_real_status)(c, kind, self.rng.maybe_null_mut(&mut r)),
                         ),
                         2 => (
                             "fmi2GetIntegerStatus",
-                            (a.get_integer_status)(c, kind, self.maybe_null_mut(&mut i)),
+                            (a.get_integer_status)(c, kind, self.rng.maybe_null_mut(&mut i)),
                         ),
                         3 => (
                             "fmi2GetBooleanStatus",
-                            (a.get_boolean_status)(c, kind, self.maybe_null_mut(&mut i)),
+                            (a.get_boolean_status)(c, kind, self.rng.maybe_null_mut(&mut i)),
                         ),
                         4 => (
                             "fmi2GetStringStatus",
-                            (a.get_string_status)(c, kind, self.maybe_null_mut(&mut s)),
+                            (a.get_string_status)(c, kind, self.rng.maybe_null_mut(&mut s)),
                         ),
                         _ => ("fmi2CancelStep", (a.cancel_step)(c)),
                     };
@@ -403,7 +370,7 @@ impl Sequence<'_> {
                     let picked: Vec<FmiString> =
                         (0..k).map(|_| self.rng.pick(&names).as_ptr()).collect();
                     let p = if k > 0 {
-                        self.maybe_null(picked.as_ptr())
+                        self.rng.maybe_null(picked.as_ptr())
                     } else {
                         null()
                     };
@@ -489,33 +456,8 @@ impl Sequence<'_> {
 
     fn do_step(&mut self) -> (&'static str, Status) {
         let h0 = h(self.fmu);
-        let tc = if self.rng.chance(0.85) {
-            self.time
-        } else {
-            *self
-                .rng
-                .pick(&[self.time + h0, self.time - h0, f64::NAN, f64::INFINITY, 0.0])
-        };
-        // Bounded work: at most 50 internal steps (absurd sizes are only
-        // passed when a finite stop time makes the FMU refuse them up front).
-        let mut hs = vec![
-            h0,
-            h0,
-            h0,
-            2.0 * h0,
-            0.5 * h0,
-            0.05 * self.rng.unit(),
-            0.0,
-            -h0,
-            f64::NAN,
-            f64::INFINITY,
-            -f64::INFINITY,
-            5e-324,
-        ];
-        if self.stop.is_some_and(|s| s.is_finite() && s < 10.0) {
-            hs.extend([1e300, f64::MAX]);
-        }
-        let hh = *self.rng.pick(&hs);
+        let tc = comm_point(&mut self.rng, self.time, h0);
+        let hh = step_size(&mut self.rng, h0, self.stop);
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.api.do_step)(self.inst.c, tc, hh, self.rng.chance(0.5) as i32) };
         self.log
@@ -529,59 +471,30 @@ impl Sequence<'_> {
     fn fmu_state_op(&mut self) -> (&'static str, Status) {
         let a = self.fmu.api;
         let c = self.inst.c;
-        // SAFETY: live states only (freed ones are removed from `saved`).
-        unsafe {
-            match self.rng.below(4) {
-                0 => {
-                    // New, or overwrite an existing one.
-                    if !self.saved.is_empty() && self.rng.chance(0.3) {
-                        let k = self.rng.below(self.saved.len());
-                        let mut p = self.saved[k].ptr;
-                        let s = (a.get_fmu_state)(c, &mut p);
-                        if s == OK {
-                            self.saved[k].state = self.state;
-                            self.saved[k].time = self.time;
-                        }
-                        ("fmi2GetFMUstate", s)
-                    } else {
-                        let mut p: FmuState = null_mut();
-                        let s = (a.get_fmu_state)(c, &mut p);
-                        if !p.is_null() {
-                            self.saved.push(Saved {
-                                ptr: p,
-                                state: self.state,
-                                time: self.time,
-                            });
-                        }
-                        ("fmi2GetFMUstate", s)
-                    }
-                }
-                1 | 2 => {
-                    if self.saved.is_empty() || self.rng.chance(0.05) {
-                        return ("fmi2SetFMUstate", (a.set_fmu_state)(c, null_mut()));
-                    }
-                    let k = self.rng.below(self.saved.len());
-                    let s = (a.set_fmu_state)(c, self.saved[k].ptr);
-                    if s == OK && allowed("fmi2SetFMUstate", self.state) {
-                        self.time = self.saved[k].time;
-                        self.restored = Some(self.saved[k].state);
-                    }
-                    ("fmi2SetFMUstate", s)
-                }
-                _ => {
-                    if self.saved.is_empty() {
-                        let mut p: FmuState = null_mut();
-                        return ("fmi2FreeFMUstate", (a.free_fmu_state)(c, &mut p));
-                    }
-                    let k = self.rng.below(self.saved.len());
-                    let mut p = self.saved[k].ptr;
-                    let s = (a.free_fmu_state)(c, &mut p);
-                    if p.is_null() {
-                        self.saved.swap_remove(k);
-                    }
-                    ("fmi2FreeFMUstate", s)
-                }
+        let (saved, rng) = (&mut self.saved, &mut self.rng);
+        // SAFETY (each call): live states only (freed ones are removed from
+        // `saved`), or NULL on purpose.
+        match rng.below(4) {
+            0 => {
+                let s = fuzz::get_state(saved, rng, self.state, self.time, |p| unsafe {
+                    (a.get_fmu_state)(c, p)
+                });
+                ("fmi2GetFMUstate", s)
             }
+            1 | 2 => {
+                let (s, restored) =
+                    fuzz::set_state(saved, rng, |p| unsafe { (a.set_fmu_state)(c, p) });
+                if let Some((state, time)) = restored
+                    && allowed("fmi2SetFMUstate", self.state)
+                {
+                    (self.time, self.restored) = (time, Some(state));
+                }
+                ("fmi2SetFMUstate", s)
+            }
+            _ => (
+                "fmi2FreeFMUstate",
+                fuzz::free_state(saved, rng, |p| unsafe { (a.free_fmu_state)(c, p) }),
+            ),
         }
     }
 
@@ -632,46 +545,13 @@ impl Sequence<'_> {
     }
 }
 
-/// The shadow state after `function` returned `status` in `state`.
-fn next_state(function: &str, status: Status, state: State, restored: Option<State>) -> State {
-    if !allowed(function, state) {
-        return State::Error;
-    }
-    match status {
-        ERROR => State::Error,
-        FATAL => State::Fatal,
-        DISCARD if function == "fmi2DoStep" => State::StepFailed,
-        DISCARD => state,
-        _ => match function {
-            "fmi2EnterInitializationMode" => State::InitializationMode,
-            "fmi2ExitInitializationMode" | "fmi2DoStep" => State::StepComplete,
-            "fmi2Terminate" => State::Terminated,
-            "fmi2Reset" => State::Instantiated,
-            "fmi2SetFMUstate" => restored.unwrap_or(state),
-            _ => state,
-        },
-    }
-}
-
-/// What the fuzzer did, for the summary (and to prove it explores).
-#[derive(Default)]
-struct Stats {
-    calls: usize,
-    by_status: [usize; 6],
-    /// Calls made in each shadow state.
-    in_state: BTreeMap<State, usize>,
-    ok_steps: usize,
-    discarded_steps: usize,
-}
-
 fn one_sequence(
     fmu: &'static Fmu,
     seed: u64,
     number: usize,
     stats: &mut Stats,
 ) -> Vec<(&'static str, String)> {
-    let mut rng =
-        Rng::new(seed ^ (number as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ fmu.id.len() as u64);
+    let mut rng = fuzz::sequence_rng(seed, number, fmu.id);
     let inst = Instance::with(fmu, "fuzz", Some(&resource_uri()), rng.chance(0.2));
     let len = 5 + rng.below(60);
     let mut q = Sequence {
@@ -691,64 +571,34 @@ fn one_sequence(
         inst.log.take();
         let state_before = q.state;
         let (function, status) = q.step();
-        stats.calls += 1;
-        *stats.in_state.entry(state_before).or_default() += 1;
-        if (OK..=PENDING).contains(&status) {
-            stats.by_status[status as usize] += 1;
-        }
-        if function == "fmi2DoStep" {
-            stats.ok_steps += (status == OK) as usize;
-            stats.discarded_steps += (status == DISCARD) as usize;
-        }
+        stats.record(state_before, function, status);
         q.log.push(format!("{function} -> {}", status_name(status)));
         let messages = inst.log.take();
-        if !(OK..=FATAL).contains(&status) {
-            q.violation("not an fmi2Status", format!("{function} -> {status}"));
+        let logged: Vec<Status> = messages.iter().map(|m| m.status).collect();
+        let allowed_here = allowed(function, q.state);
+        if !check_call(
+            "fmi2",
+            function,
+            status,
+            q.state,
+            allowed_here,
+            &logged,
+            &mut q.violations,
+        ) {
             break;
-        }
-        if status == FATAL {
-            q.violation(
-                "fmi2Fatal (a panic in the FMU)",
-                format!(
-                    "{function}: {:?}",
-                    messages.iter().map(|m| &m.text).collect::<Vec<_>>()
-                ),
-            );
-            break;
-        }
-        if !allowed(function, q.state) && status != ERROR {
-            q.violation(
-                "forbidden call not refused",
-                format!(
-                    "{function} in {} -> {}",
-                    q.state.name(),
-                    status_name(status)
-                ),
-            );
-        }
-        if status != OK && !messages.iter().any(|m| m.status == status) {
-            q.violation(
-                "status without a message",
-                format!("{function} -> {}", status_name(status)),
-            );
         }
         if let Some(m) = messages.iter().find(|m| m.format != "%s") {
             q.violation("message not passed as %s", m.format.clone());
         }
         let restored = q.restored.take();
-        q.state = next_state(function, status, q.state, restored);
+        q.state = fuzz::next_state(function, allowed_here, status, q.state, restored);
     }
     // Clean up: free every state (allowed in any state but fatal), then the
     // instance must work again after fmi2Reset.
     let saved = std::mem::take(&mut q.saved);
-    for s in saved {
-        let mut p = s.ptr;
-        // SAFETY: live states of this instance.
-        let st = unsafe { (fmu.api.free_fmu_state)(inst.c, &mut p) };
-        if st != OK || !p.is_null() {
-            q.violation("fmi2FreeFMUstate failed", status_name(st).into());
-        }
-    }
+    // SAFETY: live states of this instance.
+    let free = |p: &mut FmuState| unsafe { (fmu.api.free_fmu_state)(inst.c, p) };
+    fuzz::free_all(saved, "fmi2", free, &mut q.violations);
     if q.state != State::Fatal {
         if inst.reset() != OK {
             q.violation(
@@ -760,68 +610,16 @@ fn one_sequence(
             run(&inst, &Drive::new(fmu), 1.0, 0, 2, h(fmu));
         }
     }
-    let tail: Vec<_> = q.log.iter().rev().take(12).rev().cloned().collect();
-    q.violations
-        .into_iter()
-        .map(|(k, w)| {
-            (
-                k,
-                format!(
-                    "{}: seed {seed:#x} sequence {number}: {w}; last calls: {tail:?}",
-                    fmu.id
-                ),
-            )
-        })
-        .collect()
+    fuzz::label(q.violations, fmu.id, seed, number, &q.log)
 }
 
 #[test]
 fn random_call_sequences_never_crash_lie_or_break_the_state_machine() {
     let n = budget::fuzz_iterations();
     let seed = budget::fuzz_seed();
-    let mut by_kind: BTreeMap<(&str, &str), Vec<String>> = BTreeMap::new();
-    each_fmu(|fmu| {
-        let mut stats = Stats::default();
-        for k in 0..n {
-            for (kind, what) in one_sequence(fmu, seed, k, &mut stats) {
-                by_kind.entry((fmu.id, kind)).or_default().push(what);
-            }
-        }
-        eprintln!(
-            "fuzz {}: {n} sequences, {} calls (OK {}, Warning {}, Discard {}, Error {}), {} successful and {} discarded steps, calls per state {:?}",
-            fmu.id,
-            stats.calls,
-            stats.by_status[0],
-            stats.by_status[1],
-            stats.by_status[2],
-            stats.by_status[3],
-            stats.ok_steps,
-            stats.discarded_steps,
-            stats.in_state
-        );
-        // The fuzzer must reach every state the FMU can be in, or it proves little.
-        for st in [
-            State::Instantiated,
-            State::InitializationMode,
-            State::StepComplete,
-            State::Terminated,
-            State::Error,
-        ] {
-            assert!(
-                stats.in_state.get(&st).copied().unwrap_or(0) > n / 10,
-                "{}: the fuzzer rarely reached {st:?}",
-                fmu.id
-            );
-        }
+    let fmus = super::fmus();
+    let ids: Vec<&str> = fmus.iter().map(|f| f.id).collect();
+    fuzz::fuzz_fmus("fuzz", &ids, n, seed, |f, k, stats| {
+        one_sequence(&fmus[f], seed, k, stats)
     });
-    eprintln!("fuzz: {n} sequences per FMU, seed {seed:#x}");
-    if !by_kind.is_empty() {
-        let report: Vec<String> = by_kind
-            .iter()
-            .map(|((id, kind), cases)| {
-                format!("{id}: {kind}: {} times, e.g. {}", cases.len(), cases[0])
-            })
-            .collect();
-        panic!("property violations:\n{}", report.join("\n"));
-    }
 }

@@ -3,5 +3,6 @@
 //! and threads, and a seeded fuzz of call sequences.
 
 mod fmu_state;
+mod fuzz;
 mod instances;
 mod instantiate;
