@@ -26,6 +26,7 @@ pub mod fuzz;
 pub mod inst;
 pub mod logging;
 pub mod md;
+pub mod numerics;
 pub mod parallel;
 pub mod rng;
 pub mod standard;

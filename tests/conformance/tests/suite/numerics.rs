@@ -10,22 +10,13 @@ use aiauv_conformance::ffi::*;
 use aiauv_conformance::fmus::Fmu;
 use aiauv_conformance::inst::{Drive, Instance, run};
 use aiauv_conformance::md::BaseType;
+use aiauv_conformance::numerics;
 
 use super::*;
 
-/// Names a message may use for "the variable": FMI variable names (base
-/// name of an array) and the state quantities of the dynamics library.
+/// Names a message may use for "the variable".
 fn variable_names(fmu: &Fmu) -> Vec<String> {
-    let mut names: Vec<String> = fmu
-        .md
-        .variables
-        .iter()
-        .map(|v| v.name.split('[').next().unwrap().to_string())
-        .collect();
-    names.extend(["eta1", "orientation", "zeta", "thrust", "q["].map(String::from));
-    names.sort();
-    names.dedup();
-    names
+    numerics::variable_names(fmu.md.variables.iter().map(|v| v.name.as_str()))
 }
 
 /// Steps up to `steps` times with `inputs` held (set once). Returns the
@@ -90,19 +81,7 @@ fn stress(
                             status_name(status)
                         )
                     });
-                let time = format!("{t}");
-                assert!(
-                    m.text.contains(&time),
-                    "{}: {what}: the message should give the time {time}: {}",
-                    fmu.id,
-                    m.text
-                );
-                assert!(
-                    names.iter().any(|n| m.text.contains(n.as_str())),
-                    "{}: {what}: the message should name the variable: {}",
-                    fmu.id,
-                    m.text
-                );
+                numerics::check_fault_message(fmu.id, what, &m.text, t, &names);
                 // Readable, and as before the step (inputs included: the master
                 // set them before `before` was read).
                 let (s, after) = inst.all_real_bits();
@@ -178,38 +157,22 @@ fn magnitude_sweep_never_reports_non_finite_outputs_with_ok() {
     let mut failed = 0;
     let mut cases = 0;
     let mut lies = Vec::new();
-    const LIMITS: [&str; 9] = [
-        "thrust_max",
-        "tau_q_max[1]",
-        "tau_q_max[2]",
-        "tau_q_max[3]",
-        "tau_q_max[4]",
-        "tau_q_max[5]",
-        "tau_q_max[6]",
-        "tau_q_max[7]",
-        "tau_q_max[8]",
-    ];
     each_fmu(|fmu| {
-        let params: Vec<(&str, f64)> = if fmu.id == "aiauv_plant" {
-            LIMITS
-                .iter()
-                .filter(|n| fmu.md.variables.iter().any(|v| v.name == **n))
-                .map(|n| (*n, 1e300))
-                .collect()
-        } else {
-            vec![]
-        };
+        let params: Vec<(&str, f64)> = fmu
+            .md
+            .variables
+            .iter()
+            .filter(|v| numerics::is_saturation(fmu.id, &v.name))
+            .map(|v| (v.name.as_str(), 1e300))
+            .collect();
         for v in fmu.md.reals("input") {
-            for e in (0..=300).step_by(aiauv_conformance::budget::count(20, 100)) {
-                for sign in [1.0, -1.0] {
-                    let x = sign * 10f64.powi(e);
-                    let what = format!("{} = {x:e}", v.name);
-                    match stress(fmu, &what, &params, &[(v.name.as_str(), x)], steps) {
-                        Ok((_, m)) => failed += m.is_some() as usize,
-                        Err(lie) => lies.push(lie),
-                    }
-                    cases += 1;
+            for x in numerics::magnitudes() {
+                let what = format!("{} = {x:e}", v.name);
+                match stress(fmu, &what, &params, &[(v.name.as_str(), x)], steps) {
+                    Ok((_, m)) => failed += m.is_some() as usize,
+                    Err(lie) => lies.push(lie),
                 }
+                cases += 1;
             }
         }
     });

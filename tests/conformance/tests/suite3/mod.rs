@@ -6,3 +6,4 @@ mod fmu_state;
 mod fuzz;
 mod instances;
 mod instantiate;
+mod numerics;
