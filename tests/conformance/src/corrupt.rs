@@ -147,15 +147,15 @@ pub fn crafted(bytes: &[u8]) -> Vec<Case> {
     cases
 }
 
-/// Every model word set to NaN and to +inf, resealed: an FMU may accept such
-/// a state, but must then never report NaN with OK from it.
-pub fn non_finite_model_words(bytes: &[u8]) -> Vec<Case> {
+/// Every `stride`-th model word set to NaN and to +inf, resealed: an FMU may
+/// accept such a state, but must then never report NaN with OK from it.
+pub fn non_finite_model_words(bytes: &[u8], stride: usize) -> Vec<Case> {
     let l = layout(bytes);
     let n_words =
         u32::from_le_bytes(bytes[l.counts + 12..l.counts + 16].try_into().unwrap()) as usize;
     let words_at = l.payload_end - 8 * n_words;
     let mut cases = Vec::new();
-    for w in 0..n_words {
+    for w in (0..n_words).step_by(stride) {
         for x in [f64::NAN, f64::INFINITY] {
             let mut b = bytes.to_vec();
             b[words_at + 8 * w..words_at + 8 * w + 8].copy_from_slice(&x.to_le_bytes());
@@ -165,15 +165,17 @@ pub fn non_finite_model_words(bytes: &[u8]) -> Vec<Case> {
     cases
 }
 
-/// The [`non_finite_model_words`] cases of `bytes` that lie: `restore_and_step`
+/// The [`non_finite_model_words`] cases of `bytes` (every `stride`-th word)
+/// that lie: `restore_and_step`
 /// deserializes a case, restores it and steps, and returns the outputs it
 /// read with OK after a step with OK (else `None`); a case lies if they hold
 /// a NaN.
 pub fn nan_lies(
     bytes: &[u8],
+    stride: usize,
     mut restore_and_step: impl FnMut(&[u8]) -> Option<Vec<f64>>,
 ) -> Vec<String> {
-    non_finite_model_words(bytes)
+    non_finite_model_words(bytes, stride)
         .into_iter()
         .filter(|(_, b)| restore_and_step(b).is_some_and(|out| out.iter().any(|y| y.is_nan())))
         .map(|(what, _)| what)

@@ -10,7 +10,9 @@
 //! fmi3Error with a message, nothing set), and the FMU-state round trip
 //! (get/set rollback and serialize/deserialize into a fresh instance, both
 //! continuing bit-identically; damaged and foreign serialized states
-//! refused).
+//! refused). The longer parts of the 2.0 suite (every truncation and bit
+//! flip of a serialized state, the instantiate-argument forms, many
+//! instances and threads, the fuzz, the magnitude sweep) are in suite3/.
 
 use std::ptr::{null, null_mut};
 

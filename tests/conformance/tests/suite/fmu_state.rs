@@ -448,7 +448,7 @@ fn crafted_serialized_states_with_valid_checksums_are_rejected() {
 #[test]
 fn crafted_non_finite_model_words_never_reach_outputs_with_ok() {
     each_fmu(|fmu| {
-        let lies = corrupt::nan_lies(&sample_bytes(fmu), |b| {
+        let lies = corrupt::nan_lies(&sample_bytes(fmu), 1, |b| {
             let inst = Instance::new(fmu);
             let (st, s) = inst.deserialize(b);
             if st != OK {

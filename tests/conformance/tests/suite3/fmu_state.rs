@@ -2,8 +2,8 @@
 //! of the 2.0 suite (src/corrupt.rs: every truncation, trailing bytes, a
 //! flipped bit in every byte, random corruptions, crafted data with a valid
 //! checksum) are each refused with fmi3Error, a message naming the function
-//! and *FMUState left NULL; non-finite model words, if accepted, never give
-//! a NaN output with fmi3OK.
+//! and *FMUState left NULL; non-finite model words (every fifth under
+//! valgrind), if accepted, never give a NaN output with fmi3OK.
 
 use aiauv_conformance::budget;
 use aiauv_conformance::corrupt;
@@ -90,7 +90,7 @@ fn crafted_non_finite_model_words_never_reach_outputs_with_ok() {
         let outs = fmu.md.float64("output");
         let vrs: Vec<u32> = outs.iter().map(|v| v.vr).collect();
         let n: usize = outs.iter().map(|v| v.size).sum();
-        let lies = corrupt::nan_lies(&sample_bytes(fmu), |b| {
+        let lies = corrupt::nan_lies(&sample_bytes(fmu), budget::count(1, 5), |b| {
             let mut i = Inst3::new(fmu);
             let (s, st) = i.deserialize(b);
             if s != OK {

@@ -1,5 +1,6 @@
 //! The 2.0 suite's magnitude sweep through the FMI 3.0 API (src/numerics.rs):
-//! every element of every Float64 input at +-1e0 .. +-1e300, with the
+//! every element of every Float64 input (the first and the last of each
+//! array under valgrind) at +-1e0 .. +-1e300, with the
 //! plant's thrust and joint-torque saturation moved to 1e300, held for up to
 //! 10 steps: a step either succeeds with finite outputs, or fails with
 //! fmi3Error / fmi3Discard, a message of that status giving the time and
@@ -58,8 +59,8 @@ fn stress(
         return Ok(None);
     }
     // Known limit: the message names the variable in the model core's terms,
-    // which are the FMI 2.0 names (`xi[1]`, the plant's state vector, has no
-    // FMI 3.0 variable); so the 2.0 names of the model count too.
+    // the FMI 2.0 names (`xi[1]`, which a 3.0 master knows as `eta1[1]`); so
+    // the 2.0 names of the model count too.
     let md2 = &aiauv_conformance::fmus::fmu(fmu.id).md;
     let names = numerics::variable_names(
         fmu.md
@@ -117,7 +118,15 @@ fn magnitude_sweep_never_reports_non_finite_outputs_with_ok() {
     let (mut cases, mut failed, mut lies) = (0, 0, Vec::new());
     for fmu in fmus3() {
         for input in fmu.md.float64("input") {
-            for j in 0..input.size {
+            // Under valgrind the first and the last element of each array.
+            let elements: Vec<usize> = if budget::quick() {
+                let mut v = vec![0, input.size - 1];
+                v.dedup();
+                v
+            } else {
+                (0..input.size).collect()
+            };
+            for j in elements {
                 for x in numerics::magnitudes() {
                     match stress(fmu, input, j, x, steps) {
                         Ok(m) => failed += m.is_some() as usize,
