@@ -8,7 +8,7 @@
 #
 # Iteration counts are reduced (AIAUV_CONFORMANCE_QUICK=1: valgrind runs code
 # 20-50x slower); the hang test is skipped there. Runtime on 2 cores: about
-# 3 minutes for FMI 2.0, 7 s for FMI 3.0 (conformance3, unreduced).
+# 3.5 minutes for FMI 2.0, 40 s for FMI 3.0 (conformance3, reduced alike).
 # Debian package: valgrind.
 #
 #   bash tests/valgrind.sh            # the whole suite
