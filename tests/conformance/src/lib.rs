@@ -17,11 +17,16 @@
 //! valgrind.
 
 pub mod budget;
+pub mod corrupt;
 pub mod ffi;
 pub mod fmi3;
 pub mod fmus;
+pub mod forms;
+pub mod fuzz;
 pub mod inst;
 pub mod logging;
 pub mod md;
+pub mod numerics;
+pub mod parallel;
 pub mod rng;
 pub mod standard;

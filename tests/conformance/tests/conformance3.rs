@@ -10,11 +10,15 @@
 //! fmi3Error with a message, nothing set), and the FMU-state round trip
 //! (get/set rollback and serialize/deserialize into a fresh instance, both
 //! continuing bit-identically; damaged and foreign serialized states
-//! refused).
+//! refused). The longer parts of the 2.0 suite (every truncation and bit
+//! flip of a serialized state, the instantiate-argument forms, many
+//! instances and threads, the fuzz, the magnitude sweep) are in suite3/.
 
 use std::ptr::{null, null_mut};
 
 use aiauv_conformance::fmi3::*;
+
+mod suite3;
 
 const H: f64 = 1e-3;
 
@@ -42,9 +46,16 @@ fn allowed(function: &str) -> &'static [S3] {
         "fmi3EnterInitializationMode" => &[Instantiated],
         "fmi3ExitInitializationMode" => &[InitializationMode],
         "fmi3DoStep" | "fmi3Terminate" => &[StepMode],
-        "fmi3GetFloat64" => &[InitializationMode, StepMode, Terminated],
-        "fmi3SetFloat64" => &[Instantiated, InitializationMode, StepMode],
-        "fmi3Reset" | "fmi3SetDebugLogging" | "fmi3GetFMUState" => &STATES,
+        "fmi3GetFloat64" | "fmi3GetInt32" => &[InitializationMode, StepMode, Terminated],
+        "fmi3SetFloat64" | "fmi3SetInt32" => &[Instantiated, InitializationMode, StepMode],
+        "fmi3Reset"
+        | "fmi3SetDebugLogging"
+        | "fmi3GetFMUState"
+        | "fmi3SetFMUState"
+        | "fmi3FreeFMUState"
+        | "fmi3SerializedFMUStateSize"
+        | "fmi3SerializeFMUState"
+        | "fmi3DeserializeFMUState" => &STATES,
         // Event Mode functions: the FMU never is in Event Mode.
         "fmi3EnterEventMode" | "fmi3EnterStepMode" | "fmi3UpdateDiscreteStates" => &[],
         other => panic!("no rule for {other}"),
