@@ -209,11 +209,8 @@ impl<const N: usize> ObserverStage<N> {
             // The implicit step solves for the end-of-step error, so it also
             // gives the injections at the end of the step.
             Discretization::Implicit => {
-                let scale = self.schedule.map(|s| {
-                    let r = observer.prediction_error(x1, known_accel, dt);
-                    s.scale(innovation, &r, dt)
-                });
-                observer.step_implicit_scaled(x1, known_accel, &self.gains, dt, scale.as_ref())
+                let scale = |r: &SVector<f64, N>| self.schedule.map(|s| s.scale(innovation, r, dt));
+                observer.step_implicit_scaled(x1, known_accel, &self.gains, dt, scale)
             }
             Discretization::Explicit => {
                 observer.step(x1, known_accel, &self.gains, dt);
@@ -384,7 +381,7 @@ impl<const N: usize> SlidingModeObserver<N> {
         gains: &ObserverGains<N>,
         dt: f64,
     ) -> Injections<N> {
-        self.step_implicit_scaled(x1, known_accel, gains, dt, None)
+        self.step_implicit_scaled(x1, known_accel, gains, dt, |_| None)
     }
 
     /// The one-step prediction error r = x1 - x1_hat - dt x2_hat -
@@ -404,17 +401,20 @@ impl<const N: usize> SlidingModeObserver<N> {
     }
 
     /// [`Self::step_implicit_injections`] with the linear band's bandwidth of
-    /// each channel scaled by `scale` (its gains l1, l2, l3 by g, g^2, g^3;
-    /// [`InnovationSchedule`]); None or g = 1: the band as it is.
+    /// each channel scaled by what `scale` returns for the step's prediction
+    /// error ([`Self::prediction_error`], computed once here; its gains l1,
+    /// l2, l3 by g, g^2, g^3; [`InnovationSchedule`]); None or g = 1: the band
+    /// as it is.
     pub fn step_implicit_scaled(
         &mut self,
         x1: &SVector<f64, N>,
         known_accel: &SVector<f64, N>,
         gains: &ObserverGains<N>,
         dt: f64,
-        scale: Option<&SVector<f64, N>>,
+        scale: impl FnOnce(&SVector<f64, N>) -> Option<SVector<f64, N>>,
     ) -> Injections<N> {
-        let mut r = [0.0; N];
+        let r = self.prediction_error(x1, known_accel, dt);
+        let scale = scale(&r);
         let mut g = [1.0; N];
         let mut s = [0.0; N];
         let mut c = [0.0; N];
@@ -424,9 +424,6 @@ impl<const N: usize> SlidingModeObserver<N> {
         let mut active = [false; N];
         let mut band = [false; N];
         for i in 0..N {
-            let u = known_accel[i];
-            r[i] =
-                x1[i] - self.x1_hat[i] - dt * self.x2_hat[i] - 0.5 * dt * dt * (self.x3_hat[i] + u);
             let thr = dt * dt * dt * gains.k3[i];
             let d = gains.band[i];
             if d > 0.0 {
@@ -439,7 +436,7 @@ impl<const N: usize> SlidingModeObserver<N> {
                     // +-delta give z1' = k1 delta^(2/3) e1' / delta, ...,
                     // z3' = k3 e1' / delta, written below through c and s.
                     s[i] = r[i] / r_band;
-                    if let Some(scale) = scale
+                    if let Some(scale) = &scale
                         && scale[i] != 1.0
                     {
                         g[i] = scale[i];
