@@ -32,7 +32,8 @@ fn do_step_does_not_allocate() {
     // so that path runs too. One test, so that no other test's allocations
     // land in the count.
     // And the real-sensor settings' model terms in the observer (one
-    // inverse-dynamics pass per step) with their band.
+    // inverse-dynamics pass per step) with their band and its innovation
+    // schedule (a threshold of 1e-6 raises the band on the set-point move).
     for (lag, law, bandwidth, fault, model) in [
         (0.0, 0, 0.0, false, false),
         (0.1, 0, 0.0, false, false),
@@ -49,6 +50,11 @@ fn do_step_does_not_allocate() {
         v.real[vr::OBSERVER_BANDWIDTH..vr::OBSERVER_BANDWIDTH + 14].fill(bandwidth);
         v.real[vr::STA_BANDWIDTH] = 0.4 * bandwidth;
         v.boolean[vr::OBSERVER_MODEL] = model;
+        if model {
+            let th = vr::OBSERVER_INNOVATION_THRESHOLD;
+            v.real[th..th + 14].fill(1e-6);
+            v.real[vr::OBSERVER_GAIN_MAX] = 4.0;
+        }
         if fault {
             v.integer[vr::THRUSTER_FAULT_DETECTION] = 1;
             v.real[vr::IK_LEVEL_GAIN] = 4.0;
