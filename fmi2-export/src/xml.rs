@@ -157,20 +157,30 @@ fn write_document<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo, guid: &str)
     })
 }
 
-fn root_attrs(info: &ModelInfo, guid: &str) -> Attrs<'static> {
+/// The root element's attributes both FMI versions write, after the version,
+/// model name and identity: the model's own, the tool that wrote the file and
+/// the naming convention.
+pub(crate) fn model_attrs(info: &ModelInfo, generation_tool: &str) -> Attrs<'static> {
     vec![
-        ("fmiVersion", "2.0".into()),
-        ("modelName", info.model_name.into()),
-        ("guid", guid.into()),
         ("description", info.description.into()),
         ("author", info.author.into()),
         ("version", info.version.into()),
         ("copyright", info.copyright.into()),
         ("license", info.license.into()),
-        ("generationTool", GENERATION_TOOL.into()),
+        ("generationTool", generation_tool.into()),
         ("variableNamingConvention", "structured".into()),
-        ("numberOfEventIndicators", "0".into()),
     ]
+}
+
+fn root_attrs(info: &ModelInfo, guid: &str) -> Attrs<'static> {
+    let mut a = vec![
+        ("fmiVersion", "2.0".into()),
+        ("modelName", info.model_name.into()),
+        ("guid", guid.into()),
+    ];
+    a.extend(model_attrs(info, GENERATION_TOOL));
+    a.push(("numberOfEventIndicators", "0".into()));
+    a
 }
 
 fn co_simulation_attrs(info: &ModelInfo) -> Attrs<'static> {

@@ -21,8 +21,8 @@ use crate::logging::all_log_categories;
 use crate::model::{Causality, ModelInfo, VarType};
 use crate::validate::validate;
 use crate::xml::{
-    Attrs, default_experiment, element, empty, flag, initial_attr, is_initial_unknown, real,
-    unit_definitions,
+    Attrs, default_experiment, element, empty, flag, initial_attr, is_initial_unknown, model_attrs,
+    real, unit_definitions,
 };
 
 /// `generationTool` attribute of the FMI 3.0 files.
@@ -33,18 +33,13 @@ pub const GENERATION_TOOL: &str = concat!(
 );
 
 fn root_attrs(info: &ModelInfo, token: &str) -> Attrs<'static> {
-    vec![
+    let mut a = vec![
         ("fmiVersion", "3.0".into()),
         ("modelName", info.model_name.into()),
         ("instantiationToken", token.into()),
-        ("description", info.description.into()),
-        ("author", info.author.into()),
-        ("version", info.version.into()),
-        ("copyright", info.copyright.into()),
-        ("license", info.license.into()),
-        ("generationTool", GENERATION_TOOL.into()),
-        ("variableNamingConvention", "structured".into()),
-    ]
+    ];
+    a.extend(model_attrs(info, GENERATION_TOOL));
+    a
 }
 
 fn co_simulation_attrs(info: &ModelInfo) -> Attrs<'static> {
