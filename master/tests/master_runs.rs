@@ -992,6 +992,66 @@ fn a_mems_grade_sensor_is_not_lost_with_the_real_sensor_settings() {
     }
 }
 
+/// Issue 20: the preset `real-sensors` with a perfect sensor (the default .ssp, no sensor
+/// model) through the packaged FMUs: its band follows the noise (fmu-controller/README.md,
+/// "Real sensors") and, finding none, quickens to the paper's observer and the STA to the
+/// real-robot settings' 10 rad/s, so the paper's scenario settles and every Table-3 row after
+/// settling is within the paper's value, as the issue asks; also under a 0.5 m/s current from
+/// ahead (which the paper's settings do not hold). Without it (the band as designed for the
+/// navigation grade) the worst row was 19.2x (q2). Measured (GS / Jacobi): t_s 14.655 s,
+/// worst 0.373 / 0.375x (q6); with the current t_s 14.653 s, worst 0.421 / 0.422x (q6); no
+/// command at its limit (the real-robot settings: 0.374x). Asserted: settled by 15.5 s, every row within 1x, never at the limit.
+#[test]
+fn the_real_sensor_settings_with_a_perfect_sensor_are_within_table_3() {
+    use aiauv_master::analysis::{SettleCriterion, analyse};
+    use aiauv_master::cosim::{NamedPreset, Ordering};
+    for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+        for current in [0.0, 0.5] {
+            let mut o = opts(25.0);
+            o.ordering = ordering;
+            o.overrides.extend(
+                NamedPreset::from_name("real-sensors")
+                    .expect("a preset")
+                    .overrides(),
+            );
+            o.overrides.push((
+                "plant".into(),
+                "current_ned[1]".into(),
+                ParamValue::Real(current),
+            ));
+            let out = run(&o).expect("starts");
+            assert!(out.failure.is_none(), "{:?}", out.failure);
+            let a = analyse(&out, SettleCriterion::default()).unwrap();
+            let t_s = a.settling.as_ref().and_then(|s| s.t_s);
+            let worst = a
+                .errors
+                .iter()
+                .filter_map(|r| r.ratio_after().map(|x| (x, r.paper.name)))
+                .fold((0.0, ""), |w, x| if x.0 > w.0 { x } else { w });
+            let name = format!("{ordering:?}, current {current} m/s");
+            eprintln!(
+                "{name}: t_s {t_s:?}, worst after / Table 3 {:.3} ({}), {} steps at the limit",
+                worst.0, worst.1, a.saturation.steps
+            );
+            assert!(t_s.is_some_and(|t| t <= 15.5), "{name}: t_s {t_s:?}");
+            assert_eq!(
+                a.errors
+                    .iter()
+                    .filter(|r| r.ratio_after().is_some())
+                    .count(),
+                14
+            );
+            assert!(
+                worst.0 <= 1.0,
+                "{name}: {} at {}x Table 3",
+                worst.1,
+                worst.0
+            );
+            assert_eq!(a.saturation.steps, 0, "{name}");
+        }
+    }
+}
+
 /// The paper's scenario (the default .ssp: its start values, connections and
 /// outputs) through the FMI 3.0 pair, whose arrays the master maps onto the
 /// .ssd's FMI 2.0 names, gives the CSV of the FMI 2.0 pair byte for byte

@@ -126,9 +126,12 @@ fn a_current_from_eight_headings_with_a_navigation_grade_sensor() {
 ///
 /// | plant lag | controller's | t_s [s] | mm | mrad | N p-p |
 /// |---|---|---|---|---|---|
-/// | 20 ms | none (0) | 16.84 | 0.02 | 0.02 | 0.17 |
+/// | 20 ms | none (0) | 14.93 | 0.01 | 0.02 | 0.10 |
 /// | 200 ms | 100 ms | 10.42 | 0.00 | 0.00 | 0.00 |
 ///
+/// (Before the band followed the noise: 16.84 s, 0.17 N. The STA stays at its designed 3 rad/s
+/// here: the thrusters' unmodelled lag is estimated at 18-21 ms, and with the STA quickened to
+/// 10 rad/s as for a perfect sensor without a lag the robot was lost, 3.3 m off.)
 /// Until the thruster health's fit had run for its 0.2 s window before judging, the 20 ms
 /// lag looked like 0.2 of the command in the first 10 ms, three healthy thrusters were left
 /// out, and the run varied the thrust by 31 N peak-to-peak. Asserted: settled by 30 s, within

@@ -1043,3 +1043,24 @@ def test_fmpy_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(fmu_
     assert t_s is not None and t_s <= 30.0, t_s
     assert pos[last].max() < 3e-3 and ang[last].max() < 3e-3, (pos[last].max(), ang[last].max())
     assert p2p < 2.5 and sat == 0, (p2p, sat)
+
+
+def test_fmpy_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(fmu_dir, master_bin):
+    """Issue 20 in fmpy (the project's FMU2Slave loop of the default .ssd, no sensor model,
+    Gauss-Seidel, 1 ms, 20 s): the controller's preset real-sensors, whose band follows the
+    sensor's noise (fmu-controller/README.md, "Real sensors") and with a perfect sensor
+    quickens to the paper's observer and the STA to 10 rad/s: the paper's scenario settles
+    and every Table-3 row after settling is within the paper's value. Measured: t_s 14.655 s,
+    worst row q6 at 0.373x the paper's (the Rust master's Gauss-Seidel run); no command at its
+    limit. With the band as designed (observer_noise_design 0) the worst row is 19x."""
+    ssp = fmu_dir / "aiauv_tracking.ssp"
+    sensors = preset(master_bin, "real-sensors")
+    assert sensors["observer_noise_design[1]"] > 0.0, sensors
+    run = fmpy_loop(fmu_dir, ssp, H, 20.0, overrides={"controller": sensors})
+    t_s = settling_time(run, ssd_start_values(ssp)["controller"])
+    assert t_s is not None and t_s <= 15.5, t_s
+    ratios = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
+    worst = int(np.argmax(ratios))
+    print(f"fmpy, real-sensors, perfect sensor: t_s {t_s}, worst {DOFS[worst]} at {ratios[worst]:.3f}x Table 3")
+    assert ratios.max() <= 1.0, dict(zip(DOFS, ratios.round(3)))
+    assert int(saturated_rows(run).sum()) == 0

@@ -125,6 +125,14 @@ pub struct ControllerSettings {
     pub observer_gain_max: f64,
     /// Low-pass time of the innovation's mean [s] (> 0).
     pub observer_innovation_time: f64,
+    /// The sensor noise each element of xi's band is designed for [m or
+    /// rad], as the RMS of the change of the one-step prediction error
+    /// between new samples ([`crate::observer::InnovationSchedule`]; README,
+    /// "Real sensors"): where the measured noise is below it, the band
+    /// narrows and quickens towards the paper's observer and the STA's
+    /// bandwidth rises towards the real-robot settings'. 0 (default): the
+    /// band as designed whatever the noise.
+    pub observer_noise_design: Vec14,
     /// Largest credible jump of any element of xi from the observer's
     /// one-step prediction [m or rad]; 0 switches the gate off. A sample
     /// beyond it (a master that hands 0.0 before its first exchange, a
@@ -237,6 +245,7 @@ impl Default for ControllerSettings {
             observer_innovation_threshold: Vec14::zeros(),
             observer_gain_max: 1.0,
             observer_innovation_time: 0.5,
+            observer_noise_design: Vec14::zeros(),
             measurement_gate: MEASUREMENT_GATE_DEFAULT,
             measurement_gate_samples: MEASUREMENT_GATE_SAMPLES_DEFAULT,
             observer_l: Vec14::repeat(6.0),
@@ -300,6 +309,13 @@ pub const REAL_SENSOR_OBSERVER_BANDWIDTH: [f64; 2] = [0.4, 0.8];
 /// converging at 60 s (2.98 mm instead of 0.96); at 10 the current settles
 /// later (21.9 s instead of 17.6 s at 180 deg).
 pub const REAL_SENSOR_INNOVATION_THRESHOLD: [f64; 4] = [8e-4, 3.2e-4, 6.4e-4, 2.4e-4];
+/// `observer_noise_design` of the real-sensor settings [m, rad]: x y z,
+/// roll and pitch, heading, joints. A tenth of what the navigation grade
+/// gives at rest (the RMS of the prediction error's change between new
+/// samples, measured 4-5e-4 m and 2-2.5e-4 rad, heading 4.5e-4 rad), so
+/// that the navigation and MEMS grades keep the band as designed, and a
+/// sensor at least ten times quieter starts to quicken it.
+pub const REAL_SENSOR_NOISE_DESIGN: [f64; 4] = [4e-5, 1.6e-5, 3.2e-5, 1.2e-5];
 /// `observer_gain_max` of the real-sensor settings.
 pub const REAL_SENSOR_GAIN_MAX: f64 = 4.0;
 /// `observer_innovation_time` of the real-sensor settings [s].
@@ -365,7 +381,14 @@ impl ControllerSettings {
     pub fn for_real_sensors(self) -> Self {
         let [p, rest] = REAL_SENSOR_OBSERVER_BANDWIDTH;
         let [tp, ta, ty, tq] = REAL_SENSOR_INNOVATION_THRESHOLD;
+        let [np, na, ny, nq] = REAL_SENSOR_NOISE_DESIGN;
         Self {
+            observer_noise_design: Vec14::from_fn(|i, _| match i {
+                0..3 => np,
+                3..5 => na,
+                5 => ny,
+                _ => nq,
+            }),
             observer_model: true,
             observer_innovation_threshold: Vec14::from_fn(|i, _| match i {
                 0..3 => tp,
@@ -459,10 +482,26 @@ impl ControllerSettings {
     }
 
     fn validate_schedule(&self) -> Result<(), String> {
-        for (i, &x) in self.observer_innovation_threshold.iter().enumerate() {
-            if !(x.is_finite() && x >= 0.0) {
+        let vectors = [
+            (
+                "observer_innovation_threshold",
+                &self.observer_innovation_threshold,
+                "fixed",
+            ),
+            (
+                "observer_noise_design",
+                &self.observer_noise_design,
+                "the band as designed",
+            ),
+        ];
+        for (name, v, zero) in vectors {
+            if let Some((i, x)) = v
+                .iter()
+                .enumerate()
+                .find(|(_, x)| !(x.is_finite() && **x >= 0.0))
+            {
                 return Err(format!(
-                    "observer_innovation_threshold[{}] = {x}, expected a finite value >= 0 (0 = fixed)",
+                    "{name}[{}] = {x}, expected a finite value >= 0 (0 = {zero})",
                     i + 1
                 ));
             }

@@ -14,7 +14,8 @@
 //! anti-windup of the thrust and torque limits; or the PD baseline.
 
 use crate::config::{
-    AntiWindup, ControlLaw, ControllerSettings, Discretization, LAG_BANDWIDTH, V_BLEED_RATE,
+    AntiWindup, ControlLaw, ControllerSettings, Discretization, LAG_BANDWIDTH,
+    REAL_ROBOT_STA_BANDWIDTH, V_BLEED_RATE,
 };
 use crate::sta::{AdaptiveSuperTwisting, StaGains, bandwidth_ki_min};
 use crate::types::{Mat14, N_DOF, Vec14};
@@ -69,8 +70,13 @@ pub enum ChannelLaw {
     Paper(Discretization),
     /// The boundary-layer form ([`AdaptiveSuperTwisting::step_limited`]):
     /// a PI of proportional gain `omega_c` near the sliding surface, with an
-    /// integral gain of at least `ki_min`.
-    Limited { omega_c: f64, ki_min: f64 },
+    /// integral gain of at least `ki_min`; `omega_quiet`: the bandwidth a
+    /// quiet sensor raises `omega_c` to at most ([`Law::u`]).
+    Limited {
+        omega_c: f64,
+        ki_min: f64,
+        omega_quiet: f64,
+    },
 }
 
 /// The super-twisting law: gains, one [`ChannelLaw`] per channel, and what
@@ -127,6 +133,47 @@ impl TrackingError {
     }
 }
 
+/// omega_c T of the STA against a thruster lag T the controller does not
+/// model: the largest at which a quickened STA may act (README, "Real
+/// sensors"), so the STA quickens only below 1.7 ms of estimated lag and
+/// reaches 10 rad/s below 0.5 ms. With a perfect sensor and a 20 ms lag:
+/// at 0.05 the STA quickened in the first second, while the estimate
+/// (median of the thrusters) was still 5 ms, and 264 steps were clipped; at
+/// 0.02 the loop settled into a 34 N peak-to-peak cycle; at 0.005 it
+/// settles at 14.9 s with 0.10 N. Lags of 2 and 5 ms held at all three.
+pub const UNMODELLED_LAG_PRODUCT: f64 = 0.005;
+
+/// What may quicken the bandwidth-limited STA of a step: the observer
+/// band's smallest quickening q (>= 1, [`crate::observer::Innovation`])
+/// and the thrusters' unmodelled lag [s]
+/// ([`crate::health::ThrusterHealth::unmodelled_lag`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quickening {
+    pub q: f64,
+    pub unmodelled_lag: f64,
+}
+
+impl Quickening {
+    /// None: as designed.
+    pub const NONE: Quickening = Quickening {
+        q: 1.0,
+        unmodelled_lag: 0.0,
+    };
+
+    /// The quickened bandwidth of a channel limited to `omega_c`, at most
+    /// `omega_quiet` and [`UNMODELLED_LAG_PRODUCT`] over the unmodelled
+    /// lag; None where it stays `omega_c`.
+    pub fn omega(&self, omega_c: f64, omega_quiet: f64) -> Option<f64> {
+        let cap = if self.unmodelled_lag > 0.0 {
+            omega_quiet.min(UNMODELLED_LAG_PRODUCT / self.unmodelled_lag)
+        } else {
+            omega_quiet
+        };
+        let w = (omega_c * self.q).min(cap);
+        (w > omega_c).then_some(w)
+    }
+}
+
 impl Law {
     /// The law of the settings. With thruster lag (`thruster_time_constant`
     /// T > 0) the base channels, which act through the lagging thrusters, are
@@ -149,14 +196,24 @@ impl Law {
                         } else {
                             s.sta_bandwidth
                         };
+                        // A quiet sensor quickens the STA up to the
+                        // real-robot settings' bandwidth, never beyond the
+                        // lag's.
+                        let quiet = REAL_ROBOT_STA_BANDWIDTH.max(s.sta_bandwidth);
                         ChannelLaw::Limited {
                             omega_c,
                             ki_min: bandwidth_ki_min(omega_c),
+                            omega_quiet: if base_lags {
+                                quiet.min(LAG_BANDWIDTH / lag)
+                            } else {
+                                quiet
+                            },
                         }
                     } else if base_lags {
                         ChannelLaw::Limited {
                             omega_c: LAG_BANDWIDTH / lag,
                             ki_min: 0.0,
+                            omega_quiet: LAG_BANDWIDTH / lag,
                         }
                     } else {
                         ChannelLaw::Paper(s.discretization)
@@ -173,13 +230,16 @@ impl Law {
     }
 
     /// u of the bracket of (21) for the error `e` (its sigma `sigma`),
-    /// advancing the STA's state over `h`.
+    /// advancing the STA's state over `h`. `quick`: the observer band's
+    /// smallest quickening and the thrusters' unmodelled lag (README, "Real
+    /// sensors"), by which the bandwidth-limited channels raise omega_c.
     pub fn u(
         &self,
         sta: &mut AdaptiveSuperTwisting<N_DOF>,
         e: &TrackingError,
         sigma: &Vec14,
         h: f64,
+        quick: Quickening,
     ) -> Vec14 {
         match self {
             Law::SuperTwisting(l) => Vec14::from_fn(|i, _| match l.channels[i] {
@@ -189,9 +249,16 @@ impl Law {
                 ChannelLaw::Paper(Discretization::Explicit) => {
                     sta.step_explicit_channel(i, sigma[i], &l.gains, h)
                 }
-                ChannelLaw::Limited { omega_c, ki_min } => {
-                    sta.step_limited(i, sigma[i], &l.gains, h, omega_c, ki_min)
-                }
+                ChannelLaw::Limited {
+                    omega_c,
+                    ki_min,
+                    omega_quiet,
+                } => match quick.omega(omega_c, omega_quiet) {
+                    Some(w) if ki_min > 0.0 => {
+                        sta.step_limited(i, sigma[i], &l.gains, h, w, bandwidth_ki_min(w))
+                    }
+                    _ => sta.step_limited(i, sigma[i], &l.gains, h, omega_c, ki_min),
+                },
             }),
             Law::Pd { kp, kd } => {
                 // The same estimate and the same one-step prediction with a

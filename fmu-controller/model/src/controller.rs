@@ -28,11 +28,15 @@
 
 use crate::allocation::{Allocation, AllocationStatus, Allocator, joint_torques_for_thrust};
 use crate::conditioning::{ConditionedForces, DelayMode, Gate, condition_forces, stack};
-use crate::control_law::{Law, TrackingError, commanded_acceleration, generalized_force_with};
+use crate::control_law::{
+    Law, Quickening, TrackingError, commanded_acceleration, generalized_force_with,
+};
 use crate::health::ThrusterHealth;
 use crate::lag::ThrusterLag;
 use crate::linalg::CholeskyFactor;
-use crate::observer::{Innovation, InnovationSchedule, ObserverStage, SlidingModeObserver};
+use crate::observer::{
+    Innovation, InnovationSchedule, ObserverStage, SlidingModeObserver, XI_GROUPS,
+};
 use crate::reference::{
     ReferenceConfig, ReferenceSignals, ReferenceState, ReferenceStatus, config_from_xi,
 };
@@ -202,11 +206,14 @@ impl Stages {
                 .with_schedule(
                     s.observer_innovation_threshold
                         .iter()
+                        .chain(s.observer_noise_design.iter())
                         .any(|&x| x > 0.0)
                         .then_some(InnovationSchedule {
                             threshold: s.observer_innovation_threshold,
                             gain_max: s.observer_gain_max,
                             time: s.observer_innovation_time,
+                            noise_design: s.observer_noise_design,
+                            groups: &XI_GROUPS,
                         }),
                 ),
             model_terms: s.observer_model,
@@ -358,7 +365,7 @@ impl Controller {
             delay: self.stages.delay.initial(),
             u_sta_sent: Vec14::zeros(),
             health: ThrusterHealth::default(),
-            innovation: Innovation::zeros(),
+            innovation: self.stages.observer.start_innovation(xi),
         }
     }
 
@@ -585,7 +592,11 @@ impl Controller {
         };
         let sigma = error.sigma(h);
         let law = &self.stages.law;
-        let u_sta = law.u(&mut st.sta, &error, &sigma, h);
+        let quick = Quickening {
+            q: st.innovation.quickening.min(),
+            unmodelled_lag: st.health.unmodelled_lag(),
+        };
+        let u_sta = law.u(&mut st.sta, &error, &sigma, h, quick);
         let w =
             commanded_acceleration(&obs.x2_hat, f_hat, z1, z2, &r.x1_d_dot, &r.x2_d_dot, &u_sta);
         st.u_sta_sent = u_sta;
@@ -633,10 +644,15 @@ impl Controller {
         if let Some(a) = &a_model {
             known_accel += a;
         }
-        let z =
-            self.stages
-                .observer
-                .step(&mut st.observer, &mut st.innovation, xi, &known_accel, h);
+        let clipped = self.output.allocation_status.saturated;
+        let z = self.stages.observer.step(
+            &mut st.observer,
+            &mut st.innovation,
+            xi,
+            &known_accel,
+            clipped,
+            h,
+        );
         let f_hat = match &a_model {
             Some(a) => st.observer.x3_hat + a,
             None => st.observer.x3_hat,

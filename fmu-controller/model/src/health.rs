@@ -38,6 +38,10 @@ pub const HEALTH_FAILED_BELOW: f64 = 0.5;
 /// three healthy thrusters were left out (README, "Real sensors").
 pub const HEALTH_MIN_WINDOW: f64 = HEALTH_TIME_CONSTANT;
 
+/// Low-pass time [s] of the unmodelled-lag estimate
+/// ([`ThrusterHealth::unmodelled_lag`]).
+pub const LAG_ESTIMATE_TIME: f64 = 0.1;
+
 /// The estimate and its running sums (part of the FMU state).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ThrusterHealth {
@@ -52,6 +56,11 @@ pub struct ThrusterHealth {
     pub(crate) expected: Thrusts,
     /// Time the fit has run [s], up to [`HEALTH_MIN_WINDOW`].
     pub(crate) window: f64,
+    /// The means, over [`LAG_ESTIMATE_TIME`], of each thruster's measured
+    /// thrust's departure from the expected one times the expected one's
+    /// rate, and of that rate squared.
+    pub(crate) departure: Thrusts,
+    pub(crate) rate: Thrusts,
 }
 
 impl Default for ThrusterHealth {
@@ -63,6 +72,8 @@ impl Default for ThrusterHealth {
             den: Thrusts::zeros(),
             expected: Thrusts::zeros(),
             window: 0.0,
+            departure: Thrusts::zeros(),
+            rate: Thrusts::zeros(),
         }
     }
 }
@@ -71,6 +82,26 @@ impl ThrusterHealth {
     /// No thruster found failed: the allocation uses T(q) as it is.
     pub fn all_healthy(&self) -> bool {
         !self.failed.iter().any(|&f| f)
+    }
+
+    /// The thrusters' lag the controller does not model [s]: per thruster
+    /// the least-squares T of departure = -T rate (a first-order lag T the
+    /// controller is not told about makes the measured thrust depart from
+    /// the expected one by about -T times its rate, at the loop's
+    /// frequencies, below 1 / T), and their median, since such a lag is
+    /// every thruster's while a failed one (found or not yet) or one at its
+    /// limit departs alone. 0 for thrusters that do what the controller
+    /// expects (exactly, where the plant applies the command), before any
+    /// thrust has changed, and for a lead.
+    pub fn unmodelled_lag(&self) -> f64 {
+        let mut t = [0.0; N_THRUSTERS];
+        for (k, t) in t.iter_mut().enumerate() {
+            if self.rate[k] > 0.0 {
+                *t = (-self.departure[k] / self.rate[k]).max(0.0);
+            }
+        }
+        t.sort_unstable_by(f64::total_cmp);
+        t[N_THRUSTERS / 2]
     }
 
     /// One step: `commanded` the thrust command the plant applied over the
@@ -84,7 +115,14 @@ impl ThrusterHealth {
         lag: Option<ThrusterLag>,
         h: f64,
     ) -> [bool; N_THRUSTERS] {
+        let before = self.expected;
         self.expected += (commanded - self.expected) * response_over(lag, h);
+        let a = (h / LAG_ESTIMATE_TIME).min(1.0);
+        for k in 0..N_THRUSTERS {
+            let r = (self.expected[k] - before[k]) / h;
+            self.departure[k] += a * ((measured[k] - self.expected[k]) * r - self.departure[k]);
+            self.rate[k] += a * (r * r - self.rate[k]);
+        }
         let forget = (-h / HEALTH_TIME_CONSTANT).exp();
         self.window = (self.window + h).min(HEALTH_MIN_WINDOW);
         let mut found = [false; N_THRUSTERS];
@@ -144,6 +182,32 @@ mod tests {
             }
         }
         (health, found_at)
+    }
+
+    #[test]
+    fn the_unmodelled_lag_is_estimated_and_a_failed_thruster_is_not_one() {
+        // run's commands at 3 rad/s; the plant lags them by `plant`, the
+        // controller models `model`, thruster 3 gives `factor` of its
+        // command from step 100: the estimate after 3 s.
+        let estimate = |plant, model, factor| run(factor, plant, model, 3000).0.unmodelled_lag();
+        // A lag the controller is not told about is found to within 0.6 ms
+        // (measured 1.54, 19.61 and 49.50 ms: short by about half a step, the
+        // expected thrust being the command held over the step).
+        for lag in [0.002, 0.02, 0.05] {
+            let t = estimate(lag, 0.0, 1.0);
+            assert!((t - lag).abs() < 6e-4, "{lag} s estimated {t} s");
+        }
+        // Modelled exactly, or none: 0; a dead or 30 % thruster is not a lag
+        // (the median of the thrusters).
+        assert_eq!(estimate(0.1, 0.1, 1.0), 0.0);
+        assert_eq!(estimate(0.0, 0.0, 1.0), 0.0);
+        assert_eq!(estimate(0.0, 0.0, 0.0), 0.0);
+        assert_eq!(estimate(0.0, 0.0, 0.3), 0.0);
+        // A plant twice as slow as the controller's model: the part not
+        // modelled, of the order of the difference (measured 68 ms).
+        let t = estimate(0.2, 0.1, 1.0);
+        assert!(t > 0.05 && t < 0.2, "200 ms taken for 100 ms: {t} s");
+        assert_eq!(ThrusterHealth::default().unmodelled_lag(), 0.0);
     }
 
     #[test]

@@ -99,6 +99,16 @@ pub fn observer_band<const N: usize>(
 /// g^3), c = max(threshold, [`SPREAD_MULTIPLE`] RMS(r)): near omega_o at
 /// rest, up to gain_max omega_o while the estimate lags, and never raised by
 /// a sensor noisier than the threshold's design.
+///
+/// **The band follows the noise** (`noise_design` > 0): the sensor's noise
+/// s is the RMS of the change of r between new samples, estimated in the
+/// logarithm ([`Innovation::noise`]), and where it is below the design's
+/// the band quickens by q = min((noise_design / s)^(1/2), [`QUIET_MAX`])
+/// (the median over each group of channels, [`Self::groups`]): its
+/// bandwidth by q and L by up to q (to at most [`QUIET_L`], the paper's), so
+/// that its half-width L / omega^3 shrinks by q^2 at least and a noiseless
+/// sensor meets the paper's observer, outside any band; the control law
+/// quickens its STA with the smallest q ([`Innovation::quickening`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InnovationSchedule<const N: usize> {
     /// m at which g = 2 [m or rad]; 0: that channel's bandwidth is fixed.
@@ -106,15 +116,38 @@ pub struct InnovationSchedule<const N: usize> {
     pub gain_max: f64,
     /// Low-pass time of m [s].
     pub time: f64,
+    /// The noise s the band is designed for [m or rad]; 0: q = 1.
+    pub noise_design: SVector<f64, N>,
+    /// The channels measured by one instrument (x y z, the attitude, the
+    /// encoders), whose quickenings are their median: the noise is the
+    /// sensor's, and a channel whose prediction error a load or a clipped
+    /// actuator stirs must not leave its band apart from its neighbours'
+    /// (one joint's band alone at 1x among 1000x ones lost a 0.55 m/s current
+    /// from 45 deg in a limit cycle).
+    pub groups: &'static [std::ops::Range<usize>],
 }
 
 /// The schedule's memory of each channel's innovation: its mean m over the
-/// schedule's `time`, and its spread, the mean of r^2 (the prediction error
-/// squared) over [`SPREAD_TIMES`] times as long.
+/// schedule's `time`, its spread, the mean of r^2 (the prediction error
+/// squared) over [`SPREAD_TIMES`] times as long, and the noise estimate of
+/// the band that follows the noise.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Innovation<const N: usize> {
     pub mean: SVector<f64, N>,
     pub spread: SVector<f64, N>,
+    /// r of the last step.
+    pub previous: SVector<f64, N>,
+    /// The measurement of the last step: a step whose sample is bit for
+    /// bit the last one (a held sample) brings no new noise to judge.
+    pub sample: SVector<f64, N>,
+    /// ln of the mean square of r's change between new samples, low-passed
+    /// over [`NOISE_TIME`] in the logarithm (a geometric mean: a few large
+    /// changes, a clipped step or a load's transient, move it by little,
+    /// and it crosses decades in a few NOISE_TIME), corrected by
+    /// [`LN_CHI2_MEAN`] to the RMS of Gaussian noise.
+    pub noise: SVector<f64, N>,
+    /// The band's quickening q of the step, >= 1.
+    pub quickening: SVector<f64, N>,
 }
 
 impl<const N: usize> Innovation<N> {
@@ -122,6 +155,10 @@ impl<const N: usize> Innovation<N> {
         Self {
             mean: SVector::zeros(),
             spread: SVector::zeros(),
+            previous: SVector::zeros(),
+            sample: SVector::zeros(),
+            noise: SVector::zeros(),
+            quickening: SVector::repeat(1.0),
         }
     }
 }
@@ -138,10 +175,35 @@ pub const SPREAD_TIMES: f64 = 60.0;
 /// their limit); 1x left 32 steps at the limit, 2x none, 3x slowed a 45 deg
 /// current's settling with the navigation grade from 14.5 s to 22.4 s.
 pub const SPREAD_MULTIPLE: f64 = 2.0;
+/// Low-pass time of the noise estimate [s]: 100 new samples at 1 kHz, 10
+/// at 100 Hz; from the design's noise to a noiseless sensor's (1e-12 of it)
+/// the quickening reaches [`QUIET_MAX`] in about 1.2 NOISE_TIME.
+pub const NOISE_TIME: f64 = 0.1;
+/// Largest quickening of the band: its half-width at 1e-6 of the designed
+/// one at least (the paper's observer outside it).
+pub const QUIET_MAX: f64 = 1000.0;
+/// The observer gain L the quickening raises L towards: the paper's.
+pub const QUIET_L: f64 = 6.0;
+/// E[ln x^2] - ln sigma^2 for Gaussian x of RMS sigma: -(Euler's gamma +
+/// ln 2).
+pub const LN_CHI2_MEAN: f64 = -1.270_362_845_461_478;
 
 impl<const N: usize> InnovationSchedule<N> {
-    /// Advances the innovation's memory with the prediction error `r` over
-    /// `dt` and returns each channel's bandwidth scale g.
+    /// The memory of a start at the measurement `x1`: the noise as designed
+    /// (q = 1), so that a noisy sensor never meets a quickened band, and `x1`
+    /// the last sample (the first step's prediction error has no change).
+    pub fn start(&self, x1: &SVector<f64, N>) -> Innovation<N> {
+        Innovation {
+            noise: self
+                .noise_design
+                .map(|d| if d > 0.0 { (d * d).ln() } else { 0.0 }),
+            sample: *x1,
+            ..Innovation::zeros()
+        }
+    }
+
+    /// Advances the innovation's mean and spread with the prediction error
+    /// `r` over `dt` and returns each channel's bandwidth scale g.
     pub fn scale(&self, inn: &mut Innovation<N>, r: &SVector<f64, N>, dt: f64) -> SVector<f64, N> {
         let a = (dt / self.time).min(1.0);
         let b = (dt / (SPREAD_TIMES * self.time)).min(1.0);
@@ -159,7 +221,53 @@ impl<const N: usize> InnovationSchedule<N> {
             }
         })
     }
+
+    /// Advances the noise estimate with the prediction error `r` of the
+    /// measurement `x1` over `dt` and sets the quickening q of the band that
+    /// follows the noise ([`Innovation::noise`], [`Innovation::quickening`]);
+    /// `clipped`: the last output was clipped by the allocation (its r then
+    /// carries the actuators' limits, not the sensor's noise).
+    pub fn follow_noise(
+        &self,
+        inn: &mut Innovation<N>,
+        r: &SVector<f64, N>,
+        x1: &SVector<f64, N>,
+        clipped: bool,
+        dt: f64,
+    ) {
+        let c = (dt / NOISE_TIME).min(1.0);
+        for i in 0..N {
+            let d = self.noise_design[i];
+            if d > 0.0 {
+                if x1[i] != inn.sample[i] && !clipped {
+                    let change = r[i] - inn.previous[i];
+                    // The floor keeps ln finite where r does not change.
+                    let ln = (change * change + f64::MIN_POSITIVE).ln() - LN_CHI2_MEAN;
+                    inn.noise[i] += c * (ln - inn.noise[i]);
+                }
+                // (d / s)^(1/2) with s = exp(noise / 2).
+                let q = (0.5 * d.ln() - 0.25 * inn.noise[i]).exp();
+                inn.quickening[i] = q.clamp(1.0, QUIET_MAX);
+            }
+            inn.previous[i] = r[i];
+            inn.sample[i] = x1[i];
+        }
+        for g in self.groups {
+            let mut v = [0.0; N];
+            let v = &mut v[..g.len()];
+            v.copy_from_slice(&inn.quickening.as_slice()[g.clone()]);
+            v.sort_unstable_by(f64::total_cmp);
+            let median = v[v.len() / 2];
+            for i in g.clone() {
+                inn.quickening[i] = median;
+            }
+        }
+    }
 }
+
+/// The channels of xi measured by one instrument: the position fix, the
+/// attitude, the joint encoders ([`InnovationSchedule::groups`]).
+pub const XI_GROUPS: [std::ops::Range<usize>; 3] = [0..3, 3..6, 6..14];
 
 /// The observer stage of the controller's step: the gains with their band,
 /// the discretisation, and the channels whose band keeps their injections
@@ -192,24 +300,36 @@ impl<const N: usize> ObserverStage<N> {
         Self { schedule, ..self }
     }
 
+    /// The schedule's memory at a start at `x1` ([`InnovationSchedule::start`]).
+    pub fn start_innovation(&self, x1: &SVector<f64, N>) -> Innovation<N> {
+        self.schedule
+            .map_or_else(Innovation::zeros, |s| s.start(x1))
+    }
+
     /// Advance `observer` over the step `dt` with the measurement `x1` and
     /// the known input acceleration held, and return the injections z1, z2
     /// at the end of the step, as the control law (21) takes them.
-    /// `innovation` is the schedule's innovation mean (untouched without
-    /// one).
+    /// `innovation` is the schedule's memory (untouched without one);
+    /// `clipped`: the allocation clipped the last output.
     pub fn step(
         &self,
         observer: &mut SlidingModeObserver<N>,
         innovation: &mut Innovation<N>,
         x1: &SVector<f64, N>,
         known_accel: &SVector<f64, N>,
+        clipped: bool,
         dt: f64,
     ) -> (SVector<f64, N>, SVector<f64, N>) {
         let z = match self.scheme {
             // The implicit step solves for the end-of-step error, so it also
             // gives the injections at the end of the step.
             Discretization::Implicit => {
-                let scale = |r: &SVector<f64, N>| self.schedule.map(|s| s.scale(innovation, r, dt));
+                let scale = |r: &SVector<f64, N>| {
+                    self.schedule.map(|s| {
+                        s.follow_noise(innovation, r, x1, clipped, dt);
+                        (s.scale(innovation, r, dt), innovation.quickening)
+                    })
+                };
                 observer.step_implicit_scaled(x1, known_accel, &self.gains, dt, scale)
             }
             Discretization::Explicit => {
@@ -402,19 +522,23 @@ impl<const N: usize> SlidingModeObserver<N> {
 
     /// [`Self::step_implicit_injections`] with the linear band's bandwidth of
     /// each channel scaled by what `scale` returns for the step's prediction
-    /// error ([`Self::prediction_error`], computed once here; its gains l1,
-    /// l2, l3 by g, g^2, g^3; [`InnovationSchedule`]); None or g = 1: the band
-    /// as it is.
+    /// error ([`Self::prediction_error`], computed once here; [`InnovationSchedule`]):
+    /// g (its gains l1, l2, l3 by g, g^2, g^3) and the quickening q
+    /// ([`quickened`]); None or g = q = 1: the band as it is.
     pub fn step_implicit_scaled(
         &mut self,
         x1: &SVector<f64, N>,
         known_accel: &SVector<f64, N>,
         gains: &ObserverGains<N>,
         dt: f64,
-        scale: impl FnOnce(&SVector<f64, N>) -> Option<SVector<f64, N>>,
+        scale: impl FnOnce(&SVector<f64, N>) -> Option<(SVector<f64, N>, SVector<f64, N>)>,
     ) -> Injections<N> {
         let r = self.prediction_error(x1, known_accel, dt);
-        let scale = scale(&r);
+        let scaled = scale(&r);
+        let quick =
+            scaled.and_then(|(_, q)| q.iter().any(|&q| q != 1.0).then(|| quickened(gains, &q)));
+        let gains = quick.as_ref().unwrap_or(gains);
+        let scale = scaled.map(|(g, _)| g);
         let mut g = [1.0; N];
         let mut s = [0.0; N];
         let mut c = [0.0; N];
@@ -501,6 +625,36 @@ impl<const N: usize> SlidingModeObserver<N> {
         }
         z
     }
+}
+
+/// The gains of a band quickened by q per channel (>= 1; the noise-following
+/// band of [`InnovationSchedule`]): L raised by lambda = min(q, QUIET_L / L)
+/// (1 where L >= QUIET_L), so k1, k2, k3 by lambda^(1/3), lambda^(1/2),
+/// lambda, and the bandwidth omega_o by q, so the half-width
+/// delta = L / omega_o^3 by lambda / q^3 (the band's linear gains
+/// l1 = 6 omega_o, l2 = 11 L^(-1/6) omega_o^2, l3 = 6 omega_o^3 by q,
+/// q^2 lambda^(-1/6), q^3: with L at the paper's, its band's polynomial).
+pub fn quickened<const N: usize>(
+    gains: &ObserverGains<N>,
+    q: &SVector<f64, N>,
+) -> ObserverGains<N> {
+    let mut out = *gains;
+    for i in 0..N {
+        let q = q[i];
+        if q == 1.0 || gains.band[i] == 0.0 {
+            continue;
+        }
+        // k3 = 6 L (ObserverGains::from_l).
+        let l = gains.k3[i] / 6.0;
+        let lambda = if l < QUIET_L { q.min(QUIET_L / l) } else { 1.0 };
+        let cbrt = lambda.cbrt();
+        out.k1[i] *= cbrt;
+        out.k2[i] *= lambda.sqrt();
+        out.k3[i] *= lambda;
+        out.band[i] *= lambda / (q * q * q);
+        out.band_cbrt[i] *= cbrt / q;
+    }
+    out
 }
 
 /// The band's e1' / delta of channel `i` for the prediction error `r` with
@@ -639,6 +793,8 @@ mod tests {
     use nalgebra::SVector;
 
     type V2 = SVector<f64, 2>;
+    type V1 = SVector<f64, 1>;
+    type V3 = SVector<f64, 3>;
 
     /// Measured signal with known derivatives: x1 = a sin(w t) + b t^2 / 2 in
     /// channel 0 (|x1'''| = a w^3), and a uniformly accelerating signal in
@@ -931,6 +1087,8 @@ mod tests {
             threshold: V2::new(3.2e-4, 0.0),
             gain_max: 4.0,
             time: 0.5,
+            noise_design: V2::zeros(),
+            groups: &[],
         };
         let scheduled = fixed.with_schedule(Some(schedule));
         let (mut a, mut b) = (
@@ -941,8 +1099,8 @@ mod tests {
         let (mut xa, mut xb, mut g) = (Vec::new(), Vec::new(), 0.0);
         for k in 1..=n {
             let y = x1(k);
-            fixed.step(&mut a, &mut ma, &y, &V2::zeros(), 1e-3);
-            scheduled.step(&mut b, &mut mb, &y, &V2::zeros(), 1e-3);
+            fixed.step(&mut a, &mut ma, &y, &V2::zeros(), false, 1e-3);
+            scheduled.step(&mut b, &mut mb, &y, &V2::zeros(), false, 1e-3);
             g += schedule.scale(&mut mb.clone(), &V2::zeros(), 0.0)[0];
             xa.push(a.x3_hat);
             xb.push(b.x3_hat);
@@ -997,6 +1155,131 @@ mod tests {
             ss < 1.2 * sf,
             "x3_hat std {ss:e} scheduled, {sf:e} fixed, 10x the noise"
         );
+    }
+
+    /// The three channels as one instrument.
+    #[allow(clippy::single_range_in_vec_init)]
+    const ONE_GROUP: [std::ops::Range<usize>; 1] = [0..3];
+
+    /// The real-sensor band on three channels of one group with the band
+    /// that follows the noise (design 1e-5), for `n` steps of 1 ms of a body
+    /// under a known acceleration of 0.05 (as the observer with the model's
+    /// terms knows it) and an unknown motion of 1e-6 sin(2 t), measured with
+    /// the error `e(k)`, each sample held for `hold` steps: the quickening
+    /// of every step.
+    fn quickening_run(n: usize, hold: usize, e: impl Fn(usize) -> V3) -> Vec<V3> {
+        let (l, w) = (V3::repeat(0.5933), V3::repeat(0.8));
+        let stage = ObserverStage::new(&l, &w, Discretization::Implicit).with_schedule(Some(
+            InnovationSchedule {
+                threshold: V3::zeros(),
+                gain_max: 1.0,
+                time: 0.5,
+                noise_design: V3::repeat(1e-5),
+                groups: &ONE_GROUP,
+            },
+        ));
+        let body = |k: usize| {
+            let t = k as f64 * 1e-3;
+            V3::repeat(0.025 * t * t + 1e-6 * (2.0 * t).sin())
+        };
+        let mut o = SlidingModeObserver::new(&body(0));
+        let mut inn = stage.start_innovation(&body(0));
+        assert_eq!(inn.quickening, V3::repeat(1.0), "a start is as designed");
+        (1..=n)
+            .map(|k| {
+                let held = k / hold * hold;
+                let x1 = body(held) + e(held);
+                stage.step(&mut o, &mut inn, &x1, &V3::repeat(0.05), false, 1e-3);
+                inn.quickening
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_band_quickens_for_a_quiet_sensor_and_not_for_a_noisy_one() {
+        let first_at = |q: &[V3], limit: f64| q.iter().position(|v| v[0] >= limit);
+        // A noiseless sensor: the band reaches QUIET_MAX within 0.4 s
+        // (measured 0.272 s: the unknown motion's prediction error shrinks
+        // as the band quickens) and stays there.
+        let quiet = |_: usize| V3::zeros();
+        let q = quickening_run(2000, 1, quiet);
+        let at = first_at(&q, QUIET_MAX).expect("never quickened fully");
+        assert!(at < 400, "QUIET_MAX at {} s", at as f64 * 1e-3);
+        assert!(q[at..].iter().all(|v| *v == V3::repeat(QUIET_MAX)));
+        // White noise of 1e-4 (the design's noise is 1e-5) every step, or
+        // held at 100 Hz: the band stays as designed on every step.
+        let mut rng = aiauv_dynamics::rng::SplitMix64::new(11);
+        let noise: Vec<V3> = (0..=20_000)
+            .map(|_| V3::from_fn(|_, _| 1e-4 * rng.normal_pair().0))
+            .collect();
+        for hold in [1, 10] {
+            let q = quickening_run(20_000, hold, |k| noise[k]);
+            assert!(q.iter().all(|v| *v == V3::repeat(1.0)), "held {hold}");
+        }
+        // Noise only on one channel of the group: the median is the quiet
+        // ones', so the noisy channel quickens with them; on two of three,
+        // nothing quickens.
+        let one = quickening_run(2000, 1, |k| V3::new(0.0, 0.0, noise[k][2]));
+        assert_eq!(one[1999], V3::repeat(QUIET_MAX));
+        let two = quickening_run(2000, 1, |k| V3::new(noise[k][0], 0.0, noise[k][2]));
+        assert!(two.iter().all(|v| *v == V3::repeat(1.0)));
+        // A quiet sensor with a jump of 1e-4 every 100 steps (a glitch, a
+        // load's transient): the geometric mean keeps the band quickened,
+        // if less (measured: at least 10.4; an arithmetic mean of the squares
+        // would sit at 1: the glitches alone are 1e-5 RMS).
+        let q = quickening_run(5000, 1, |k| {
+            V3::repeat(if k % 100 == 50 { 1e-4 } else { 0.0 })
+        });
+        let least = q[1000..].iter().map(|v| v[0]).fold(f64::INFINITY, f64::min);
+        assert!(least > 5.0, "least {least}");
+        // Noise that starts after 1 s of quiet: the band is back as
+        // designed within 0.4 s (measured 0.23 s: from 1e-12 of the design's
+        // noise to 10x it in the logarithm) and stays so.
+        let q = quickening_run(3000, 1, |k| if k > 1000 { noise[k] } else { V3::zeros() });
+        assert_eq!(q[999], V3::repeat(QUIET_MAX));
+        let back = q[1000..]
+            .iter()
+            .position(|v| v[0] == 1.0)
+            .expect("never back");
+        assert!(
+            back < 300,
+            "back as designed after {} s",
+            back as f64 * 1e-3
+        );
+        assert!(q[1000 + back..].iter().all(|v| v[0] == 1.0));
+    }
+
+    #[test]
+    fn a_quickened_band_is_the_paper_observer_outside_a_narrow_band() {
+        // q = 1000 on L = 0.5933, omega_o = 0.8: L becomes the paper's 6
+        // (lambda = 10.1), the bandwidth 800 rad/s, the half-width
+        // 0.5933 / 0.8^3 * 10.1 / 1e9 = 1.17e-8; the band's linear gains
+        // l1 = 6 omega_o, l2 = 11 L^(-1/6) omega_o^2, l3 = 6 omega_o^3 are the
+        // designed ones times q, q^2 lambda^(-1/6), q^3.
+        let (l, w) = (V1::repeat(0.5933), V1::repeat(0.8));
+        let g = ObserverGains::with_band(&l, &observer_band(&l, &w));
+        let q = quickened(&g, &V1::repeat(1000.0));
+        let paper = ObserverGains::from_l(&V1::repeat(QUIET_L));
+        for (a, b) in [(q.k1, paper.k1), (q.k2, paper.k2), (q.k3, paper.k3)] {
+            assert!((a[0] / b[0] - 1.0).abs() < 1e-12, "{a} vs {b}");
+        }
+        let want = observer_band(&V1::repeat(QUIET_L), &V1::repeat(800.0));
+        assert!((q.band[0] / want[0] - 1.0).abs() < 1e-12);
+        assert!((q.band_cbrt[0] / q.band[0].cbrt() - 1.0).abs() < 1e-12);
+        let (l1, l2, l3) = g.band_gains(0);
+        let (m1, m2, m3) = q.band_gains(0);
+        let lambda: f64 = QUIET_L / 0.5933;
+        for (a, b) in [
+            (m1, l1 * 1e3),
+            (m2, l2 * 1e6 * lambda.powf(-1.0 / 6.0)),
+            (m3, l3 * 1e9),
+        ] {
+            assert!((a / b - 1.0).abs() < 1e-12, "{a} vs {b}");
+        }
+        // q = 1 or no band: unchanged, bit for bit.
+        assert_eq!(quickened(&g, &V1::repeat(1.0)), g);
+        let none = ObserverGains::from_l(&l);
+        assert_eq!(quickened(&none, &V1::repeat(1000.0)), none);
     }
 
     #[test]

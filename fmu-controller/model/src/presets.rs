@@ -59,8 +59,9 @@ impl Preset {
             Preset::RealSensors => {
                 "the real-robot settings for a navigation-grade sensor suite (the plant preset \
                  navigation-grade: noise, held samples, latency): the observer given the model's dynamics, its \
-                 linear band at 0.4 / 0.8 rad/s with binomial gains, the STA limited to 3 rad/s \
-                 (fmu-controller/README.md, \"Real sensors\")"
+                 linear band at 0.4 / 0.8 rad/s with binomial gains, the STA limited to 3 rad/s, both quickened \
+                 towards the paper's observer and the real-robot STA where the measured noise is below the \
+                 design (fmu-controller/README.md, \"Real sensors\")"
             }
         }
     }
@@ -128,7 +129,7 @@ mod tests {
         // L, the observer's bandwidths and its model terms.
         let sensors = Preset::RealSensors.parameters();
         // (observer_innovation_time keeps its default 0.5 s.)
-        assert_eq!(sensors.len(), 8 + 14 + 14 + 14 + 1 + 1);
+        assert_eq!(sensors.len(), 8 + 14 + 14 + 14 + 14 + 1 + 1);
         for p in &real {
             if p.0 != "sta_bandwidth" {
                 assert!(sensors.contains(p), "{p:?}");

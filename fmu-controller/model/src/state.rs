@@ -259,8 +259,14 @@ words! {
         "health fit d": Reals<7> = |s| s.state.health.den,
         "health expected thrust": Reals<7> = |s| s.state.health.expected,
         "health fit window": Real = |s| s.state.health.window,
+        "health lag departure": Reals<7> = |s| s.state.health.departure,
+        "health lag rate": Reals<7> = |s| s.state.health.rate,
         "observer innovation": Reals<14> = |s| s.state.innovation.mean,
         "observer innovation spread": Reals<14> = |s| s.state.innovation.spread,
+        "observer innovation previous": Reals<14> = |s| s.state.innovation.previous,
+        "observer innovation sample": Reals<14> = |s| s.state.innovation.sample,
+        "observer noise": Reals<14> = |s| s.state.innovation.noise,
+        "observer quickening": Reals<14> = |s| s.state.innovation.quickening,
     }
 }
 
@@ -351,9 +357,11 @@ mod tests {
         // offsets. A change here is a change of the FMU state format (250
         // words before the sustained-saturation report added its one, the
         // thruster health its 35 and then its window 1, the observer's
-        // innovation schedule 28, and the implausible-force report its one;
-        // a state of an older format is refused by its length).
-        assert_eq!(STATE_LEN, 316);
+        // innovation schedule 28, and the implausible-force report its one,
+        // the band that follows the noise 56 and the unmodelled-lag estimate
+        // 14; a state of an older format is
+        // refused by its length).
+        assert_eq!(STATE_LEN, 386);
         let expected: &[(&str, usize)] = &[
             ("x1_hat", 1),
             ("x2_hat", 15),
@@ -387,13 +395,19 @@ mod tests {
             ("health fit d", 268),
             ("health expected thrust", 275),
             ("health fit window", 282),
-            ("observer innovation", 283),
-            ("observer innovation spread", 297),
-            ("ik_damped", 311),
-            ("alloc_damped", 312),
-            ("saturated reported", 313),
-            ("implausible measured forces reported", 314),
-            ("saturated for", 315),
+            ("health lag departure", 283),
+            ("health lag rate", 290),
+            ("observer innovation", 297),
+            ("observer innovation spread", 311),
+            ("observer innovation previous", 325),
+            ("observer innovation sample", 339),
+            ("observer noise", 353),
+            ("observer quickening", 367),
+            ("ik_damped", 381),
+            ("alloc_damped", 382),
+            ("saturated reported", 383),
+            ("implausible measured forces reported", 384),
+            ("saturated for", 385),
         ];
         let mut offset = 1;
         let fields = StartedWords::FIELDS.iter().chain(ReportedWords::FIELDS);

@@ -67,7 +67,8 @@ pub mod vr {
     pub const OBSERVER_INNOVATION_THRESHOLD: usize = 365;
     pub const OBSERVER_GAIN_MAX: usize = 379;
     pub const OBSERVER_INNOVATION_TIME: usize = 380;
-    pub const N_REAL: usize = 381;
+    pub const OBSERVER_NOISE_DESIGN: usize = 381;
+    pub const N_REAL: usize = 395;
 
     /// Integer value references (the export layer numbers each base type
     /// from 0 without gaps).
@@ -745,6 +746,17 @@ pub(crate) static VARIABLES: &[Row] = &[
         "Low-pass time of the innovation's mean of the observer band's schedule",
         |s| one(&mut s.observer_innovation_time),
     ),
+    channels(
+        "observer_noise_design",
+        vr::OBSERVER_NOISE_DESIGN,
+        Units::Xi,
+        "Sensor noise the observer's linear band is designed for, as the RMS of the change of the one-step \
+         prediction error between new samples (estimated over 0.1 s, the median over x y z, the attitude, the \
+         joints): where the measured noise is below it the band quickens by (design / noise)^(1/2), up to \
+         1000x, towards the paper's observer (L raised up to 6), and the STA's bandwidth with it up to 10 rad/s. \
+         0 (default) = the band as designed whatever the noise; channel {i} ({xi})",
+        |s| s.observer_noise_design.as_mut_slice(),
+    ),
     integer(
         "output_delay_steps",
         vr::OUTPUT_DELAY_STEPS,
@@ -987,6 +999,16 @@ fn fmi3_spec() -> Fmi3Spec {
             JOINTS,
         )
     };
+    // array_eta1, array_eta2, array_q.
+    let suffixed = |array: &'static str, what: &str| {
+        generalized_split(
+            array,
+            ["eta1", "eta2", "q"].map(|p| format!("{array}_{p}")),
+            ["base position part", "base orientation part", "joint part"]
+                .map(|p| format!("{what}, {p}")),
+            JOINTS,
+        )
+    };
     let members = |list: &[(&str, &str)]| -> Vec<(String, String)> {
         list.iter()
             .map(|(v, m)| (v.to_string(), m.to_string()))
@@ -1005,35 +1027,15 @@ fn fmi3_spec() -> Fmi3Spec {
                 ["nu1_d", "nu2_d", "dq_d"],
                 "Reference velocity zeta_d",
             ),
-            split(
-                "x1_hat",
-                ["x1_hat_eta1", "x1_hat_eta2", "x1_hat_q"],
-                "Observer estimate x1_hat",
-            ),
-            split(
-                "x2_hat",
-                ["x2_hat_eta1", "x2_hat_eta2", "x2_hat_q"],
-                "Observer estimate x2_hat",
-            ),
-            split(
-                "x3_hat",
-                ["x3_hat_eta1", "x3_hat_eta2", "x3_hat_q"],
-                "Observer estimate x3_hat",
-            ),
-            split(
+            suffixed("x1_hat", "Observer estimate x1_hat"),
+            suffixed("x2_hat", "Observer estimate x2_hat"),
+            suffixed("x3_hat", "Observer estimate x3_hat"),
+            suffixed(
                 "observer_innovation_threshold",
-                [
-                    "observer_innovation_threshold_eta1",
-                    "observer_innovation_threshold_eta2",
-                    "observer_innovation_threshold_q",
-                ],
                 "Observer innovation threshold",
             ),
-            split(
-                "sigma",
-                ["sigma_eta1", "sigma_eta2", "sigma_q"],
-                "Sliding variable sigma",
-            ),
+            suffixed("observer_noise_design", "Observer noise design"),
+            suffixed("sigma", "Sliding variable sigma"),
             Split {
                 array: "ee_error",
                 parts: vec![

@@ -62,7 +62,11 @@ fn table_is_valid_and_matches_the_value_reference_constants() {
         by_name("observer_gain_max"),
         vr::OBSERVER_INNOVATION_TIME - 1
     );
-    assert_eq!(by_name("observer_innovation_time"), vr::N_REAL - 1);
+    assert_eq!(
+        by_name("observer_innovation_time"),
+        vr::OBSERVER_NOISE_DESIGN - 1
+    );
+    assert_eq!(by_name("observer_noise_design[14]"), vr::N_REAL - 1);
     assert_eq!(by_name("control_law"), vr::CONTROL_LAW);
     assert_eq!(by_name("anti_windup"), vr::ANTI_WINDUP);
     assert!(info.variable("observer_substeps").is_none());

@@ -54,6 +54,10 @@ fn do_step_does_not_allocate() {
             let th = vr::OBSERVER_INNOVATION_THRESHOLD;
             v.real[th..th + 14].fill(1e-6);
             v.real[vr::OBSERVER_GAIN_MAX] = 4.0;
+            // The band that follows the noise, quickened by the quiet
+            // measurement (its groups' medians sorted on the stack).
+            let nd = vr::OBSERVER_NOISE_DESIGN;
+            v.real[nd..nd + 14].fill(1e-5);
         }
         if fault {
             v.integer[vr::THRUSTER_FAULT_DETECTION] = 1;

@@ -124,18 +124,24 @@ fn the_default_scenario_with_the_real_robot_settings() {
         // Measured 0.97x, 0.073 N, 0.015 N/s (both orderings); bounds 2.7-3x.
         let r = e.worst_table3_ratio().unwrap();
         assert!(r <= 3.0, "worst / Table 3 = {r}");
-        assert!(
-            e.saturated_steps == 0,
-            "{} clipped steps",
-            e.saturated_steps
-        );
-        assert!(
-            e.p2p_last5.amax() <= 0.2 && e.tv_last5.amax() <= 0.04,
-            "p-p {} N, TV {} N/s",
-            e.p2p_last5.amax(),
-            e.tv_last5.amax()
-        );
+        assert_never_clipped_and_steady("default", &e);
     }
+}
+
+/// No step clipped, and the thrust steady over the last 5 s (the default
+/// scenario with the real-robot settings: 0.073 N, 0.015 N/s; bounds 2.7x).
+fn assert_never_clipped_and_steady(label: &str, e: &Episode) {
+    assert!(
+        e.saturated_steps == 0,
+        "{label}: {} clipped steps",
+        e.saturated_steps
+    );
+    assert!(
+        e.p2p_last5.amax() <= 0.2 && e.tv_last5.amax() <= 0.04,
+        "{label}: p-p {} N, TV {} N/s",
+        e.p2p_last5.amax(),
+        e.tv_last5.amax()
+    );
 }
 
 #[test]
@@ -573,6 +579,112 @@ fn a_failed_thruster_is_found_and_left_out() {
                 FAILED_RATIO
             };
             assert!(r <= bound, "{label}: worst / Table 3 = {r}");
+        }
+    }
+}
+
+/// One case of [`the_real_sensor_settings_hold_them_with_a_perfect_sensor`]:
+/// label, ordering (Jacobi), the 100 ms lag on both sides, the conditions.
+type SensorCase = (String, bool, bool, Conditions);
+
+#[test]
+fn the_real_sensor_settings_hold_them_with_a_perfect_sensor() {
+    // The real-sensor settings (preset real-sensors), designed for a
+    // navigation-grade sensor, with a perfect one: the band that follows
+    // the noise quickens to the paper's observer within about 0.3 s and the
+    // STA to the real-robot settings' 10 rad/s (the thrusters showing no
+    // lag the controller does not model; README, "Real sensors"), so they
+    // hold what the real-robot settings hold. Without it (the band as
+    // designed) 6 of this file's 8 tests failed: a 0.5 m/s current
+    // unsettled, Table 3 at 18.8x on the default scenario, a dead thruster
+    // with a 100 ms lag at 565x. Measured: default scenario 14.655 s, 0.97x
+    // Table 3, 0.073 N p-p; 0.5 m/s from 8 directions, both orderings,
+    // 1.05-1.47x (0, 45, 180, 225 deg; the real-robot settings 0.97-1.01x)
+    // and 21.9-34.8x where the current loads the thrusters beyond half
+    // their limit (the real-robot settings 22-38x); with the 100 ms lag at
+    // most 35.6x; each thruster dead at 5 s found and left out, at most
+    // 48.2x (thruster 1 with the lag 142x, settled 23.3 s as with the
+    // real-robot settings). The heavier offset tests above pass too with
+    // these settings (slowest single-axis offset 40.07 s, combined 37.32 s;
+    // run by hand, not here).
+    let (xi0, sp) = default_scenario();
+    let mut cases: Vec<SensorCase> = Vec::new();
+    for jacobi in [false, true] {
+        let c = Conditions::default();
+        cases.push((format!("default, jacobi {jacobi}"), jacobi, false, c));
+        for k in 0..8 {
+            let deg = 45.0 * k as f64;
+            let c = current(0.5, deg);
+            cases.push((
+                format!("0.5 m/s from {deg} deg, jacobi {jacobi}"),
+                jacobi,
+                false,
+                c,
+            ));
+        }
+    }
+    for k in 0..8 {
+        let deg = 45.0 * k as f64;
+        cases.push((
+            format!("lag 100 ms, 0.5 m/s from {deg} deg"),
+            false,
+            true,
+            current(0.5, deg),
+        ));
+    }
+    for k in 0..7 {
+        let c = Conditions {
+            thruster_failure: Some((k, 5.0, 0.0)),
+            ..Conditions::default()
+        };
+        cases.push((format!("thruster {} dead", k + 1), false, false, c.clone()));
+        if k == 0 {
+            cases.push(("thruster 1 dead, 100 ms lag".into(), false, true, c));
+        }
+    }
+    let runs = on_two_threads(&cases, |(label, jacobi, lagged, c)| {
+        let lag = if *lagged { 0.1 } else { 0.0 };
+        let settings = ControllerSettings {
+            thruster_time_constant: lag,
+            ..system_settings().for_real_sensors()
+        };
+        let params = Params {
+            thruster_time_constant: lag,
+            ..Params::default()
+        };
+        let e = run_with(&xi0, &sp, settings, &params, H, 30.0, *jacobi, c);
+        (label.clone(), e)
+    });
+    for ((label, ..), (_, e)) in cases.iter().zip(&runs) {
+        show(label, e);
+        let dead = label.contains("dead");
+        assert_settles(label, e, if dead { 25.0 } else { 15.5 });
+        let r = e.worst_table3_ratio().unwrap();
+        let loaded = ["90 deg", "135 deg", "270 deg", "315 deg"]
+            .iter()
+            .any(|d| label.contains(d));
+        // Bounds about 2x the measured worst of each kind; the paper's value
+        // itself on the default scenario (the criterion).
+        let bound = match () {
+            _ if label.starts_with("default") => 1.0,
+            _ if label == "thruster 1 dead, 100 ms lag" => FAILED_LAG_1_RATIO,
+            _ if dead => FAILED_RATIO,
+            _ if label.starts_with("lag") => LAG_CURRENT_RATIO,
+            _ if loaded => 70.0,
+            _ => 3.0,
+        };
+        assert!(
+            r <= bound,
+            "{label}: worst / Table 3 = {r} (at most {bound})"
+        );
+        if dead {
+            let k: usize = label["thruster ".len()..][..1].parse().unwrap();
+            assert_eq!(e.thrusters_found_failed, vec![k - 1], "{label}");
+        } else {
+            assert_no_false_alarm(label, e);
+        }
+        if label.starts_with("default") {
+            assert_never_clipped_and_steady(label, e);
         }
     }
 }

@@ -52,10 +52,13 @@ fn pd(s: ControllerSettings) -> ControllerSettings {
     }
 }
 
+/// A bandwidth-limited channel; a quiet sensor may raise it to the
+/// real-robot settings' 10 rad/s (and the lag's 1 / 0.1 s caps it there).
 fn limited(omega_c: f64) -> Option<ChannelLaw> {
     Some(ChannelLaw::Limited {
         omega_c,
         ki_min: 0.25 * omega_c * omega_c,
+        omega_quiet: 10.0,
     })
 }
 
@@ -65,6 +68,7 @@ fn combinations() -> Vec<Combination> {
     let lag_base = Some(ChannelLaw::Limited {
         omega_c: 10.0,
         ki_min: 0.0,
+        omega_quiet: 10.0,
     });
     let noisy = paper.clone().for_noisy_measurements();
     let real = paper.clone().for_the_real_robot();
