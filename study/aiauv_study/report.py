@@ -5,7 +5,10 @@ Generic figures, per group:
   paper's Table 3, largest thrust), one line per control law / ordering / start shape;
 - for groups that move the end-effector set-point (ee offsets): a settled / not map over
   the two offset components that vary most, coloured by t_s;
-- where a group has a controller.control_law axis: the laws compared case by case.
+- where a group has a controller.control_law axis: the laws compared case by case;
+- a variable swept by two or more groups (the same noise levels with different
+  controllers): the groups overlaid, the end-effector error at the end and the thrust's
+  peak-to-peak and total variation over the last 5 s against it.
 """
 
 from __future__ import annotations
@@ -80,6 +83,23 @@ def _winner(a: dict, b: dict) -> tuple[str, str]:
     return "tie", "neither settles"
 
 
+def _axis(ax, xlabel: str, ylabel: str):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+
+
+def _save(fig, axes, title: str, path: Path):
+    """A row of panels with the legend in the first: titled, written, closed."""
+    import matplotlib.pyplot as plt
+
+    axes[0].legend(fontsize=7)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
 def _plot_metrics(rows, key, path: Path, title: str) -> bool:
     import matplotlib
 
@@ -107,14 +127,8 @@ def _plot_metrics(rows, key, path: Path, title: str) -> bool:
                 ax.plot(bad, [0] * len(bad), "rx", ms=6)
         if m == "worst_after_ratio" and any((r[m] or 0) > 0 for r in pts):
             ax.set_yscale("log")
-        ax.set_xlabel(key)
-        ax.set_ylabel(ylabel)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+        _axis(ax, key, ylabel)
+    _save(fig, axes, title, path)
     return True
 
 
@@ -156,6 +170,72 @@ def _plot_envelope(rows, path: Path, title: str) -> bool:
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return True
+
+
+ACROSS = [("final_ee_position_error", "end-effector position error at the end [m]"),
+          ("thrust_p2p_last5", "thrust peak-to-peak, last 5 s [N]"),
+          ("thrust_tv_last5", "thrust TV, last 5 s [N/s]")]  # fmt: skip
+
+
+def _plot_across(lines: dict[str, list], key: str, path: Path, title: str) -> bool:
+    """The groups that sweep `key`, overlaid: one line per group and law / ordering."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    col = _columns_of(key)[0]
+    xs = {r[col] for rs in lines.values() for r in rs if isinstance(r.get(col), (int, float))}
+    if len(lines) < 2 or len(xs) < 2:
+        return False
+    fig, axes = plt.subplots(1, len(ACROSS), figsize=(14, 4.2))
+    for ax, (m, ylabel) in zip(axes, ACROSS):
+        for label, rs in sorted(lines.items()):
+            rs = sorted(rs, key=lambda r: r[col])
+            ys = [r[m] if r[m] is not None and r[m] > 0 else float("nan") for r in rs]
+            ax.plot([r[col] for r in rs], ys, marker="o", ms=3, lw=1, label=label)
+        ax.set_yscale("log")
+        positive = sorted(x for x in xs if x > 0)
+        if min(xs) >= 0 and positive:
+            # 0 (a perfect sensor) on the same axis as the decades above it
+            ax.set_xscale("symlog", linthresh=positive[0])
+            ax.set_xlim(left=0.0)
+        _axis(ax, key, ylabel)
+    _save(fig, axes, title, path)
+    return True
+
+
+def _across_groups(study, by_group, case_of, out: Path) -> list[str]:
+    """One overlay figure per numeric variable that two or more groups sweep."""
+    groups_of: dict[str, list] = {}
+    for g in study.groups:
+        for k in g["keys"]:
+            if k not in (LAW, "set_at") and k not in EE_KEYS:
+                groups_of.setdefault(k, []).append(g)
+    lines_md, drawn = [], set()
+    for k, gs in groups_of.items():
+        # zip groups vary their keys together: one figure for the first of them
+        together = tuple(g["name"] for g in gs) if all(g["mode"] == "zip" for g in gs) else None
+        if len(gs) < 2 or (together and together in drawn):
+            continue
+        if together:
+            drawn.add(together)
+        lines: dict[str, list] = {}
+        for g in gs:
+            for r in by_group.get(g["name"], []):
+                if k in getattr(case_of.get((g["name"], r["index"])), "swept", {}):
+                    lines.setdefault(f"{g['name']}: {_label(r)}", []).append(r)
+        name = f"across_{_safe(k)}.png"
+        names = [g["name"] for g in gs]
+        if _plot_across(lines, k, out / name, f"groups {', '.join(names)}: against {k}"):
+            quoted = ", ".join(f"`{n}`" for n in names)
+            lines_md += [f"## Against `{k}`, groups overlaid", "",
+                         f"The groups {quoted} sweep `{k}` alike: the "
+                         "end-effector position error at the end of the run (the plant's true pose) and the "
+                         "thrust's peak-to-peak and total variation over the last 5 s (largest thruster / "
+                         "sum of the 7) against it, a line per group and law / ordering (a missing point: 0 "
+                         "or no value).", "", f"![against {k}]({name})", ""]  # fmt: skip
+    return lines_md
 
 
 def write_report(study, out: Path) -> Path:
@@ -225,6 +305,7 @@ def write_report(study, out: Path) -> Path:
         lines.append("")
         if LAW in keys or any(k.startswith(LAW) for k in keys):
             lines += _law_comparison(rs, case_of, g)
+    lines += _across_groups(study, by_group, case_of, out)
     path = out / "report.md"
     path.write_text("\n".join(lines) + "\n")
     return path

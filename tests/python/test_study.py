@@ -455,7 +455,8 @@ def test_the_shipped_studies_validate(variables):
         assert s.cases, name
     sensors = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "sensors.toml", variables).groups}
     assert sensors == {"paper-and-pd": 16, "real-robot": 8, "real-sensors": 8, "current": 16, "model-error": 4,
-                       "thruster-lag": 4, "drift": 2, "noise-level": 5}, sensors  # fmt: skip
+                       "thruster-lag": 4, "drift": 2, "noise-level": 7, "noise-level-paper-and-pd": 14,
+                       "noise-level-real-robot": 7}, sensors  # fmt: skip
     sizes = {g["name"]: g["cases"] for g in load_study(REPO / "studies" / "envelope.toml", variables).groups}
     assert sizes == {"axes": 96, "combined": 80}
     assert len(load_study(REPO / "studies" / "model-error.toml", variables).cases) == 400
@@ -579,3 +580,40 @@ def test_the_report_compares_control_laws_case_by_case(tmp_path):
     assert "| plant.current_ned[1] = 0.6 | 9.600 | - | 2 | 3 | super-twisting | only it settles |" in text, text
     assert "t_s 1.000 s earlier" in text
     assert (tmp_path / "g_plant_current_ned_1.png").is_file()
+
+
+def test_the_report_overlays_groups_that_sweep_the_same_variable(tmp_path):
+    """Two groups sweeping the same noise level with different controllers (as
+    studies/sensors.toml's noise-level groups do): one overlay figure against it, a line per
+    group, with the perfect sensor's 0 on the axis; a variable only one group sweeps gets
+    none. Made-up results."""
+    import types
+
+    import pyarrow as pa
+    import pyarrow.parquet as pqw
+
+    from aiauv_study.report import write_report
+    from aiauv_study.spec import Case
+
+    key = "plant.xi_noise_std[1:3]"
+    cases, rows = [], []
+    for gi, g in enumerate(["quiet", "loud"]):
+        for i, noise in enumerate([0.0, 1e-4, 1e-3]):
+            cases.append(Case(group=g, index=i, inputs={}, swept={key: noise, "plant.buoyancy_ratio": 1.0}))
+            rows.append({"group": g, "index": i, "case_id": f"{g}{i}", "ordering": "gauss-seidel", "start": "bent",
+                         "plant.xi_noise_std[1]": noise, "plant.buoyancy_ratio": 1.0, "ee_dx": None,
+                         "settled": True, "failed": False, "failure_message": None, "failure_time": None,
+                         "t_s": 10.0, "worst_after_ratio": 1.0, "max_thrust": 20.0, "max_joint_torque": 4.0,
+                         "thrust_tv_last5": 1.0 + noise * 1e4 * (1 + gi), "thrust_p2p_last5": 0.1 + noise * 1e3,
+                         "thrust_energy": 100.0, "final_ee_position_error": 1e-6 + noise})  # fmt: skip
+    pqw.write_table(pa.Table.from_pylist(rows), tmp_path / "results.parquet")
+    groups = [{"name": g, "description": "", "mode": "zip", "keys": [key], "cases": 3} for g in ("quiet", "loud")]
+    groups[0]["keys"] = [key, "plant.buoyancy_ratio"]
+    study = types.SimpleNamespace(name="noise", description="", path="noise.toml", cases=cases, groups=groups)
+    text = write_report(study, tmp_path).read_text()
+    assert f"## Against `{key}`, groups overlaid" in text, text
+    assert "The groups `quiet`, `loud` sweep" in text
+    figures = sorted(p.name for p in tmp_path.glob("across_*.png"))
+    assert figures == ["across_plant_xi_noise_std_1_3.png"], figures
+    assert "](across_plant_xi_noise_std_1_3.png)" in text
+    assert "Against `plant.buoyancy_ratio`" not in text
