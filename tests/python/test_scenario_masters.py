@@ -1064,3 +1064,22 @@ def test_fmpy_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(fmu_
     print(f"fmpy, real-sensors, perfect sensor: t_s {t_s}, worst {DOFS[worst]} at {ratios[worst]:.3f}x Table 3")
     assert ratios.max() <= 1.0, dict(zip(DOFS, ratios.round(3)))
     assert int(saturated_rows(run).sum()) == 0
+
+
+def test_libcosim_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(ssp, master_bin):
+    """Issue 20 in libcosim (Jacobi, 1 ms, 20 s, the default .ssp: no sensor model): the
+    controller's preset real-sensors, whose band finds no noise and quickens to the paper's
+    observer (fmu-controller/README.md, "Real sensors"): the paper's scenario settles and
+    every Table-3 row after settling is within the paper's value. Measured: t_s 14.655 s,
+    worst row q6 at 0.375x (the Rust master's Jacobi run gives the same); no command at its
+    limit."""
+    sensors = preset(master_bin, "real-sensors")
+    pose = {"plant": vec("ee_position", 3) + vec("ee_euler", 3)}
+    run = libcosim_run(ssp, H, 20.0, from_ssp=True, extra=pose, initial={"controller": sensors})
+    t_s = settling_time(run, ssd_start_values(ssp)["controller"])
+    assert t_s is not None and t_s <= 15.5, t_s
+    ratios = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
+    worst = int(np.argmax(ratios))
+    print(f"libcosim, real-sensors, perfect sensor: t_s {t_s}, worst {DOFS[worst]} at {ratios[worst]:.3f}x Table 3")
+    assert ratios.max() <= 1.0, dict(zip(DOFS, ratios.round(3)))
+    assert int(saturated_rows(run).sum()) == 0
