@@ -35,7 +35,7 @@ use crate::health::ThrusterHealth;
 use crate::lag::ThrusterLag;
 use crate::linalg::CholeskyFactor;
 use crate::observer::{
-    Innovation, InnovationSchedule, ObserverStage, SlidingModeObserver, XI_GROUPS,
+    Actuators, Innovation, InnovationSchedule, ObserverStage, SlidingModeObserver, XI_GROUPS,
 };
 use crate::reference::{
     ReferenceConfig, ReferenceSignals, ReferenceState, ReferenceStatus, config_from_xi,
@@ -644,13 +644,16 @@ impl Controller {
         if let Some(a) = &a_model {
             known_accel += a;
         }
-        let clipped = self.output.allocation_status.saturated;
+        let actuators = Actuators {
+            clipped: self.output.allocation_status.saturated,
+            unmodelled_lag: st.health.unmodelled_lag(),
+        };
         let z = self.stages.observer.step(
             &mut st.observer,
             &mut st.innovation,
             xi,
             &known_accel,
-            clipped,
+            actuators,
             h,
         );
         let f_hat = match &a_model {

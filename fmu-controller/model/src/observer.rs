@@ -184,6 +184,25 @@ pub const NOISE_TIME: f64 = 0.1;
 pub const QUIET_MAX: f64 = 1000.0;
 /// The observer gain L the quickening raises L towards: the paper's.
 pub const QUIET_L: f64 = 6.0;
+/// The quickening is at most QUIET_LAG / T where the thrusters lag by T
+/// more than the controller models ([`Actuators::unmodelled_lag`]): a
+/// 20 ms lag keeps the band as designed. At 10 ms steps with a 20 ms lag
+/// and a perfect sensor the fully quickened band varied the thrust by
+/// 4.5 N peak-to-peak at rest (0.01 N as designed); at 1 ms it held either
+/// way (0.10 N quickened, 0.17 N as designed).
+pub const QUIET_LAG: f64 = 0.02;
+
+/// What the actuators tell the band that follows the noise about a step.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Actuators {
+    /// The allocation clipped the last output: the step's prediction error
+    /// carries the actuators' limit, not the sensor's noise.
+    pub clipped: bool,
+    /// The thrusters' lag the controller does not model [s]
+    /// (`ThrusterHealth::unmodelled_lag`), which bounds the quickening by
+    /// [`QUIET_LAG`].
+    pub unmodelled_lag: f64,
+}
 /// E[ln x^2] - ln sigma^2 for Gaussian x of RMS sigma: -(Euler's gamma +
 /// ln 2).
 pub const LN_CHI2_MEAN: f64 = -1.270_362_845_461_478;
@@ -224,22 +243,27 @@ impl<const N: usize> InnovationSchedule<N> {
 
     /// Advances the noise estimate with the prediction error `r` of the
     /// measurement `x1` over `dt` and sets the quickening q of the band that
-    /// follows the noise ([`Innovation::noise`], [`Innovation::quickening`]);
-    /// `clipped`: the last output was clipped by the allocation (its r then
-    /// carries the actuators' limits, not the sensor's noise).
+    /// follows the noise ([`Innovation::noise`], [`Innovation::quickening`]),
+    /// as far as the `actuators` allow.
     pub fn follow_noise(
         &self,
         inn: &mut Innovation<N>,
         r: &SVector<f64, N>,
         x1: &SVector<f64, N>,
-        clipped: bool,
+        actuators: Actuators,
         dt: f64,
     ) {
         let c = (dt / NOISE_TIME).min(1.0);
+        let lag = actuators.unmodelled_lag;
+        let most = if lag > 0.0 {
+            QUIET_MAX.min(QUIET_LAG / lag).max(1.0)
+        } else {
+            QUIET_MAX
+        };
         for i in 0..N {
             let d = self.noise_design[i];
             if d > 0.0 {
-                if x1[i] != inn.sample[i] && !clipped {
+                if x1[i] != inn.sample[i] && !actuators.clipped {
                     let change = r[i] - inn.previous[i];
                     // The floor keeps ln finite where r does not change.
                     let ln = (change * change + f64::MIN_POSITIVE).ln() - LN_CHI2_MEAN;
@@ -247,7 +271,7 @@ impl<const N: usize> InnovationSchedule<N> {
                 }
                 // (d / s)^(1/2) with s = exp(noise / 2).
                 let q = (0.5 * d.ln() - 0.25 * inn.noise[i]).exp();
-                inn.quickening[i] = q.clamp(1.0, QUIET_MAX);
+                inn.quickening[i] = q.clamp(1.0, most);
             }
             inn.previous[i] = r[i];
             inn.sample[i] = x1[i];
@@ -309,15 +333,14 @@ impl<const N: usize> ObserverStage<N> {
     /// Advance `observer` over the step `dt` with the measurement `x1` and
     /// the known input acceleration held, and return the injections z1, z2
     /// at the end of the step, as the control law (21) takes them.
-    /// `innovation` is the schedule's memory (untouched without one);
-    /// `clipped`: the allocation clipped the last output.
+    /// `innovation` is the schedule's memory (untouched without one).
     pub fn step(
         &self,
         observer: &mut SlidingModeObserver<N>,
         innovation: &mut Innovation<N>,
         x1: &SVector<f64, N>,
         known_accel: &SVector<f64, N>,
-        clipped: bool,
+        actuators: Actuators,
         dt: f64,
     ) -> (SVector<f64, N>, SVector<f64, N>) {
         let z = match self.scheme {
@@ -326,7 +349,7 @@ impl<const N: usize> ObserverStage<N> {
             Discretization::Implicit => {
                 let scale = |r: &SVector<f64, N>| {
                     self.schedule.map(|s| {
-                        s.follow_noise(innovation, r, x1, clipped, dt);
+                        s.follow_noise(innovation, r, x1, actuators, dt);
                         (s.scale(innovation, r, dt), innovation.quickening)
                     })
                 };
@@ -1099,8 +1122,9 @@ mod tests {
         let (mut xa, mut xb, mut g) = (Vec::new(), Vec::new(), 0.0);
         for k in 1..=n {
             let y = x1(k);
-            fixed.step(&mut a, &mut ma, &y, &V2::zeros(), false, 1e-3);
-            scheduled.step(&mut b, &mut mb, &y, &V2::zeros(), false, 1e-3);
+            let quiet = Actuators::default();
+            fixed.step(&mut a, &mut ma, &y, &V2::zeros(), quiet, 1e-3);
+            scheduled.step(&mut b, &mut mb, &y, &V2::zeros(), quiet, 1e-3);
             g += schedule.scale(&mut mb.clone(), &V2::zeros(), 0.0)[0];
             xa.push(a.x3_hat);
             xb.push(b.x3_hat);
@@ -1165,9 +1189,13 @@ mod tests {
     /// that follows the noise (design 1e-5), for `n` steps of 1 ms of a body
     /// under a known acceleration of 0.05 (as the observer with the model's
     /// terms knows it) and an unknown motion of 1e-6 sin(2 t), measured with
-    /// the error `e(k)`, each sample held for `hold` steps: the quickening
-    /// of every step.
-    fn quickening_run(n: usize, hold: usize, e: impl Fn(usize) -> V3) -> Vec<V3> {
+    /// the error `e(k)`, each sample held for `hold` steps, the thrusters
+    /// lagging by `lag` more than modelled: the quickening of every step.
+    fn quickening_run(n: usize, hold: usize, lag: f64, e: impl Fn(usize) -> V3) -> Vec<V3> {
+        let actuators = Actuators {
+            clipped: false,
+            unmodelled_lag: lag,
+        };
         let (l, w) = (V3::repeat(0.5933), V3::repeat(0.8));
         let stage = ObserverStage::new(&l, &w, Discretization::Implicit).with_schedule(Some(
             InnovationSchedule {
@@ -1189,7 +1217,7 @@ mod tests {
             .map(|k| {
                 let held = k / hold * hold;
                 let x1 = body(held) + e(held);
-                stage.step(&mut o, &mut inn, &x1, &V3::repeat(0.05), false, 1e-3);
+                stage.step(&mut o, &mut inn, &x1, &V3::repeat(0.05), actuators, 1e-3);
                 inn.quickening
             })
             .collect()
@@ -1202,7 +1230,12 @@ mod tests {
         // (measured 0.272 s: the unknown motion's prediction error shrinks
         // as the band quickens) and stays there.
         let quiet = |_: usize| V3::zeros();
-        let q = quickening_run(2000, 1, quiet);
+        let q = quickening_run(2000, 1, 0.0, quiet);
+        // The thrusters lagging unmodelled: at most QUIET_LAG / T (a 20 ms
+        // lag: as designed).
+        let lagged = |lag| quickening_run(2000, 1, lag, quiet)[1999][0];
+        assert_eq!(lagged(0.02), 1.0);
+        assert_eq!(lagged(0.002), 10.0);
         let at = first_at(&q, QUIET_MAX).expect("never quickened fully");
         assert!(at < 400, "QUIET_MAX at {} s", at as f64 * 1e-3);
         assert!(q[at..].iter().all(|v| *v == V3::repeat(QUIET_MAX)));
@@ -1213,21 +1246,21 @@ mod tests {
             .map(|_| V3::from_fn(|_, _| 1e-4 * rng.normal_pair().0))
             .collect();
         for hold in [1, 10] {
-            let q = quickening_run(20_000, hold, |k| noise[k]);
+            let q = quickening_run(20_000, hold, 0.0, |k| noise[k]);
             assert!(q.iter().all(|v| *v == V3::repeat(1.0)), "held {hold}");
         }
         // Noise only on one channel of the group: the median is the quiet
         // ones', so the noisy channel quickens with them; on two of three,
         // nothing quickens.
-        let one = quickening_run(2000, 1, |k| V3::new(0.0, 0.0, noise[k][2]));
+        let one = quickening_run(2000, 1, 0.0, |k| V3::new(0.0, 0.0, noise[k][2]));
         assert_eq!(one[1999], V3::repeat(QUIET_MAX));
-        let two = quickening_run(2000, 1, |k| V3::new(noise[k][0], 0.0, noise[k][2]));
+        let two = quickening_run(2000, 1, 0.0, |k| V3::new(noise[k][0], 0.0, noise[k][2]));
         assert!(two.iter().all(|v| *v == V3::repeat(1.0)));
         // A quiet sensor with a jump of 1e-4 every 100 steps (a glitch, a
         // load's transient): the geometric mean keeps the band quickened,
         // if less (measured: at least 10.4; an arithmetic mean of the squares
         // would sit at 1: the glitches alone are 1e-5 RMS).
-        let q = quickening_run(5000, 1, |k| {
+        let q = quickening_run(5000, 1, 0.0, |k| {
             V3::repeat(if k % 100 == 50 { 1e-4 } else { 0.0 })
         });
         let least = q[1000..].iter().map(|v| v[0]).fold(f64::INFINITY, f64::min);
@@ -1235,7 +1268,12 @@ mod tests {
         // Noise that starts after 1 s of quiet: the band is back as
         // designed within 0.4 s (measured 0.23 s: from 1e-12 of the design's
         // noise to 10x it in the logarithm) and stays so.
-        let q = quickening_run(3000, 1, |k| if k > 1000 { noise[k] } else { V3::zeros() });
+        let q = quickening_run(
+            3000,
+            1,
+            0.0,
+            |k| if k > 1000 { noise[k] } else { V3::zeros() },
+        );
         assert_eq!(q[999], V3::repeat(QUIET_MAX));
         let back = q[1000..]
             .iter()
