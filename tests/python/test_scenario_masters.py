@@ -1045,6 +1045,18 @@ def test_fmpy_holds_a_navigation_grade_sensor_with_the_real_sensor_settings(fmu_
     assert p2p < 2.5 and sat == 0, (p2p, sat)
 
 
+def _assert_within_table_3(master: str, run: dict[str, np.ndarray], ssp: Path):
+    """The paper's scenario settled by 15.5 s, every Table-3 row after settling within the
+    paper's value, no command at its limit (issue 20's criterion for a perfect sensor)."""
+    t_s = settling_time(run, ssd_start_values(ssp)["controller"])
+    assert t_s is not None and t_s <= 15.5, t_s
+    ratios = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
+    worst = int(np.argmax(ratios))
+    print(f"{master}, real-sensors, perfect sensor: t_s {t_s}, worst {DOFS[worst]} at {ratios[worst]:.3f}x Table 3")
+    assert ratios.max() <= 1.0, dict(zip(DOFS, ratios.round(3)))
+    assert int(saturated_rows(run).sum()) == 0
+
+
 def test_fmpy_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(fmu_dir, master_bin):
     """Issue 20 in fmpy (the project's FMU2Slave loop of the default .ssd, no sensor model,
     Gauss-Seidel, 1 ms, 20 s): the controller's preset real-sensors, whose band follows the
@@ -1057,13 +1069,7 @@ def test_fmpy_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(fmu_
     sensors = preset(master_bin, "real-sensors")
     assert sensors["observer_noise_design[1]"] > 0.0, sensors
     run = fmpy_loop(fmu_dir, ssp, H, 20.0, overrides={"controller": sensors})
-    t_s = settling_time(run, ssd_start_values(ssp)["controller"])
-    assert t_s is not None and t_s <= 15.5, t_s
-    ratios = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
-    worst = int(np.argmax(ratios))
-    print(f"fmpy, real-sensors, perfect sensor: t_s {t_s}, worst {DOFS[worst]} at {ratios[worst]:.3f}x Table 3")
-    assert ratios.max() <= 1.0, dict(zip(DOFS, ratios.round(3)))
-    assert int(saturated_rows(run).sum()) == 0
+    _assert_within_table_3("fmpy", run, ssp)
 
 
 def test_libcosim_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(ssp, master_bin):
@@ -1076,10 +1082,4 @@ def test_libcosim_real_sensor_settings_with_a_perfect_sensor_are_within_table_3(
     sensors = preset(master_bin, "real-sensors")
     pose = {"plant": vec("ee_position", 3) + vec("ee_euler", 3)}
     run = libcosim_run(ssp, H, 20.0, from_ssp=True, extra=pose, initial={"controller": sensors})
-    t_s = settling_time(run, ssd_start_values(ssp)["controller"])
-    assert t_s is not None and t_s <= 15.5, t_s
-    ratios = after_settling_errors(run, t_s) / np.array(PAPER_AFTER)
-    worst = int(np.argmax(ratios))
-    print(f"libcosim, real-sensors, perfect sensor: t_s {t_s}, worst {DOFS[worst]} at {ratios[worst]:.3f}x Table 3")
-    assert ratios.max() <= 1.0, dict(zip(DOFS, ratios.round(3)))
-    assert int(saturated_rows(run).sum()) == 0
+    _assert_within_table_3("libcosim", run, ssp)

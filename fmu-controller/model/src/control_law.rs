@@ -154,12 +154,6 @@ pub struct Quickening {
 }
 
 impl Quickening {
-    /// None: as designed.
-    pub const NONE: Quickening = Quickening {
-        q: 1.0,
-        unmodelled_lag: 0.0,
-    };
-
     /// The quickened bandwidth of a channel limited to `omega_c`, at most
     /// `omega_quiet` and [`UNMODELLED_LAG_PRODUCT`] over the unmodelled
     /// lag; None where it stays `omega_c`.

@@ -223,6 +223,16 @@ impl Stages {
     }
 }
 
+/// What the observer stage gives the law: the injections z1, z2 at the end
+/// of the step, the estimate of the lumped F of (12) the law (21) cancels
+/// (x3_hat, or with the model's terms their acceleration plus x3_hat, the
+/// part the model does not know), and what may quicken the STA.
+struct ObserverOut {
+    z: (Vec14, Vec14),
+    f_hat: Vec14,
+    quick: Quickening,
+}
+
 /// What the law stage asks for.
 struct Demand {
     /// sigma (15) the law acted on.
@@ -577,8 +587,7 @@ impl Controller {
     fn law_stage(
         &self,
         st: &mut ControllerState,
-        (z1, z2): &(Vec14, Vec14),
-        f_hat: &Vec14,
+        o: &ObserverOut,
         r_now: &ReferenceSignals,
         r: &ReferenceSignals,
         h: f64,
@@ -592,13 +601,17 @@ impl Controller {
         };
         let sigma = error.sigma(h);
         let law = &self.stages.law;
-        let quick = Quickening {
-            q: st.innovation.quickening.min(),
-            unmodelled_lag: st.health.unmodelled_lag(),
-        };
-        let u_sta = law.u(&mut st.sta, &error, &sigma, h, quick);
-        let w =
-            commanded_acceleration(&obs.x2_hat, f_hat, z1, z2, &r.x1_d_dot, &r.x2_d_dot, &u_sta);
+        let u_sta = law.u(&mut st.sta, &error, &sigma, h, o.quick);
+        let (z1, z2) = &o.z;
+        let w = commanded_acceleration(
+            &obs.x2_hat,
+            &o.f_hat,
+            z1,
+            z2,
+            &r.x1_d_dot,
+            &r.x2_d_dot,
+            &u_sta,
+        );
         st.u_sta_sent = u_sta;
         Demand {
             sigma,
@@ -621,13 +634,8 @@ impl Controller {
         self.step_with(xi, setpoint, None, h)
     }
 
-    /// [`Self::step`] with the forces the plant reports it applied over the
-    /// step just ended, used by the observer when the settings say
-    /// [`ForceSource::Measured`]. The stages of the module docs, in order.
-    /// The observer over the step with the measurement `xi` held: its
-    /// injections z1, z2 at the end of the step, and the estimate of the lumped F of (12) the law (21)
-    /// cancels: x3_hat, or with the model's terms their acceleration plus
-    /// x3_hat, the part the model does not know.
+    /// The observer over the step with the measurement `xi` held
+    /// ([`ObserverOut`]).
     fn observer_stage(
         &self,
         st: &mut ControllerState,
@@ -635,7 +643,7 @@ impl Controller {
         model: &ModelAt,
         xi: &Vec14,
         h: f64,
-    ) -> ((Vec14, Vec14), Vec14) {
+    ) -> ObserverOut {
         let mut known_accel = self.known_acceleration(st, forces, model);
         let a_model = self
             .stages
@@ -644,9 +652,11 @@ impl Controller {
         if let Some(a) = &a_model {
             known_accel += a;
         }
+        // The thruster health has judged this step's forces already.
+        let unmodelled_lag = st.health.unmodelled_lag();
         let actuators = Actuators {
             clipped: self.output.allocation_status.saturated,
-            unmodelled_lag: st.health.unmodelled_lag(),
+            unmodelled_lag,
         };
         let z = self.stages.observer.step(
             &mut st.observer,
@@ -660,9 +670,19 @@ impl Controller {
             Some(a) => st.observer.x3_hat + a,
             None => st.observer.x3_hat,
         };
-        (z, f_hat)
+        ObserverOut {
+            z,
+            f_hat,
+            quick: Quickening {
+                q: st.innovation.quickening.min(),
+                unmodelled_lag,
+            },
+        }
     }
 
+    /// [`Self::step`] with the forces the plant reports it applied over the
+    /// step just ended, used by the observer when the settings say
+    /// [`ForceSource::Measured`]. The stages of the module docs, in order.
     pub fn step_with(
         &mut self,
         xi: &Vec14,
@@ -698,14 +718,14 @@ impl Controller {
         let thrusters_found_failed = self.health_stage(&mut st, &forces, h);
 
         // 3. Observer over the step, the measurement held.
-        let (z, f_hat) = self.observer_stage(&mut st, &forces, &model, xi, h);
+        let observed = self.observer_stage(&mut st, &forces, &model, xi, h);
 
         // 4. Reference.
         let (r_now, r, reference_status) = self.reference_stage(&mut st, setpoint, h)?;
 
         // 5. Law: sigma (15), u_sta, the bracket w and tau of (21).
         let alpha_before = st.sta.alpha;
-        let demand = self.law_stage(&mut st, &z, &f_hat, &r_now, &r, h);
+        let demand = self.law_stage(&mut st, &observed, &r_now, &r, h);
         let tau = generalized_force_with(&model.m, &model.j, &demand.thrust_demand);
         check_finite("tau", tau.as_slice()).map_err(|_| StepError::Internal("tau"))?;
 
